@@ -1,0 +1,6 @@
+pub mod bench_opt;
+pub mod bench_sim;
+pub mod convert_config;
+pub mod model;
+pub mod optimize;
+pub mod run;

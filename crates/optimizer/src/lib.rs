@@ -1,0 +1,1 @@
+//! skillopt-optimizer (see ARCHITECTURE.md)

@@ -1,0 +1,1 @@
+//! skillopt-sim (see ARCHITECTURE.md)

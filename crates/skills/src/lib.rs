@@ -1,0 +1,1 @@
+//! skillopt-skills (see ARCHITECTURE.md)

@@ -1,0 +1,1 @@
+//! skillopt-worker (see ARCHITECTURE.md)
