@@ -1,0 +1,126 @@
+//! The experiment-data line an agent sends back after one experiment (thesis 5.7):
+//! `time fall xdist ydist direction bdistx bdisty`, space-delimited.
+
+use serde::{Deserialize, Serialize};
+
+/// The measurements of one experiment, as in thesis 5.7.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ExperimentData {
+    /// Time taken to execute the skill, s; the thesis's timeout value (1000 s) when it got stuck.
+    pub time_s: f64,
+    /// The robot was on the floor after the skill (and its wait) finished.
+    pub fall: bool,
+    /// Distance travelled along world x, m.
+    pub xdist_m: f64,
+    /// Distance travelled along world y, m.
+    pub ydist_m: f64,
+    /// Orientation (heading) after the skill finished, degrees.
+    pub direction_deg: f64,
+    /// Distance travelled by the ball along x, m.
+    pub bdistx_m: f64,
+    /// Distance travelled by the ball along y, m.
+    pub bdisty_m: f64,
+}
+
+impl ExperimentData {
+    /// The thesis's value for a timed-out (or otherwise failed) experiment.
+    pub const TIMEOUT_S: f64 = 1000.0;
+
+    /// A failed experiment (timeout, diverged physics): scores like the thesis's timeout.
+    pub fn failed() -> Self {
+        Self {
+            time_s: Self::TIMEOUT_S,
+            fall: true,
+            xdist_m: 0.0,
+            ydist_m: 0.0,
+            direction_deg: 0.0,
+            bdistx_m: 0.0,
+            bdisty_m: 0.0,
+        }
+    }
+
+    /// `time fall xdist ydist direction bdistx bdisty`; floats in Rust's shortest
+    /// round-trip form so that decode(encode(d)) == d bit for bit.
+    pub fn to_line(&self) -> String {
+        format!(
+            "{} {} {} {} {} {} {}",
+            self.time_s,
+            u8::from(self.fall),
+            self.xdist_m,
+            self.ydist_m,
+            self.direction_deg,
+            self.bdistx_m,
+            self.bdisty_m
+        )
+    }
+
+    pub fn from_line(line: &str) -> Result<Self, ExperimentParseError> {
+        let fields: Vec<&str> = line.split_whitespace().collect();
+        if fields.len() != 7 {
+            return Err(ExperimentParseError::FieldCount(fields.len()));
+        }
+        let num = |i: usize, name: &'static str| -> Result<f64, ExperimentParseError> {
+            fields[i].parse::<f64>().map_err(|_| ExperimentParseError::NotANumber {
+                field: name,
+                text: fields[i].to_string(),
+            })
+        };
+        let fall = match fields[1] {
+            "0" | "false" => false,
+            "1" | "true" => true,
+            other => {
+                return Err(ExperimentParseError::NotABool(other.to_string()));
+            }
+        };
+        Ok(Self {
+            time_s: num(0, "time")?,
+            fall,
+            xdist_m: num(2, "xdist")?,
+            ydist_m: num(3, "ydist")?,
+            direction_deg: num(4, "direction")?,
+            bdistx_m: num(5, "bdistx")?,
+            bdisty_m: num(6, "bdisty")?,
+        })
+    }
+}
+
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum ExperimentParseError {
+    #[error("experiment data: expected 7 space-separated fields (time fall xdist ydist direction bdistx bdisty), found {0}")]
+    FieldCount(usize),
+    #[error("experiment data: field `{field}` is not a number: {text:?}")]
+    NotANumber { field: &'static str, text: String },
+    #[error("experiment data: field `fall` must be 0 or 1, found {0:?}")]
+    NotABool(String),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_round_trips_bit_for_bit() {
+        let d = ExperimentData {
+            time_s: 1.9500000000000002,
+            fall: true,
+            xdist_m: -0.1234567890123,
+            ydist_m: 0.24,
+            direction_deg: -179.99,
+            bdistx_m: 3.0e-9,
+            bdisty_m: 0.0,
+        };
+        assert_eq!(ExperimentData::from_line(&d.to_line()).unwrap(), d);
+    }
+
+    #[test]
+    fn bad_lines_name_the_problem() {
+        assert_eq!(
+            ExperimentData::from_line("1 0 2"),
+            Err(ExperimentParseError::FieldCount(3))
+        );
+        let e = ExperimentData::from_line("1 0 x 0 0 0 0").unwrap_err();
+        assert!(e.to_string().contains("xdist"), "{e}");
+        let e = ExperimentData::from_line("1 maybe 0 0 0 0 0").unwrap_err();
+        assert!(e.to_string().contains("fall"), "{e}");
+    }
+}
