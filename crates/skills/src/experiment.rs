@@ -60,10 +60,12 @@ impl ExperimentData {
             return Err(ExperimentParseError::FieldCount(fields.len()));
         }
         let num = |i: usize, name: &'static str| -> Result<f64, ExperimentParseError> {
-            fields[i].parse::<f64>().map_err(|_| ExperimentParseError::NotANumber {
-                field: name,
-                text: fields[i].to_string(),
-            })
+            fields[i]
+                .parse::<f64>()
+                .map_err(|_| ExperimentParseError::NotANumber {
+                    field: name,
+                    text: fields[i].to_string(),
+                })
         };
         let fall = match fields[1] {
             "0" | "false" => false,
@@ -86,7 +88,9 @@ impl ExperimentData {
 
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum ExperimentParseError {
-    #[error("experiment data: expected 7 space-separated fields (time fall xdist ydist direction bdistx bdisty), found {0}")]
+    #[error(
+        "experiment data: expected 7 space-separated fields (time fall xdist ydist direction bdistx bdisty), found {0}"
+    )]
     FieldCount(usize),
     #[error("experiment data: field `{field}` is not a number: {text:?}")]
     NotANumber { field: &'static str, text: String },

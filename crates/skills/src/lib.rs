@@ -1,8 +1,16 @@
 //! skillopt-skills: FC Portugal XML behaviours, their player, the wire string and the
-//! experiment-data line. No physics here (see ARCHITECTURE.md).
+//! experiment-data line. No physics here (see ARCHITECTURE.md and docs/skills.md).
 
+pub mod error;
 pub mod experiment;
 pub mod joints;
+pub mod model;
 
+pub use error::{Location, SkillError, SkillErrorKind};
 pub use experiment::{ExperimentData, ExperimentParseError};
 pub use joints::JointLimits;
+pub use model::{
+    Behavior, BehaviorKind, CpgBehavior, Dialect, EntityDecl, EntityRef, Interpolation,
+    ParamBehavior, Pattern, Slot, SlotBehavior, SlotMove, Step, StepBehavior, StepController,
+    StepMove, Value,
+};
