@@ -1,10 +1,14 @@
 //! skillopt-skills: FC Portugal XML behaviours, their player, the wire string and the
 //! experiment-data line. No physics here (see ARCHITECTURE.md and docs/skills.md).
 
+mod dom;
+pub mod entities;
 pub mod error;
 pub mod experiment;
 pub mod joints;
 pub mod model;
+pub mod reader;
+mod writer;
 
 pub use error::{Location, SkillError, SkillErrorKind};
 pub use experiment::{ExperimentData, ExperimentParseError};
@@ -14,3 +18,4 @@ pub use model::{
     ParamBehavior, Pattern, Slot, SlotBehavior, SlotMove, Step, StepBehavior, StepController,
     StepMove, Value,
 };
+pub use reader::LoadOptions;

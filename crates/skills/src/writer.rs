@@ -1,0 +1,279 @@
+//! The XML writer: a behaviour written back in its own dialect.
+//!
+//! Numbers are written with Rust's shortest round-trip form (`{}` of f64), so
+//! read -> write -> read gives the same numbers bit for bit.
+//!
+//! Entities (2010 dialect): every declaration is written back in the DTD. A number that
+//! came from `&e;` / `-&e;` is written as that reference again when the entity's declared
+//! value still gives that number. When an optimizer has changed the numbers:
+//! - if every use of the entity now implies the same new value, the declaration is updated
+//!   to it (so a common `&period;` follows the optimized period), and the uses stay
+//!   references;
+//! - otherwise the declaration keeps its text, and the uses whose number no longer matches
+//!   it are written as plain numbers.
+
+use crate::entities::{escape_attr, joint_entity};
+use crate::model::*;
+use crate::reader::FLIPPED_2023;
+use std::collections::HashMap;
+use std::fmt::Write;
+
+impl Behavior {
+    /// The behaviour as XML in its own dialect.
+    pub fn to_xml(&self) -> String {
+        match self.dialect {
+            Dialect::Fcp2010 => write_2010(self),
+            Dialect::Fcp2023 => write_2023(self),
+        }
+    }
+}
+
+/// Per entity: the text to declare and which entity value uses must imply to be written
+/// as references.
+struct EntityPlan {
+    text: HashMap<String, String>,
+    value: HashMap<String, Option<f64>>,
+}
+
+fn collect_values<'a>(b: &'a Behavior, out: &mut Vec<&'a Value>) {
+    let mut push = |v: &'a Value| out.push(v);
+    match &b.kind {
+        BehaviorKind::Step(s) => {
+            for st in &s.steps {
+                push(&st.wait_s);
+                st.power.iter().for_each(&mut push);
+                st.add_power.iter().for_each(&mut push);
+                for m in &st.moves {
+                    push(&m.angle_deg);
+                    m.speed_deg_s.iter().for_each(&mut push);
+                }
+            }
+        }
+        BehaviorKind::Slot(s) => {
+            for sl in &s.slots {
+                push(&sl.delta_s);
+                for m in &sl.moves {
+                    push(&m.angle_deg);
+                    for g in [&m.kp, &m.ki, &m.kd, &m.phase_i_rad, &m.phase_f_rad] {
+                        g.iter().for_each(&mut push);
+                    }
+                }
+            }
+        }
+        BehaviorKind::Cpg(c) => {
+            push(&c.period_s);
+            for p in &c.patterns {
+                push(&p.amplitude_deg);
+                push(&p.period_s);
+                push(&p.phase_rad);
+                push(&p.offset_deg);
+            }
+        }
+        BehaviorKind::Param(p) => {
+            for e in &p.entries {
+                collect_values(e, out);
+            }
+        }
+    }
+}
+
+fn implied(v: &Value) -> f64 {
+    match &v.entity {
+        Some(e) if e.negated => -v.value,
+        _ => v.value,
+    }
+}
+
+fn plan(b: &Behavior) -> EntityPlan {
+    let mut values = Vec::new();
+    collect_values(b, &mut values);
+    let mut text = HashMap::new();
+    let mut value = HashMap::new();
+    for d in &b.entities {
+        let declared: Option<f64> = d.text.trim().parse().ok();
+        let uses: Vec<f64> = values
+            .iter()
+            .filter(|v| v.entity.as_ref().is_some_and(|e| e.name == d.name))
+            .map(|v| implied(v))
+            .collect();
+        let all_same = uses.windows(2).all(|w| w[0].to_bits() == w[1].to_bits());
+        let (t, v) = match (uses.first(), declared) {
+            (Some(&u), Some(dv)) if all_same && u.to_bits() != dv.to_bits() => {
+                (format!("{u}"), Some(u))
+            }
+            (Some(&u), None) if all_same => (format!("{u}"), Some(u)),
+            _ => (d.text.clone(), declared),
+        };
+        text.insert(d.name.clone(), t);
+        value.insert(d.name.clone(), v);
+    }
+    EntityPlan { text, value }
+}
+
+impl EntityPlan {
+    fn num(&self, v: &Value) -> String {
+        if let Some(e) = &v.entity
+            && let Some(Some(dv)) = self.value.get(&e.name)
+            && dv.to_bits() == implied(v).to_bits()
+        {
+            return format!("{}&{};", if e.negated { "-" } else { "" }, e.name);
+        }
+        format!("{}", v.value)
+    }
+
+    fn joint(&self, id: usize, entity: &Option<String>) -> String {
+        if let Some(name) = entity {
+            let resolves = match self.text.get(name) {
+                Some(t) => t.trim().parse::<usize>().ok() == Some(id),
+                None => joint_entity(name) == Some(id),
+            };
+            if resolves {
+                return format!("&{name};");
+            }
+        }
+        id.to_string()
+    }
+}
+
+fn write_2010(b: &Behavior) -> String {
+    let p = plan(b);
+    let mut o = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    if !b.entities.is_empty() {
+        o.push_str("<!DOCTYPE behavior [\n");
+        for d in &b.entities {
+            let t = &p.text[&d.name];
+            let q = if t.contains('"') { '\'' } else { '"' };
+            let _ = writeln!(o, "  <!ENTITY {} {q}{t}{q}>", d.name);
+        }
+        o.push_str("]>\n");
+    }
+    body_2010(b, &p, 0, &mut o);
+    o
+}
+
+fn root_attrs(b: &Behavior) -> String {
+    let mut a = format!(
+        "name=\"{}\" type=\"{}\"",
+        escape_attr(&b.name),
+        b.type_name()
+    );
+    if let Some([x, y]) = b.param_index {
+        let _ = write!(a, " index_a=\"{x}\" index_b=\"{y}\"");
+    }
+    a
+}
+
+fn body_2010(b: &Behavior, p: &EntityPlan, depth: usize, o: &mut String) {
+    let ind = "  ".repeat(depth);
+    let _ = writeln!(o, "{ind}<behavior {}>", root_attrs(b));
+    match &b.kind {
+        BehaviorKind::Slot(s) => {
+            for sl in &s.slots {
+                let name = sl
+                    .name
+                    .as_ref()
+                    .map(|n| format!("name=\"{}\" ", escape_attr(n)))
+                    .unwrap_or_default();
+                let _ = writeln!(o, "{ind}  <slot {name}delta=\"{}\">", p.num(&sl.delta_s));
+                for m in &sl.moves {
+                    let _ = write!(
+                        o,
+                        "{ind}    <move id=\"{}\" angle=\"{}\"",
+                        p.joint(m.joint, &m.joint_entity),
+                        p.num(&m.angle_deg)
+                    );
+                    for (k, v) in [
+                        ("kp", &m.kp),
+                        ("ki", &m.ki),
+                        ("kd", &m.kd),
+                        ("phase_i", &m.phase_i_rad),
+                        ("phase_f", &m.phase_f_rad),
+                    ] {
+                        if let Some(v) = v {
+                            let _ = write!(o, " {k}=\"{}\"", p.num(v));
+                        }
+                    }
+                    o.push_str(" />\n");
+                }
+                let _ = writeln!(o, "{ind}  </slot>");
+            }
+        }
+        BehaviorKind::Step(s) => {
+            for st in &s.steps {
+                let _ = write!(o, "{ind}  <step wait=\"{}\"", p.num(&st.wait_s));
+                if st.controller == StepController::Fast {
+                    o.push_str(" controller=\"fast\"");
+                }
+                if let Some(v) = &st.power {
+                    let _ = write!(o, " power=\"{}\"", p.num(v));
+                }
+                if let Some(v) = &st.add_power {
+                    let _ = write!(o, " addPower=\"{}\"", p.num(v));
+                }
+                o.push_str(">\n");
+                for m in &st.moves {
+                    let _ = write!(
+                        o,
+                        "{ind}    <move id=\"{}\" angle=\"{}\"",
+                        p.joint(m.joint, &m.joint_entity),
+                        p.num(&m.angle_deg)
+                    );
+                    if let Some(v) = &m.speed_deg_s {
+                        let _ = write!(o, " speed=\"{}\"", p.num(v));
+                    }
+                    o.push_str(" />\n");
+                }
+                let _ = writeln!(o, "{ind}  </step>");
+            }
+        }
+        BehaviorKind::Cpg(c) => {
+            let _ = writeln!(o, "{ind}  <patterns>");
+            for pt in &c.patterns {
+                let _ = writeln!(
+                    o,
+                    "{ind}    {}: {} {} {} {};",
+                    p.joint(pt.joint, &pt.joint_entity),
+                    p.num(&pt.amplitude_deg),
+                    p.num(&pt.period_s),
+                    p.num(&pt.phase_rad),
+                    p.num(&pt.offset_deg)
+                );
+            }
+            let _ = writeln!(o, "{ind}  </patterns>");
+            let _ = writeln!(o, "{ind}  <delta>{}</delta>", p.num(&c.period_s));
+        }
+        BehaviorKind::Param(pb) => {
+            for e in &pb.entries {
+                body_2010(e, p, depth + 1, o);
+            }
+        }
+    }
+    let _ = writeln!(o, "{ind}</behavior>");
+}
+
+fn write_2023(b: &Behavior) -> String {
+    let mut o = String::from("<behavior");
+    if let Some(d) = &b.description {
+        let _ = write!(o, " description=\"{}\"", escape_attr(d));
+    }
+    if let Some(h) = b.auto_head {
+        let _ = write!(o, " auto_head=\"{}\"", u8::from(h));
+    }
+    o.push_str(">\n");
+    if let BehaviorKind::Slot(s) = &b.kind {
+        for sl in &s.slots {
+            let _ = writeln!(o, "    <slot delta=\"{}\">", sl.delta_s.value);
+            for m in &sl.moves {
+                let a = if FLIPPED_2023.contains(&m.joint) {
+                    -m.angle_deg.value
+                } else {
+                    m.angle_deg.value
+                };
+                let _ = writeln!(o, "        <move id=\"{}\" angle=\"{a}\"/>", m.joint);
+            }
+            o.push_str("    </slot>\n");
+        }
+    }
+    o.push_str("</behavior>\n");
+    o
+}
