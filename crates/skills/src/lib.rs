@@ -6,8 +6,11 @@ pub mod entities;
 pub mod error;
 pub mod experiment;
 pub mod joints;
+pub mod mirror;
 pub mod model;
+pub mod player;
 pub mod reader;
+pub mod wire;
 mod writer;
 
 pub use error::{Location, SkillError, SkillErrorKind};
@@ -18,4 +21,6 @@ pub use model::{
     ParamBehavior, Pattern, Slot, SlotBehavior, SlotMove, Step, StepBehavior, StepController,
     StepMove, Value,
 };
+pub use player::{Command, Player, PlayerError, PlayerOptions};
 pub use reader::LoadOptions;
+pub use wire::WireError;

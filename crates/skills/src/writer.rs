@@ -26,6 +26,17 @@ impl Behavior {
             Dialect::Fcp2023 => write_2023(self),
         }
     }
+
+    /// [`Behavior::to_xml`] with an XML comment (e.g. where the numbers come from) after the
+    /// XML declaration. `--` in the comment is written as `- -` (XML forbids it there).
+    pub fn to_xml_with_comment(&self, comment: &str) -> String {
+        let xml = self.to_xml();
+        let c = format!("<!--\n{}\n-->\n", comment.replace("--", "- -"));
+        match xml.find("?>\n") {
+            Some(i) => format!("{}{c}{}", &xml[..i + 3], &xml[i + 3..]),
+            None => format!("{c}{xml}"),
+        }
+    }
 }
 
 /// Per entity: the text to declare and which entity value uses must imply to be written

@@ -1,0 +1,231 @@
+//! The wire string (thesis 5.5.2): a behaviour's decision values as space-separated numbers,
+//! one line per joint (CPG) or per slot/step. The structure (which joints, which optional
+//! attributes) is not sent: both sides hold the base behaviour, and `decode` fills the
+//! numbers into a copy of it.
+//!
+//! Layouts (numbers in Rust's shortest round-trip form, so decode(encode(b)) == b bit for bit):
+//! - CPGBehavior: line 1 `period` (the common period, `<delta>`); then per pattern, in file
+//!   order, `amplitude period phase angle` (angle = the pattern's offset), as the thesis's
+//!   EBNF `skill = period, { LB, joint }`.
+//! - Slot behaviours (all dialects): per slot, in order, `delta` then per move, in order,
+//!   `angle` followed by those of `kp ki kd phase_i phase_f` the base move has.
+//! - StepBehavior: per step `wait`, then `power` and `addPower` if the base step has them,
+//!   then per move `angle` and `speed` if the base move has it.
+//! - ParamBehavior: the entries' strings in order, separated by one empty line.
+
+use crate::model::*;
+use std::fmt::Write;
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum WireError {
+    #[error("wire string line {line}: expected {expected} numbers ({what}), found {found}")]
+    FieldCount {
+        line: usize,
+        expected: usize,
+        found: usize,
+        what: String,
+    },
+    #[error("wire string line {line}, field {field}: expected a number, found `{text}`")]
+    NotANumber {
+        line: usize,
+        field: usize,
+        text: String,
+    },
+    #[error("wire string: expected {expected} lines for behaviour `{behavior}`, found {found}")]
+    LineCount {
+        behavior: String,
+        expected: usize,
+        found: usize,
+    },
+}
+
+fn line_values(b: &Behavior) -> Vec<Vec<&Value>> {
+    let mut lines = Vec::new();
+    match &b.kind {
+        BehaviorKind::Cpg(c) => {
+            lines.push(vec![&c.period_s]);
+            for p in &c.patterns {
+                lines.push(vec![
+                    &p.amplitude_deg,
+                    &p.period_s,
+                    &p.phase_rad,
+                    &p.offset_deg,
+                ]);
+            }
+        }
+        BehaviorKind::Slot(s) => {
+            for sl in &s.slots {
+                let mut l = vec![&sl.delta_s];
+                for m in &sl.moves {
+                    l.push(&m.angle_deg);
+                    for v in [&m.kp, &m.ki, &m.kd, &m.phase_i_rad, &m.phase_f_rad]
+                        .into_iter()
+                        .flatten()
+                    {
+                        l.push(v);
+                    }
+                }
+                lines.push(l);
+            }
+        }
+        BehaviorKind::Step(s) => {
+            for st in &s.steps {
+                let mut l = vec![&st.wait_s];
+                l.extend(st.power.iter());
+                l.extend(st.add_power.iter());
+                for m in &st.moves {
+                    l.push(&m.angle_deg);
+                    l.extend(m.speed_deg_s.iter());
+                }
+                lines.push(l);
+            }
+        }
+        BehaviorKind::Param(_) => unreachable!("handled by the callers"),
+    }
+    lines
+}
+
+fn line_values_mut(b: &mut Behavior) -> Vec<Vec<&mut Value>> {
+    let mut lines = Vec::new();
+    match &mut b.kind {
+        BehaviorKind::Cpg(c) => {
+            lines.push(vec![&mut c.period_s]);
+            for p in &mut c.patterns {
+                lines.push(vec![
+                    &mut p.amplitude_deg,
+                    &mut p.period_s,
+                    &mut p.phase_rad,
+                    &mut p.offset_deg,
+                ]);
+            }
+        }
+        BehaviorKind::Slot(s) => {
+            for sl in &mut s.slots {
+                let mut l = vec![&mut sl.delta_s];
+                for m in &mut sl.moves {
+                    l.push(&mut m.angle_deg);
+                    for v in [
+                        &mut m.kp,
+                        &mut m.ki,
+                        &mut m.kd,
+                        &mut m.phase_i_rad,
+                        &mut m.phase_f_rad,
+                    ]
+                    .into_iter()
+                    .flatten()
+                    {
+                        l.push(v);
+                    }
+                }
+                lines.push(l);
+            }
+        }
+        BehaviorKind::Step(s) => {
+            for st in &mut s.steps {
+                let mut l = vec![&mut st.wait_s];
+                l.extend(st.power.iter_mut());
+                l.extend(st.add_power.iter_mut());
+                for m in &mut st.moves {
+                    l.push(&mut m.angle_deg);
+                    l.extend(m.speed_deg_s.iter_mut());
+                }
+                lines.push(l);
+            }
+        }
+        BehaviorKind::Param(_) => unreachable!("handled by the callers"),
+    }
+    lines
+}
+
+/// The behaviour's decision values as the wire string.
+pub fn encode(b: &Behavior) -> String {
+    if let BehaviorKind::Param(p) = &b.kind {
+        return p
+            .entries
+            .iter()
+            .map(encode)
+            .collect::<Vec<_>>()
+            .join("\n\n");
+    }
+    let mut o = String::new();
+    for (i, l) in line_values(b).iter().enumerate() {
+        if i > 0 {
+            o.push('\n');
+        }
+        for (k, v) in l.iter().enumerate() {
+            if k > 0 {
+                o.push(' ');
+            }
+            let _ = write!(o, "{}", v.value);
+        }
+    }
+    o
+}
+
+/// A copy of `base` with the numbers of `wire` (as written by [`encode`] for a behaviour of
+/// the same structure).
+pub fn decode(base: &Behavior, wire: &str) -> Result<Behavior, WireError> {
+    let mut out = base.clone();
+    decode_into(&mut out, wire, 1)?;
+    Ok(out)
+}
+
+fn decode_into(b: &mut Behavior, wire: &str, first_line: usize) -> Result<(), WireError> {
+    if let BehaviorKind::Param(p) = &mut b.kind {
+        let parts: Vec<&str> = wire.split("\n\n").collect();
+        if parts.len() != p.entries.len() {
+            return Err(WireError::LineCount {
+                behavior: b.name.clone(),
+                expected: p.entries.len(),
+                found: parts.len(),
+            });
+        }
+        let mut line = first_line;
+        for (e, part) in p.entries.iter_mut().zip(parts) {
+            decode_into(e, part, line)?;
+            line += part.lines().count() + 1;
+        }
+        return Ok(());
+    }
+    let name = b.name.clone();
+    let mut targets = line_values_mut(b);
+    let lines: Vec<&str> = if wire.is_empty() {
+        Vec::new()
+    } else {
+        wire.split('\n').collect()
+    };
+    if lines.len() != targets.len() {
+        return Err(WireError::LineCount {
+            behavior: name,
+            expected: targets.len(),
+            found: lines.len(),
+        });
+    }
+    for (i, (text, vals)) in lines.iter().zip(targets.iter_mut()).enumerate() {
+        let line = first_line + i;
+        let fields: Vec<&str> = text.split_whitespace().collect();
+        if fields.len() != vals.len() {
+            return Err(WireError::FieldCount {
+                line,
+                expected: vals.len(),
+                found: fields.len(),
+                what: describe(&name, i, vals.len()),
+            });
+        }
+        for (k, (f, v)) in fields.iter().zip(vals.iter_mut()).enumerate() {
+            v.value = f.parse::<f64>().map_err(|_| WireError::NotANumber {
+                line,
+                field: k + 1,
+                text: f.to_string(),
+            })?;
+        }
+    }
+    Ok(())
+}
+
+fn describe(name: &str, line_index: usize, n: usize) -> String {
+    format!(
+        "line {} of behaviour `{name}`'s layout, {n} values",
+        line_index + 1
+    )
+}
