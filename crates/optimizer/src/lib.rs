@@ -9,6 +9,7 @@ pub mod cmaes;
 pub mod ga;
 pub mod hc;
 pub mod neighbour;
+pub mod objective;
 pub mod pso;
 pub mod sa;
 mod serde_ext;
@@ -16,6 +17,7 @@ pub mod space;
 pub mod tabu;
 pub mod testfn;
 
+pub use objective::Objective;
 pub use algorithm::{Algorithm, AlgorithmSpec, AlgorithmState, RunParams, minimize};
 pub use space::{SearchSpace, SpaceError};
 pub use testfn::TestFunction;

@@ -1,0 +1,280 @@
+//! The objective functions of chapter 6 as costs (lower = better) and the thesis's score of one
+//! candidate: the mean over its `numExp` experiments without the worst one (5.5.4).
+//!
+//! The thesis writes each objective as a utility `f` (higher = better, e.g. eq. 6.3
+//! `f = 1000 - t w_t - s w_s`); our cost is exactly `-f`, so a thesis score (tables 6.2-6.9) is
+//! `-cost`. A failed experiment ([`ExperimentData::failed`]: time 1000 s, fallen) scores like the
+//! thesis's timeout.
+
+use serde::{Deserialize, Serialize};
+use skillopt_skills::ExperimentData;
+
+/// Eq. 6.3-6.4 (GetUpBack and GetUpFront): `f = 1000 - t w_t - s w_s`, `s` = 1 if fallen.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GetUp {
+    pub w_t: f64,
+    pub w_s: f64,
+}
+
+impl Default for GetUp {
+    fn default() -> Self {
+        Self { w_t: 10.0, w_s: 500.0 }
+    }
+}
+
+/// Eq. 6.5-6.6 (SideWalk): `f = 1000 + (-dy / dt) w_y - |dx| w_x - s w_s - k w_k`,
+/// `k` = 1 if `-dy < min_step_m` (0.1 m). `y_sign` = -1 is the thesis's direction (negative y,
+/// SideWalkLeft); +1 optimizes the mirrored skill.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SideWalk {
+    pub w_y: f64,
+    pub w_x: f64,
+    pub w_s: f64,
+    pub w_k: f64,
+    pub min_step_m: f64,
+    pub y_sign: f64,
+}
+
+impl Default for SideWalk {
+    fn default() -> Self {
+        Self { w_y: 10.0, w_x: 5.0, w_s: 500.0, w_k: 200.0, min_step_m: 0.1, y_sign: -1.0 }
+    }
+}
+
+/// Eq. 6.7 (RotateAround):
+/// `f = 1000 + ((1 - E_y) w_p + (1 - E_x) w_p + (1 - E_d) w_d) w_e - t w_t - s w_s`,
+/// with `E_x, E_y` the absolute errors (m) of the displacement against the target and `E_d`
+/// the heading error (degrees). Thesis: `w_p` = 200 (its `w_x = w_y`), `w_d` = 1, `w_e` = 20
+/// (the "final weight", also called `w_t` there), `w_t` = 10, `w_s` = 5000. The target: a
+/// quarter circle to the left of radius 0.4 m from relative (0.4, 0) to (0, 0.4), i.e. a
+/// displacement of (-0.4, +0.4) m, heading 90 degrees.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RotateAround {
+    pub target_x_m: f64,
+    pub target_y_m: f64,
+    pub target_direction_deg: f64,
+    pub w_p: f64,
+    pub w_d: f64,
+    pub w_e: f64,
+    pub w_t: f64,
+    pub w_s: f64,
+}
+
+impl Default for RotateAround {
+    fn default() -> Self {
+        Self {
+            target_x_m: -0.4,
+            target_y_m: 0.4,
+            target_direction_deg: 90.0,
+            w_p: 200.0,
+            w_d: 1.0,
+            w_e: 20.0,
+            w_t: 10.0,
+            w_s: 5000.0,
+        }
+    }
+}
+
+/// Ours, in the thesis's style (it names a kick as future work): ball distance forward, its
+/// sideways deviation and a fall: `f = 1000 + bdistx w_bx - |bdisty| w_by - s w_s`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct KickDistance {
+    pub w_bx: f64,
+    pub w_by: f64,
+    pub w_s: f64,
+}
+
+impl Default for KickDistance {
+    fn default() -> Self {
+        Self { w_bx: 100.0, w_by: 50.0, w_s: 500.0 }
+    }
+}
+
+/// Ours, eq. 6.5 turned forward: `f = 1000 + (dx / dt) w_v - |dy| w_y - s w_s`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WalkSpeed {
+    pub w_v: f64,
+    pub w_y: f64,
+    pub w_s: f64,
+}
+
+impl Default for WalkSpeed {
+    fn default() -> Self {
+        Self { w_v: 100.0, w_y: 5.0, w_s: 500.0 }
+    }
+}
+
+/// An objective with its weights.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "objective", rename_all = "snake_case")]
+pub enum Objective {
+    GetUp(GetUp),
+    SideWalk(SideWalk),
+    RotateAround(RotateAround),
+    KickDistance(KickDistance),
+    WalkSpeed(WalkSpeed),
+}
+
+fn fell(e: &ExperimentData) -> f64 {
+    if e.fall { 1.0 } else { 0.0 }
+}
+
+/// Wraps an angle difference into [-180, 180).
+fn wrap_deg(a: f64) -> f64 {
+    (a + 180.0).rem_euclid(360.0) - 180.0
+}
+
+impl Objective {
+    pub const NAMES: [&'static str; 5] = ["get_up", "side_walk", "rotate_around", "kick_distance", "walk_speed"];
+
+    /// Thesis weights for the objective with this config name.
+    pub fn default_for(name: &str) -> Option<Self> {
+        Some(match name {
+            "get_up" => Self::GetUp(GetUp::default()),
+            "side_walk" => Self::SideWalk(SideWalk::default()),
+            "rotate_around" => Self::RotateAround(RotateAround::default()),
+            "kick_distance" => Self::KickDistance(KickDistance::default()),
+            "walk_speed" => Self::WalkSpeed(WalkSpeed::default()),
+            _ => return None,
+        })
+    }
+
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::GetUp(_) => "get_up",
+            Self::SideWalk(_) => "side_walk",
+            Self::RotateAround(_) => "rotate_around",
+            Self::KickDistance(_) => "kick_distance",
+            Self::WalkSpeed(_) => "walk_speed",
+        }
+    }
+
+    /// The thesis's utility `f` of one experiment (higher = better).
+    pub fn thesis_utility(&self, e: &ExperimentData) -> f64 {
+        let s = fell(e);
+        let t = e.time_s;
+        match self {
+            Self::GetUp(w) => 1000.0 - t * w.w_t - s * w.w_s,
+            Self::SideWalk(w) => {
+                let lateral = w.y_sign * e.ydist_m;
+                let speed = if t > 0.0 { lateral / t } else { 0.0 };
+                let k = if lateral < w.min_step_m { 1.0 } else { 0.0 };
+                1000.0 + speed * w.w_y - e.xdist_m.abs() * w.w_x - s * w.w_s - k * w.w_k
+            }
+            Self::RotateAround(w) => {
+                let ex = (e.xdist_m - w.target_x_m).abs();
+                let ey = (e.ydist_m - w.target_y_m).abs();
+                let ed = wrap_deg(e.direction_deg - w.target_direction_deg).abs();
+                1000.0 + ((1.0 - ey) * w.w_p + (1.0 - ex) * w.w_p + (1.0 - ed) * w.w_d) * w.w_e
+                    - t * w.w_t
+                    - s * w.w_s
+            }
+            Self::KickDistance(w) => 1000.0 + e.bdistx_m * w.w_bx - e.bdisty_m.abs() * w.w_by - s * w.w_s,
+            Self::WalkSpeed(w) => {
+                let speed = if t > 0.0 { e.xdist_m / t } else { 0.0 };
+                1000.0 + speed * w.w_v - e.ydist_m.abs() * w.w_y - s * w.w_s
+            }
+        }
+    }
+
+    /// Cost of one experiment: `-thesis_utility`.
+    pub fn cost(&self, e: &ExperimentData) -> f64 {
+        -self.thesis_utility(e)
+    }
+
+    /// Score of one candidate from its experiments (5.5.4): the mean cost without the worst.
+    pub fn score(&self, experiments: &[ExperimentData]) -> f64 {
+        let costs: Vec<f64> = experiments.iter().map(|e| self.cost(e)).collect();
+        mean_without_worst(&costs)
+    }
+}
+
+/// Score of one candidate under `objective` (see [`Objective::score`]).
+pub fn score(objective: &Objective, experiments: &[ExperimentData]) -> f64 {
+    objective.score(experiments)
+}
+
+/// The mean without the single highest (worst) cost; with one value, that value; with none,
+/// the cost of a failed experiment is unknown, so `f64::MAX`.
+pub fn mean_without_worst(costs: &[f64]) -> f64 {
+    match costs.len() {
+        0 => f64::MAX,
+        1 => costs[0],
+        n => {
+            let worst = costs.iter().cloned().fold(f64::MIN, f64::max);
+            (costs.iter().sum::<f64>() - worst) / (n - 1) as f64
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn exp(time_s: f64, fall: bool) -> ExperimentData {
+        ExperimentData { time_s, fall, ..ExperimentData::failed() }
+    }
+
+    #[test]
+    fn get_up_is_eq_6_3_and_the_thesis_score_is_minus_the_cost() {
+        let o = Objective::default_for("get_up").unwrap();
+        // 1.95 s, no fall -> 1000 - 19.5 = 980.5 (table 6.2's best is 980.72, a mean)
+        assert!((o.cost(&exp(1.95, false)) + 980.5).abs() < 1e-9);
+        assert!((o.cost(&exp(1.95, true)) + 480.5).abs() < 1e-9);
+        // a timeout is 1000 s and a fall: far worse than any real get-up
+        assert!((o.cost(&ExperimentData::failed()) - 9500.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn score_drops_only_the_worst_experiment() {
+        let o = Objective::GetUp(GetUp::default());
+        let runs = [exp(2.0, false), exp(2.0, false), ExperimentData::failed()];
+        assert!((o.score(&runs) + 980.0).abs() < 1e-9);
+        let two_failed = [exp(2.0, false), ExperimentData::failed(), ExperimentData::failed()];
+        assert!(o.score(&two_failed) > 4000.0, "a second failure still counts");
+        assert_eq!(mean_without_worst(&[3.0]), 3.0);
+        assert_eq!(mean_without_worst(&[]), f64::MAX);
+    }
+
+    #[test]
+    fn side_walk_is_eq_6_5_with_the_step_condition_6_6() {
+        let o = Objective::default_for("side_walk").unwrap();
+        let e = ExperimentData { time_s: 5.0, fall: false, xdist_m: 0.12, ydist_m: -1.2, ..ExperimentData::failed() };
+        // 1000 + 0.24 * 10 - 0.12 * 5 = 1001.8 (table 6.7's TS: 1001.81)
+        assert!((-o.cost(&e) - 1001.8).abs() < 1e-9);
+        let short = ExperimentData { ydist_m: -0.05, ..e };
+        assert!((-o.cost(&short) - (1000.0 + 0.01 * 10.0 - 0.6 - 200.0)).abs() < 1e-9);
+        let right = Objective::SideWalk(SideWalk { y_sign: 1.0, ..SideWalk::default() });
+        assert!(right.cost(&ExperimentData { ydist_m: 1.2, ..e }) == o.cost(&e), "mirror");
+    }
+
+    #[test]
+    fn rotate_around_is_eq_6_7_and_its_target_is_a_parameter() {
+        let o = Objective::default_for("rotate_around").unwrap();
+        let perfect = ExperimentData { time_s: 2.0, fall: false, xdist_m: -0.4, ydist_m: 0.4, direction_deg: 90.0, bdistx_m: 0.0, bdisty_m: 0.0 };
+        // 1000 + (200 + 200 + 1) * 20 - 20
+        assert!((-o.cost(&perfect) - (1000.0 + 401.0 * 20.0 - 20.0)).abs() < 1e-9);
+        let off = ExperimentData { xdist_m: -0.3, direction_deg: -268.0, ..perfect }; // 92 deg, wrapped
+        assert!((-o.cost(&off) - (1000.0 + (200.0 + 0.9 * 200.0 + (1.0 - 2.0)) * 20.0 - 20.0)).abs() < 1e-9);
+        let elsewhere = Objective::RotateAround(RotateAround { target_x_m: -0.3, target_direction_deg: 92.0, ..RotateAround::default() });
+        assert!((elsewhere.cost(&off) - o.cost(&perfect)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn kick_and_walk_reward_distance_and_speed() {
+        let k = Objective::default_for("kick_distance").unwrap();
+        let e = ExperimentData { bdistx_m: 5.0, bdisty_m: 0.5, fall: false, time_s: 1.0, xdist_m: 0.0, ydist_m: 0.0, direction_deg: 0.0 };
+        let e2 = ExperimentData { bdistx_m: 6.0, ..e };
+        assert!(k.cost(&e2) < k.cost(&e));
+        let w = Objective::default_for("walk_speed").unwrap();
+        let slow = ExperimentData { xdist_m: 3.0, time_s: 10.0, ..e };
+        let fast = ExperimentData { xdist_m: 6.0, ..slow };
+        assert!(w.cost(&fast) < w.cost(&slow));
+        assert!(w.cost(&ExperimentData { fall: true, ..fast }) > w.cost(&slow));
+    }
+}
