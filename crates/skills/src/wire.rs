@@ -172,7 +172,11 @@ pub fn decode(base: &Behavior, wire: &str) -> Result<Behavior, WireError> {
 
 fn decode_into(b: &mut Behavior, wire: &str, first_line: usize) -> Result<(), WireError> {
     if let BehaviorKind::Param(p) = &mut b.kind {
-        let parts: Vec<&str> = wire.split("\n\n").collect();
+        let parts: Vec<&str> = if wire.is_empty() && p.entries.is_empty() {
+            Vec::new()
+        } else {
+            wire.split("\n\n").collect()
+        };
         if parts.len() != p.entries.len() {
             return Err(WireError::LineCount {
                 behavior: b.name.clone(),
