@@ -36,12 +36,12 @@ pub fn joint_entity_name(id: usize) -> Option<String> {
         0 | 1 => format!("head{}", id + 1),
         2..=13 => format!(
             "{}leg{}",
-            if id % 2 == 0 { 'l' } else { 'r' },
+            if id.is_multiple_of(2) { 'l' } else { 'r' },
             (id - 2) / 2 + 1
         ),
         14..=21 => format!(
             "{}arm{}",
-            if id % 2 == 0 { 'l' } else { 'r' },
+            if id.is_multiple_of(2) { 'l' } else { 'r' },
             (id - 14) / 2 + 1
         ),
         22 => "lleg7".to_string(),

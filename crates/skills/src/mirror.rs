@@ -15,7 +15,7 @@ use crate::model::*;
 pub fn mirror_joint(id: usize) -> usize {
     match id {
         0 | 1 => id,
-        _ if id % 2 == 0 => id + 1,
+        _ if id.is_multiple_of(2) => id + 1,
         _ => id - 1,
     }
 }
@@ -81,8 +81,8 @@ impl Behavior {
 
 /// Keeps the file's id order: position k gets the mirror of the item whose id is the twin
 /// of position k's id (so a "left, right" listing stays "left, right"). Involutive.
-fn keep_order<T: Clone>(items: &mut Vec<T>, id: impl Fn(&T) -> usize) {
-    let old = items.clone();
+fn keep_order<T: Clone>(items: &mut [T], id: impl Fn(&T) -> usize) {
+    let old = items.to_vec();
     for (k, slot) in items.iter_mut().enumerate() {
         let twin = mirror_joint(id(&old[k]));
         if let Some(t) = old.iter().find(|o| id(o) == twin) {

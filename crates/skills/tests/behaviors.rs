@@ -1,4 +1,6 @@
 //! Every file in behaviors/ loads, round-trips, and holds the thesis's numbers.
+// The thesis writes pi/2 as 1.570796327; the tests check that literal.
+#![allow(clippy::approx_constant)]
 
 use skillopt_skills::*;
 use std::path::{Path, PathBuf};

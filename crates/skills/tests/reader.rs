@@ -1,5 +1,7 @@
 //! Parser tests: good files of both dialects, and every kind of bad file of
 //! skill-formats.md section 3, each of which must name file, line, column and expectation.
+// The thesis writes pi/2 as 1.570796327; the tests check that literal.
+#![allow(clippy::approx_constant)]
 
 use skillopt_skills::*;
 
