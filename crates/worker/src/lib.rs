@@ -1,1 +1,3 @@
 //! skillopt-worker (see ARCHITECTURE.md)
+
+pub mod output;
