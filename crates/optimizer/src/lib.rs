@@ -6,6 +6,8 @@
 pub mod algorithm;
 pub mod bench;
 pub mod cmaes;
+pub mod config;
+pub mod convert;
 pub mod ga;
 pub mod hc;
 pub mod neighbour;
@@ -17,7 +19,7 @@ pub mod space;
 pub mod tabu;
 pub mod testfn;
 
-pub use objective::Objective;
 pub use algorithm::{Algorithm, AlgorithmSpec, AlgorithmState, RunParams, minimize};
+pub use objective::Objective;
 pub use space::{SearchSpace, SpaceError};
 pub use testfn::TestFunction;

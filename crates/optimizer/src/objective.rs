@@ -19,7 +19,10 @@ pub struct GetUp {
 
 impl Default for GetUp {
     fn default() -> Self {
-        Self { w_t: 10.0, w_s: 500.0 }
+        Self {
+            w_t: 10.0,
+            w_s: 500.0,
+        }
     }
 }
 
@@ -39,7 +42,14 @@ pub struct SideWalk {
 
 impl Default for SideWalk {
     fn default() -> Self {
-        Self { w_y: 10.0, w_x: 5.0, w_s: 500.0, w_k: 200.0, min_step_m: 0.1, y_sign: -1.0 }
+        Self {
+            w_y: 10.0,
+            w_x: 5.0,
+            w_s: 500.0,
+            w_k: 200.0,
+            min_step_m: 0.1,
+            y_sign: -1.0,
+        }
     }
 }
 
@@ -90,7 +100,11 @@ pub struct KickDistance {
 
 impl Default for KickDistance {
     fn default() -> Self {
-        Self { w_bx: 100.0, w_by: 50.0, w_s: 500.0 }
+        Self {
+            w_bx: 100.0,
+            w_by: 50.0,
+            w_s: 500.0,
+        }
     }
 }
 
@@ -105,7 +119,11 @@ pub struct WalkSpeed {
 
 impl Default for WalkSpeed {
     fn default() -> Self {
-        Self { w_v: 100.0, w_y: 5.0, w_s: 500.0 }
+        Self {
+            w_v: 100.0,
+            w_y: 5.0,
+            w_s: 500.0,
+        }
     }
 }
 
@@ -130,7 +148,13 @@ fn wrap_deg(a: f64) -> f64 {
 }
 
 impl Objective {
-    pub const NAMES: [&'static str; 5] = ["get_up", "side_walk", "rotate_around", "kick_distance", "walk_speed"];
+    pub const NAMES: [&'static str; 5] = [
+        "get_up",
+        "side_walk",
+        "rotate_around",
+        "kick_distance",
+        "walk_speed",
+    ];
 
     /// Thesis weights for the objective with this config name.
     pub fn default_for(name: &str) -> Option<Self> {
@@ -174,7 +198,9 @@ impl Objective {
                     - t * w.w_t
                     - s * w.w_s
             }
-            Self::KickDistance(w) => 1000.0 + e.bdistx_m * w.w_bx - e.bdisty_m.abs() * w.w_by - s * w.w_s,
+            Self::KickDistance(w) => {
+                1000.0 + e.bdistx_m * w.w_bx - e.bdisty_m.abs() * w.w_by - s * w.w_s
+            }
             Self::WalkSpeed(w) => {
                 let speed = if t > 0.0 { e.xdist_m / t } else { 0.0 };
                 1000.0 + speed * w.w_v - e.ydist_m.abs() * w.w_y - s * w.w_s
@@ -217,7 +243,11 @@ mod tests {
     use super::*;
 
     fn exp(time_s: f64, fall: bool) -> ExperimentData {
-        ExperimentData { time_s, fall, ..ExperimentData::failed() }
+        ExperimentData {
+            time_s,
+            fall,
+            ..ExperimentData::failed()
+        }
     }
 
     #[test]
@@ -235,8 +265,15 @@ mod tests {
         let o = Objective::GetUp(GetUp::default());
         let runs = [exp(2.0, false), exp(2.0, false), ExperimentData::failed()];
         assert!((o.score(&runs) + 980.0).abs() < 1e-9);
-        let two_failed = [exp(2.0, false), ExperimentData::failed(), ExperimentData::failed()];
-        assert!(o.score(&two_failed) > 4000.0, "a second failure still counts");
+        let two_failed = [
+            exp(2.0, false),
+            ExperimentData::failed(),
+            ExperimentData::failed(),
+        ];
+        assert!(
+            o.score(&two_failed) > 4000.0,
+            "a second failure still counts"
+        );
         assert_eq!(mean_without_worst(&[3.0]), 3.0);
         assert_eq!(mean_without_worst(&[]), f64::MAX);
     }
@@ -244,36 +281,85 @@ mod tests {
     #[test]
     fn side_walk_is_eq_6_5_with_the_step_condition_6_6() {
         let o = Objective::default_for("side_walk").unwrap();
-        let e = ExperimentData { time_s: 5.0, fall: false, xdist_m: 0.12, ydist_m: -1.2, ..ExperimentData::failed() };
+        let e = ExperimentData {
+            time_s: 5.0,
+            fall: false,
+            xdist_m: 0.12,
+            ydist_m: -1.2,
+            ..ExperimentData::failed()
+        };
         // 1000 + 0.24 * 10 - 0.12 * 5 = 1001.8 (table 6.7's TS: 1001.81)
         assert!((-o.cost(&e) - 1001.8).abs() < 1e-9);
-        let short = ExperimentData { ydist_m: -0.05, ..e };
+        let short = ExperimentData {
+            ydist_m: -0.05,
+            ..e
+        };
         assert!((-o.cost(&short) - (1000.0 + 0.01 * 10.0 - 0.6 - 200.0)).abs() < 1e-9);
-        let right = Objective::SideWalk(SideWalk { y_sign: 1.0, ..SideWalk::default() });
-        assert!(right.cost(&ExperimentData { ydist_m: 1.2, ..e }) == o.cost(&e), "mirror");
+        let right = Objective::SideWalk(SideWalk {
+            y_sign: 1.0,
+            ..SideWalk::default()
+        });
+        assert!(
+            right.cost(&ExperimentData { ydist_m: 1.2, ..e }) == o.cost(&e),
+            "mirror"
+        );
     }
 
     #[test]
     fn rotate_around_is_eq_6_7_and_its_target_is_a_parameter() {
         let o = Objective::default_for("rotate_around").unwrap();
-        let perfect = ExperimentData { time_s: 2.0, fall: false, xdist_m: -0.4, ydist_m: 0.4, direction_deg: 90.0, bdistx_m: 0.0, bdisty_m: 0.0 };
+        let perfect = ExperimentData {
+            time_s: 2.0,
+            fall: false,
+            xdist_m: -0.4,
+            ydist_m: 0.4,
+            direction_deg: 90.0,
+            bdistx_m: 0.0,
+            bdisty_m: 0.0,
+        };
         // 1000 + (200 + 200 + 1) * 20 - 20
         assert!((-o.cost(&perfect) - (1000.0 + 401.0 * 20.0 - 20.0)).abs() < 1e-9);
-        let off = ExperimentData { xdist_m: -0.3, direction_deg: -268.0, ..perfect }; // 92 deg, wrapped
-        assert!((-o.cost(&off) - (1000.0 + (200.0 + 0.9 * 200.0 + (1.0 - 2.0)) * 20.0 - 20.0)).abs() < 1e-9);
-        let elsewhere = Objective::RotateAround(RotateAround { target_x_m: -0.3, target_direction_deg: 92.0, ..RotateAround::default() });
+        let off = ExperimentData {
+            xdist_m: -0.3,
+            direction_deg: -268.0,
+            ..perfect
+        }; // 92 deg, wrapped
+        assert!(
+            (-o.cost(&off) - (1000.0 + (200.0 + 0.9 * 200.0 + (1.0 - 2.0)) * 20.0 - 20.0)).abs()
+                < 1e-9
+        );
+        let elsewhere = Objective::RotateAround(RotateAround {
+            target_x_m: -0.3,
+            target_direction_deg: 92.0,
+            ..RotateAround::default()
+        });
         assert!((elsewhere.cost(&off) - o.cost(&perfect)).abs() < 1e-9);
     }
 
     #[test]
     fn kick_and_walk_reward_distance_and_speed() {
         let k = Objective::default_for("kick_distance").unwrap();
-        let e = ExperimentData { bdistx_m: 5.0, bdisty_m: 0.5, fall: false, time_s: 1.0, xdist_m: 0.0, ydist_m: 0.0, direction_deg: 0.0 };
+        let e = ExperimentData {
+            bdistx_m: 5.0,
+            bdisty_m: 0.5,
+            fall: false,
+            time_s: 1.0,
+            xdist_m: 0.0,
+            ydist_m: 0.0,
+            direction_deg: 0.0,
+        };
         let e2 = ExperimentData { bdistx_m: 6.0, ..e };
         assert!(k.cost(&e2) < k.cost(&e));
         let w = Objective::default_for("walk_speed").unwrap();
-        let slow = ExperimentData { xdist_m: 3.0, time_s: 10.0, ..e };
-        let fast = ExperimentData { xdist_m: 6.0, ..slow };
+        let slow = ExperimentData {
+            xdist_m: 3.0,
+            time_s: 10.0,
+            ..e
+        };
+        let fast = ExperimentData {
+            xdist_m: 6.0,
+            ..slow
+        };
         assert!(w.cost(&fast) < w.cost(&slow));
         assert!(w.cost(&ExperimentData { fall: true, ..fast }) > w.cost(&slow));
     }

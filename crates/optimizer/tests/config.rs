@@ -1,0 +1,287 @@
+//! The config: the thesis's appendix-A files convert and validate, configs/*.toml hold the
+//! tables' values, and bad files get errors naming file, line and what was expected.
+
+use std::path::Path;
+
+use skillopt_optimizer::config::{BehaviorType, Config};
+use skillopt_optimizer::convert::convert_config;
+use skillopt_optimizer::{AlgorithmSpec, Objective};
+
+fn repo(p: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(p)
+        .display()
+        .to_string()
+}
+
+fn read(p: &str) -> String {
+    std::fs::read_to_string(repo(p)).unwrap()
+}
+
+fn thesis(name: &str) -> Config {
+    let toml = convert_config(&read(&format!("configs/thesis/{name}.conf"))).unwrap();
+    Config::parse(&toml, &format!("{name}.conf (converted)"))
+        .unwrap_or_else(|e| panic!("{e}\n{toml}"))
+}
+
+#[test]
+fn appendix_a1_getupback_converts_and_validates() {
+    let c = thesis("getupback");
+    assert_eq!(c.behavior_type, BehaviorType::Slot);
+    assert_eq!(c.algorithm, AlgorithmSpec::Hcr);
+    assert!(matches!(c.objective, Objective::GetUp(w) if w.w_t == 10.0 && w.w_s == 500.0));
+    assert_eq!(
+        (c.num_exp, c.run.num_thread, c.run.n_max),
+        (14, 6, Some(500))
+    );
+    assert_eq!((c.change.min_change, c.change.max_change), (-5.0, 5.0));
+    assert_eq!(
+        (c.change.min_change_delta, c.change.max_change_delta),
+        (-0.4, 0.4)
+    );
+    assert_eq!(c.server_restart_time_s, Some(400));
+    assert_eq!(
+        c.selection.units.as_ref().unwrap().value,
+        (1..=10).collect::<Vec<i64>>()
+    );
+    assert_eq!(c.selection.per_unit.len(), 10);
+    assert_eq!(
+        c.selection.per_unit[&10].items.as_ref().unwrap().value,
+        vec![0]
+    );
+    assert_eq!(
+        c.selection.per_unit[&4].sym.as_ref().unwrap().value,
+        vec![3, 4, 5, 6, 9, 10, 13, 14, 15, 16]
+    );
+    assert!(
+        c.selection.per_unit[&1]
+            .items
+            .as_ref()
+            .unwrap()
+            .value
+            .is_empty(),
+        "slot1 = [] (all joints)"
+    );
+}
+
+#[test]
+fn appendix_a2_getupfront_converts_and_validates() {
+    let c = thesis("getupfront");
+    assert_eq!(c.num_exp, 9);
+    assert_eq!(
+        c.selection.per_unit[&7].items.as_ref().unwrap().value,
+        vec![0, 3, 4, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16]
+    );
+    assert_eq!(
+        c.selection.per_unit[&9].sym.as_ref().unwrap().value,
+        Vec::<i64>::new()
+    );
+}
+
+#[test]
+fn appendix_a3_sideleft_converts_and_validates() {
+    let c = thesis("sideleft");
+    assert_eq!(c.behavior_type, BehaviorType::Cpg);
+    assert!(matches!(c.algorithm, AlgorithmSpec::Tabu(ref t) if t.listsize == 500));
+    assert!(matches!(c.objective, Objective::SideWalk(_)));
+    assert_eq!(
+        (c.change.min_change, c.change.max_change_delta, c.num_exp),
+        (-8.0, 1.0, 3)
+    );
+    assert_eq!(
+        c.selection.sym.as_ref().unwrap().value,
+        (5..=14).collect::<Vec<i64>>()
+    );
+    assert_eq!(
+        c.selection.per_unit[&0].items.as_ref().unwrap().value,
+        vec![0]
+    );
+    assert_eq!(
+        c.selection.per_unit[&14].items.as_ref().unwrap().value,
+        vec![0, 1, 2]
+    );
+}
+
+#[test]
+fn appendix_a4_rotate_converts_and_validates() {
+    let c = thesis("rotate40");
+    assert!(
+        matches!(c.objective, Objective::RotateAround(r) if r.target_y_m == 0.4 && r.w_s == 5000.0)
+    );
+    assert!(matches!(c.algorithm, AlgorithmSpec::Tabu(ref t) if t.listsize == 1000));
+    assert_eq!(c.selection.sym.as_ref().unwrap().value, Vec::<i64>::new());
+}
+
+#[test]
+fn conversion_keeps_comments_and_writes_tables() {
+    let toml = convert_config(&read("configs/thesis/getupback.conf")).unwrap();
+    assert!(
+        toml.contains("# In a slot behavior, 0 is the delta. joints start at 1"),
+        "{toml}"
+    );
+    assert!(
+        toml.contains("[slot.10]\njoints = [0] # delta in the \"zeroWalk\" slot\nsym = []"),
+        "{toml}"
+    );
+    assert!(toml.contains("num_exp = 14\n"));
+    assert!(toml.contains("objective = \"get_up\"\n"));
+}
+
+#[test]
+fn the_project_configs_hold_the_thesis_tables() {
+    for (name, behavior) in [
+        ("getupback", "GetUpBack"),
+        ("getupfront", "GetUpFront"),
+        ("sideleft", "SideLeft"),
+        ("rotate40", "RotAroundLeft40"),
+    ] {
+        let path = repo(&format!("configs/{name}.toml"));
+        let c = Config::load(Path::new(&path)).unwrap_or_else(|e| panic!("{e}"));
+        let b = c.behavior_path(Path::new(&path));
+        assert!(
+            b.ends_with(format!("behaviors/thesis/original/{behavior}.xml")),
+            "{}",
+            b.display()
+        );
+        assert!(b.exists(), "{} is missing", b.display());
+        // Every algorithm of the tables can be chosen with the same file.
+        for alg in ["hc", "hcr", "sa", "tabu", "ga"] {
+            Config::parse_with_algorithm(&read(&format!("configs/{name}.toml")), name, Some(alg))
+                .unwrap();
+        }
+    }
+    let back = read("configs/getupback.toml");
+    let sa = Config::parse_with_algorithm(&back, "getupback", Some("sa")).unwrap();
+    assert!(
+        matches!(sa.algorithm, AlgorithmSpec::Sa(p) if p.temperature == 450.0 && p.cool == 0.95 && p.restart == 30)
+    );
+    let ga = Config::parse_with_algorithm(&back, "getupback", Some("ga")).unwrap();
+    assert!(
+        matches!(ga.algorithm, AlgorithmSpec::Ga(ref p) if p.pop_size == 24 && p.n_elite == 6 && p.p_mutate == 0.5 && p.p_crossover == 0.2)
+    );
+    let side = Config::parse_with_algorithm(&read("configs/sideleft.toml"), "sideleft", Some("sa"))
+        .unwrap();
+    assert!(
+        matches!(side.algorithm, AlgorithmSpec::Sa(p) if p.temperature == 150.0 && p.restart == 20)
+    );
+    let c = Config::parse(&read("configs/sideleft.toml"), "sideleft").unwrap();
+    assert_eq!((c.num_exp, c.run.num_thread), (6, 4));
+}
+
+fn base() -> String {
+    read("configs/getupback.toml")
+}
+
+fn error(text: &str) -> String {
+    Config::parse(text, "bad.toml").unwrap_err().to_string()
+}
+
+fn line_of(text: &str, needle: &str) -> usize {
+    text.lines().position(|l| l.contains(needle)).unwrap() + 1
+}
+
+#[test]
+fn an_unknown_key_is_named_with_its_line() {
+    let text = base().replace("num_exp = 14", "num_exp = 14\nnum_exps = 3");
+    let e = error(&text);
+    assert!(
+        e.starts_with(&format!("bad.toml:{}:", line_of(&text, "num_exps"))),
+        "{e}"
+    );
+    assert!(e.contains("num_exps"), "{e}");
+}
+
+#[test]
+fn a_wrong_type_is_named_with_its_line() {
+    let text = base().replace("num_exp = 14", "num_exp = \"14\"");
+    let e = error(&text);
+    assert!(
+        e.starts_with(&format!("bad.toml:{}:", line_of(&text, "num_exp"))),
+        "{e}"
+    );
+    assert!(e.contains("integer") || e.contains("i64"), "{e}");
+}
+
+#[test]
+fn a_missing_required_value_is_named() {
+    let text = base().replace("num_thread = 6\n", "");
+    let e = error(&text);
+    assert!(e.contains("num_thread"), "{e}");
+    let text = base()
+        .replace("algorithm = \"hcr\"", "algorithm = \"sa\"")
+        .replace("temperature = 450.0 ", "");
+    let e = error(&text);
+    assert!(
+        e.starts_with(&format!("bad.toml:{}:", line_of(&text, "algorithm ="))),
+        "{e}"
+    );
+    assert!(e.contains("`temperature`"), "{e}");
+}
+
+#[test]
+fn an_index_out_of_range_is_named_with_its_line() {
+    let text = base().replace(
+        "[slot.6]\njoints = []\nsym = [15, 16]",
+        "[slot.6]\njoints = []\nsym = [15, 26]",
+    );
+    let e = error(&text);
+    assert!(
+        e.starts_with(&format!("bad.toml:{}:", line_of(&text, "[15, 26]"))),
+        "{e}"
+    );
+    assert!(e.contains("26") && e.contains("out of range"), "{e}");
+    let text = base()
+        .replace("p_mutate = 0.5", "p_mutate = 1.5")
+        .replace("algorithm = \"hcr\"", "algorithm = \"ga\"");
+    let e = error(&text);
+    assert!(
+        e.starts_with(&format!("bad.toml:{}:", line_of(&text, "p_mutate"))) && e.contains("[0, 1]"),
+        "{e}"
+    );
+    let text = base()
+        .replace("n_elite = 6", "n_elite = 24")
+        .replace("algorithm = \"hcr\"", "algorithm = \"ga\"");
+    assert!(error(&text).contains("smaller than `pop_size`"));
+}
+
+#[test]
+fn unknown_names_and_misplaced_keys_are_errors() {
+    let e = error(&base().replace("\"get_up\"", "\"getUp\""));
+    assert!(
+        e.contains("unknown `objective`") && e.contains("get_up"),
+        "{e}"
+    );
+    let e = error(&base().replace("algorithm = \"hcr\"", "algorithm = \"de\""));
+    assert!(
+        e.contains("unknown `algorithm`") && e.contains("cmaes"),
+        "{e}"
+    );
+    let text = base().replace("slots = [", "joints = [1]\nslots = [");
+    let e = error(&text);
+    assert!(
+        e.starts_with(&format!("bad.toml:{}:", line_of(&text, "joints = [1]")))
+            && e.contains("does not apply"),
+        "{e}"
+    );
+    let e = error(&(base() + "\n[weights]\nw_q = 3.0\n"));
+    assert!(e.contains("[weights]") && e.contains("w_q"), "{e}");
+    let ok = Config::parse(&(base() + "\n[weights]\nw_t = 20.0\n"), "x").unwrap();
+    assert!(matches!(ok.objective, Objective::GetUp(w) if w.w_t == 20.0 && w.w_s == 500.0));
+}
+
+#[test]
+fn thesis_syntax_errors_name_the_line() {
+    let e = convert_config("numExp = 3;\nnMax = 5\nnumThread = 2;").unwrap_err();
+    assert_eq!(e.line, 2, "{e}");
+    let e = convert_config("numExp = 3;\n\nfoo = 1;").unwrap_err();
+    assert_eq!(e.line, 3);
+    assert!(e.message.contains("unknown parameter `foo`"), "{e}");
+    let e = convert_config("/* never closed\nnumExp = 3;").unwrap_err();
+    assert_eq!(e.line, 1);
+    assert!(e.message.contains("*/"));
+    let e = convert_config("slots = [1, x];").unwrap_err();
+    assert!(e.message.contains("\"x\""), "{e}");
+    let e = convert_config("nMax = 1;\nnMax = 2;").unwrap_err();
+    assert!(e.message.contains("twice"), "{e}");
+}
