@@ -8,6 +8,7 @@ pub mod experiment;
 pub mod joints;
 pub mod mirror;
 pub mod model;
+pub mod numbering;
 pub mod player;
 pub mod reader;
 pub mod wire;

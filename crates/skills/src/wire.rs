@@ -39,6 +39,25 @@ pub enum WireError {
     },
 }
 
+/// The decision values per wire line (ParamBehavior: its entries' lines in order).
+pub fn lines(b: &Behavior) -> Vec<Vec<&Value>> {
+    if let BehaviorKind::Param(p) = &b.kind {
+        return p.entries.iter().flat_map(lines).collect();
+    }
+    line_values(b)
+}
+
+/// [`lines`], mutable.
+pub fn lines_mut(b: &mut Behavior) -> Vec<Vec<&mut Value>> {
+    if !matches!(b.kind, BehaviorKind::Param(_)) {
+        return line_values_mut(b);
+    }
+    let BehaviorKind::Param(p) = &mut b.kind else {
+        unreachable!()
+    };
+    p.entries.iter_mut().flat_map(lines_mut).collect()
+}
+
 fn line_values(b: &Behavior) -> Vec<Vec<&Value>> {
     let mut lines = Vec::new();
     match &b.kind {
