@@ -628,7 +628,9 @@ fn single<'e>(cx: &Ctx<'_>, root: &'e Elem, name: &str) -> R<&'e Elem> {
     Ok(first)
 }
 
-fn text_only(cx: &Ctx<'_>, el: &Elem) -> R<(usize, usize)> {
+/// The element's text (it must have no child elements) with comments and CDATA markers
+/// blanked to spaces, so byte offsets into it stay offsets into the source.
+fn text_only(cx: &Ctx<'_>, el: &Elem) -> R<(String, usize)> {
     if let Some(c) = el.children.first() {
         return Err(cx.err(
             SkillErrorKind::Structure,
@@ -639,17 +641,46 @@ fn text_only(cx: &Ctx<'_>, el: &Elem) -> R<(usize, usize)> {
             ),
         ));
     }
-    Ok(el.content)
+    let (start, end) = el.content;
+    let mut bytes = cx.src[start..end].as_bytes().to_vec();
+    let mut i = 0;
+    while let Some(k) = find(&bytes[i..], b"<!--") {
+        let open = i + k;
+        let close = find(&bytes[open + 4..], b"-->").map_or(bytes.len(), |c| open + 4 + c + 3);
+        bytes[open..close].fill(b' ');
+        i = close;
+    }
+    // CDATA: keep the content, blank the markers.
+    let mut i = 0;
+    while let Some(k) = find(&bytes[i..], b"<![CDATA[") {
+        let open = i + k;
+        bytes[open..open + 9].fill(b' ');
+        if let Some(c) = find(&bytes[open + 9..], b"]]>") {
+            bytes[open + 9 + c..open + 12 + c].fill(b' ');
+            i = open + 12 + c;
+        } else {
+            break;
+        }
+    }
+    // Only ASCII bytes were replaced, with ASCII: still UTF-8.
+    Ok((
+        String::from_utf8(bytes).expect("ASCII replaced by ASCII"),
+        start,
+    ))
+}
+
+fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
+    hay.windows(needle.len()).position(|w| w == needle)
 }
 
 fn cpg(cx: &Ctx<'_>, root: &Elem) -> R<CpgBehavior> {
     cx.expect_children(root, &["patterns", "delta"])?;
     let pe = single(cx, root, "patterns")?;
     let de = single(cx, root, "delta")?;
-    let (ds, dend) = text_only(cx, de)?;
-    let period_s = cx.number(&cx.src[ds..dend], ds, "<delta> (the common period, s)")?;
-    let (ps, pend) = text_only(cx, pe)?;
-    let patterns = pattern_lines(cx, &cx.src[ps..pend], ps)?;
+    let (dtext, ds) = text_only(cx, de)?;
+    let period_s = cx.number(&dtext, ds, "<delta> (the common period, s)")?;
+    let (ptext, ps) = text_only(cx, pe)?;
+    let patterns = pattern_lines(cx, &ptext, ps)?;
     Ok(CpgBehavior { patterns, period_s })
 }
 

@@ -10,7 +10,11 @@ fn pos_of(text: &str, needle: &str, after: &str) -> (usize, usize) {
     let start = text.find(after).expect("fixture has the anchor");
     let off = start + text[start..].find(needle).expect("fixture has the needle");
     let line = text[..off].matches('\n').count() + 1;
-    let col = off - text[..off].rfind('\n').map_or(0, |i| i + 1) + 1;
+    // Columns count characters, not bytes.
+    let col = text[text[..off].rfind('\n').map_or(0, |i| i + 1)..off]
+        .chars()
+        .count()
+        + 1;
     (line, col)
 }
 
@@ -154,6 +158,32 @@ fn cpg_patterns_expand_entities_in_text() {
     assert_eq!(p.offset_deg, Value::lit(0.0));
     assert_eq!(c.patterns[3].joint, 7);
     assert_eq!(c.patterns[3].amplitude_deg, Value::lit(-8.0));
+}
+
+#[test]
+fn comments_in_pattern_text_are_ignored_and_positions_stay_right() {
+    let t = CPG_2010.replace(
+        "6: 8 &period; 0 28.44;",
+        "<!-- hip pitch: 1: 2 3; --> 6: 8 &period; 0 28.44; <!-- é -->",
+    );
+    let b = Behavior::from_str(&t, "c.xml").unwrap();
+    let BehaviorKind::Cpg(c) = &b.kind else {
+        panic!()
+    };
+    assert_eq!(c.patterns.len(), 4);
+    let t = t.replace("7: -8 &period; 0 28.44;", "7: -8 &period; 0 x;");
+    let e = err_at(&t, &LoadOptions::default());
+    assert_err(
+        &e,
+        SkillErrorKind::NotANumber,
+        pos_of(&t, "x;", "7: -8"),
+        &["offset", "`x`"],
+    );
+    let t = CPG_2010.replace("<delta>&period;</delta>", "<delta><!-- s -->0.3</delta>");
+    let BehaviorKind::Cpg(c) = Behavior::from_str(&t, "c.xml").unwrap().kind else {
+        panic!()
+    };
+    assert_eq!(c.period_s.value, 0.3);
 }
 
 #[test]
