@@ -642,7 +642,7 @@ fn text_only(cx: &Ctx<'_>, el: &Elem) -> R<(String, usize)> {
         ));
     }
     let (start, end) = el.content;
-    let mut bytes = cx.src[start..end].as_bytes().to_vec();
+    let mut bytes = cx.src.as_bytes()[start..end].to_vec();
     let mut i = 0;
     while let Some(k) = find(&bytes[i..], b"<!--") {
         let open = i + k;
