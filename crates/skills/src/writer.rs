@@ -27,6 +27,52 @@ impl Behavior {
         }
     }
 
+    /// Writes a ParamBehavior as the directory the thesis describes (5.1.2): one file per
+    /// entry, `<entry name>.xml` (made file-safe; `_2`, `_3`, ... added for repeated names),
+    /// each with its own DTD and index values. Other behaviours: `<name>.xml` in `dir`.
+    /// Returns the paths written.
+    pub fn write_dir(
+        &self,
+        dir: impl AsRef<std::path::Path>,
+    ) -> std::io::Result<Vec<std::path::PathBuf>> {
+        let dir = dir.as_ref();
+        std::fs::create_dir_all(dir)?;
+        let entries: Vec<&Behavior> = match &self.kind {
+            BehaviorKind::Param(p) => p.entries.iter().collect(),
+            _ => vec![self],
+        };
+        let mut written = Vec::new();
+        let mut used = std::collections::HashSet::new();
+        for e in entries {
+            let base: String = e
+                .name
+                .chars()
+                .map(|c| {
+                    if c.is_ascii_alphanumeric() || c == '_' || c == '-' {
+                        c
+                    } else {
+                        '_'
+                    }
+                })
+                .collect();
+            let base = if base.is_empty() {
+                "behavior".to_string()
+            } else {
+                base
+            };
+            let mut name = base.clone();
+            let mut k = 1;
+            while !used.insert(name.clone()) {
+                k += 1;
+                name = format!("{base}_{k}");
+            }
+            let path = dir.join(format!("{name}.xml"));
+            std::fs::write(&path, e.to_xml())?;
+            written.push(path);
+        }
+        Ok(written)
+    }
+
     /// [`Behavior::to_xml`] with an XML comment (e.g. where the numbers come from) after the
     /// XML declaration. `--` in the comment is written as `- -` (XML forbids it there).
     pub fn to_xml_with_comment(&self, comment: &str) -> String {
@@ -95,12 +141,28 @@ fn implied(v: &Value) -> f64 {
     }
 }
 
-fn plan(b: &Behavior) -> EntityPlan {
+/// The declarations a file gets: the behaviour's own, then (for a ParamBehavior written as
+/// one file) those of its entries that do not clash by name with an earlier one.
+fn declarations(b: &Behavior) -> Vec<EntityDecl> {
+    let mut out: Vec<EntityDecl> = b.entities.clone();
+    if let BehaviorKind::Param(p) = &b.kind {
+        for e in &p.entries {
+            for d in declarations(e) {
+                if !out.iter().any(|o| o.name == d.name) {
+                    out.push(d);
+                }
+            }
+        }
+    }
+    out
+}
+
+fn plan(b: &Behavior, decls: &[EntityDecl]) -> EntityPlan {
     let mut values = Vec::new();
     collect_values(b, &mut values);
     let mut text = HashMap::new();
     let mut value = HashMap::new();
-    for d in &b.entities {
+    for d in decls {
         let declared: Option<f64> = d.text.trim().parse().ok();
         let uses: Vec<f64> = values
             .iter()
@@ -147,11 +209,12 @@ impl EntityPlan {
 }
 
 fn write_2010(b: &Behavior) -> String {
-    let p = plan(b);
+    let decls = declarations(b);
+    let p = plan(b, &decls);
     let mut o = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    if !b.entities.is_empty() {
+    if !decls.is_empty() {
         o.push_str("<!DOCTYPE behavior [\n");
-        for d in &b.entities {
+        for d in &decls {
             let t = &p.text[&d.name];
             let q = if t.contains('"') { '\'' } else { '"' };
             let _ = writeln!(o, "  <!ENTITY {} {q}{t}{q}>", d.name);

@@ -323,6 +323,18 @@ fn param_behavior_from_a_directory_and_inline_returns_the_nearest() {
     // Inline entries survive write -> read.
     let back = Behavior::from_str(&viafile.to_xml(), "Kick.xml").unwrap();
     assert_eq!(back, viafile);
+    // Written back as a directory, it reads back the same.
+    let out = dir.join("written");
+    let files = viafile.write_dir(&out).unwrap();
+    assert_eq!(files.len(), 3);
+    let reread = Behavior::load(&out).unwrap();
+    let BehaviorKind::Param(a) = &reread.kind else {
+        panic!()
+    };
+    let BehaviorKind::Param(b) = &viafile.kind else {
+        panic!()
+    };
+    assert_eq!(a.entries, b.entries);
     // An entry without index values is rejected.
     std::fs::write(
         dir.join("kicks").join("z.xml"),

@@ -67,6 +67,42 @@ fn every_type_round_trips() {
 }
 
 #[test]
+fn param_entries_keep_their_entities_in_one_file_and_in_a_directory() {
+    let dir = std::env::temp_dir().join(format!("skillopt-skills-pent-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("a.xml"),
+        "<!DOCTYPE behavior [<!ENTITY k \"-120\">]><behavior name=\"A\" type=\"SlotBehavior\" index_a=\"0\" index_b=\"0\"><slot delta=\"0.1\"><move id=\"8\" angle=\"&k;\"/></slot></behavior>",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("b.xml"),
+        "<!DOCTYPE behavior [<!ENTITY k \"-90\">]><behavior name=\"B\" type=\"SlotBehavior\" index_a=\"1\" index_b=\"0\"><slot delta=\"0.1\"><move id=\"8\" angle=\"&k;\"/></slot></behavior>",
+    )
+    .unwrap();
+    let table = Behavior::load(&dir).unwrap();
+    // One file: the first entry's `k` is declared; the clashing second one is written as a number.
+    let xml = table.to_xml();
+    assert!(
+        xml.contains("<!ENTITY k \"-120\">")
+            && xml.contains("angle=\"&k;\"")
+            && xml.contains("angle=\"-90\""),
+        "{xml}"
+    );
+    let one = Behavior::from_str(&xml, "t.xml").unwrap();
+    assert_eq!(wire::encode(&one), wire::encode(&table));
+    // A directory: every entry exactly.
+    let out = dir.join("out");
+    table.write_dir(&out).unwrap();
+    let back = Behavior::load(&out).unwrap();
+    let (BehaviorKind::Param(a), BehaviorKind::Param(b)) = (&back.kind, &table.kind) else {
+        panic!()
+    };
+    assert_eq!(a.entries, b.entries);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn entities_that_were_used_stay_entities() {
     let text = r#"<!DOCTYPE behavior [<!ENTITY amp4 "24"><!ENTITY period "0.25"><!ENTITY unused "x y">]>
 <behavior name="C" type="CPGBehavior"><patterns>&lleg1;: -&amp4; &period; 1.570796327 0;&rleg1;: -&amp4; &period; 1.570796327 0;</patterns><delta>&period;</delta></behavior>"#;
