@@ -176,3 +176,161 @@ mod tests {
         assert!(step_value(&c, 0, 0).is_none());
     }
 }
+
+/// What a decision value is, for change ranges and bounds (thesis 5.5.1 changes angles by
+/// `minChange..maxChange` and time intervals by `minChangeDelta..maxChangeDelta`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub enum ValueKind {
+    /// A time interval, s: slot delta, step wait, CPG period.
+    Time,
+    /// An angle, deg: move angle, CPG amplitude, CPG offset.
+    Angle,
+    /// A phase, rad: CPG phase, slot phase_i/phase_f.
+    Phase,
+    /// A controller gain: kp, ki, kd, power, addPower.
+    Gain,
+    /// A step move's speed cap, deg/s.
+    Speed,
+}
+
+/// One decision value's description, in [`values`] order.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ValueInfo {
+    pub kind: ValueKind,
+    /// The skill id the value belongs to (None for deltas, waits, the common period, step power).
+    pub joint: Option<usize>,
+    /// e.g. "slot 4 delta", "slot 4 id 8 angle", "pattern id 4 amplitude", "period".
+    pub label: String,
+}
+
+/// Descriptions of [`values`], same order and length.
+pub fn value_info(b: &Behavior) -> Vec<ValueInfo> {
+    let mut out = Vec::new();
+    info_into(b, "", &mut out);
+    out
+}
+
+fn info_into(b: &Behavior, prefix: &str, out: &mut Vec<ValueInfo>) {
+    let mut push = |kind, joint, label: String| {
+        out.push(ValueInfo {
+            kind,
+            joint,
+            label: format!("{prefix}{label}"),
+        })
+    };
+    match &b.kind {
+        BehaviorKind::Cpg(c) => {
+            push(ValueKind::Time, None, "period".into());
+            for p in &c.patterns {
+                let j = Some(p.joint);
+                push(
+                    ValueKind::Angle,
+                    j,
+                    format!("pattern id {} amplitude", p.joint),
+                );
+                push(ValueKind::Time, j, format!("pattern id {} period", p.joint));
+                push(ValueKind::Phase, j, format!("pattern id {} phase", p.joint));
+                push(ValueKind::Angle, j, format!("pattern id {} angle", p.joint));
+            }
+        }
+        BehaviorKind::Slot(s) => {
+            for (k, sl) in s.slots.iter().enumerate() {
+                push(ValueKind::Time, None, format!("slot {k} delta"));
+                for m in &sl.moves {
+                    let j = Some(m.joint);
+                    push(
+                        ValueKind::Angle,
+                        j,
+                        format!("slot {k} id {} angle", m.joint),
+                    );
+                    for (v, kind, name) in [
+                        (&m.kp, ValueKind::Gain, "kp"),
+                        (&m.ki, ValueKind::Gain, "ki"),
+                        (&m.kd, ValueKind::Gain, "kd"),
+                        (&m.phase_i_rad, ValueKind::Phase, "phase_i"),
+                        (&m.phase_f_rad, ValueKind::Phase, "phase_f"),
+                    ] {
+                        if v.is_some() {
+                            push(kind, j, format!("slot {k} id {} {name}", m.joint));
+                        }
+                    }
+                }
+            }
+        }
+        BehaviorKind::Step(s) => {
+            for (k, st) in s.steps.iter().enumerate() {
+                push(ValueKind::Time, None, format!("step {k} wait"));
+                if st.power.is_some() {
+                    push(ValueKind::Gain, None, format!("step {k} power"));
+                }
+                if st.add_power.is_some() {
+                    push(ValueKind::Gain, None, format!("step {k} addPower"));
+                }
+                for m in &st.moves {
+                    push(
+                        ValueKind::Angle,
+                        Some(m.joint),
+                        format!("step {k} id {} angle", m.joint),
+                    );
+                    if m.speed_deg_s.is_some() {
+                        push(
+                            ValueKind::Speed,
+                            Some(m.joint),
+                            format!("step {k} id {} speed", m.joint),
+                        );
+                    }
+                }
+            }
+        }
+        BehaviorKind::Param(p) => {
+            for (i, e) in p.entries.iter().enumerate() {
+                info_into(e, &format!("{prefix}entry {i} "), out);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod info_tests {
+    use super::*;
+
+    #[test]
+    fn value_info_follows_the_value_order() {
+        let b = Behavior::from_str(
+            "<behavior name=\"S\" type=\"SlotBehavior\"><slot delta=\"0.5\"><move id=\"4\" angle=\"45\" kd=\"2\"/></slot></behavior>",
+            "S.xml",
+        )
+        .unwrap();
+        let info = value_info(&b);
+        let vals = values(&b);
+        assert_eq!(info.len(), vals.len());
+        let got: Vec<(ValueKind, Option<usize>, &str, f64)> = info
+            .iter()
+            .zip(&vals)
+            .map(|(i, v)| (i.kind, i.joint, i.label.as_str(), v.value))
+            .collect();
+        assert_eq!(
+            got,
+            vec![
+                (ValueKind::Time, None, "slot 0 delta", 0.5),
+                (ValueKind::Angle, Some(4), "slot 0 id 4 angle", 45.0),
+                (ValueKind::Gain, Some(4), "slot 0 id 4 kd", 2.0),
+            ]
+        );
+        let dir = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../behaviors/thesis/optimized"
+        );
+        for f in ["GetUpBack", "SideLeft"] {
+            let b = Behavior::load(format!("{dir}/{f}.xml")).unwrap();
+            assert_eq!(value_info(&b).len(), values(&b).len());
+        }
+        let c = Behavior::load(format!("{dir}/SideLeft.xml")).unwrap();
+        let i = value_info(&c);
+        assert_eq!(
+            (i[1].kind, i[1].label.as_str(), values(&c)[1].value),
+            (ValueKind::Angle, "pattern id 2 amplitude", -15.0)
+        );
+        assert_eq!((i[3].kind, values(&c)[3].value), (ValueKind::Phase, 1.5708));
+    }
+}
