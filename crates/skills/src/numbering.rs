@@ -295,6 +295,7 @@ mod info_tests {
     use super::*;
 
     #[test]
+    #[allow(clippy::approx_constant)] // B.3 prints pi/2 as 1.5708
     fn value_info_follows_the_value_order() {
         let b = Behavior::from_str(
             "<behavior name=\"S\" type=\"SlotBehavior\"><slot delta=\"0.5\"><move id=\"4\" angle=\"45\" kd=\"2\"/></slot></behavior>",
