@@ -1,0 +1,148 @@
+//! Throughput measurement of the network layer with a CPU-bound stand-in trial,
+//! for `docs/performance.md` (issue 5: trials/s with 1 vs 2 local workers, and the
+//! coordinator's share of the CPU). Run it with
+//! `cargo test -p skillopt-worker --test net_throughput -- --ignored --nocapture`.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::Instant;
+
+use super::{
+    Coordinator, CoordinatorOptions, JobSpec, Token, TrialExecutor, TrialOutcome, TrialSpec,
+    spawn_local_workers,
+};
+
+/// A deterministic CPU-bound executor: `iterations` rounds of a 64-bit mixer
+/// seeded by the trial's seed and wire string. Records its busy time.
+pub struct SpinExecutor {
+    pub iterations: u64,
+    busy_ns: AtomicU64,
+}
+
+impl SpinExecutor {
+    pub fn new(iterations: u64) -> Self {
+        Self {
+            iterations,
+            busy_ns: AtomicU64::new(0),
+        }
+    }
+
+    pub fn busy_s(&self) -> f64 {
+        self.busy_ns.load(Ordering::Relaxed) as f64 * 1e-9
+    }
+}
+
+/// splitmix64's finalizer: a cheap, well-mixed step.
+pub fn mix64(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+impl TrialExecutor for SpinExecutor {
+    fn run(&self, _job: &JobSpec, trial: &TrialSpec) -> TrialOutcome {
+        let t0 = Instant::now();
+        let mut h = trial.seed;
+        for b in trial.skill_wire.bytes() {
+            h = mix64(h ^ u64::from(b));
+        }
+        for _ in 0..self.iterations {
+            h = mix64(h);
+        }
+        self.busy_ns
+            .fetch_add(t0.elapsed().as_nanos() as u64, Ordering::Relaxed);
+        TrialOutcome {
+            trial_id: trial.trial_id,
+            data_line: format!("{h}"),
+            failed: None,
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct ThroughputReport {
+    pub workers: usize,
+    pub threads_per_worker: u32,
+    pub trials: usize,
+    pub wall_s: f64,
+    pub trials_per_s: f64,
+    /// Time spent inside the executor, summed over threads.
+    pub executor_busy_s: f64,
+    /// The whole process's CPU time during the batch (Linux /proc; None elsewhere).
+    pub process_cpu_s: Option<f64>,
+}
+
+impl ThroughputReport {
+    /// CPU spent outside the executor (coordinator + worker networking) as a
+    /// fraction of the executor's: an upper bound on the coordinator's share.
+    pub fn overhead_fraction(&self) -> Option<f64> {
+        self.process_cpu_s
+            .map(|cpu| (cpu - self.executor_busy_s).max(0.0) / self.executor_busy_s)
+    }
+}
+
+/// This process's user+system CPU time, s (Linux: /proc/self/stat, in clock ticks
+/// of 1/100 s on every common configuration).
+pub fn process_cpu_s() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the parenthesised command name; utime and stime are 14 and 15.
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: u64 = f.get(11)?.parse::<u64>().ok()? + f.get(12)?.parse::<u64>().ok()?;
+    Some(ticks as f64 / 100.0)
+}
+
+/// Runs `trials` spin trials of `iterations` each through a loopback coordinator
+/// and `workers` local workers of `threads_each` slots. Call inside a
+/// multi-threaded tokio runtime.
+pub async fn measure(
+    workers: usize,
+    threads_each: u32,
+    trials: usize,
+    iterations: u64,
+) -> ThroughputReport {
+    let coord = Coordinator::bind(
+        "127.0.0.1:0",
+        Token::generate(),
+        CoordinatorOptions::default(),
+    )
+    .await
+    .expect("bind loopback");
+    coord.set_job(JobSpec {
+        job_id: "throughput".into(),
+        behavior_xml: String::new(),
+        robot_type: 0,
+        scenario: "spin".into(),
+        options: Default::default(),
+        extension: serde_json::Value::Null,
+    });
+    let exec = Arc::new(SpinExecutor::new(iterations));
+    let local = spawn_local_workers(&coord, workers, threads_each, exec.clone());
+    let specs: Vec<TrialSpec> = (0..trials as u64)
+        .map(|i| TrialSpec {
+            trial_id: i,
+            candidate: i / 14,
+            experiment: (i % 14) as u32,
+            seed: i,
+            skill_wire: format!("{i} 0.5 1.5"),
+        })
+        .collect();
+    let cpu0 = process_cpu_s();
+    let t0 = Instant::now();
+    let outcomes = coord.evaluate(specs).await;
+    let wall_s = t0.elapsed().as_secs_f64();
+    let cpu1 = process_cpu_s();
+    assert_eq!(outcomes.len(), trials);
+    coord.shutdown();
+    let _ = local.join().await;
+    ThroughputReport {
+        workers,
+        threads_per_worker: threads_each,
+        trials,
+        wall_s,
+        trials_per_s: trials as f64 / wall_s,
+        executor_busy_s: exec.busy_s(),
+        process_cpu_s: cpu0.zip(cpu1).map(|(a, b)| b - a),
+    }
+}
