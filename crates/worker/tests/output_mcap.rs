@@ -447,7 +447,10 @@ fn thesis_scale_run_fits_the_size_budget() {
     let bytes = std::fs::read(&path).unwrap();
     let stats = mcap::Summary::read(&bytes).unwrap().unwrap().stats.unwrap();
     assert_eq!(stats.message_count, 42_000 + 500 + 31 + 31 * 150 + 31 * 2);
-    std::fs::remove_file(&path).unwrap();
+    // SKILLOPT_KEEP_MCAP=1 keeps the file for a look with other readers (docs/viewing.md).
+    if std::env::var_os("SKILLOPT_KEEP_MCAP").is_none() {
+        std::fs::remove_file(&path).unwrap();
+    }
 }
 
 /// The official Python reader (`pip install mcap`) reads the file and sees the same

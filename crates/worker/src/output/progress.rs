@@ -169,7 +169,7 @@ impl Progress {
         }
         if let Some((every, out)) = &mut self.lines {
             let done = update.iterations_done;
-            let due = done == 1 || done % *every == 0 || done >= self.total_iterations;
+            let due = done == 1 || done.is_multiple_of(*every) || done >= self.total_iterations;
             if due {
                 let eta = if done > 0 && done < self.total_iterations {
                     let per_iteration = secs / done as f64;
