@@ -1,0 +1,1191 @@
+//! The simulated world: ground, optional ball, Nao robot(s) as rapier multibodies, stepped in
+//! SimSpark's 20 ms cycle. See the crate docs for frames and semantics.
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rapier3d::prelude::*;
+
+use crate::model::{Geometry, ModelError, RobotModel};
+
+/// One simulation cycle (SimSpark's `mSimStep`), s.
+pub const CYCLE_S: f64 = 0.02;
+/// Gravity, m/s^2 (`spark.rb`).
+pub const GRAVITY_M_S2: f64 = 9.81;
+/// SimSpark's beam height of the torso centre (`AgentRadius`), m.
+pub const BEAM_HEIGHT_M: f64 = 0.4;
+pub const BALL_RADIUS_M: f64 = 0.042;
+pub const BALL_MASS_KG: f64 = 0.026;
+
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    #[error("the physics diverged at t = {time_s:.2} s: {what}")]
+    Diverged { time_s: f64, what: String },
+    #[error("rapier panicked at t = {time_s:.2} s: {message}")]
+    Panic { time_s: f64, message: String },
+    #[error("expected {expected} joint commands, got {got}")]
+    CommandCount { expected: usize, got: usize },
+}
+
+/// Seeded noise. Every field is the half-width of a uniform distribution.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NoiseConfig {
+    /// SimSpark's `BeamNoiseXY`, m.
+    pub beam_xy_m: f64,
+    /// SimSpark's `BeamNoiseAngle`, deg.
+    pub beam_yaw_deg: f64,
+    /// Added to every joint angle of the start state at reset, deg.
+    pub initial_joint_deg: f64,
+    /// Added to every sensed joint angle each cycle, deg (SimSpark prints 2 decimals).
+    pub joint_sensing_deg: f64,
+}
+
+impl Default for NoiseConfig {
+    fn default() -> Self {
+        NoiseConfig {
+            beam_xy_m: 0.05,
+            beam_yaw_deg: 10.0,
+            initial_joint_deg: 0.5,
+            joint_sensing_deg: 0.05,
+        }
+    }
+}
+
+/// Solver and contact settings (defaults: the measured settings of rapier-notes.md).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PhysicsSettings {
+    /// rapier sub-steps per 20 ms cycle (`num_solver_iterations`).
+    pub substeps: usize,
+    /// PGS iterations per sub-step.
+    pub pgs_iterations: usize,
+    /// Coulomb friction of every robot and ground collider, combined with `Max`.
+    pub friction: f32,
+    /// Velocity-motor gain (AccelerationBased "damping"): the motor row's softness is
+    /// 1 / (dt * gain), so 1e6 is a hard velocity constraint like ODE's (1e4 let a held joint
+    /// creep measurably under gravity).
+    pub motor_gain: f32,
+    /// Damping on each hinge DoF, N m per rad/s (SimSpark has per-body drag 0.01 instead).
+    pub joint_damping: f32,
+    /// Damping on the free root, per DoF (23 bodies x SimSpark's 0.01 drag).
+    pub root_damping: f32,
+    /// Rotor inertia added to each hinge DoF, kg m^2 (SimSpark has none; see the README).
+    pub joint_armature: f32,
+}
+
+impl Default for PhysicsSettings {
+    fn default() -> Self {
+        PhysicsSettings {
+            substeps: 1,
+            pgs_iterations: 32,
+            friction: 1.0,
+            motor_gain: 1e6,
+            joint_damping: 0.01,
+            root_damping: 0.23,
+            joint_armature: 0.01,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct WorldConfig {
+    /// Heterogeneous type 0-4.
+    pub robot_type: u8,
+    /// Number of robots (robot i starts at y = -i m).
+    pub robots: usize,
+    pub ball: bool,
+    /// `None` = no noise (default).
+    pub noise: Option<NoiseConfig>,
+    /// SimSpark's one-cycle action delay (nao-model.md 3.1): the command given to `step` k is
+    /// applied in step k+1.
+    pub action_delay: bool,
+    pub physics: PhysicsSettings,
+}
+
+impl Default for WorldConfig {
+    fn default() -> Self {
+        WorldConfig {
+            robot_type: 0,
+            robots: 1,
+            ball: false,
+            noise: None,
+            action_delay: true,
+            physics: PhysicsSettings::default(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum StartState {
+    /// All joints 0, standing.
+    StandingZero,
+    /// FC Portugal's ZeroWalk crouch: hip pitch 28.44, knee -46.33, ankle pitch 31, shoulder
+    /// pitch -90 deg.
+    StandingZeroWalk,
+    /// On the back, face up, arms along the body (shoulder pitch -90).
+    LyingBack,
+    /// On the front, face down, arms along the body.
+    LyingFront,
+}
+
+impl StartState {
+    pub const ALL: [StartState; 4] = [
+        StartState::StandingZero,
+        StartState::StandingZeroWalk,
+        StartState::LyingBack,
+        StartState::LyingFront,
+    ];
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// Force resistance perceptor of one foot (or toe): sum of the contact forces on it and their
+/// force-weighted centre, both in the foot body's frame (SimSpark's FRP).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FootForce {
+    pub force_n: [f64; 3],
+    pub centre_m: [f64; 3],
+}
+
+/// What the robot senses after a cycle, plus ground truth.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Perception {
+    pub time_s: f64,
+    /// Joint angles by skill id, deg (with sensing noise if on).
+    pub joint_deg: Vec<f64>,
+    /// Torso angular velocity in the torso frame, deg/s.
+    pub gyro_deg_s: [f64; 3],
+    /// (v_now - v_prev)/dt - g in the torso frame, m/s^2 (standing: about (0, 0, +9.81)).
+    pub accel_m_s2: [f64; 3],
+    /// Left, right foot. `None` while the foot touches nothing.
+    pub foot_force: [Option<FootForce>; 2],
+    /// Left, right toe (type 4 only).
+    pub toe_force: [Option<FootForce>; 2],
+    /// Torso centre, world, m.
+    pub torso_pos_m: [f64; 3],
+    /// Torso orientation (torso frame -> world), quaternion x, y, z, w.
+    pub torso_quat: [f64; 4],
+    /// World z of the torso's up axis: 1 upright, 0 lying.
+    pub torso_up_z: f64,
+    /// Heading of the robot's forward axis in the world, deg (0 = facing +x).
+    pub torso_yaw_deg: f64,
+    pub ball_pos_m: Option<[f64; 3]>,
+}
+
+impl Perception {
+    fn new(n: usize) -> Self {
+        Perception {
+            time_s: 0.0,
+            joint_deg: vec![0.0; n],
+            gyro_deg_s: [0.0; 3],
+            accel_m_s2: [0.0; 3],
+            foot_force: [None; 2],
+            toe_force: [None; 2],
+            torso_pos_m: [0.0; 3],
+            torso_quat: [0.0, 0.0, 0.0, 1.0],
+            torso_up_z: 1.0,
+            torso_yaw_deg: 0.0,
+            ball_pos_m: None,
+        }
+    }
+}
+
+/// The rapier state that a snapshot holds.
+#[derive(Clone)]
+struct Physics {
+    islands: IslandManager,
+    broad_phase: BroadPhaseBvh,
+    narrow_phase: NarrowPhase,
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    impulse_joints: ImpulseJointSet,
+    multibody_joints: MultibodyJointSet,
+    soft_bodies: SoftBodySet,
+}
+
+/// Handles of one robot (the same in every snapshot: they are indices).
+#[derive(Clone)]
+struct RobotHandles {
+    bodies: Vec<RigidBodyHandle>,
+    torso: RigidBodyHandle,
+    multibody: MultibodyIndex,
+    /// Multibody link id per skill id.
+    links: Vec<usize>,
+    /// Left/right foot and toe colliders.
+    feet: [ColliderHandle; 2],
+    toes: Option<[ColliderHandle; 2]>,
+    foot_bodies: [RigidBodyHandle; 2],
+    toe_bodies: Option<[RigidBodyHandle; 2]>,
+}
+
+/// Per-robot control state (part of a snapshot).
+#[derive(Clone)]
+struct RobotControl {
+    /// The velocity each motor is currently driven at (SimSpark's persisting dParamVel), rad/s.
+    motor_vel: Vec<f64>,
+    /// The command received last cycle, applied this cycle when the action delay is on.
+    pending: Vec<f64>,
+    prev_torso_vel: [f64; 3],
+}
+
+#[derive(Clone)]
+struct Snapshot {
+    phys: Physics,
+    control: Vec<RobotControl>,
+}
+
+pub struct World {
+    cfg: WorldConfig,
+    model: RobotModel,
+    params: IntegrationParameters,
+    pipeline: PhysicsPipeline,
+    ccd: CCDSolver,
+    phys: Physics,
+    handles: Vec<RobotHandles>,
+    control: Vec<RobotControl>,
+    perceptions: Vec<Perception>,
+    ball: Option<RigidBodyHandle>,
+    /// The world as built (all robots in the zero pose in the air).
+    fresh: Snapshot,
+    starts: [Option<Snapshot>; 4],
+    rng: ChaCha8Rng,
+    time_s: f64,
+    /// Set after an error; cleared by `reset`.
+    diverged: bool,
+    /// Scratch buffers (no allocation in `step`).
+    applied: Vec<f64>,
+    hold: Vec<f64>,
+}
+
+fn v3(a: [f64; 3]) -> Vector {
+    Vector::new(a[0] as f32, a[1] as f32, a[2] as f32)
+}
+
+fn to_f64(v: Vector) -> [f64; 3] {
+    [v.x as f64, v.y as f64, v.z as f64]
+}
+
+/// World rotation of the torso for a heading (robot forward along world +x at 0), SimSpark's
+/// Rz(rot - 90 deg).
+fn heading_rotation(yaw_deg: f64) -> Rotation {
+    Rotation::from_rotation_z(((yaw_deg - 90.0) as f32).to_radians())
+}
+
+/// Heading of a torso orientation, deg: the forward axis's direction, or (when it points
+/// up/down, lying) the right axis's direction + 90.
+fn heading_deg(rot: &Rotation) -> f64 {
+    let fwd = *rot * Vector::Y;
+    let right = *rot * Vector::X;
+    let (hf, hr) = (fwd.x.hypot(fwd.y), right.x.hypot(right.y));
+    let deg = if hf >= hr {
+        (fwd.y as f64).atan2(fwd.x as f64).to_degrees()
+    } else {
+        (right.y as f64).atan2(right.x as f64).to_degrees() + 90.0
+    };
+    wrap_deg(deg)
+}
+
+fn wrap_deg(mut d: f64) -> f64 {
+    while d > 180.0 {
+        d -= 360.0;
+    }
+    while d <= -180.0 {
+        d += 360.0;
+    }
+    d
+}
+
+impl World {
+    pub fn new(cfg: &WorldConfig) -> Result<World, SimError> {
+        let model = RobotModel::nao(cfg.robot_type)?;
+        let n = model.joints().len();
+        let mut phys = Physics {
+            islands: IslandManager::new(),
+            broad_phase: BroadPhaseBvh::new(),
+            narrow_phase: NarrowPhase::new(),
+            bodies: RigidBodySet::new(),
+            colliders: ColliderSet::new(),
+            impulse_joints: ImpulseJointSet::new(),
+            multibody_joints: MultibodyJointSet::new(),
+            soft_bodies: SoftBodySet::new(),
+        };
+        let ps = cfg.physics;
+        // Ground: SimSpark's plane z = 0, as a thick box (robust against deep penetration).
+        let ground = phys
+            .bodies
+            .insert(RigidBodyBuilder::fixed().translation(Vector::new(0.0, 0.0, -0.5)));
+        let ground_col = ColliderBuilder::cuboid(50.0, 50.0, 0.5)
+            .friction(ps.friction)
+            .friction_combine_rule(CoefficientCombineRule::Max);
+        phys.colliders
+            .insert_with_parent(ground_col, ground, &mut phys.bodies);
+
+        let mut handles = Vec::with_capacity(cfg.robots.max(1));
+        for r in 0..cfg.robots.max(1) {
+            handles.push(build_robot(
+                &mut phys,
+                &model,
+                &ps,
+                [0.0, -(r as f64), 1.0],
+            )?);
+        }
+        let ball = cfg.ball.then(|| {
+            // ball.rsg: drag 0.01 N/(m/s) and 5e-5 N m/(rad/s); rapier damping is per unit mass
+            // (inertia), so divide.
+            let inertia = 0.4 * BALL_MASS_KG * BALL_RADIUS_M * BALL_RADIUS_M;
+            let h = phys.bodies.insert(
+                RigidBodyBuilder::dynamic()
+                    .translation(Vector::new(0.0, 0.0, BALL_RADIUS_M as f32))
+                    .linear_damping((0.01 / BALL_MASS_KG) as f32)
+                    .angular_damping((5e-5 / inertia) as f32)
+                    .can_sleep(false),
+            );
+            let c = ColliderBuilder::ball(BALL_RADIUS_M as f32)
+                .mass(BALL_MASS_KG as f32)
+                .friction(ps.friction)
+                .friction_combine_rule(CoefficientCombineRule::Max)
+                .restitution(0.8)
+                .restitution_combine_rule(CoefficientCombineRule::Max);
+            phys.colliders.insert_with_parent(c, h, &mut phys.bodies);
+            h
+        });
+
+        let mut params = IntegrationParameters::default();
+        params.dt = CYCLE_S as f32;
+        params.num_solver_iterations = ps.substeps.max(1);
+        params.num_internal_pgs_iterations = ps.pgs_iterations.max(1);
+
+        let control: Vec<RobotControl> = (0..handles.len())
+            .map(|_| RobotControl {
+                motor_vel: vec![0.0; n],
+                pending: vec![0.0; n],
+                prev_torso_vel: [0.0; 3],
+            })
+            .collect();
+        let fresh = Snapshot {
+            phys: phys.clone(),
+            control: control.clone(),
+        };
+        let mut w = World {
+            cfg: cfg.clone(),
+            perceptions: (0..handles.len()).map(|_| Perception::new(n)).collect(),
+            model,
+            params,
+            pipeline: PhysicsPipeline::new(),
+            ccd: CCDSolver::new(),
+            phys,
+            handles,
+            control,
+            ball,
+            fresh,
+            starts: [None, None, None, None],
+            rng: ChaCha8Rng::seed_from_u64(0),
+            time_s: 0.0,
+            diverged: false,
+            applied: vec![0.0; n],
+            hold: vec![0.0; n],
+        };
+        w.reset(StartState::StandingZero, 0);
+        Ok(w)
+    }
+
+    pub fn model(&self) -> &RobotModel {
+        &self.model
+    }
+    pub fn config(&self) -> &WorldConfig {
+        &self.cfg
+    }
+    pub fn num_joints(&self) -> usize {
+        self.model.joints().len()
+    }
+    pub fn num_robots(&self) -> usize {
+        self.handles.len()
+    }
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+
+    /// Puts the world into a settled start state (built once per state, then restored from a
+    /// snapshot) and seeds the noise. The ball, if any, goes back to (0, 0).
+    pub fn reset(&mut self, start: StartState, seed: u64) {
+        if self.starts[start.index()].is_none() {
+            let snap = self.build_start(start);
+            self.starts[start.index()] = Some(snap);
+        }
+        let snap = self.starts[start.index()].as_ref().expect("just built");
+        self.phys.clone_from(&snap.phys);
+        self.control.clone_from(&snap.control);
+        self.rng = ChaCha8Rng::seed_from_u64(seed);
+        self.time_s = 0.0;
+        self.diverged = false;
+        if let Some(noise) = self.cfg.noise
+            && noise.initial_joint_deg > 0.0
+        {
+            let n = self.num_joints();
+            for r in 0..self.handles.len() {
+                let mut q = self.joint_angles_rad(r);
+                for v in q.iter_mut().take(n) {
+                    *v += self.rng.random_range(-1.0..=1.0) * noise.initial_joint_deg.to_radians();
+                }
+                self.set_joint_angles_rad(r, &q);
+            }
+        }
+        for r in 0..self.handles.len() {
+            self.update_perception(r, true);
+        }
+    }
+
+    /// One 20 ms cycle for robot 0 (other robots keep their motor velocities).
+    pub fn step(&mut self, commands_rad_s: &[f64]) -> Result<&Perception, SimError> {
+        self.apply_commands(0, commands_rad_s)?;
+        for r in 1..self.handles.len() {
+            let hold = std::mem::take(&mut self.hold);
+            let res = self.apply_commands(r, &hold);
+            self.hold = hold;
+            res?;
+        }
+        self.advance()?;
+        Ok(&self.perceptions[0])
+    }
+
+    /// One cycle with a command vector per robot.
+    pub fn step_robots(&mut self, commands_rad_s: &[&[f64]]) -> Result<(), SimError> {
+        for r in 0..self.handles.len() {
+            match commands_rad_s.get(r) {
+                Some(c) => self.apply_commands(r, c)?,
+                None => {
+                    let hold = std::mem::take(&mut self.hold);
+                    let res = self.apply_commands(r, &hold);
+                    self.hold = hold;
+                    res?;
+                }
+            }
+        }
+        self.advance()
+    }
+
+    pub fn perception(&self) -> &Perception {
+        &self.perceptions[0]
+    }
+    pub fn perception_of(&self, robot: usize) -> &Perception {
+        &self.perceptions[robot]
+    }
+
+    /// Hinge effector semantics (hingeeffector.cpp): clamp to the joint's max speed, and a
+    /// joint at or beyond a stop ignores the new command and keeps its old velocity.
+    fn apply_commands(&mut self, r: usize, commands: &[f64]) -> Result<(), SimError> {
+        let n = self.num_joints();
+        if commands.len() != n {
+            return Err(SimError::CommandCount {
+                expected: n,
+                got: commands.len(),
+            });
+        }
+        if self.diverged {
+            return Err(SimError::Diverged {
+                time_s: self.time_s,
+                what: "stepped after an error; reset first".into(),
+            });
+        }
+        let ctl = &mut self.control[r];
+        if self.cfg.action_delay {
+            self.applied.copy_from_slice(&ctl.pending);
+            ctl.pending.copy_from_slice(commands);
+        } else {
+            self.applied.copy_from_slice(commands);
+        }
+        let h = &self.handles[r];
+        let gain = self.cfg.physics.motor_gain;
+        let mb = self
+            .phys
+            .multibody_joints
+            .get_multibody_mut(h.multibody)
+            .expect("robot multibody");
+        for (id, spec) in self.model.joints().iter().enumerate() {
+            let link = mb.link_mut(h.links[id]).expect("link");
+            let q = link.joint.coords()[3] as f64;
+            let lo = spec.min_deg.to_radians();
+            let hi = spec.max_deg.to_radians();
+            if q > lo && q < hi {
+                let c = self.applied[id];
+                // NaN commands are treated as 0 rather than poisoning the solver.
+                let c = if c.is_finite() { c } else { 0.0 };
+                ctl.motor_vel[id] = c.clamp(-spec.max_speed_rad_s, spec.max_speed_rad_s);
+            }
+            link.joint
+                .data
+                .set_motor_velocity(JointAxis::AngX, ctl.motor_vel[id] as f32, gain);
+        }
+        Ok(())
+    }
+
+    /// Steps the physics once, checks it, updates time and perceptions.
+    fn advance(&mut self) -> Result<(), SimError> {
+        let gravity = Vector::new(0.0, 0.0, -GRAVITY_M_S2 as f32);
+        let Physics {
+            islands,
+            broad_phase,
+            narrow_phase,
+            bodies,
+            colliders,
+            impulse_joints,
+            multibody_joints,
+            soft_bodies,
+        } = &mut self.phys;
+        let pipeline = &mut self.pipeline;
+        let ccd = &mut self.ccd;
+        let params = &self.params;
+        let res = catch_unwind(AssertUnwindSafe(|| {
+            pipeline.step(
+                gravity,
+                params,
+                islands,
+                broad_phase,
+                narrow_phase,
+                bodies,
+                colliders,
+                impulse_joints,
+                multibody_joints,
+                soft_bodies,
+                ccd,
+                &(),
+                &(),
+            )
+        }));
+        self.time_s += CYCLE_S;
+        if let Err(p) = res {
+            self.diverged = true;
+            // The pipeline's scratch state may be inconsistent after a panic.
+            self.pipeline = PhysicsPipeline::new();
+            let message = p
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| p.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            return Err(SimError::Panic {
+                time_s: self.time_s,
+                message,
+            });
+        }
+        for (_, rb) in self.phys.bodies.iter() {
+            let p = rb.translation();
+            let v = rb.linvel();
+            if !(p.is_finite()
+                && v.is_finite()
+                && rb.rotation().is_finite()
+                && rb.angvel().is_finite())
+            {
+                self.diverged = true;
+                return Err(SimError::Diverged {
+                    time_s: self.time_s,
+                    what: "non-finite body state".into(),
+                });
+            }
+            if p.length() > 1.0e3 {
+                self.diverged = true;
+                return Err(SimError::Diverged {
+                    time_s: self.time_s,
+                    what: format!("a body flew to {p:?}"),
+                });
+            }
+        }
+        for r in 0..self.handles.len() {
+            self.update_perception(r, false);
+        }
+        Ok(())
+    }
+
+    fn update_perception(&mut self, r: usize, at_reset: bool) {
+        let h = &self.handles[r];
+        let torso = &self.phys.bodies[h.torso];
+        let rot = *torso.rotation();
+        let inv = rot.inverse();
+        let vel = to_f64(torso.linvel());
+        let ctl = &mut self.control[r];
+        let p = &mut self.perceptions[r];
+        p.time_s = self.time_s;
+        let mb = &self.phys.multibody_joints[h.multibody];
+        let sense = self.cfg.noise.map(|n| n.joint_sensing_deg).unwrap_or(0.0);
+        for (id, l) in h.links.iter().enumerate() {
+            let q = (mb.link(*l).expect("link").joint.coords()[3] as f64).to_degrees();
+            p.joint_deg[id] = if sense > 0.0 {
+                q + self.rng.random_range(-1.0..=1.0) * sense
+            } else {
+                q
+            };
+        }
+        p.gyro_deg_s = to_f64(inv * torso.angvel()).map(|w| w.to_degrees());
+        let acc_world = if at_reset {
+            [0.0, 0.0, GRAVITY_M_S2]
+        } else {
+            let pv = ctl.prev_torso_vel;
+            [
+                (vel[0] - pv[0]) / CYCLE_S,
+                (vel[1] - pv[1]) / CYCLE_S,
+                (vel[2] - pv[2]) / CYCLE_S + GRAVITY_M_S2,
+            ]
+        };
+        ctl.prev_torso_vel = vel;
+        p.accel_m_s2 = to_f64(inv * v3(acc_world));
+        p.torso_pos_m = to_f64(torso.translation());
+        p.torso_quat = [rot.x as f64, rot.y as f64, rot.z as f64, rot.w as f64];
+        p.torso_up_z = (rot * Vector::Z).z as f64;
+        p.torso_yaw_deg = heading_deg(&rot);
+        p.ball_pos_m = self.ball.map(|b| to_f64(self.phys.bodies[b].translation()));
+        let dt = self.params.dt;
+        for side in 0..2 {
+            p.foot_force[side] = contact_force(&self.phys, h.feet[side], h.foot_bodies[side], dt);
+            p.toe_force[side] = match (h.toes, h.toe_bodies) {
+                (Some(c), Some(b)) => contact_force(&self.phys, c[side], b[side], dt),
+                _ => None,
+            };
+        }
+    }
+
+    /// Places robot 0 at (x, y) facing `yaw_deg` (0 = +x), keeping its joint angles, its torso
+    /// height and its tilt, with all velocities zeroed. With noise on, SimSpark's beam noise
+    /// is added. Unlike SimSpark (see [`World::beam_simspark`]) the torso is not uprighted and
+    /// not dropped from 0.4 m, so a settled start state stays settled.
+    pub fn beam(&mut self, x_m: f64, y_m: f64, yaw_deg: f64) {
+        self.beam_robot(0, x_m, y_m, yaw_deg, false);
+    }
+
+    /// SimSpark's beam exactly: torso centre at (x, y, 0.4 m) with a pure yaw (uprights a
+    /// fallen robot), joint angles kept, velocities zeroed, beam noise if on.
+    pub fn beam_simspark(&mut self, x_m: f64, y_m: f64, yaw_deg: f64) {
+        self.beam_robot(0, x_m, y_m, yaw_deg, true);
+    }
+
+    pub fn beam_robot(&mut self, robot: usize, x_m: f64, y_m: f64, yaw_deg: f64, simspark: bool) {
+        let (mut x, mut y, mut yaw) = (x_m, y_m, yaw_deg);
+        if let Some(n) = self.cfg.noise {
+            x += self.rng.random_range(-1.0..=1.0) * n.beam_xy_m;
+            y += self.rng.random_range(-1.0..=1.0) * n.beam_xy_m;
+            yaw += self.rng.random_range(-1.0..=1.0) * n.beam_yaw_deg;
+        }
+        let torso = *self.phys.bodies[self.handles[robot].torso].position();
+        let new_pose = if simspark {
+            Pose::from_parts(
+                Vector::new(x as f32, y as f32, BEAM_HEIGHT_M as f32),
+                heading_rotation(yaw),
+            )
+        } else {
+            let turn = Rotation::from_rotation_z(
+                ((yaw - heading_deg(&torso.rotation)) as f32).to_radians(),
+            );
+            Pose::from_parts(
+                Vector::new(x as f32, y as f32, torso.translation.z),
+                turn * torso.rotation,
+            )
+        };
+        self.set_root_pose(robot, new_pose);
+        self.control[robot].prev_torso_vel = [0.0; 3];
+        self.update_perception(robot, true);
+    }
+
+    /// Moves the ball to (x, y) on the ground, at rest.
+    pub fn place_ball(&mut self, x_m: f64, y_m: f64) {
+        if let Some(b) = self.ball {
+            let rb = &mut self.phys.bodies[b];
+            rb.set_translation(
+                Vector::new(x_m as f32, y_m as f32, BALL_RADIUS_M as f32),
+                true,
+            );
+            rb.set_linvel(Vector::ZERO, true);
+            rb.set_angvel(Vector::ZERO, true);
+            self.perceptions[0].ball_pos_m = Some([x_m, y_m, BALL_RADIUS_M]);
+        }
+    }
+
+    /// World pose of every body of robot 0: (name, centre, quaternion x y z w).
+    pub fn link_poses(&self) -> impl Iterator<Item = (&str, [f64; 3], [f64; 4])> {
+        self.link_poses_of(0)
+    }
+
+    pub fn link_poses_of(&self, robot: usize) -> impl Iterator<Item = (&str, [f64; 3], [f64; 4])> {
+        let h = &self.handles[robot];
+        self.model
+            .bodies()
+            .iter()
+            .zip(h.bodies.iter())
+            .map(move |(b, hb)| {
+                let rb = &self.phys.bodies[*hb];
+                let q = rb.rotation();
+                (
+                    b.name.as_str(),
+                    to_f64(rb.translation()),
+                    [q.x as f64, q.y as f64, q.z as f64, q.w as f64],
+                )
+            })
+    }
+
+    /// Joint velocities of robot 0 by skill id, rad/s (ground truth).
+    pub fn joint_velocities_rad_s(&self) -> Vec<f64> {
+        let h = &self.handles[0];
+        let mb = &self.phys.multibody_joints[h.multibody];
+        h.links
+            .iter()
+            .map(|l| mb.joint_velocity(mb.link(*l).expect("link"))[0] as f64)
+            .collect()
+    }
+
+    /// Joint angles of robot 0 by skill id, deg, without sensing noise (ground truth).
+    pub fn true_joint_deg(&self) -> Vec<f64> {
+        self.joint_angles_rad(0)
+            .into_iter()
+            .map(f64::to_degrees)
+            .collect()
+    }
+
+    /// `(min_deg, max_deg, max_speed_rad_s)` per skill id.
+    pub fn joint_limits(&self) -> Vec<(f64, f64, f64)> {
+        self.model.joint_limits()
+    }
+
+    /// FNV-1a over the bits of every body's pose and velocity (and the ball's).
+    pub fn state_hash(&self) -> u64 {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        let mut eat = |x: f32| {
+            for b in x.to_bits().to_le_bytes() {
+                h ^= b as u64;
+                h = h.wrapping_mul(0x0000_0100_0000_01b3);
+            }
+        };
+        for (_, rb) in self.phys.bodies.iter() {
+            let p = rb.position();
+            for v in [p.translation, rb.linvel(), rb.angvel()] {
+                eat(v.x);
+                eat(v.y);
+                eat(v.z);
+            }
+            for q in [p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w] {
+                eat(q);
+            }
+        }
+        h
+    }
+
+    /// Replaces the solver settings (sub-steps, PGS iterations) for experiments.
+    pub fn set_solver(&mut self, substeps: usize, pgs_iterations: usize) {
+        self.params.num_solver_iterations = substeps.max(1);
+        self.params.num_internal_pgs_iterations = pgs_iterations.max(1);
+    }
+
+    /// Mutable rapier integration parameters, for experiments (benchmarks, tuning).
+    pub fn integration_parameters_mut(&mut self) -> &mut IntegrationParameters {
+        &mut self.params
+    }
+
+    /// Sets every motor's max torque of robot 0 (0 = limp), for experiments and tests. Not a
+    /// SimSpark feature: its motors always hold with 10 N m.
+    pub fn set_max_torque(&mut self, torque_nm: f64) {
+        let h = &self.handles[0];
+        let mb = self
+            .phys
+            .multibody_joints
+            .get_multibody_mut(h.multibody)
+            .expect("multibody");
+        for l in &h.links {
+            mb.link_mut(*l)
+                .expect("link")
+                .joint
+                .data
+                .set_motor_max_force(JointAxis::AngX, torque_nm as f32);
+        }
+    }
+
+    /// Rigidly rotates robot 0 about the horizontal axis through its lowest collider point, so
+    /// that its torso pitches forward by `pitch_deg` (tests: "tilted 20 deg forward").
+    pub fn tilt_forward(&mut self, pitch_deg: f64) {
+        let h = &self.handles[0];
+        let torso = *self.phys.bodies[h.torso].position();
+        let right_world = torso.rotation * Vector::X;
+        // Positive rotation about the robot's right axis tips the head forward? Rotating about
+        // +x (right) turns +y (forward) toward +z, i.e. the head goes backward; so use -pitch.
+        let rot =
+            Rotation::from_axis_angle(right_world.normalize(), -(pitch_deg as f32).to_radians());
+        // Pivot: the front-bottom of the feet, at the ground.
+        let fwd = torso.rotation * Vector::Y;
+        let pivot = Vector::new(torso.translation.x, torso.translation.y, 0.0) + fwd * 0.105;
+        let new_t = pivot + rot * (torso.translation - pivot);
+        self.set_root_pose(0, Pose::from_parts(new_t, rot * torso.rotation));
+        self.update_perception(0, true);
+    }
+
+    #[doc(hidden)]
+    pub fn debug_fix_torso(&mut self) {
+        let h = self.handles[0].torso;
+        let mut p = *self.phys.bodies[h].position();
+        p.translation.z = 1.0;
+        self.set_root_pose(0, p);
+        self.phys.bodies[h].set_body_type(RigidBodyType::Fixed, true);
+    }
+
+    // ----- internals -----
+
+    fn joint_angles_rad(&self, r: usize) -> Vec<f64> {
+        let h = &self.handles[r];
+        let mb = &self.phys.multibody_joints[h.multibody];
+        h.links
+            .iter()
+            .map(|l| mb.link(*l).expect("link").joint.coords()[3] as f64)
+            .collect()
+    }
+
+    /// Sets the joint coordinates of robot r (keeping the root pose), zeroes velocities.
+    fn set_joint_angles_rad(&mut self, r: usize, q: &[f64]) {
+        let h = &self.handles[r];
+        let mb = self
+            .phys
+            .multibody_joints
+            .get_multibody_mut(h.multibody)
+            .expect("multibody");
+        let mut disp = vec![0.0f32; mb.ndofs()];
+        for (id, l) in h.links.iter().enumerate() {
+            let link = mb.link(*l).expect("link");
+            disp[link.assembly_id()] = (q[id] - link.joint.coords()[3] as f64) as f32;
+        }
+        mb.apply_displacements(&disp);
+        mb.generalized_velocity_mut().fill(0.0);
+        mb.forward_kinematics(&self.phys.bodies, false);
+        mb.update_rigid_bodies(&mut self.phys.bodies, true);
+        for hb in &h.bodies {
+            let rb = &mut self.phys.bodies[*hb];
+            rb.set_linvel(Vector::ZERO, true);
+            rb.set_angvel(Vector::ZERO, true);
+        }
+    }
+
+    /// Moves robot r rigidly so its torso has `pose`; zeroes all velocities.
+    fn set_root_pose(&mut self, r: usize, pose: Pose) {
+        let h = &self.handles[r];
+        self.phys.bodies[h.torso].set_position(pose, true);
+        let mb = self
+            .phys
+            .multibody_joints
+            .get_multibody_mut(h.multibody)
+            .expect("multibody");
+        mb.generalized_velocity_mut().fill(0.0);
+        mb.forward_kinematics(&self.phys.bodies, true);
+        mb.update_rigid_bodies(&mut self.phys.bodies, true);
+        for hb in &h.bodies {
+            let rb = &mut self.phys.bodies[*hb];
+            rb.set_linvel(Vector::ZERO, true);
+            rb.set_angvel(Vector::ZERO, true);
+        }
+    }
+
+    /// Lowest point of robot r's colliders, world z.
+    fn lowest_z(&self, r: usize) -> f32 {
+        let h = &self.handles[r];
+        let mut z = f32::MAX;
+        for hb in &h.bodies {
+            for c in self.phys.bodies[*hb].colliders() {
+                let col = &self.phys.colliders[*c];
+                // The collider's world pose follows the body only after a step; compute it.
+                let pose = *self.phys.bodies[*hb].position()
+                    * *col.position_wrt_parent().unwrap_or(&Pose::IDENTITY);
+                z = z.min(col.shape().compute_aabb(&pose).mins.z);
+            }
+        }
+        z
+    }
+
+    fn build_start(&mut self, start: StartState) -> Snapshot {
+        self.phys.clone_from(&self.fresh.phys);
+        self.control.clone_from(&self.fresh.control);
+        self.pipeline = PhysicsPipeline::new();
+        self.time_s = 0.0;
+        self.diverged = false;
+        let n = self.num_joints();
+        let mut target = vec![0.0f64; n];
+        let set = |t: &mut [f64], id: usize, deg: f64| t[id] = deg.to_radians();
+        let (settle_cycles, tilt) = match start {
+            StartState::StandingZero => (50, None),
+            StartState::StandingZeroWalk => {
+                for (l, r) in [(6, 7)] {
+                    set(&mut target, l, 28.44);
+                    set(&mut target, r, 28.44);
+                }
+                set(&mut target, 8, -46.33);
+                set(&mut target, 9, -46.33);
+                set(&mut target, 10, 31.0);
+                set(&mut target, 11, 31.0);
+                set(&mut target, 14, -90.0);
+                set(&mut target, 15, -90.0);
+                (60, None)
+            }
+            StartState::LyingBack => {
+                set(&mut target, 14, -90.0);
+                set(&mut target, 15, -90.0);
+                (75, Some(90.0f32))
+            }
+            StartState::LyingFront => {
+                set(&mut target, 14, -90.0);
+                set(&mut target, 15, -90.0);
+                (75, Some(-90.0f32))
+            }
+        };
+        let foot_index = self.model.body_index("lfoot").expect("lfoot");
+        for r in 0..self.handles.len() {
+            let base = Vector::new(0.0, -(r as f32), 1.0);
+            self.set_root_pose(r, Pose::from_parts(base, heading_rotation(0.0)));
+            self.set_joint_angles_rad(r, &target);
+            let root_rot = match tilt {
+                // Lying: rotate about the robot's right axis; +90 turns forward to up (back down).
+                Some(deg) => heading_rotation(0.0) * Rotation::from_rotation_x(deg.to_radians()),
+                None => {
+                    // Standing: orient the torso so the foot is flat on the ground.
+                    let torso_rot = *self.phys.bodies[self.handles[r].torso].rotation();
+                    let foot_rot = *self.phys.bodies[self.handles[r].bodies[foot_index]].rotation();
+                    let foot_in_torso = torso_rot.inverse() * foot_rot;
+                    heading_rotation(0.0) * foot_in_torso.inverse()
+                }
+            };
+            self.set_root_pose(r, Pose::from_parts(base, root_rot));
+            let dz = self.lowest_z(r) - 0.002;
+            self.set_root_pose(
+                r,
+                Pose::from_parts(base - Vector::new(0.0, 0.0, dz), root_rot),
+            );
+        }
+        // Settle: drive each joint toward its target (P control on velocity) so the pose is
+        // held exactly, then hold.
+        let mut cmd = vec![0.0f64; n];
+        let saved_delay = self.cfg.action_delay;
+        self.cfg.action_delay = false;
+        for _ in 0..settle_cycles {
+            for r in 0..self.handles.len() {
+                let q = self.joint_angles_rad(r);
+                for id in 0..n {
+                    cmd[id] = 10.0 * (target[id] - q[id]);
+                }
+                // Errors while settling would be a model bug.
+                self.apply_commands(r, &cmd).expect("settling commands");
+            }
+            self.advance().expect("settling a start state diverged");
+        }
+        self.cfg.action_delay = saved_delay;
+        for r in 0..self.handles.len() {
+            // Centre the robot again: at (0, -r), heading 0, at rest.
+            let torso = *self.phys.bodies[self.handles[r].torso].position();
+            let turn =
+                Rotation::from_rotation_z(-(heading_deg(&torso.rotation) as f32).to_radians());
+            let pose = Pose::from_parts(
+                Vector::new(0.0, -(r as f32), torso.translation.z),
+                turn * torso.rotation,
+            );
+            self.set_root_pose(r, pose);
+            let ctl = &mut self.control[r];
+            ctl.motor_vel.iter_mut().for_each(|v| *v = 0.0);
+            ctl.pending.iter_mut().for_each(|v| *v = 0.0);
+            ctl.prev_torso_vel = [0.0; 3];
+            // Hold: motors at 0 rad/s.
+            let h = &self.handles[r];
+            let gain = self.cfg.physics.motor_gain;
+            let mb = self
+                .phys
+                .multibody_joints
+                .get_multibody_mut(h.multibody)
+                .expect("multibody");
+            for l in &h.links {
+                mb.link_mut(*l)
+                    .expect("link")
+                    .joint
+                    .data
+                    .set_motor_velocity(JointAxis::AngX, 0.0, gain);
+            }
+        }
+        if let Some(b) = self.ball {
+            let rb = &mut self.phys.bodies[b];
+            rb.set_translation(Vector::new(0.0, 0.0, BALL_RADIUS_M as f32), true);
+            rb.set_linvel(Vector::ZERO, true);
+            rb.set_angvel(Vector::ZERO, true);
+        }
+        Snapshot {
+            phys: self.phys.clone(),
+            control: self.control.clone(),
+        }
+    }
+}
+
+/// Sum of the normal contact forces on one foot collider and their centre, foot frame.
+fn contact_force(
+    phys: &Physics,
+    collider: ColliderHandle,
+    body: RigidBodyHandle,
+    dt: f32,
+) -> Option<FootForce> {
+    let mut total = Vector::ZERO;
+    let mut moment = Vector::ZERO;
+    let mut sum_imp = 0.0f32;
+    for pair in phys.narrow_phase.contact_pairs_with(collider) {
+        let foot_is_1 = pair.collider1 == collider;
+        for m in pair.solver_manifolds() {
+            // The normal points from collider 1 to collider 2; the impulse pushes them apart.
+            let n_world = if foot_is_1 {
+                -m.data.normal
+            } else {
+                m.data.normal
+            };
+            for pt in &m.points {
+                let imp = pt.data.impulse;
+                if imp <= 0.0 {
+                    continue;
+                }
+                let local = if foot_is_1 { pt.local_p1 } else { pt.local_p2 };
+                total += n_world * imp;
+                moment += local * imp;
+                sum_imp += imp;
+            }
+        }
+    }
+    if sum_imp <= 0.0 {
+        return None;
+    }
+    let rot = *phys.bodies[body].rotation();
+    let f_local = rot.inverse() * (total / dt);
+    Some(FootForce {
+        force_n: to_f64(f_local),
+        centre_m: to_f64(moment / sum_imp),
+    })
+}
+
+/// Inserts one robot (bodies, colliders, multibody) with its torso at `torso_pos` and heading 0.
+fn build_robot(
+    phys: &mut Physics,
+    model: &RobotModel,
+    ps: &PhysicsSettings,
+    torso_pos: [f64; 3],
+) -> Result<RobotHandles, SimError> {
+    let base_rot = heading_rotation(0.0);
+    let base = v3(torso_pos);
+    let mut bodies = Vec::with_capacity(model.bodies().len());
+    let mut colliders: Vec<Option<ColliderHandle>> = Vec::with_capacity(model.bodies().len());
+    for b in model.bodies() {
+        let pos = base + base_rot * v3(b.pos_m);
+        let mprops = MassProperties::new(Vector::ZERO, b.mass_kg as f32, v3(b.inertia_kg_m2));
+        let h = phys.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .pose(Pose::from_parts(pos, base_rot))
+                .additional_mass_properties(mprops)
+                .can_sleep(false),
+        );
+        let col = b.collider.then(|| {
+            let shape = match b.geometry {
+                Geometry::Box { size_m } => ColliderBuilder::cuboid(
+                    size_m[0] as f32 / 2.0,
+                    size_m[1] as f32 / 2.0,
+                    size_m[2] as f32 / 2.0,
+                ),
+                Geometry::Sphere { radius_m } => ColliderBuilder::ball(radius_m as f32),
+                Geometry::Capsule { radius_m, length_m } => {
+                    ColliderBuilder::capsule_z(length_m as f32 / 2.0, radius_m as f32)
+                }
+            };
+            let c = shape
+                .density(0.0)
+                .friction(ps.friction)
+                .friction_combine_rule(CoefficientCombineRule::Max);
+            phys.colliders.insert_with_parent(c, h, &mut phys.bodies)
+        });
+        bodies.push(h);
+        colliders.push(col);
+    }
+    // Insert joints parents first (depth order), so each parent is already in the multibody.
+    let depth = |mut i: usize| {
+        let mut d = 0;
+        while let Some(p) = model.bodies()[i].parent {
+            i = p;
+            d += 1;
+        }
+        d
+    };
+    let mut order: Vec<usize> = (0..model.joints().len()).collect();
+    order.sort_by_key(|&j| (depth(model.joints()[j].child_body), j));
+    let mut joint_handles = vec![None; model.joints().len()];
+    for j in order {
+        let s = &model.joints()[j];
+        let pa = model.bodies()[s.parent_body].pos_m;
+        let ca = model.bodies()[s.child_body].pos_m;
+        let a = s.anchor_m;
+        let joint = RevoluteJointBuilder::new(v3(s.axis).normalize())
+            .local_anchor1(v3([a[0] - pa[0], a[1] - pa[1], a[2] - pa[2]]))
+            .local_anchor2(v3([a[0] - ca[0], a[1] - ca[1], a[2] - ca[2]]))
+            .limits([s.min_deg.to_radians() as f32, s.max_deg.to_radians() as f32])
+            .motor_model(MotorModel::AccelerationBased)
+            .motor_velocity(0.0, ps.motor_gain)
+            .motor_max_force(s.max_torque_nm as f32)
+            .contacts_enabled(false);
+        let h = phys
+            .multibody_joints
+            .insert(bodies[s.parent_body], bodies[s.child_body], joint, true)
+            .ok_or_else(|| ModelError::Invalid {
+                source_name: format!("nao type {}", model.robot_type()),
+                message: format!("joint `{}` would close a loop", s.name),
+            })?;
+        joint_handles[j] = Some(h);
+    }
+    let torso_index = model.body_index("torso").expect("torso");
+    let torso = bodies[torso_index];
+    let link_id = *phys
+        .multibody_joints
+        .rigid_body_link(torso)
+        .expect("torso in multibody");
+    let multibody = link_id.multibody;
+    let mut links = Vec::with_capacity(joint_handles.len());
+    for h in &joint_handles {
+        let (_, l) = phys
+            .multibody_joints
+            .get(h.expect("inserted"))
+            .expect("joint");
+        links.push(l);
+    }
+    let mb = phys
+        .multibody_joints
+        .get_multibody_mut(multibody)
+        .expect("multibody");
+    // Robot parts never collide with each other (SimSpark's disableInnerCollision).
+    mb.set_self_contacts_enabled(false);
+    // Explicit damping (rapier's default is 0.1 on every angular DoF).
+    let root_dofs = mb.root().joint().ndofs();
+    let damping = mb.damping_mut();
+    for (i, d) in damping.iter_mut().enumerate() {
+        *d = if i < root_dofs {
+            ps.root_damping
+        } else {
+            ps.joint_damping
+        };
+    }
+    for (i, a) in mb.armature_mut().iter_mut().enumerate() {
+        *a = if i < root_dofs {
+            0.0
+        } else {
+            ps.joint_armature
+        };
+    }
+    mb.forward_kinematics(&phys.bodies, true);
+    mb.update_rigid_bodies(&mut phys.bodies, true);
+    let coll = |name: &str| model.body_index(name).and_then(|i| colliders[i]);
+    let body = |name: &str| model.body_index(name).map(|i| bodies[i]);
+    let feet = [
+        coll("lfoot").expect("lfoot collider"),
+        coll("rfoot").expect("rfoot collider"),
+    ];
+    let foot_bodies = [body("lfoot").expect("lfoot"), body("rfoot").expect("rfoot")];
+    let toes = coll("ltoe").zip(coll("rtoe")).map(|(a, b)| [a, b]);
+    let toe_bodies = body("ltoe").zip(body("rtoe")).map(|(a, b)| [a, b]);
+    Ok(RobotHandles {
+        bodies,
+        torso,
+        multibody,
+        links,
+        feet,
+        toes,
+        foot_bodies,
+        toe_bodies,
+    })
+}
