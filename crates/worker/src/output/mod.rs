@@ -15,7 +15,9 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-pub use self::mcap::{LinkPose, LinkShape, McapLog, McapSummary, ShapeKind, TrialRecord};
+pub use self::mcap::{
+    LinkPose, LinkShape, McapLog, McapSummary, MotionInfo, ResumeInfo, ShapeKind, TrialRecord,
+};
 pub use self::plots::write_progress_plots;
 pub use self::progress::{Progress, ProgressMode, RunSummary};
 pub use self::results::RunResults;
