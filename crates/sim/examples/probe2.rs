@@ -23,7 +23,7 @@ fn main() {
     let mut w = World::new(&cfg).unwrap();
     w.reset(StartState::StandingZero, 1);
     if std::env::var("FIX").is_ok() {
-        w.debug_fix_torso();
+        w.float_weightless(1.0);
     }
     let n = w.num_joints();
     let zero = vec![0.0; n];

@@ -104,6 +104,29 @@ pub struct RobotModel {
     joints: Vec<JointSpec>,
 }
 
+/// Well-formedness check first, because urdf-rs's errors carry no position: a malformed file
+/// is reported with its line and column.
+fn check_xml(text: &str, source_name: &str) -> Result<(), ModelError> {
+    let mut reader = quick_xml::Reader::from_str(text);
+    reader.config_mut().check_end_names = true;
+    loop {
+        match reader.read_event() {
+            Ok(quick_xml::events::Event::Eof) => return Ok(()),
+            Ok(_) => {}
+            Err(e) => {
+                let pos = (reader.error_position() as usize).min(text.len());
+                let before = &text[..pos];
+                let line = before.matches('\n').count() + 1;
+                let column = pos - before.rfind('\n').map(|i| i + 1).unwrap_or(0) + 1;
+                return Err(ModelError::Parse {
+                    source_name: format!("{source_name}:{line}:{column}"),
+                    message: format!("expected well-formed XML: {e}"),
+                });
+            }
+        }
+    }
+}
+
 impl RobotModel {
     /// The embedded SimSpark Nao of `robot_type` (0-4).
     pub fn nao(robot_type: u8) -> Result<RobotModel, ModelError> {
@@ -119,6 +142,7 @@ impl RobotModel {
     /// aligned with the torso frame (rpy 0) and all joints revolute. `source_name` names the
     /// file in error messages.
     pub fn from_urdf_str(text: &str, source_name: &str) -> Result<RobotModel, ModelError> {
+        check_xml(text, source_name)?;
         let robot = urdf_rs::read_from_string(text).map_err(|e| ModelError::Parse {
             source_name: source_name.to_string(),
             message: e.to_string(),

@@ -17,6 +17,8 @@ pub const GRAVITY_M_S2: f64 = 9.81;
 pub const BEAM_HEIGHT_M: f64 = 0.4;
 pub const BALL_RADIUS_M: f64 = 0.042;
 pub const BALL_MASS_KG: f64 = 0.026;
+/// A joint this close to a stop (rad) is "at" it for SimSpark's stop rule.
+pub const STOP_EPS_RAD: f64 = 1e-5;
 
 #[derive(Debug, thiserror::Error)]
 pub enum SimError {
@@ -255,6 +257,7 @@ pub struct World {
     time_s: f64,
     /// Set after an error; cleared by `reset`.
     diverged: bool,
+    gravity_on: bool,
     /// Scratch buffers (no allocation in `step`).
     applied: Vec<f64>,
     hold: Vec<f64>,
@@ -385,6 +388,7 @@ impl World {
             rng: ChaCha8Rng::seed_from_u64(0),
             time_s: 0.0,
             diverged: false,
+            gravity_on: true,
             applied: vec![0.0; n],
             hold: vec![0.0; n],
         };
@@ -421,6 +425,7 @@ impl World {
         self.rng = ChaCha8Rng::seed_from_u64(seed);
         self.time_s = 0.0;
         self.diverged = false;
+        self.gravity_on = true;
         if let Some(noise) = self.cfg.noise
             && noise.initial_joint_deg > 0.0
         {
@@ -509,7 +514,9 @@ impl World {
             let q = link.joint.coords()[3] as f64;
             let lo = spec.min_deg.to_radians();
             let hi = spec.max_deg.to_radians();
-            if q > lo && q < hi {
+            // "Strictly inside (min, max)"; rapier's motor stops a joint exactly at its limit,
+            // so a joint within STOP_EPS_RAD of it counts as at the stop.
+            if q > lo + STOP_EPS_RAD && q < hi - STOP_EPS_RAD {
                 let c = self.applied[id];
                 // NaN commands are treated as 0 rather than poisoning the solver.
                 let c = if c.is_finite() { c } else { 0.0 };
@@ -524,7 +531,12 @@ impl World {
 
     /// Steps the physics once, checks it, updates time and perceptions.
     fn advance(&mut self) -> Result<(), SimError> {
-        let gravity = Vector::new(0.0, 0.0, -GRAVITY_M_S2 as f32);
+        let g = if self.gravity_on {
+            GRAVITY_M_S2 as f32
+        } else {
+            0.0
+        };
+        let gravity = Vector::new(0.0, 0.0, -g);
         let Physics {
             islands,
             broad_phase,
@@ -618,14 +630,15 @@ impl World {
             };
         }
         p.gyro_deg_s = to_f64(inv * torso.angvel()).map(|w| w.to_degrees());
+        let g = if self.gravity_on { GRAVITY_M_S2 } else { 0.0 };
         let acc_world = if at_reset {
-            [0.0, 0.0, GRAVITY_M_S2]
+            [0.0, 0.0, g]
         } else {
             let pv = ctl.prev_torso_vel;
             [
                 (vel[0] - pv[0]) / CYCLE_S,
                 (vel[1] - pv[1]) / CYCLE_S,
-                (vel[2] - pv[2]) / CYCLE_S + GRAVITY_M_S2,
+                (vel[2] - pv[2]) / CYCLE_S + g,
             ]
         };
         ctl.prev_torso_vel = vel;
@@ -803,8 +816,8 @@ impl World {
         let h = &self.handles[0];
         let torso = *self.phys.bodies[h.torso].position();
         let right_world = torso.rotation * Vector::X;
-        // Positive rotation about the robot's right axis tips the head forward? Rotating about
-        // +x (right) turns +y (forward) toward +z, i.e. the head goes backward; so use -pitch.
+        // A positive turn about the right axis lifts forward (+y) toward up, i.e. tips the
+        // robot backward; forward is the negative turn.
         let rot =
             Rotation::from_axis_angle(right_world.normalize(), -(pitch_deg as f32).to_radians());
         // Pivot: the front-bottom of the feet, at the ground.
@@ -815,13 +828,24 @@ impl World {
         self.update_perception(0, true);
     }
 
-    #[doc(hidden)]
-    pub fn debug_fix_torso(&mut self) {
+    /// Lifts robot 0 rigidly so its torso is at height `z_m` and switches gravity off: the
+    /// robot floats, so joint motions can be checked in the torso frame without contacts.
+    /// (Making the multibody root a fixed body instead doubled the joint speeds in rapier
+    /// 0.36.1.) `reset` switches gravity back on.
+    pub fn float_weightless(&mut self, z_m: f64) {
         let h = self.handles[0].torso;
         let mut p = *self.phys.bodies[h].position();
-        p.translation.z = 1.0;
+        p.translation.z = z_m as f32;
         self.set_root_pose(0, p);
-        self.phys.bodies[h].set_body_type(RigidBodyType::Fixed, true);
+        self.gravity_on = false;
+        self.update_perception(0, true);
+    }
+
+    /// Test hook: poisons robot 0's torso velocity with NaN, as a diverging solver would.
+    #[doc(hidden)]
+    pub fn inject_nan_for_tests(&mut self) {
+        let h = self.handles[0].torso;
+        self.phys.bodies[h].set_linvel(Vector::new(f32::NAN, 0.0, 0.0), true);
     }
 
     // ----- internals -----
