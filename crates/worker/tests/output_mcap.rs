@@ -627,3 +627,33 @@ fn resume_of_a_non_mcap_file_names_it() {
     let e = McapLog::resume(&path, Some(0)).err().unwrap().to_string();
     assert!(e.contains("not_mcap.mcap"), "{e}");
 }
+
+/// `skillopt run --mcap`: one motion on exactly its simulated time, nothing else.
+#[test]
+fn single_motion_file_is_on_simulated_time() {
+    let path = tmp_path("single.mcap");
+    let links = nao();
+    let shapes: Vec<LinkShape> = links.iter().map(|l| l.0.clone()).collect();
+    let frames: Vec<(f64, Vec<LinkPose>)> = (0..50)
+        .map(|c| {
+            let t = 0.02 * f64::from(c);
+            (t, poses_at(&links, t))
+        })
+        .collect();
+    let summary = McapLog::write_motion_file(
+        &path,
+        "trial",
+        &shapes,
+        frames.iter().map(|(t, p)| (*t, p.as_slice())),
+    )
+    .unwrap();
+    assert_eq!(summary.motions[0].frames, 50);
+    let read = read_back(&path);
+    let tf = on(&read, TF_TOPIC);
+    assert_eq!(tf.len(), 50);
+    assert_eq!(
+        tf[49].1, 980_000_000,
+        "cycle 49 at 0.98 s of simulated time"
+    );
+    assert!(on(&read, TRIALS_TOPIC).is_empty());
+}

@@ -697,6 +697,22 @@ impl McapLog {
         Ok(())
     }
 
+    /// Writes a file holding one motion and nothing else (`skillopt run ... --mcap FILE`):
+    /// `frames` are (simulated time in s, poses) per cycle.
+    pub fn write_motion_file<'p>(
+        path: impl AsRef<Path>,
+        label: &str,
+        shapes: &[LinkShape],
+        frames: impl IntoIterator<Item = (f64, &'p [LinkPose])>,
+    ) -> Result<McapSummary> {
+        let mut log = McapLog::create(path)?;
+        log.begin_motion(label, shapes)?;
+        for (time_s, poses) in frames {
+            log.log_motion_frame(time_s, poses)?;
+        }
+        log.finish()
+    }
+
     /// Closes the current chunk and hands it to the OS, so everything logged so far
     /// survives a crash (call it after each checkpoint). A run killed later leaves a
     /// file without a summary whose complete chunks [`McapLog::resume`] recovers.
