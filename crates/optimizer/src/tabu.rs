@@ -9,14 +9,15 @@
 //!    worse solution) becomes tabu.
 //!
 //! Continuous variables need two choices the thesis leaves open, documented here:
-//! * a candidate "is" a visited solution when every variable is within `resolution` times its
-//!   change width of it (default 1 %);
+//! * a candidate "is" a visited solution when both fall into the same cell of a grid whose
+//!   spacing is `resolution` times each variable's change width (default 1 %), so the check is
+//!   a set lookup, not a scan of the list;
 //! * a direction is (variable, sign); the direction list keeps the last `direction_tenure`
 //!   entries (default: the number of variables, so at most half of all directions are tabu).
 //!
 //! When 100 draws in a row are tabu the last one is used anyway, so an iteration always ends.
 
-use std::collections::VecDeque;
+use std::collections::{BTreeMap, VecDeque};
 
 use serde::{Deserialize, Serialize};
 
@@ -59,9 +60,13 @@ const MAX_DRAWS: usize = 100;
 pub struct TabuSearch {
     pub params: TabuParams,
     pub(crate) l: Local,
-    pub visited: VecDeque<Vec<f64>>,
+    /// The grid cells of the last `listsize` visited solutions, oldest first.
+    pub visited: VecDeque<Vec<i64>>,
     /// (variable, sign of the change) pairs that may not be taken.
     pub tabu_directions: VecDeque<(usize, i8)>,
+    /// How often each cell is in `visited` (rebuilt from it after a restore).
+    #[serde(skip)]
+    counts: BTreeMap<Vec<i64>, u32>,
 }
 
 fn sign(change: f64) -> i8 {
@@ -75,28 +80,49 @@ impl TabuSearch {
             l: Local::new(space, x0, run),
             visited: VecDeque::new(),
             tabu_directions: VecDeque::new(),
+            counts: BTreeMap::new(),
         }
     }
 
-    fn same(&self, a: &[f64], b: &[f64]) -> bool {
-        a.iter().zip(b).enumerate().all(|(i, (x, y))| {
-            (x - y).abs() <= self.params.resolution * self.l.space.change_width(i)
-        })
+    /// The grid cell of `x` (see the module docs).
+    pub fn cell(&self, x: &[f64]) -> Vec<i64> {
+        x.iter()
+            .enumerate()
+            .map(|(i, v)| {
+                (v / (self.params.resolution * self.l.space.change_width(i))).floor() as i64
+            })
+            .collect()
+    }
+
+    fn ensure_counts(&mut self) {
+        if self.counts.is_empty() && !self.visited.is_empty() {
+            for c in &self.visited {
+                *self.counts.entry(c.clone()).or_default() += 1;
+            }
+        }
     }
 
     pub fn is_tabu(&self, m: &Move) -> bool {
         self.tabu_directions.contains(&(m.var, sign(m.change)))
-            || self.visited.iter().any(|v| self.same(v, &m.x))
+            || self.counts.contains_key(&self.cell(&m.x))
     }
 
-    fn remember(&mut self, x: Vec<f64>) {
+    fn remember(&mut self, x: &[f64]) {
         if self.params.listsize == 0 {
             return;
         }
         if self.visited.len() >= self.params.listsize {
-            self.visited.pop_front();
+            let old = self.visited.pop_front().expect("non-empty");
+            if let Some(n) = self.counts.get_mut(&old) {
+                *n -= 1;
+                if *n == 0 {
+                    self.counts.remove(&old);
+                }
+            }
         }
-        self.visited.push_back(x);
+        let c = self.cell(x);
+        *self.counts.entry(c.clone()).or_default() += 1;
+        self.visited.push_back(c);
     }
 }
 
@@ -109,13 +135,14 @@ impl Algorithm for TabuSearch {
         if let Some(b) = self.l.ask_start() {
             return b;
         }
+        self.ensure_counts();
         let count = self.l.batch_size(n);
         let mut pending: Vec<Move> = Vec::with_capacity(count);
         for _ in 0..count {
             let mut m = random_neighbour(&self.l.space, &self.l.current, 1.0, &mut self.l.rng);
             let mut draws = 1;
             while draws < MAX_DRAWS
-                && (self.is_tabu(&m) || pending.iter().any(|p| self.same(&p.x, &m.x)))
+                && (self.is_tabu(&m) || pending.iter().any(|p| self.cell(&p.x) == self.cell(&m.x)))
             {
                 m = random_neighbour(&self.l.space, &self.l.current, 1.0, &mut self.l.rng);
                 draws += 1;
@@ -127,16 +154,17 @@ impl Algorithm for TabuSearch {
     }
 
     fn tell(&mut self, scores: &[f64]) {
+        self.ensure_counts();
         if self.l.tell_start("tabu", scores) {
             let x = self.l.current.clone();
-            self.remember(x);
+            self.remember(&x);
             return;
         }
         check_tell("tabu", self.l.pending.len(), scores.len());
         let scores: Vec<f64> = scores.iter().map(|s| sanitize(*s)).collect();
         let pending = std::mem::take(&mut self.l.pending);
         for m in &pending {
-            self.remember(m.x.clone());
+            self.remember(&m.x);
         }
         let b = argmin(&scores);
         if scores[b] < self.l.current_score.expect("start scored") {

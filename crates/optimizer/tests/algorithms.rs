@@ -319,12 +319,10 @@ fn tabu_avoids_visited_solutions_and_tabu_directions() {
     t.tell(&[TestFunction::Sphere.eval(&b[0])]);
     for _ in 0..30 {
         let b = t.ask(0);
-        // each new candidate must be far from all visited points (resolution 1 % of width 2)
+        // no new candidate may lie in the cell of a visited solution (resolution 1 % of width 2)
         for x in &b {
             assert!(
-                t.visited
-                    .iter()
-                    .all(|v| v.iter().zip(x).any(|(a, c)| (a - c).abs() > 0.02)),
+                !t.visited.contains(&t.cell(x)),
                 "{x:?} is a visited solution"
             );
         }
