@@ -8,6 +8,7 @@ pub mod bench;
 pub mod cmaes;
 pub mod config;
 pub mod convert;
+pub mod decision;
 pub mod ga;
 pub mod hc;
 pub mod neighbour;
@@ -20,6 +21,7 @@ pub mod tabu;
 pub mod testfn;
 
 pub use algorithm::{Algorithm, AlgorithmSpec, AlgorithmState, RunParams, minimize};
+pub use decision::DecisionSpace;
 pub use objective::Objective;
 pub use space::{SearchSpace, SpaceError};
 pub use testfn::TestFunction;

@@ -1,0 +1,356 @@
+//! The decision space of the thesis's four behaviours as configs/*.toml select them: its size
+//! against the thesis's counts, equalities/symmetries in every candidate, bounds never left,
+//! apply(to_vector(b)) == b.
+
+use std::path::{Path, PathBuf};
+
+use rand::{RngExt, SeedableRng};
+use skillopt_optimizer::config::Config;
+use skillopt_optimizer::decision::{Target, VarKind};
+use skillopt_optimizer::{AlgorithmSpec, DecisionSpace, RunParams};
+use skillopt_skills::{Behavior, BehaviorKind, JointLimits};
+
+fn repo(p: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(p)
+}
+
+/// The Nao's ranges by skill id (nao-model.md, SimSpark sign convention).
+fn nao_limits() -> Vec<JointLimits> {
+    let r: [(f64, f64); 24] = [
+        (-120.0, 120.0),
+        (-45.0, 45.0),
+        (-90.0, 1.0),
+        (-90.0, 1.0),
+        (-25.0, 45.0),
+        (-45.0, 25.0),
+        (-25.0, 100.0),
+        (-25.0, 100.0),
+        (-130.0, 1.0),
+        (-130.0, 1.0),
+        (-45.0, 75.0),
+        (-45.0, 75.0),
+        (-45.0, 25.0),
+        (-25.0, 45.0),
+        (-120.0, 120.0),
+        (-120.0, 120.0),
+        (-1.0, 95.0),
+        (-95.0, 1.0),
+        (-120.0, 120.0),
+        (-120.0, 120.0),
+        (-90.0, 1.0),
+        (-1.0, 90.0),
+        (-1.0, 70.0),
+        (-1.0, 70.0),
+    ];
+    r.iter()
+        .map(|(a, b)| JointLimits {
+            min_deg: *a,
+            max_deg: *b,
+            max_speed_rad_s: 7.0,
+        })
+        .collect()
+}
+
+fn load(config: &str) -> (Config, Behavior, DecisionSpace) {
+    let path = repo(&format!("configs/{config}.toml"));
+    let c = Config::load(&path).unwrap();
+    let b = Behavior::load(c.behavior_path(&path)).unwrap();
+    let d = DecisionSpace::new(&b, &c, &nao_limits()).unwrap_or_else(|e| panic!("{e}"));
+    (c, b, d)
+}
+
+/// Every slot's sym pairs (as joint ids) with their relation in the original file.
+fn slot_pairs(c: &Config, b: &Behavior) -> Vec<(usize, usize, usize, f64)> {
+    let BehaviorKind::Slot(s) = &b.kind else {
+        panic!()
+    };
+    let mut out = vec![];
+    for (slot, us) in &c.selection.per_unit {
+        for p in us.sym.as_ref().map_or(&[][..], |s| &s.value[..]).chunks(2) {
+            let (ja, jb) = ((p[0] - 1) as usize, (p[1] - 1) as usize);
+            let moves = &s.slots[*slot].moves;
+            let (Some(a), Some(bb)) = (
+                moves.iter().find(|m| m.joint == ja),
+                moves.iter().find(|m| m.joint == jb),
+            ) else {
+                continue;
+            };
+            let rel = if a.angle_deg.value == bb.angle_deg.value {
+                1.0
+            } else {
+                -1.0
+            };
+            out.push((*slot, ja, jb, rel));
+        }
+    }
+    out
+}
+
+fn angle(b: &Behavior, slot: usize, joint: usize) -> f64 {
+    let BehaviorKind::Slot(s) = &b.kind else {
+        panic!()
+    };
+    s.slots[slot]
+        .moves
+        .iter()
+        .find(|m| m.joint == joint)
+        .unwrap()
+        .angle_deg
+        .value
+}
+
+fn random_candidates(d: &DecisionSpace, n: usize, seed: u64) -> Vec<Vec<f64>> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    (0..n)
+        .map(|_| {
+            d.variables
+                .iter()
+                .map(|v| v.lower + (v.upper - v.lower) * rng.random::<f64>())
+                .collect()
+        })
+        .collect()
+}
+
+/// Every number of a slot behaviour within its bounds: angles within the joint's limits
+/// (or as far out as the original was), deltas >= 0.
+fn check_slot_bounds(orig: &Behavior, b: &Behavior, limits: &[JointLimits]) {
+    let (BehaviorKind::Slot(o), BehaviorKind::Slot(s)) = (&orig.kind, &b.kind) else {
+        panic!()
+    };
+    for (so, sl) in o.slots.iter().zip(&s.slots) {
+        assert!(
+            sl.delta_s.value >= 0.0_f64.min(so.delta_s.value),
+            "delta {}",
+            sl.delta_s.value
+        );
+        for (mo, m) in so.moves.iter().zip(&sl.moves) {
+            let l = limits[m.joint];
+            let (lo, hi) = (
+                l.min_deg.min(mo.angle_deg.value),
+                l.max_deg.max(mo.angle_deg.value),
+            );
+            assert!(
+                m.angle_deg.value >= lo && m.angle_deg.value <= hi,
+                "joint {} at {} outside [{lo}, {hi}]",
+                m.joint,
+                m.angle_deg.value
+            );
+        }
+    }
+}
+
+#[test]
+fn getupback_space_matches_the_thesis_and_keeps_its_equalities() {
+    let (c, b, d) = load("getupback");
+    eprintln!("GetUpBack: {} variables; notes: {:?}", d.len(), d.notes);
+    // Thesis 6.2.3 counts 47 decision variables (slots 1-9 with left = right, slot 10's delta);
+    // A.1's selection on the reconstructed file gives 48 (slot 5's ankle rolls, -26.47 and 25,
+    // are in no pair and count twice).
+    assert_eq!(
+        d.len(),
+        48,
+        "{:#?}",
+        d.variables.iter().map(|v| &v.name).collect::<Vec<_>>()
+    );
+    assert_eq!(d.apply(&b, &d.to_vector(&b)), b, "apply(to_vector(b)) == b");
+    let pairs = slot_pairs(&c, &b);
+    assert!(
+        pairs.len() > 30 && pairs.iter().any(|p| p.3 < 0.0),
+        "equal and mirrored pairs: {pairs:?}"
+    );
+    let limits = nao_limits();
+    for x in random_candidates(&d, 200, 1) {
+        let y = d.apply(&b, &x);
+        for (slot, ja, jb, rel) in &pairs {
+            assert_eq!(
+                angle(&y, *slot, *jb),
+                rel * angle(&y, *slot, *ja),
+                "slot {slot} joints {ja}/{jb}"
+            );
+        }
+        check_slot_bounds(&b, &y, &limits);
+        assert_eq!(d.to_vector(&y), x, "to_vector(apply(x)) == x");
+    }
+    // Only slot 10's delta there, not its angles; slot 0 untouched.
+    assert!(
+        d.variables
+            .iter()
+            .any(|v| v.target == Target::SlotDelta { slot: 10 })
+    );
+    assert!(!d.variables.iter().any(|v| matches!(
+        v.target,
+        Target::SlotAngle { slot: 10, .. }
+            | Target::SlotAngle { slot: 0, .. }
+            | Target::SlotDelta { slot: 0 }
+    )));
+}
+
+#[test]
+fn getupfront_space_matches_the_thesis() {
+    let (_, b, d) = load("getupfront");
+    eprintln!("GetUpFront: {} variables; notes: {:?}", d.len(), d.notes);
+    assert_eq!(d.apply(&b, &d.to_vector(&b)), b);
+    // Thesis 6.3.3 counts 39 variables; A.2's lists (renumbered, see configs/getupfront.toml)
+    // give 36 on the reconstructed file: 8 deltas and 28 left/right pairs, nothing skipped.
+    assert!(d.notes.is_empty(), "{:?}", d.notes);
+    assert_eq!(d.len(), 36);
+}
+
+#[test]
+fn an_algorithm_run_never_leaves_the_bounds_nor_breaks_an_equality() {
+    let (c, b, d) = load("getupback");
+    let pairs = slot_pairs(&c, &b);
+    let space = d.search_space();
+    let limits = nao_limits();
+    for name in ["hcr", "cmaes", "ga"] {
+        let spec = AlgorithmSpec::default_for(name).unwrap();
+        let mut alg = spec.build(
+            space.clone(),
+            d.to_vector(&b),
+            RunParams {
+                seed: 3,
+                num_thread: 6,
+                n_max: None,
+                sigma0: Some(20.0),
+            },
+        );
+        for _ in 0..30 {
+            let batch = alg.ask(0);
+            let mut scores = vec![];
+            for x in &batch {
+                assert!(space.contains(x));
+                let y = d.apply(&b, x);
+                check_slot_bounds(&b, &y, &limits);
+                for (slot, ja, jb, rel) in &pairs {
+                    assert_eq!(angle(&y, *slot, *jb), rel * angle(&y, *slot, *ja));
+                }
+                // push towards the walls: maximize every angle
+                scores.push(-x.iter().sum::<f64>());
+            }
+            alg.tell(&scores);
+        }
+    }
+}
+
+#[test]
+fn sideleft_keeps_amplitudes_opposite_and_one_common_period() {
+    let (_, b, d) = load("sideleft");
+    eprintln!(
+        "SideLeft: {} variables: {:?}",
+        d.len(),
+        d.variables.iter().map(|v| &v.name).collect::<Vec<_>>()
+    );
+    // The period, 5 amplitude pairs, 10 phases (the thesis counts 11: see docs/optimizers.md).
+    assert_eq!(d.len(), 16);
+    assert_eq!(
+        d.variables
+            .iter()
+            .filter(|v| v.kind == VarKind::Amplitude)
+            .count(),
+        5
+    );
+    assert_eq!(d.apply(&b, &d.to_vector(&b)), b);
+    for x in random_candidates(&d, 200, 2) {
+        let y = d.apply(&b, &x);
+        let BehaviorKind::Cpg(cpg) = &y.kind else {
+            panic!()
+        };
+        let amp = |j: usize| {
+            cpg.patterns
+                .iter()
+                .find(|p| p.joint == j)
+                .unwrap()
+                .amplitude_deg
+                .value
+        };
+        for j in [4, 6, 8, 10, 12] {
+            assert_eq!(amp(j + 1), -amp(j), "joints {j}/{}", j + 1);
+        }
+        assert!(cpg.period_s.value >= 0.04);
+        assert!(
+            cpg.patterns
+                .iter()
+                .all(|p| p.period_s.value == cpg.period_s.value),
+            "one common period"
+        );
+        // untouched: hip yaw-pitch and arms
+        let BehaviorKind::Cpg(orig) = &b.kind else {
+            panic!()
+        };
+        for j in [2, 3, 14, 15] {
+            let (p, o) = (
+                cpg.patterns.iter().find(|p| p.joint == j).unwrap(),
+                orig.patterns.iter().find(|p| p.joint == j).unwrap(),
+            );
+            assert_eq!(
+                (p.amplitude_deg.value, p.phase_rad.value, p.offset_deg.value),
+                (o.amplitude_deg.value, o.phase_rad.value, o.offset_deg.value)
+            );
+        }
+    }
+}
+
+#[test]
+fn rotate40_has_the_thesis_21_variables() {
+    let (_, b, d) = load("rotate40");
+    assert_eq!(d.len(), 21, "thesis 6.5.3: 21 decision variables");
+    assert_eq!(d.apply(&b, &d.to_vector(&b)), b);
+}
+
+#[test]
+fn a_leading_minus_makes_cpg_amplitudes_equal() {
+    let path = repo("configs/sideleft.toml");
+    let text = std::fs::read_to_string(&path).unwrap().replace(
+        "sym = [5, 6, 7, 8, 9, 10, 11, 12, 13, 14]",
+        "sym = [3, -4]\njoints = [3, 4]",
+    );
+    let text = text.replacen("joints = [0, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14]\n", "", 1);
+    let c = Config::parse(&text, "x.toml").unwrap();
+    let b = Behavior::load(c.behavior_path(&path)).unwrap();
+    let d = DecisionSpace::new(&b, &c, &nao_limits()).unwrap();
+    // ids 2/3 (hip yaw-pitch) have equal amplitudes (-15, -15) in SideLeft
+    let amps: Vec<_> = d
+        .variables
+        .iter()
+        .filter(|v| v.kind == VarKind::Amplitude)
+        .collect();
+    assert_eq!(amps.len(), 1);
+    assert_eq!(amps[0].followers.len(), 1);
+    assert_eq!(amps[0].followers[0].1, 1.0);
+}
+
+#[test]
+fn out_of_range_and_broken_equalities_are_errors_with_the_line() {
+    let path = repo("configs/getupback.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let bad = text.replace(
+        "slots = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]",
+        "slots = [1, 2, 3, 4, 5, 6, 7, 8, 9, 11]",
+    );
+    let c = Config::parse(&bad, "bad.toml").unwrap();
+    let b = Behavior::load(c.behavior_path(&path)).unwrap();
+    let e = DecisionSpace::new(&b, &c, &nao_limits())
+        .unwrap_err()
+        .to_string();
+    let line = bad.lines().position(|l| l.starts_with("slots =")).unwrap() + 1;
+    assert!(
+        e.starts_with(&format!("bad.toml:{line}:"))
+            && e.contains("slot 11 out of range")
+            && e.contains("11 slots"),
+        "{e}"
+    );
+    // slot 1 moves ids 6/7 to 100/100 and ids 8/9 to 0/0: pairing 6 with 8 is neither equal nor opposite
+    let bad = text.replace(
+        "[slot.1]\njoints = []\nsym = [7, 8, 9, 10, 11, 12, 15, 16]",
+        "[slot.1]\njoints = []\nsym = [7, 9]",
+    );
+    let c = Config::parse(&bad, "bad.toml").unwrap();
+    let e = DecisionSpace::new(&b, &c, &nao_limits())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("neither equal nor opposite"), "{e}");
+    let e = DecisionSpace::new(&b, &Config::parse(&text, "x").unwrap(), &nao_limits()[..10])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("no joint limits for joint id"), "{e}");
+}
