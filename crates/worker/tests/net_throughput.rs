@@ -7,15 +7,17 @@ use skillopt_worker::net::throughput::{ThroughputReport, measure};
 
 fn print(r: &ThroughputReport) {
     println!(
-        "workers {} x {} thread(s): {} trials in {:.3} s = {:.1} trials/s; executor busy {:.3} s, process CPU {:?} s, overhead {:?}",
+        "workers {} x {} thread(s): {} trials in {:.3} s = {:.1} trials/s; executor wall {:.3} s, \
+         executor CPU {:.3} s, process CPU {:.2} s, non-executor CPU / executor CPU {:.4}",
         r.workers,
         r.threads_per_worker,
         r.trials,
         r.wall_s,
         r.trials_per_s,
         r.executor_busy_s,
-        r.process_cpu_s,
-        r.overhead_fraction()
+        r.executor_cpu_s,
+        r.process_cpu_s.unwrap_or(f64::NAN),
+        r.overhead_fraction().unwrap_or(f64::NAN)
     );
 }
 
@@ -41,8 +43,11 @@ async fn net_throughput() {
 /// A quick, always-run sanity check of the helper itself.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn measure_runs_every_trial() {
-    let r = measure(2, 1, 20, 1000).await;
+    let r = measure(2, 1, 20, 100_000).await;
     assert_eq!(r.trials, 20);
     assert!(r.trials_per_s > 0.0 && r.wall_s > 0.0);
     assert!(r.executor_busy_s > 0.0);
+    if cfg!(target_os = "linux") {
+        assert!(r.executor_cpu_s > 0.0 && r.process_cpu_s.is_some());
+    }
 }

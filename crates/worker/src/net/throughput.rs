@@ -13,10 +13,12 @@ use super::{
 };
 
 /// A deterministic CPU-bound executor: `iterations` rounds of a 64-bit mixer
-/// seeded by the trial's seed and wire string. Records its busy time.
+/// seeded by the trial's seed and wire string. Records its busy (wall) time and,
+/// on Linux, the CPU time its threads spent in it.
 pub struct SpinExecutor {
     pub iterations: u64,
     busy_ns: AtomicU64,
+    cpu_ns: AtomicU64,
 }
 
 impl SpinExecutor {
@@ -24,11 +26,32 @@ impl SpinExecutor {
         Self {
             iterations,
             busy_ns: AtomicU64::new(0),
+            cpu_ns: AtomicU64::new(0),
         }
     }
 
     pub fn busy_s(&self) -> f64 {
         self.busy_ns.load(Ordering::Relaxed) as f64 * 1e-9
+    }
+
+    pub fn cpu_s(&self) -> f64 {
+        self.cpu_ns.load(Ordering::Relaxed) as f64 * 1e-9
+    }
+}
+
+/// CPU time of the calling thread, ns (`CLOCK_THREAD_CPUTIME_ID`: exact, unlike
+/// the tick-based or lazily updated /proc counters). None where unsupported.
+pub fn thread_cpu_ns() -> Option<u64> {
+    #[cfg(unix)]
+    {
+        let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+        // SAFETY: clock_gettime only writes the timespec we pass.
+        let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+        (rc == 0).then(|| ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64)
+    }
+    #[cfg(not(unix))]
+    {
+        None
     }
 }
 
@@ -43,6 +66,7 @@ pub fn mix64(mut z: u64) -> u64 {
 impl TrialExecutor for SpinExecutor {
     fn run(&self, _job: &JobSpec, trial: &TrialSpec) -> TrialOutcome {
         let t0 = Instant::now();
+        let cpu0 = thread_cpu_ns();
         let mut h = trial.seed;
         for b in trial.skill_wire.bytes() {
             h = mix64(h ^ u64::from(b));
@@ -52,6 +76,10 @@ impl TrialExecutor for SpinExecutor {
         }
         self.busy_ns
             .fetch_add(t0.elapsed().as_nanos() as u64, Ordering::Relaxed);
+        if let (Some(a), Some(b)) = (cpu0, thread_cpu_ns()) {
+            self.cpu_ns
+                .fetch_add(b.saturating_sub(a), Ordering::Relaxed);
+        }
         TrialOutcome {
             trial_id: trial.trial_id,
             data_line: format!("{h}"),
@@ -67,18 +95,24 @@ pub struct ThroughputReport {
     pub trials: usize,
     pub wall_s: f64,
     pub trials_per_s: f64,
-    /// Time spent inside the executor, summed over threads.
+    /// Wall time spent inside the executor, summed over threads.
     pub executor_busy_s: f64,
+    /// CPU time spent inside the executor, summed over threads (0 where unknown).
+    pub executor_cpu_s: f64,
     /// The whole process's CPU time during the batch (Linux /proc; None elsewhere).
     pub process_cpu_s: Option<f64>,
 }
 
 impl ThroughputReport {
-    /// CPU spent outside the executor (coordinator + worker networking) as a
-    /// fraction of the executor's: an upper bound on the coordinator's share.
+    /// CPU spent outside the executor (coordinator + worker networking, both in
+    /// this process) as a fraction of the executor's CPU: an upper bound on the
+    /// coordinator's share. Process CPU has 10 ms resolution, so use long runs.
     pub fn overhead_fraction(&self) -> Option<f64> {
+        if self.executor_cpu_s <= 0.0 {
+            return None;
+        }
         self.process_cpu_s
-            .map(|cpu| (cpu - self.executor_busy_s).max(0.0) / self.executor_busy_s)
+            .map(|cpu| (cpu - self.executor_cpu_s).max(0.0) / self.executor_cpu_s)
     }
 }
 
@@ -143,6 +177,7 @@ pub async fn measure(
         wall_s,
         trials_per_s: trials as f64 / wall_s,
         executor_busy_s: exec.busy_s(),
+        executor_cpu_s: exec.cpu_s(),
         process_cpu_s: cpu0.zip(cpu1).map(|(a, b)| b - a),
     }
 }
