@@ -3,6 +3,7 @@
 //! See `crates/sim/README.md` for the frames, the SimSpark semantics implemented here and the
 //! deviations from SimSpark (with the measurements behind them).
 
+pub mod bench;
 pub mod model;
 pub mod world;
 

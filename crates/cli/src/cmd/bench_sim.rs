@@ -1,6 +1,103 @@
-#[derive(clap::Args)]
-pub struct Args {}
+//! `skillopt bench sim --scenario standing|getup-back|random --seconds S [--json]`
 
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet")
+use skillopt_sim::bench::{self, Scenario};
+use skillopt_sim::{World, WorldConfig};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(subcommand)]
+    pub what: BenchWhat,
+}
+
+#[derive(clap::Subcommand)]
+pub enum BenchWhat {
+    /// Speed of the simulator: one robot, one thread, after a warm-up.
+    Sim(SimArgs),
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum ScenarioArg {
+    Standing,
+    GetupBack,
+    Random,
+}
+
+#[derive(clap::Args)]
+pub struct SimArgs {
+    #[arg(long, value_enum, default_value = "standing")]
+    pub scenario: ScenarioArg,
+    /// Simulated seconds to time (after a 1 s warm-up).
+    #[arg(long, default_value_t = 20.0)]
+    pub seconds: f64,
+    /// Heterogeneous robot type 0-4.
+    #[arg(long, default_value_t = 0)]
+    pub robot_type: u8,
+    /// PGS iterations per sub-step (default: the world's, 32).
+    #[arg(long)]
+    pub pgs_iterations: Option<usize>,
+    /// rapier sub-steps per 20 ms cycle (default: 1).
+    #[arg(long)]
+    pub substeps: Option<usize>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let BenchWhat::Sim(a) = args.what;
+    anyhow::ensure!(
+        a.seconds > 0.0,
+        "--seconds must be positive, got {}",
+        a.seconds
+    );
+    let scenario = match a.scenario {
+        ScenarioArg::Standing => Scenario::Standing,
+        ScenarioArg::GetupBack => Scenario::GetupBack,
+        ScenarioArg::Random => Scenario::Random,
+    };
+    let mut cfg = WorldConfig {
+        robot_type: a.robot_type,
+        ..WorldConfig::default()
+    };
+    if let Some(p) = a.pgs_iterations {
+        cfg.physics.pgs_iterations = p;
+    }
+    if let Some(s) = a.substeps {
+        cfg.physics.substeps = s;
+    }
+    let mut world = World::new(&cfg)?;
+    let r = bench::run(&mut world, scenario, 50, a.seconds)?;
+    let reset_s = bench::reset_time_s(&mut world, scenario.start(), 200);
+    let rss = bench::resident_mb();
+    if a.json {
+        let v = serde_json::json!({
+            "scenario": scenario.name(),
+            "robot_type": a.robot_type,
+            "seconds": a.seconds,
+            "cycles": r.cycles,
+            "wall_s": r.wall_s,
+            "cpu_s": r.cpu_s,
+            "realtime_factor_per_cpu_s": r.cpu_s.map(|c| r.cycles as f64 * 0.02 / c),
+            "cycles_per_s": r.cycles_per_s,
+            "realtime_factor": r.realtime_factor,
+            "reset_us": reset_s * 1e6,
+            "reset_fraction_of_5s_trial": reset_s / (5.0 / r.realtime_factor),
+            "resident_mb": rss,
+            "substeps": cfg.physics.substeps,
+            "pgs_iterations": cfg.physics.pgs_iterations,
+        });
+        println!("{v}");
+    } else {
+        println!(
+            "{}: {} cycles in {:.3} s (CPU {:.3} s) = {:.0} cycles/s = {:.1}x real time; reset {:.0} us; resident {:.1} MB",
+            scenario.name(),
+            r.cycles,
+            r.wall_s,
+            r.cpu_s.unwrap_or(f64::NAN),
+            r.cycles_per_s,
+            r.realtime_factor,
+            reset_s * 1e6,
+            rss.unwrap_or(f64::NAN)
+        );
+    }
+    Ok(())
 }

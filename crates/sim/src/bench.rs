@@ -1,0 +1,209 @@
+//! Benchmark scenarios shared by `skillopt bench sim` and the criterion bench: one robot, one
+//! thread, a fixed command pattern, timed after a warm-up.
+
+use std::time::Instant;
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::model::joint_id;
+use crate::world::{CYCLE_S, SimError, StartState, World, WorldConfig};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scenario {
+    /// Standing in the zero pose under holding commands.
+    Standing,
+    /// From lying on the back, a looping get-up-like keyframe motion (legs tuck, arms push,
+    /// stretch): contacts change all the time, like a get-up trial.
+    GetupBack,
+    /// Uniform random commands within the speed limits, new every cycle.
+    Random,
+}
+
+impl Scenario {
+    pub fn name(self) -> &'static str {
+        match self {
+            Scenario::Standing => "standing",
+            Scenario::GetupBack => "getup-back",
+            Scenario::Random => "random",
+        }
+    }
+    pub fn start(self) -> StartState {
+        match self {
+            Scenario::GetupBack => StartState::LyingBack,
+            _ => StartState::StandingZero,
+        }
+    }
+}
+
+/// Keyframes of the get-up-like loop: (duration s, [(joint, deg)]); joints not named go to 0.
+const GETUP_KEYS: [(f64, &[(&str, f64)]); 3] = [
+    (
+        0.4,
+        &[
+            ("llj3", 90.0),
+            ("rlj3", 90.0),
+            ("llj4", -120.0),
+            ("rlj4", -120.0),
+            ("llj5", 60.0),
+            ("rlj5", 60.0),
+            ("laj1", -90.0),
+            ("raj1", -90.0),
+        ],
+    ),
+    (
+        0.4,
+        &[
+            ("llj3", 40.0),
+            ("rlj3", 40.0),
+            ("llj4", -60.0),
+            ("rlj4", -60.0),
+            ("laj1", 60.0),
+            ("raj1", 60.0),
+            ("laj2", 30.0),
+            ("raj2", -30.0),
+        ],
+    ),
+    (0.4, &[]),
+];
+
+/// Produces the command of each cycle for a scenario.
+pub struct Driver {
+    scenario: Scenario,
+    rng: ChaCha8Rng,
+    cmd: Vec<f64>,
+    targets: Vec<Vec<f64>>,
+    limits: Vec<f64>,
+    cycle: usize,
+}
+
+impl Driver {
+    pub fn new(scenario: Scenario, world: &World) -> Driver {
+        let n = world.num_joints();
+        let targets = GETUP_KEYS
+            .iter()
+            .map(|(_, moves)| {
+                let mut t = vec![0.0; n];
+                for (name, deg) in moves.iter() {
+                    t[joint_id(name).expect("joint name")] = *deg;
+                }
+                t
+            })
+            .collect();
+        Driver {
+            scenario,
+            rng: ChaCha8Rng::seed_from_u64(1),
+            cmd: vec![0.0; n],
+            targets,
+            limits: world
+                .model()
+                .joints()
+                .iter()
+                .map(|j| j.max_speed_rad_s)
+                .collect(),
+            cycle: 0,
+        }
+    }
+
+    /// The command for this cycle given the sensed joint angles (deg).
+    pub fn next(&mut self, joint_deg: &[f64]) -> &[f64] {
+        match self.scenario {
+            Scenario::Standing => self.cmd.iter_mut().for_each(|c| *c = 0.0),
+            Scenario::Random => {
+                for (c, lim) in self.cmd.iter_mut().zip(&self.limits) {
+                    *c = self.rng.random_range(-*lim..*lim);
+                }
+            }
+            Scenario::GetupBack => {
+                let period: f64 = GETUP_KEYS.iter().map(|k| k.0).sum();
+                let mut t = (self.cycle as f64 * CYCLE_S) % period;
+                let mut key = 0;
+                while t >= GETUP_KEYS[key].0 && key + 1 < GETUP_KEYS.len() {
+                    t -= GETUP_KEYS[key].0;
+                    key += 1;
+                }
+                for (j, c) in self.cmd.iter_mut().enumerate() {
+                    *c = (5.0 * (self.targets[key][j] - joint_deg[j]).to_radians())
+                        .clamp(-self.limits[j], self.limits[j]);
+                }
+            }
+        }
+        self.cycle += 1;
+        &self.cmd
+    }
+}
+
+/// Result of one timed run.
+#[derive(Debug, Clone, Copy)]
+pub struct BenchResult {
+    pub cycles: usize,
+    pub wall_s: f64,
+    /// CPU time of this thread over the timed cycles (Linux schedstat), if known: on a busy
+    /// machine wall time includes waiting for a core, CPU time does not.
+    pub cpu_s: Option<f64>,
+    pub cycles_per_s: f64,
+    pub realtime_factor: f64,
+}
+
+/// Runs `warmup_cycles` untimed, then `seconds` of simulated time timed. A scenario that
+/// diverges is an error. The world is reset to the scenario's start first.
+pub fn run(
+    world: &mut World,
+    scenario: Scenario,
+    warmup_cycles: usize,
+    seconds: f64,
+) -> Result<BenchResult, SimError> {
+    world.reset(scenario.start(), 1);
+    let mut driver = Driver::new(scenario, world);
+    let mut angles = world.perception().joint_deg.clone();
+    for _ in 0..warmup_cycles {
+        let cmd = driver.next(&angles);
+        angles.copy_from_slice(&world.step(cmd)?.joint_deg);
+    }
+    let cycles = (seconds / CYCLE_S).round().max(1.0) as usize;
+    let c0 = thread_cpu_s();
+    let t0 = Instant::now();
+    for _ in 0..cycles {
+        let cmd = driver.next(&angles);
+        angles.copy_from_slice(&world.step(cmd)?.joint_deg);
+    }
+    let wall_s = t0.elapsed().as_secs_f64();
+    let cpu_s = c0.zip(thread_cpu_s()).map(|(a, b)| b - a);
+    Ok(BenchResult {
+        cycles,
+        wall_s,
+        cpu_s,
+        cycles_per_s: cycles as f64 / wall_s,
+        realtime_factor: cycles as f64 * CYCLE_S / wall_s,
+    })
+}
+
+/// Mean wall time of `reset` to `start`, s (after the start state was built once).
+pub fn reset_time_s(world: &mut World, start: StartState, repeats: usize) -> f64 {
+    world.reset(start, 0);
+    let t0 = Instant::now();
+    for k in 0..repeats {
+        world.reset(start, k as u64);
+    }
+    t0.elapsed().as_secs_f64() / repeats.max(1) as f64
+}
+
+/// CPU time this thread has run, s (`/proc/thread-self/schedstat`, first field in ns).
+pub fn thread_cpu_s() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
+/// Resident set size of this process, MB (Linux `/proc/self/status`), if known.
+pub fn resident_mb() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = s.lines().find(|l| l.starts_with("VmRSS:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb / 1024.0)
+}
+
+/// A default one-robot world for benchmarks.
+pub fn bench_world() -> Result<World, SimError> {
+    World::new(&WorldConfig::default())
+}
