@@ -117,11 +117,10 @@ async fn wait_stats(
     pred: impl FnMut(&CoordinatorStats) -> bool,
 ) -> CoordinatorStats {
     let mut rx = c.watch_stats();
-    let s = within(what, rx.wait_for(pred))
+    within(what, rx.wait_for(pred))
         .await
         .expect("stats channel open")
-        .clone();
-    s
+        .clone()
 }
 
 /// An executor that reports each trial it starts and, while `gate` is closed,
@@ -785,4 +784,43 @@ async fn evaluate_without_a_job_fails_every_trial_clearly() {
         got.iter()
             .all(|o| o.failed.as_deref().unwrap().contains("set_job"))
     );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn overdue_trial_on_a_live_worker_is_given_to_another_and_the_late_twin_ignored() {
+    let options = CoordinatorOptions {
+        trial_timeout: Some(Duration::from_millis(300)),
+        ..fast_options()
+    };
+    let c = Arc::new(
+        Coordinator::bind("127.0.0.1:0", Token::generate(), options)
+            .await
+            .unwrap(),
+    );
+    c.set_job(job());
+    // This worker heartbeats normally but hangs inside its trial.
+    let (hung, mut hung_started) = Gated::new();
+    let _hung_worker = spawn_local_workers(&c, 1, 1, hung.clone());
+    let batch = specs(3, 0);
+    let run = tokio::spawn({
+        let (c, batch) = (c.clone(), batch.clone());
+        async move { c.evaluate(batch).await }
+    });
+    let stuck_id = within("hung worker starts", hung_started.recv())
+        .await
+        .unwrap();
+    let _healthy = spawn_local_workers(&c, 1, 1, Arc::new(math_trial));
+    let got = within("run completes", run).await.unwrap();
+    assert_eq!(got, reference(&batch));
+    assert!(c.stats().trials_requeued >= 1);
+    assert_eq!(
+        c.stats().silent_workers_dropped,
+        0,
+        "the hung worker was not silent"
+    );
+    // The hung trial finishes after all: its result is a duplicate and changes nothing.
+    hung.open();
+    let s = wait_stats(&c, "late twin ignored", |s| s.duplicate_results >= 1).await;
+    assert_eq!(s.trials_completed, 3);
+    assert!(batch.iter().any(|t| t.trial_id == stuck_id));
 }

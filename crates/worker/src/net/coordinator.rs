@@ -430,12 +430,12 @@ fn dispatch(st: &mut State) {
 
 /// Puts a ticket back at the head of the queue unless it is already there.
 fn requeue(st: &mut State, ticket_id: u64) {
-    if let Some(t) = st.tickets.get_mut(&ticket_id) {
-        if !t.queued {
-            t.queued = true;
-            st.queue.push_front(ticket_id);
-            st.stats.trials_requeued += 1;
-        }
+    if let Some(t) = st.tickets.get_mut(&ticket_id)
+        && !t.queued
+    {
+        t.queued = true;
+        st.queue.push_front(ticket_id);
+        st.stats.trials_requeued += 1;
     }
 }
 

@@ -25,6 +25,16 @@ pub use worker::{WorkerError, WorkerOptions, run_worker, run_worker_blocking, ru
 
 use serde::{Deserialize, Serialize};
 
+/// The shell command a person runs on another machine to join `addr` (printed by a
+/// coordinator that generated its token). The token goes in the environment, not
+/// on the command line, where `ps` would show it to every user of that machine.
+pub fn join_command(addr: std::net::SocketAddr, token: &Token) -> String {
+    format!(
+        "SKILLOPT_TOKEN={} skillopt-worker --connect {addr}",
+        token.expose_secret()
+    )
+}
+
 /// What every trial of one run shares; sent once per connection (and again only if
 /// the coordinator's job changes).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

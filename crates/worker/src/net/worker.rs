@@ -162,14 +162,14 @@ pub async fn run_worker_with(
             }
             Attempt::Retry(why) => {
                 let since = *failing_since.get_or_insert_with(Instant::now);
-                if let Some(limit) = options.give_up_after {
-                    if since.elapsed() >= limit {
-                        return Err(WorkerError::Unreachable {
-                            addr: options.connect_addr.clone(),
-                            waited_s: since.elapsed().as_secs_f64(),
-                            last_error: why,
-                        });
-                    }
+                if let Some(limit) = options.give_up_after
+                    && since.elapsed() >= limit
+                {
+                    return Err(WorkerError::Unreachable {
+                        addr: options.connect_addr.clone(),
+                        waited_s: since.elapsed().as_secs_f64(),
+                        last_error: why,
+                    });
                 }
                 warn!(
                     "cannot reach the coordinator at {}: {why}; retrying in {backoff:?}",
