@@ -192,3 +192,60 @@ async fn binary_errors_are_one_clear_line_and_nonzero() {
     assert_eq!(no_token.status.code(), Some(2), "clap: missing --token");
     assert!(String::from_utf8_lossy(&no_token.stderr).contains("--token"));
 }
+
+/// The batch script as a real job array, on a Slurm whose nodes reach this machine's
+/// loopback (a single-node Slurm on this machine: `apt-get install slurm-wlm`, see
+/// docs/distributed.md). Also needs SKILLOPT_WORKER_BIN.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+#[ignore = "needs SKILLOPT_WORKER_BIN and a local Slurm (sbatch)"]
+async fn slurm_job_array_on_a_local_slurm() {
+    let token = Token::generate();
+    let c = coordinator(&token).await;
+    let dir = std::env::temp_dir().join(format!("skillopt-sbatch-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let token_file = dir.join("token");
+    std::fs::write(&token_file, token.expose_secret()).unwrap();
+    let mut sbatch = Command::new("sbatch");
+    sbatch
+        .args([
+            "--wait",
+            "--array=0-1",
+            "--cpus-per-task=1",
+            "--mem-per-cpu=100M",
+            "--time=00:05:00",
+        ])
+        .arg(format!("--output={}/worker-%A_%a.log", dir.display()))
+        .arg(repo_root().join("deploy/slurm/skillopt-worker.sbatch"))
+        .env("SKILLOPT_COORDINATOR", c.local_addr().to_string())
+        .env("SKILLOPT_TOKEN_FILE", &token_file)
+        .env("SKILLOPT_WORKER_BIN", worker_bin())
+        .env_remove("SKILLOPT_TOKEN")
+        .stdin(Stdio::null())
+        .kill_on_drop(true);
+    let mut job = sbatch.spawn().unwrap();
+    let mut stats = c.watch_stats();
+    tokio::time::timeout(BOUND, stats.wait_for(|s| s.workers_authenticated == 2))
+        .await
+        .expect("both array tasks join")
+        .unwrap();
+    let out = tokio::time::timeout(BOUND, c.evaluate(specs(8)))
+        .await
+        .expect("trials done");
+    assert_eq!(out.len(), 8);
+    assert_eq!(
+        c.stats().worker_threads,
+        2,
+        "--threads came from SLURM_CPUS_PER_TASK=1, twice"
+    );
+    c.shutdown();
+    let status = tokio::time::timeout(BOUND, job.wait())
+        .await
+        .expect("array ends")
+        .unwrap();
+    assert!(
+        status.success(),
+        "sbatch --wait: {status} (logs in {})",
+        dir.display()
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
