@@ -1,6 +1,7 @@
 //! skillopt-worker (see ARCHITECTURE.md): trials on the simulator, and the
 //! coordinator/worker network that spreads them over cores and machines.
 
+pub mod driver;
 pub mod net;
 pub mod output;
 

@@ -1,6 +1,307 @@
-#[derive(clap::Args)]
-pub struct Args {}
+//! `skillopt optimize [CONFIG]`: the main job. Starts the coordinator (loopback unless
+//! `--listen`), one local worker with a slot per core (`--local-workers`), and drives
+//! the optimizer (`skillopt_worker::driver`); remote `skillopt-worker`s may join.
+//! Without CONFIG it runs the built-in demonstration, `configs/demo.toml`.
 
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet")
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Duration;
+
+use anyhow::{Context, anyhow, bail};
+use skillopt_worker::driver::session::{SessionOptions, run_session};
+use skillopt_worker::driver::{
+    self, BehaviorSource, EndReason, IterationEvent, Observer, Run, RunSetup, math::MathExecutor,
+};
+use skillopt_worker::net::{CoordinatorOptions, Token, TrialExecutor};
+use skillopt_worker::output::{Progress, ProgressMode, RunSummary, progress::ProgressUpdate};
+
+/// The demonstration's config and skill, embedded so `skillopt optimize` works from any
+/// directory.
+const DEMO_CONFIG: &str = include_str!("../../../../configs/demo.toml");
+const DEMO_CONFIG_NAME: &str = "configs/demo.toml";
+const DEMO_BEHAVIOR: &str = include_str!("../../../../behaviors/thesis/original/GetUpBack.xml");
+const DEMO_BEHAVIOR_NAME: &str = "behaviors/thesis/original/GetUpBack.xml";
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Optimizer config (TOML, docs/optimizers.md). Without it: a short demonstration
+    /// (the built-in configs/demo.toml).
+    #[arg(value_name = "CONFIG")]
+    config: Option<PathBuf>,
+    /// Run seed (replaces the config's `seed`); trials' seeds derive from it.
+    #[arg(long, value_name = "S")]
+    seed: Option<u64>,
+    /// Algorithm (replaces the config's): hc, hcr, sa, tabu, ga, pso, cmaes.
+    #[arg(long, value_name = "A")]
+    algorithm: Option<String>,
+    /// Iterations (replaces the config's `n_max`; generations for ga/pso/cmaes).
+    #[arg(long, value_name = "N")]
+    iterations: Option<u64>,
+    /// Trials run at once in this process [default: the cores this process may use].
+    /// 0: only remote workers (`skillopt-worker --connect`) run trials.
+    #[arg(long, value_name = "N")]
+    local_workers: Option<u32>,
+    /// Where the coordinator listens for workers. The default is loopback only; use e.g.
+    /// 0.0.0.0:7878 to take workers from other machines (the token keeps strangers out).
+    #[arg(long, value_name = "ADDR", default_value = "127.0.0.1:0")]
+    listen: String,
+    /// Shared secret workers must prove they hold. Prefer the environment variable (a
+    /// command line is visible in `ps`). None given: one is generated and printed.
+    #[arg(long, env = "SKILLOPT_TOKEN", hide_env_values = true, value_name = "T")]
+    token: Option<String>,
+    /// Run directory [default: runs/<config name>-<UTC time>].
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Continue an interrupted run from its directory's checkpoint (same result as if it
+    /// had never stopped). Takes no CONFIG, --seed, --algorithm, --iterations or --out.
+    #[arg(long, value_name = "RUN_DIR", conflicts_with_all = ["config", "seed", "algorithm", "iterations", "out"])]
+    resume: Option<PathBuf>,
+    /// Do not re-run the original and each new best with motion recording for trials.mcap.
+    #[arg(long)]
+    no_motion: bool,
+    /// Log level of the network layer: error, warn, info, debug or trace.
+    #[arg(long, env = "SKILLOPT_LOG", default_value = "warn")]
+    log: tracing::Level,
+    /// Tests only: run trials with a deterministic stand-in instead of the simulator,
+    /// `math` or `math:MS` (MS milliseconds of sleep per trial).
+    #[arg(long, hide = true, value_name = "KIND")]
+    test_executor: Option<String>,
+}
+
+/// Progress display + log lines, fed by the driver.
+struct Display {
+    progress: Option<Progress>,
+}
+
+impl Observer for Display {
+    fn on_iteration(&mut self, e: &IterationEvent) {
+        if let Some(p) = self.progress.as_mut() {
+            p.update(&ProgressUpdate {
+                iterations_done: e.iterations_done,
+                best_score: e.best.as_ref().map(|b| b.score),
+                trials_done: e.session_trials,
+            });
+        }
+    }
+
+    fn message(&mut self, text: &str) {
+        match self.progress.as_mut() {
+            Some(p) => p.println(text),
+            None => eprintln!("{text}"),
+        }
+    }
+}
+
+fn parse_test_executor(kind: &str) -> anyhow::Result<MathExecutor> {
+    match kind.split_once(':') {
+        None if kind == "math" => Ok(MathExecutor::default()),
+        Some(("math", ms)) => {
+            let ms: u64 = ms.parse().map_err(|_| {
+                anyhow!("--test-executor {kind:?}: expected math or math:MILLISECONDS")
+            })?;
+            Ok(MathExecutor::with_delay(Duration::from_millis(ms)))
+        }
+        _ => bail!("--test-executor {kind:?}: expected math or math:MILLISECONDS"),
+    }
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    tracing_subscriber::fmt()
+        .with_writer(std::io::stderr)
+        .with_max_level(args.log)
+        .with_target(false)
+        .init();
+    let math = args
+        .test_executor
+        .as_deref()
+        .map(parse_test_executor)
+        .transpose()?;
+
+    // The run: new (config + overrides) or resumed (everything from the checkpoint).
+    let mut run = match &args.resume {
+        Some(dir) => {
+            if !dir.is_dir() {
+                bail!("--resume {}: no such run directory", dir.display());
+            }
+            Run::resume(dir, driver::default_codec)?
+        }
+        None => {
+            let (text, file, behavior) = match &args.config {
+                Some(path) => {
+                    let text = std::fs::read_to_string(path)
+                        .with_context(|| format!("cannot read config {}", path.display()))?;
+                    (text, path.display().to_string(), BehaviorSource::FromConfig)
+                }
+                None => (
+                    DEMO_CONFIG.to_string(),
+                    DEMO_CONFIG_NAME.to_string(),
+                    BehaviorSource::Text {
+                        name: DEMO_BEHAVIOR_NAME.into(),
+                        xml: DEMO_BEHAVIOR.into(),
+                    },
+                ),
+            };
+            let setup = RunSetup::new(
+                &text,
+                &file,
+                behavior,
+                args.seed,
+                args.algorithm.as_deref(),
+                args.iterations,
+            )?;
+            let dir = match &args.out {
+                Some(d) => d.clone(),
+                None => driver::new_run_dir(Path::new("runs"), &setup.name)?,
+            };
+            Run::create(setup, &dir, driver::default_codec)?
+        }
+    };
+    if run.algorithm_finished() {
+        eprintln!(
+            "{}: the run is already complete ({} iterations); results are in {}",
+            run.dir().display(),
+            run.iterations_done(),
+            run.dir().join(driver::RunDir::RESULTS).display()
+        );
+        return Ok(());
+    }
+
+    let token = match &args.token {
+        Some(t) => Token::new(t.clone()).map_err(|e| anyhow!("--token / SKILLOPT_TOKEN: {e}"))?,
+        None => Token::generate(),
+    };
+    let local_threads = match args.local_workers {
+        Some(n) => n,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get() as u32),
+    };
+
+    let inner: Arc<dyn TrialExecutor> = match &math {
+        Some(m) => Arc::new(m.clone()),
+        None => skillopt_worker::default_executor(),
+    };
+    let motion = if args.no_motion || math.is_some() {
+        None
+    } else {
+        driver::motion::default_recorder()
+    };
+    let total = run.total_iterations();
+    let progress = if std::io::stderr().is_terminal() {
+        Progress::new(total)
+    } else {
+        Progress::with_mode(
+            total,
+            ProgressMode::Lines {
+                every_iterations: (total / 20).clamp(1, 50),
+                out: Box::new(std::io::stderr()),
+            },
+        )
+    };
+    let mut display = Display {
+        progress: Some(progress),
+    };
+    let setup = run.setup().clone();
+    eprintln!(
+        "skillopt optimize: {} ({} on {}, scenario {}, seed {}, {}), run directory {}",
+        setup.config_file,
+        run.config().algorithm.name(),
+        setup.behavior_file,
+        setup.scenario,
+        setup.seed,
+        run.codec().describe(),
+        run.dir().display()
+    );
+    if run.iterations_done() > 0 {
+        eprintln!(
+            "resuming after iteration {} of {total}",
+            run.iterations_done() - 1
+        );
+    }
+    let token_generated = args.token.is_none();
+    let options = SessionOptions {
+        listen: args.listen.clone(),
+        token: token.clone(),
+        local_threads,
+        executor: inner,
+        motion,
+        coordinator: CoordinatorOptions::default(),
+        handle_ctrl_c: true,
+    };
+    let report = run_session(
+        &mut run,
+        options,
+        |addr| {
+            eprintln!("coordinator listening on {addr}");
+            if token_generated {
+                eprintln!(
+                    "workers join with: skillopt-worker --connect {addr} --token {}",
+                    token.expose_secret()
+                );
+            } else {
+                eprintln!(
+                    "workers join with: SKILLOPT_TOKEN=<the token> skillopt-worker --connect {addr}"
+                );
+            }
+            if !addr.ip().is_loopback() {
+                eprintln!(
+                    "(reachable from other machines: they connect to this host's address, port {})",
+                    addr.port()
+                );
+            }
+            if local_threads == 0 {
+                eprintln!("no local workers (--local-workers 0): waiting for remote workers");
+            }
+        },
+        &mut display,
+    )?;
+    let end = &report.end;
+    let summary = RunSummary::from_results(&end.results, Some(end.dir.clone()));
+    let progress = display.progress.take().expect("still there");
+    progress.finish(&summary);
+    if let Some(b) = &end.best {
+        eprintln!(
+            "best: score {:.6} at iteration {} (candidate {}), {} {}",
+            b.score,
+            b.iteration,
+            b.candidate,
+            run.measure_name(),
+            b.measure.map_or("-".into(), |m| format!("{m:.4}"))
+        );
+    }
+    if let Some(p) = &end.best_skill {
+        eprintln!("best skill: {}", p.display());
+    }
+    eprintln!(
+        "this session: {} trials in {:.1} s ({:.2} trials/s)",
+        end.session_trials,
+        report.wall_s,
+        end.session_trials as f64 / report.wall_s.max(1e-9)
+    );
+    if let Some(own) = report.coordinator_cpu_s() {
+        if report.trial_cpu_s > 0.0 {
+            eprintln!(
+                "CPU: local trials {:.2} s, coordinator and networking {own:.2} s ({:.2} % of the trials')",
+                report.trial_cpu_s,
+                100.0 * own / report.trial_cpu_s
+            );
+        } else {
+            eprintln!("CPU: coordinator {own:.2} s (no local trials)");
+        }
+    }
+    eprintln!(
+        "outputs in {}: results.json, {}, score.png/svg, measure.png/svg, trials.mcap, checkpoint.json",
+        end.dir.display(),
+        driver::RunDir::best_skill_file(&setup.behavior_file)
+    );
+    match end.reason {
+        EndReason::Finished => Ok(()),
+        EndReason::Stopped => {
+            eprintln!(
+                "stopped after {} of {total} iterations; continue with: skillopt optimize --resume {}",
+                run.iterations_done(),
+                end.dir.display()
+            );
+            std::process::exit(130);
+        }
+    }
 }

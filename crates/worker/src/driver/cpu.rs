@@ -1,0 +1,59 @@
+//! CPU accounting for the throughput figures: how much CPU the trials took (summed over
+//! the threads that ran them) against the whole process, so the coordinator's own share
+//! (process minus trials) can be reported even with local workers in the same process.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use crate::net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
+
+/// CPU time of the calling thread, ns (Linux: /proc/thread-self/schedstat, whose first
+/// field is the time on CPU in ns). None elsewhere.
+pub fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
+}
+
+/// This process's user + system CPU time over all its threads, s (Linux /proc).
+pub fn process_cpu_s() -> Option<f64> {
+    crate::net::throughput::process_cpu_s()
+}
+
+/// Wraps an executor and sums the thread CPU time of its trials.
+pub struct CpuMeter {
+    inner: Arc<dyn TrialExecutor>,
+    trial_cpu_ns: AtomicU64,
+    trials: AtomicU64,
+}
+
+impl CpuMeter {
+    pub fn new(inner: Arc<dyn TrialExecutor>) -> Arc<Self> {
+        Arc::new(Self {
+            inner,
+            trial_cpu_ns: AtomicU64::new(0),
+            trials: AtomicU64::new(0),
+        })
+    }
+
+    /// CPU spent inside trials so far, s.
+    pub fn trial_cpu_s(&self) -> f64 {
+        self.trial_cpu_ns.load(Ordering::Relaxed) as f64 * 1e-9
+    }
+
+    pub fn trials(&self) -> u64 {
+        self.trials.load(Ordering::Relaxed)
+    }
+}
+
+impl TrialExecutor for CpuMeter {
+    fn run(&self, job: &JobSpec, trial: &TrialSpec) -> TrialOutcome {
+        let t0 = thread_cpu_ns();
+        let out = crate::net::run_trial_caught(self.inner.as_ref(), job, trial);
+        if let (Some(a), Some(b)) = (t0, thread_cpu_ns()) {
+            self.trial_cpu_ns
+                .fetch_add(b.saturating_sub(a), Ordering::Relaxed);
+        }
+        self.trials.fetch_add(1, Ordering::Relaxed);
+        out
+    }
+}

@@ -1,0 +1,103 @@
+//! What the config leaves implicit: the scenario an objective is measured in, and the
+//! objective's main measure (the y axis of the thesis's figures 6.2-6.12).
+
+use skillopt_optimizer::Objective;
+use skillopt_skills::ExperimentData;
+
+/// The trial scenario (`trial::Scenario` name) for an objective and its skill file.
+///
+/// The thesis's configs do not name the experiment; it follows from the objective and,
+/// where an objective has two mirror-image set-ups, from the skill: a get-up skill whose
+/// file name says "Front" gets up from the front, otherwise from the back; a side walk
+/// whose file says "Right" walks right, otherwise left; a rotation whose
+/// target heading is negative (or whose file says "Right") turns right.
+pub fn scenario_for(objective: &Objective, behavior_file: &str) -> &'static str {
+    let stem = std::path::Path::new(behavior_file)
+        .file_stem()
+        .map(|s| s.to_string_lossy().to_lowercase())
+        .unwrap_or_default();
+    let right = stem.contains("right");
+    match objective {
+        Objective::GetUp(_) => {
+            if stem.contains("front") {
+                "getup-front"
+            } else {
+                "getup-back"
+            }
+        }
+        Objective::SideWalk(_) => {
+            // Not from `y_sign`: the objective's sign follows the thesis's SimSpark
+            // frame, the file name says which skill this is.
+            if right { "side-right" } else { "side-left" }
+        }
+        Objective::RotateAround(w) => {
+            if w.target_direction_deg < 0.0 || right {
+                "rotate-right-40"
+            } else {
+                "rotate-left-40"
+            }
+        }
+        Objective::KickDistance(_) => "kick",
+        Objective::WalkSpeed(_) => "walk",
+    }
+}
+
+/// Name (with unit) of the objective's main measure.
+pub fn measure_name(objective: &Objective) -> &'static str {
+    match objective {
+        Objective::GetUp(_) => "time to get up (s)",
+        Objective::SideWalk(_) => "side speed (m/s)",
+        Objective::RotateAround(_) => "rotation (deg)",
+        Objective::KickDistance(_) => "kick distance (m)",
+        Objective::WalkSpeed(_) => "walk speed (m/s)",
+    }
+}
+
+/// The main measure of one candidate: the mean over its experiments of the quantity the
+/// objective rewards (get-up time; lateral speed in the rewarded direction; heading
+/// change; ball distance forward; forward speed). None without experiments.
+pub fn measure(objective: &Objective, experiments: &[ExperimentData]) -> Option<f64> {
+    if experiments.is_empty() {
+        return None;
+    }
+    let per = |e: &ExperimentData| -> f64 {
+        let speed = |d: f64| if e.time_s > 0.0 { d / e.time_s } else { 0.0 };
+        match objective {
+            Objective::GetUp(_) => e.time_s,
+            Objective::SideWalk(w) => speed(w.y_sign * e.ydist_m),
+            Objective::RotateAround(_) => e.direction_deg,
+            Objective::KickDistance(_) => e.bdistx_m,
+            Objective::WalkSpeed(_) => speed(e.xdist_m),
+        }
+    };
+    let m = experiments.iter().map(per).sum::<f64>() / experiments.len() as f64;
+    m.is_finite().then_some(m)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scenarios_follow_objective_and_file() {
+        let g = Objective::default_for("get_up").unwrap();
+        assert_eq!(scenario_for(&g, "behaviors/GetUpFront.xml"), "getup-front");
+        assert_eq!(scenario_for(&g, "x/GetUpBack.xml"), "getup-back");
+        let s = Objective::default_for("side_walk").unwrap();
+        assert_eq!(scenario_for(&s, "SideLeft.xml"), "side-left");
+        assert_eq!(scenario_for(&s, "SideRight.xml"), "side-right");
+        let r = Objective::default_for("rotate_around").unwrap();
+        assert_eq!(scenario_for(&r, "RotAroundRight40.xml"), "rotate-right-40");
+    }
+
+    #[test]
+    fn get_up_measure_is_the_mean_time() {
+        let g = Objective::default_for("get_up").unwrap();
+        let mut a = ExperimentData::failed();
+        a.time_s = 2.0;
+        let mut b = a;
+        b.time_s = 4.0;
+        assert_eq!(measure(&g, &[a, b]), Some(3.0));
+        assert_eq!(measure(&g, &[]), None);
+    }
+}
