@@ -1,6 +1,290 @@
-#[derive(clap::Args)]
-pub struct Args {}
+//! `skillopt run BEHAVIOR.xml --scenario S --seed N [--robot-type T] [--prepare PREP.xml]
+//! [--noise on|off] [--json] [--mcap FILE] [--repeat K] [--trace]`: one experiment (or K,
+//! seeds N..N+K-1) of a skill on the simulator, run the way the thesis's agent does (5.7),
+//! printing the experiment data.
 
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet")
+use std::path::PathBuf;
+
+use anyhow::{Context, bail};
+use skillopt_sim::Geometry;
+use skillopt_skills::{Behavior, BehaviorKind, ExperimentData, wire};
+use skillopt_worker::output::{LinkPose, LinkShape, McapLog, ShapeKind, TrialRecord};
+use skillopt_worker::trial::{
+    CycleView, Scenario, TrialInput, TrialReport, TrialRunner, gyro_norm,
+};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum OnOff {
+    On,
+    Off,
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The behaviour file (2010 or 2023 dialect).
+    pub behavior: PathBuf,
+    /// Experiment set-up: stand, getup-back, getup-front, side-left, side-right,
+    /// rotate-left-40, rotate-right-40, kick, walk.
+    #[arg(long, value_parser = parse_scenario)]
+    pub scenario: Scenario,
+    /// Seed of the trial's noise (beam, initial pose, sensing).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Heterogeneous robot type 0-4.
+    #[arg(long, default_value_t = 0)]
+    pub robot_type: u8,
+    /// Preparation skill instead of the scenario's own (FallBack for getup-back ...).
+    #[arg(long)]
+    pub prepare: Option<PathBuf>,
+    /// SimSpark-like noise.
+    #[arg(long, value_enum, default_value_t = OnOff::On)]
+    pub noise: OnOff,
+    /// Print one JSON object per experiment.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the motion (and the experiment record) as MCAP for Foxglove.
+    #[arg(long)]
+    pub mcap: Option<PathBuf>,
+    /// Run K experiments, seeds N .. N+K-1, and print a summary line after them.
+    #[arg(long, default_value_t = 1)]
+    pub repeat: u64,
+    /// Print one line per simulated cycle to stderr: phase, time, torso height, torso up-z,
+    /// gyro magnitude, largest joint tracking error.
+    #[arg(long)]
+    pub trace: bool,
+}
+
+fn parse_scenario(s: &str) -> Result<Scenario, String> {
+    s.parse()
+        .map_err(|e: skillopt_worker::trial::UnknownScenario| e.to_string())
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let behavior = Behavior::load(&args.behavior)?;
+    let prepare = match &args.prepare {
+        Some(p) => Some(Behavior::load(p)?),
+        None => None,
+    };
+    let spec = args.scenario.spec();
+    // A ParamBehavior (e.g. kicks indexed by the ball's offset) plays the entry nearest to
+    // the scenario's ball offset.
+    let behavior = match &behavior.kind {
+        BehaviorKind::Param(p) => {
+            let Some([fwd, left]) = spec.ball_rel_m else {
+                bail!(
+                    "{}: a ParamBehavior needs a scenario with a ball (its entries are chosen by the ball's offset); `{}` has none",
+                    args.behavior.display(),
+                    args.scenario
+                );
+            };
+            let entry = p.get(fwd, left).with_context(|| {
+                format!(
+                    "{}: the ParamBehavior has no entries",
+                    args.behavior.display()
+                )
+            })?;
+            eprintln!(
+                "skillopt run: ParamBehavior entry `{}` (nearest to the ball offset {fwd} {left})",
+                entry.name
+            );
+            entry.clone()
+        }
+        _ => behavior,
+    };
+    let noise = args.noise == OnOff::On;
+    let mut runner = TrialRunner::new(args.robot_type, noise)?;
+    let model = skillopt_sim::RobotModel::nao(args.robot_type)?;
+    let shapes: Vec<LinkShape> = model
+        .bodies()
+        .iter()
+        .map(|b| LinkShape {
+            name: b.name.clone(),
+            kind: match b.geometry {
+                Geometry::Box { size_m } => ShapeKind::Box { size_m },
+                Geometry::Sphere { radius_m } => ShapeKind::Sphere { radius_m },
+                Geometry::Capsule { radius_m, length_m } => {
+                    ShapeKind::Capsule { radius_m, length_m }
+                }
+            },
+        })
+        .collect();
+    let mut mcap = match &args.mcap {
+        Some(p) => Some(McapLog::create(p)?),
+        None => None,
+    };
+    let wire_skill = wire::encode(&behavior);
+    let label_base: String = behavior
+        .name
+        .chars()
+        .map(|c| {
+            if c == '/' || c.is_whitespace() {
+                '_'
+            } else {
+                c
+            }
+        })
+        .collect();
+
+    let mut reports = Vec::new();
+    for k in 0..args.repeat.max(1) {
+        let seed = args.seed + k;
+        let input = TrialInput {
+            behavior: &behavior,
+            spec,
+            seed,
+            prepare: prepare.as_ref(),
+        };
+        let mut frames: Vec<(f64, Vec<LinkPose>)> = Vec::new();
+        let record = mcap.is_some();
+        let trace = args.trace;
+        let mut observer = |v: &CycleView| {
+            let p = v.world.perception();
+            if trace {
+                eprintln!(
+                    "trace seed={seed} phase={} t={:.2} torso_z={:.3} up_z={:.3} gyro={:.1} track_err={:.2}",
+                    v.phase.name(),
+                    p.time_s,
+                    p.torso_pos_m[2],
+                    p.torso_up_z,
+                    gyro_norm(p),
+                    v.tracking_error_deg()
+                );
+            }
+            if record {
+                frames.push((
+                    p.time_s,
+                    v.world
+                        .link_poses()
+                        .enumerate()
+                        .map(|(i, (_, pos, q))| (i, pos, q))
+                        .collect(),
+                ));
+            }
+        };
+        let report = runner.run_observed(&input, &mut observer);
+        if let Some(log) = mcap.as_mut() {
+            log.begin_motion(&format!("{label_base}-seed-{seed}"), &shapes)?;
+            for (t, poses) in &frames {
+                log.log_motion_frame(*t, poses)?;
+            }
+            log.end_motion()?;
+            log.log_trial_record(&TrialRecord {
+                iteration: 0,
+                candidate: 0,
+                experiment: k as u32,
+                seed,
+                wire_skill: wire_skill.clone(),
+                data_line: report.data.to_line(),
+                score: None,
+                failed: report.failed.clone(),
+            })?;
+        }
+        print_report(&args, seed, &report);
+        reports.push(report);
+    }
+    if let Some(log) = mcap {
+        let s = log.finish()?;
+        eprintln!(
+            "skillopt run: wrote {} ({} bytes, {} motions)",
+            s.path.display(),
+            s.file_bytes,
+            s.motions.len()
+        );
+    }
+    if args.repeat > 1 {
+        print_summary(&args, &reports);
+    }
+    if let Some(r) = reports.iter().find(|r| r.failed.is_some()) {
+        bail!(
+            "trial failed: {}",
+            r.failed.as_deref().unwrap_or("unknown reason")
+        );
+    }
+    Ok(())
+}
+
+fn print_report(args: &Args, seed: u64, r: &TrialReport) {
+    let d = &r.data;
+    if args.json {
+        let v = serde_json::json!({
+            "time": d.time_s,
+            "fall": d.fall,
+            "xdist": d.xdist_m,
+            "ydist": d.ydist_m,
+            "direction": d.direction_deg,
+            "bdistx": d.bdistx_m,
+            "bdisty": d.bdisty_m,
+            "torso_height": r.torso_height_m,
+            "upright": r.upright,
+            "seed": seed,
+            "scenario": args.scenario.name(),
+            "settled": r.settled,
+            "failed": r.failed,
+        });
+        println!("{v}");
+    } else if args.repeat > 1 {
+        println!(
+            "seed {seed}: {}  (torso {:.3} m, {})",
+            d.to_line(),
+            r.torso_height_m,
+            if r.upright { "up" } else { "down" }
+        );
+    } else {
+        println!("{}", d.to_line());
+        eprintln!(
+            "time {} s, fall {}, xdist {:.4} m, ydist {:.4} m, direction {:.2} deg, ball {:.4} {:.4} m; torso {:.3} m, {}",
+            d.time_s,
+            u8::from(d.fall),
+            d.xdist_m,
+            d.ydist_m,
+            d.direction_deg,
+            d.bdistx_m,
+            d.bdisty_m,
+            r.torso_height_m,
+            if r.upright { "upright" } else { "not upright" }
+        );
+    }
+}
+
+fn mean(v: impl Iterator<Item = f64>) -> f64 {
+    let (s, n) = v.fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
+    if n == 0 { f64::NAN } else { s / n as f64 }
+}
+
+fn print_summary(args: &Args, reports: &[TrialReport]) {
+    let n = reports.len();
+    let up = reports.iter().filter(|r| !r.data.fall).count();
+    let ok: Vec<&ExperimentData> = reports
+        .iter()
+        .filter(|r| r.failed.is_none() && r.data.time_s < ExperimentData::TIMEOUT_S)
+        .map(|r| &r.data)
+        .collect();
+    let line = serde_json::json!({
+        "summary": true,
+        "scenario": args.scenario.name(),
+        "experiments": n,
+        "up": up,
+        "up_rate": up as f64 / n as f64,
+        "timeouts": n - ok.len(),
+        "mean_time": mean(ok.iter().map(|d| d.time_s)),
+        "mean_xdist": mean(ok.iter().map(|d| d.xdist_m)),
+        "mean_ydist": mean(ok.iter().map(|d| d.ydist_m)),
+        "mean_direction": mean(ok.iter().map(|d| d.direction_deg)),
+        "mean_bdistx": mean(ok.iter().map(|d| d.bdistx_m)),
+    });
+    if args.json {
+        println!("{line}");
+    } else {
+        println!(
+            "{} experiments: {} up ({:.0} %), {} timed out; mean time {:.2} s, xdist {:.3} m, ydist {:.3} m, direction {:.1} deg",
+            n,
+            up,
+            100.0 * up as f64 / n as f64,
+            n - ok.len(),
+            mean(ok.iter().map(|d| d.time_s)),
+            mean(ok.iter().map(|d| d.xdist_m)),
+            mean(ok.iter().map(|d| d.ydist_m)),
+            mean(ok.iter().map(|d| d.direction_deg)),
+        );
+    }
 }

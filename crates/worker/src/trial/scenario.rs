@@ -1,0 +1,203 @@
+//! Scenarios: how an experiment is prepared and measured (thesis 5.7).
+//!
+//! Frames: the robot is beamed facing world +x (robot forward = +x, robot left = +y), so
+//! `xdist`/`ydist` of the experiment data are forward/left displacements of the torso from
+//! where it stood when the skill started, and `direction` is the heading change in degrees,
+//! counter-clockwise positive, wrapped to (-180, 180].
+
+use skillopt_sim::StartState;
+use std::fmt;
+use std::str::FromStr;
+
+/// The experiment set-ups the thesis uses (chapter 6), plus stand/kick/walk.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Scenario {
+    /// Stand in the ZeroWalk crouch and run the skill (e.g. a pose): did it stay up?
+    Stand,
+    /// Fall on the back (FallBack), wait until still, get up.
+    GetUpBack,
+    /// Fall on the front (FallFront), wait until still, get up.
+    GetUpFront,
+    /// Side walk to the robot's left from the ZeroWalk crouch.
+    SideLeft,
+    /// Side walk to the robot's right.
+    SideRight,
+    /// Rotate left (counter-clockwise) around a point 0.4 m in front of the robot, which
+    /// faces it: a quarter circle ends 0.4 m forward and 0.4 m to the right of the start,
+    /// heading +90 deg, facing the point again.
+    RotateLeft40,
+    /// Rotate right around a point 0.4 m in front of the robot.
+    RotateRight40,
+    /// Kick a ball placed in front of the right foot.
+    Kick,
+    /// Walk forward from the ZeroWalk crouch.
+    Walk,
+}
+
+/// Radius of the RotateAround40 experiments, m (thesis 6.5.1).
+pub const ROTATE_RADIUS_M: f64 = 0.4;
+
+/// Which preparation skill a scenario runs before the experiment.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Preparation {
+    None,
+    FallBack,
+    FallFront,
+}
+
+/// When the skill under test ends (thesis 5.7 step 5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StopRule {
+    /// When the player says the behaviour has finished (slots/steps: their last cycle; CPGs:
+    /// after `cpg_duration_s` or the player's default number of periods).
+    Finished,
+    /// When the heading has changed by at least `deg` (negative: to the right) since the
+    /// skill started, or the behaviour finished, whichever comes first. The RotateAround
+    /// experiment (6.5): the skill turns until the robot faces the target direction, and
+    /// its time is how long that took; a skill that never gets there times out.
+    HeadingReached { deg: f64 },
+}
+
+/// The numbers of one scenario.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScenarioSpec {
+    pub start: StartState,
+    pub preparation: Preparation,
+    /// Ball position relative to the robot when the skill starts (forward, left), m.
+    pub ball_rel_m: Option<[f64; 2]>,
+    /// After the preparation: wait until the gyro magnitude is below this, deg/s ...
+    pub still_gyro_deg_s: f64,
+    /// ... for this many consecutive cycles (a robot starting to topple is briefly slow) ...
+    pub still_cycles: usize,
+    /// ... for at most this long, s (then go on anyway).
+    pub settle_timeout_s: f64,
+    /// Longest the skill itself (and the preparation skill) may run, s; a skill still
+    /// running then has timed out (time = 1000 s, thesis 5.7).
+    pub run_timeout_s: f64,
+    /// How long the robot keeps the skill's last targets before it is measured, s.
+    pub wait_after_s: f64,
+    /// A CPG skill runs for this long, s (None: the player's default number of periods).
+    pub cpg_duration_s: Option<f64>,
+    pub stop: StopRule,
+}
+
+impl Scenario {
+    pub const ALL: [Scenario; 9] = [
+        Scenario::Stand,
+        Scenario::GetUpBack,
+        Scenario::GetUpFront,
+        Scenario::SideLeft,
+        Scenario::SideRight,
+        Scenario::RotateLeft40,
+        Scenario::RotateRight40,
+        Scenario::Kick,
+        Scenario::Walk,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Scenario::Stand => "stand",
+            Scenario::GetUpBack => "getup-back",
+            Scenario::GetUpFront => "getup-front",
+            Scenario::SideLeft => "side-left",
+            Scenario::SideRight => "side-right",
+            Scenario::RotateLeft40 => "rotate-left-40",
+            Scenario::RotateRight40 => "rotate-right-40",
+            Scenario::Kick => "kick",
+            Scenario::Walk => "walk",
+        }
+    }
+
+    pub fn spec(self) -> ScenarioSpec {
+        let base = ScenarioSpec {
+            start: StartState::StandingZeroWalk,
+            preparation: Preparation::None,
+            ball_rel_m: None,
+            // Issue 3 / thesis 5.7 step 4: "gyro under 10 deg/s".
+            still_gyro_deg_s: 10.0,
+            still_cycles: 10,
+            settle_timeout_s: 3.0,
+            run_timeout_s: 20.0,
+            wait_after_s: 1.0,
+            cpg_duration_s: None,
+            stop: StopRule::Finished,
+        };
+        match self {
+            Scenario::Stand => ScenarioSpec {
+                wait_after_s: 2.0,
+                ..base
+            },
+            Scenario::GetUpBack => ScenarioSpec {
+                preparation: Preparation::FallBack,
+                wait_after_s: 2.0,
+                ..base
+            },
+            Scenario::GetUpFront => ScenarioSpec {
+                preparation: Preparation::FallFront,
+                wait_after_s: 2.0,
+                ..base
+            },
+            // The thesis gives no duration for the side walk; speed = distance / time over
+            // a fixed 4 s (16 periods of the original 0.25 s) measures the skill, not a
+            // chosen number of steps.
+            Scenario::SideLeft | Scenario::SideRight | Scenario::Walk => ScenarioSpec {
+                cpg_duration_s: Some(4.0),
+                ..base
+            },
+            // The ball marks the centre, 0.4 m in front (the robot faces it); the skill
+            // turns until the robot has turned a quarter circle (6.5.2: direction 90 deg).
+            Scenario::RotateLeft40 | Scenario::RotateRight40 => ScenarioSpec {
+                ball_rel_m: Some([ROTATE_RADIUS_M, 0.0]),
+                cpg_duration_s: Some(15.0),
+                stop: StopRule::HeadingReached {
+                    deg: if self == Scenario::RotateLeft40 {
+                        90.0
+                    } else {
+                        -90.0
+                    },
+                },
+                ..base
+            },
+            Scenario::Kick => ScenarioSpec {
+                ball_rel_m: Some([0.18, -0.055]),
+                wait_after_s: 3.0,
+                ..base
+            },
+        }
+    }
+
+    /// The scenario names, comma-separated (help texts, error messages).
+    pub fn list() -> String {
+        Scenario::ALL
+            .iter()
+            .map(|s| s.name())
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+impl fmt::Display for Scenario {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[error("unknown scenario `{given}`; expected one of: {expected}")]
+pub struct UnknownScenario {
+    pub given: String,
+    pub expected: String,
+}
+
+impl FromStr for Scenario {
+    type Err = UnknownScenario;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Scenario::ALL
+            .into_iter()
+            .find(|sc| sc.name() == s)
+            .ok_or_else(|| UnknownScenario {
+                given: s.to_string(),
+                expected: Scenario::list(),
+            })
+    }
+}

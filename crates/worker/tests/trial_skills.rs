@@ -1,0 +1,124 @@
+//! The thesis's skills on the simulator, 20 seeds each with noise on (issue 3's on-sim
+//! criteria). Physics tests: each runs 20 trials of a few simulated seconds.
+//!
+//! The figures behind the thresholds are in docs/skills.md ("On the simulator"), reproduced
+//! with `skillopt run FILE --scenario S --seed 0 --repeat 20`.
+
+use skillopt_skills::Behavior;
+use skillopt_worker::trial::{Phase, Scenario, TrialInput, TrialReport, TrialRunner};
+
+const SEEDS: u64 = 20;
+
+fn load(rel: &str) -> Behavior {
+    let path = format!("{}/../../behaviors/{rel}", env!("CARGO_MANIFEST_DIR"));
+    Behavior::load(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn run_seeds(b: &Behavior, scenario: Scenario) -> Vec<TrialReport> {
+    let mut runner = TrialRunner::new(0, true).unwrap();
+    (0..SEEDS)
+        .map(|seed| {
+            let r = runner.run(&TrialInput::new(b, scenario, seed));
+            assert!(r.failed.is_none(), "seed {seed}: {:?}", r.failed);
+            r
+        })
+        .collect()
+}
+
+fn up_count(rs: &[TrialReport]) -> usize {
+    rs.iter().filter(|r| r.upright && !r.data.fall).count()
+}
+
+fn summary(rs: &[TrialReport]) -> String {
+    rs.iter()
+        .map(|r| format!("{} h={:.3}", r.data.to_line(), r.torso_height_m))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn fall_back_puts_the_robot_on_its_back_and_getup_back_gets_it_up() {
+    let b = load("thesis/original/GetUpBack.xml");
+    let mut runner = TrialRunner::new(0, true).unwrap();
+    let mut reports = Vec::new();
+    for seed in 0..SEEDS {
+        // Where the robot lies when the skill starts: on its back means the torso's forward
+        // axis points up, i.e. the torso is low and its up axis horizontal.
+        let mut at_skill_start = None;
+        let r = runner.run_observed(&TrialInput::new(&b, Scenario::GetUpBack, seed), &mut |v| {
+            if v.phase == Phase::Skill && at_skill_start.is_none() {
+                at_skill_start = Some(v.world.perception().clone());
+            }
+        });
+        assert!(r.failed.is_none(), "seed {seed}: {:?}", r.failed);
+        let p = at_skill_start.unwrap();
+        assert!(
+            p.torso_pos_m[2] < 0.15,
+            "seed {seed}: not lying, torso at {:?}",
+            p.torso_pos_m
+        );
+        assert!(
+            p.torso_up_z.abs() < 0.5,
+            "seed {seed}: torso up-z {}",
+            p.torso_up_z
+        );
+        // Face up: the torso's forward axis (torso frame +y) points up in the world.
+        let [x, y, z, w] = p.torso_quat;
+        let fwd_z = 2.0 * (y * z + w * x);
+        assert!(
+            fwd_z > 0.5,
+            "seed {seed}: not on its back (forward z {fwd_z})"
+        );
+        reports.push(r);
+    }
+    let up = up_count(&reports);
+    assert!(
+        up * 10 >= 6 * reports.len(),
+        "GetUpBack up in {up}/20:\n{}",
+        summary(&reports)
+    );
+}
+
+#[test]
+fn getup_front_gets_the_robot_up_in_most_experiments() {
+    let b = load("thesis/original/GetUpFront.xml");
+    let rs = run_seeds(&b, Scenario::GetUpFront);
+    let up = up_count(&rs);
+    assert!(
+        up * 10 >= 6 * rs.len(),
+        "GetUpFront up in {up}/20:\n{}",
+        summary(&rs)
+    );
+}
+
+#[test]
+fn side_left_moves_the_robot_to_its_left() {
+    let b = load("thesis/original/SideLeft.xml");
+    let rs = run_seeds(&b, Scenario::SideLeft);
+    let left = rs
+        .iter()
+        .filter(|r| r.data.ydist_m > 0.05 && r.data.ydist_m > r.data.xdist_m.abs())
+        .count();
+    assert!(
+        left >= 15,
+        "SideLeft moved left in {left}/20:\n{}",
+        summary(&rs)
+    );
+}
+
+#[test]
+fn rot_around_left_40_turns_the_robot_around_the_point() {
+    let b = load("thesis/original/RotAroundLeft40.xml");
+    let rs = run_seeds(&b, Scenario::RotateLeft40);
+    // Turned a quarter circle to the left within the time limit, and moved sideways to its
+    // right (around the point in front), not away from it.
+    let turned = rs
+        .iter()
+        .filter(|r| r.data.time_s < 1000.0 && r.data.direction_deg >= 80.0 && r.data.ydist_m < 0.0)
+        .count();
+    assert!(
+        turned >= 15,
+        "RotAroundLeft40 turned in {turned}/20:\n{}",
+        summary(&rs)
+    );
+}
