@@ -4,13 +4,12 @@
 pub mod driver;
 pub mod net;
 pub mod output;
+pub mod trial;
 
 use std::sync::Arc;
 
-/// The executor the `skillopt-worker` binary runs trials with.
-///
-/// STUB, to be replaced by the trial engineer: until the `trial` module (skill on
-/// the simulator) exists, every trial fails with "trial runner not built yet".
+/// The executor the `skillopt-worker` binary runs trials with: the skill on the simulator
+/// ([`trial::SimExecutor`]).
 pub fn default_executor() -> Arc<dyn net::TrialExecutor> {
-    Arc::new(net::FailingExecutor::new("trial runner not built yet"))
+    Arc::new(trial::SimExecutor::new())
 }
