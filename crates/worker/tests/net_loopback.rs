@@ -824,3 +824,20 @@ async fn overdue_trial_on_a_live_worker_is_given_to_another_and_the_late_twin_ig
     assert_eq!(s.trials_completed, 3);
     assert!(batch.iter().any(|t| t.trial_id == stuck_id));
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn port_in_use_is_one_clear_error() {
+    let first = Coordinator::bind("127.0.0.1:0", Token::generate(), fast_options())
+        .await
+        .unwrap();
+    let addr = first.local_addr().to_string();
+    let Err(e) = Coordinator::bind(addr.as_str(), Token::generate(), fast_options()).await else {
+        panic!("a second coordinator bound {addr}");
+    };
+    assert_eq!(e.kind(), std::io::ErrorKind::AddrInUse);
+    assert!(
+        e.to_string()
+            .starts_with(&format!("cannot listen on {addr}: ")),
+        "{e}"
+    );
+}

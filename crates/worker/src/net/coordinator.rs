@@ -170,12 +170,15 @@ impl Coordinator {
     /// Listens on `addr` (use `"127.0.0.1:0"` for loopback on a free port: the
     /// default everywhere; anything else exposes the port to the network, where
     /// only the token keeps strangers out). Must be called inside a tokio runtime.
+    /// A failure (port in use, address not local) names the address.
     pub async fn bind(
-        addr: impl ToSocketAddrs,
+        addr: impl ToSocketAddrs + std::fmt::Display,
         token: Token,
         options: CoordinatorOptions,
     ) -> std::io::Result<Self> {
-        let listener = TcpListener::bind(addr).await?;
+        let listener = TcpListener::bind(&addr)
+            .await
+            .map_err(|e| std::io::Error::new(e.kind(), format!("cannot listen on {addr}: {e}")))?;
         let local_addr = listener.local_addr()?;
         if local_addr.ip().is_loopback() {
             info!("coordinator listening on {local_addr} (loopback only)");
@@ -725,8 +728,16 @@ async fn handle_connection(
         let mut st = shared.lock();
         drop_conn(&shared, &mut st, conn_id);
     }
-    // Dropping the sender (in drop_conn) ends the writer, which closes the socket.
-    let _ = writer.await;
+    // Dropping the sender (in drop_conn) ends the writer, which closes the socket
+    // (after a final shutdown message, if any). A peer that stopped reading could
+    // block that write forever: bound it.
+    let mut writer = writer;
+    if tokio::time::timeout(Duration::from_secs(5), &mut writer)
+        .await
+        .is_err()
+    {
+        writer.abort();
+    }
 }
 
 async fn write_loop(mut wr: OwnedWriteHalf, mut rx: mpsc::UnboundedReceiver<ToWorker>, max: u32) {
