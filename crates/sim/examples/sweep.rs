@@ -122,6 +122,7 @@ fn main() {
             format!("{name:<45} stand 10 s: max joint change {dj:6.2} deg, foot drift {df:5.1} mm");
         for sc in [Scenario::Standing, Scenario::GetupBack] {
             let mut best: f64 = 0.0;
+            let mut best_cpu: f64 = 0.0;
             for _ in 0..repeats {
                 let mut w = World::new(&cfg).unwrap();
                 if let Some(t) = tweak {
@@ -129,8 +130,11 @@ fn main() {
                 }
                 let r = bench::run(&mut w, sc, 50, 10.0).unwrap();
                 best = best.max(r.realtime_factor);
+                if let Some(c) = r.cpu_s {
+                    best_cpu = best_cpu.max(r.cycles as f64 * 0.02 / c);
+                }
             }
-            out += &format!(" | {} {:5.1}x", sc.name(), best);
+            out += &format!(" | {} {:5.1}x wall, {:5.1}x CPU", sc.name(), best, best_cpu);
         }
         println!("{out}");
     }
