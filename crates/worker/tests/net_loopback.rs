@@ -826,7 +826,7 @@ async fn overdue_trial_on_a_live_worker_is_given_to_another_and_the_late_twin_ig
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn port_in_use_is_one_clear_error() {
+async fn port_in_use_is_an_addr_in_use_error_and_harms_nothing() {
     let first = Coordinator::bind("127.0.0.1:0", Token::generate(), fast_options())
         .await
         .unwrap();
@@ -834,10 +834,14 @@ async fn port_in_use_is_one_clear_error() {
     let Err(e) = Coordinator::bind(addr.as_str(), Token::generate(), fast_options()).await else {
         panic!("a second coordinator bound {addr}");
     };
-    assert_eq!(e.kind(), std::io::ErrorKind::AddrInUse);
-    assert!(
-        e.to_string()
-            .starts_with(&format!("cannot listen on {addr}: ")),
-        "{e}"
+    assert_eq!(e.kind(), std::io::ErrorKind::AddrInUse, "{e}");
+    // The first coordinator is unharmed by the attempt.
+    let c = Arc::new(first);
+    c.set_job(job());
+    let _w = spawn_local_workers(&c, 1, 1, Arc::new(math_trial));
+    let batch = specs(2, 0);
+    assert_eq!(
+        within("batch", c.evaluate(batch.clone())).await,
+        reference(&batch)
     );
 }

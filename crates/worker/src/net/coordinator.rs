@@ -170,15 +170,14 @@ impl Coordinator {
     /// Listens on `addr` (use `"127.0.0.1:0"` for loopback on a free port: the
     /// default everywhere; anything else exposes the port to the network, where
     /// only the token keeps strangers out). Must be called inside a tokio runtime.
-    /// A failure (port in use, address not local) names the address.
+    /// Errors are the plain `io::Error` (e.g. `AddrInUse`); callers name the address
+    /// in their message (the driver does: "cannot listen on ADDR: ...").
     pub async fn bind(
-        addr: impl ToSocketAddrs + std::fmt::Display,
+        addr: impl ToSocketAddrs,
         token: Token,
         options: CoordinatorOptions,
     ) -> std::io::Result<Self> {
-        let listener = TcpListener::bind(&addr)
-            .await
-            .map_err(|e| std::io::Error::new(e.kind(), format!("cannot listen on {addr}: {e}")))?;
+        let listener = TcpListener::bind(addr).await?;
         let local_addr = listener.local_addr()?;
         if local_addr.ip().is_loopback() {
             info!("coordinator listening on {local_addr} (loopback only)");
