@@ -845,3 +845,37 @@ async fn port_in_use_is_an_addr_in_use_error_and_harms_nothing() {
         reference(&batch)
     );
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn jobs_and_trials_over_the_frame_cap_fail_clearly_instead_of_breaking_connections() {
+    let c = coordinator().await;
+    let _w = spawn_local_workers(&c, 1, 1, Arc::new(math_trial));
+    let huge = JobSpec {
+        behavior_xml: "x".repeat(2 << 20),
+        ..job()
+    };
+    c.set_job(huge);
+    let got = within("huge job", c.evaluate(specs(2, 0))).await;
+    assert!(got.iter().all(|o| {
+        o.failed
+            .as_deref()
+            .unwrap()
+            .contains("over the frame cap of 1048576 bytes")
+    }));
+    c.set_job(job());
+    let mut batch = specs(3, 0);
+    batch[1].skill_wire = "0.5 ".repeat(300_000);
+    let got = within("batch with a huge trial", c.evaluate(batch.clone())).await;
+    assert!(
+        got[1].failed.as_deref().unwrap().contains("trial 1 is"),
+        "{:?}",
+        got[1].failed
+    );
+    assert_eq!(got[0], reference(&batch)[0]);
+    assert_eq!(got[2], reference(&batch)[2]);
+    let s = c.stats();
+    assert_eq!(
+        (s.workers_connected, s.protocol_errors, s.trials_requeued),
+        (1, 0, 0)
+    );
+}

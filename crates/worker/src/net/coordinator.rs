@@ -124,6 +124,8 @@ struct Conn {
 #[derive(Default)]
 struct State {
     job: Option<(u64, Arc<JobSpec>)>,
+    /// Why the last `set_job` was refused.
+    job_error: Option<String>,
     next_generation: u64,
     next_ticket: u64,
     next_batch: u64,
@@ -216,12 +218,34 @@ impl Coordinator {
 
     /// Sets the job that the following `evaluate` calls run under. Trials already
     /// queued keep the job they were queued with.
+    ///
+    /// A job too large for one frame is refused here (logged; the following
+    /// `evaluate` calls fail every trial with the reason) rather than discovered
+    /// as a connection that breaks on every attempt to send it.
     pub fn set_job(&self, job: JobSpec) {
         let mut st = self.shared.lock();
         st.next_generation += 1;
         let generation = st.next_generation;
+        let msg = ToWorker::Job { generation, job };
+        let bytes = serde_json::to_vec(&msg).map_or(usize::MAX, |v| v.len());
+        let ToWorker::Job { job, .. } = msg else {
+            unreachable!()
+        };
+        let max = self.shared.options.max_frame_bytes;
+        if bytes > max as usize {
+            let why = format!(
+                "job {:?} is {bytes} bytes as a message, over the frame cap of {max} bytes \
+                 (CoordinatorOptions::max_frame_bytes)",
+                job.job_id
+            );
+            error!("{why}");
+            st.job = None;
+            st.job_error = Some(why);
+            return;
+        }
         info!("job {:?} (generation {generation}) set", job.job_id);
         st.job = Some((generation, Arc::new(job)));
+        st.job_error = None;
     }
 
     /// Runs `trials` on whatever workers are (or become) connected and returns their
@@ -236,9 +260,11 @@ impl Coordinator {
         let batch_id = {
             let mut st = self.shared.lock();
             let why = if st.shut_down {
-                Some("coordinator shut down")
+                Some("coordinator shut down".to_string())
             } else if st.job.is_none() {
-                Some("coordinator has no job: call set_job before evaluate")
+                Some(st.job_error.clone().unwrap_or_else(|| {
+                    "coordinator has no job: call set_job before evaluate".to_string()
+                }))
             } else {
                 None
             };
@@ -246,7 +272,7 @@ impl Coordinator {
                 error!("{why}");
                 return trials
                     .iter()
-                    .map(|t| TrialOutcome::failure(t.trial_id, why))
+                    .map(|t| TrialOutcome::failure(t.trial_id, why.clone()))
                     .collect();
             }
             let (generation, job) = st.job.clone().expect("checked above");
@@ -254,7 +280,21 @@ impl Coordinator {
             st.next_batch += 1;
             let n = trials.len();
             let mut tickets = Vec::with_capacity(n);
+            let mut outcomes = vec![None; n];
+            let max = self.shared.options.max_frame_bytes as usize;
             for (index, spec) in trials.into_iter().enumerate() {
+                // A trial too large for one frame would break every connection it
+                // is sent on; it fails here instead.
+                let bytes = trial_message_bytes(&spec);
+                if bytes > max {
+                    let why = format!(
+                        "trial {} is {bytes} bytes as a message, over the frame cap of {max} bytes",
+                        spec.trial_id
+                    );
+                    error!("{why}");
+                    outcomes[index] = Some(TrialOutcome::failure(spec.trial_id, why));
+                    continue;
+                }
                 let id = st.next_ticket;
                 st.next_ticket += 1;
                 st.tickets.insert(
@@ -272,12 +312,19 @@ impl Coordinator {
                 st.queue.push_back(id);
                 tickets.push(id);
             }
+            let remaining = outcomes.iter().filter(|o| o.is_none()).count();
+            if remaining == 0 {
+                return outcomes
+                    .into_iter()
+                    .map(|o| o.expect("all failed"))
+                    .collect();
+            }
             st.batches.insert(
                 batch_id,
                 Batch {
                     tickets,
-                    outcomes: vec![None; n],
-                    remaining: n,
+                    outcomes,
+                    remaining,
                     done: Some(done_tx),
                 },
             );
@@ -374,6 +421,16 @@ impl Drop for BatchGuard<'_> {
             queue.retain(|id| tickets.contains_key(id));
         }
     }
+}
+
+/// Size of the `trial` message for `spec`, with the largest ticket and generation.
+fn trial_message_bytes(spec: &TrialSpec) -> usize {
+    let msg = ToWorker::Trial {
+        ticket: u64::MAX,
+        generation: u64::MAX,
+        trial: spec.clone(),
+    };
+    serde_json::to_vec(&msg).map_or(usize::MAX, |v| v.len())
 }
 
 /// Hands queued tickets to connections with free requested slots, round robin.

@@ -39,6 +39,8 @@ pub struct WorkerOptions {
     /// Give up when no connection has succeeded for this long (None: never). The
     /// clock restarts after every established session.
     pub give_up_after: Option<Duration>,
+    /// Largest frame accepted from an authenticated coordinator (its own cap,
+    /// announced in the welcome, applies below this).
     pub max_frame_bytes: u32,
 }
 
@@ -54,7 +56,7 @@ impl WorkerOptions {
             initial_backoff: Duration::from_millis(100),
             max_backoff: Duration::from_secs(5),
             give_up_after: Some(Duration::from_secs(120)),
-            max_frame_bytes: frame::DEFAULT_MAX_FRAME_BYTES,
+            max_frame_bytes: 64 << 20,
         }
     }
 }
@@ -306,7 +308,7 @@ async fn session(
                     .unwrap_or_else(|p| p.into_inner())
                     .insert(ticket);
                 tokio::task::spawn_blocking(move || {
-                    let outcome = run_trial_caught(executor.as_ref(), &spec, &trial);
+                    let outcome = clip(run_trial_caught(executor.as_ref(), &spec, &trial), max);
                     running
                         .lock()
                         .unwrap_or_else(|p| p.into_inner())
@@ -331,6 +333,33 @@ async fn session(
     // coordinator re-queues whatever this connection held. `_helpers` aborts the
     // writer, requester and heartbeat tasks here.
     Attempt::Ended(end)
+}
+
+/// Keeps a result sendable: a result over the frame cap would break the connection,
+/// the trial would be re-queued and break the next one too. A long failure message
+/// is cut; an oversized data line becomes a failure.
+fn clip(mut outcome: TrialOutcome, max_frame_bytes: u32) -> TrialOutcome {
+    const MAX_FAILED_BYTES: usize = 16 << 10;
+    if let Some(why) = outcome.failed.as_mut()
+        && why.len() > MAX_FAILED_BYTES
+    {
+        let mut cut = MAX_FAILED_BYTES;
+        while !why.is_char_boundary(cut) {
+            cut -= 1;
+        }
+        why.truncate(cut);
+        why.push_str(" ...(truncated)");
+    }
+    // Leave room for the envelope and JSON escaping (at most 6 bytes per byte).
+    let budget = (max_frame_bytes as usize).saturating_sub(MAX_FAILED_BYTES + 1024) / 6;
+    if outcome.data_line.len() > budget {
+        let n = outcome.data_line.len();
+        outcome.data_line.clear();
+        outcome.failed = Some(format!(
+            "data line of {n} bytes is over the {budget}-byte limit"
+        ));
+    }
+    outcome
 }
 
 struct AbortOnDrop(Vec<tokio::task::JoinHandle<()>>);
@@ -459,4 +488,35 @@ async fn write_loop(
         }
     }
     let _ = wr.shutdown().await;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn results_are_clipped_to_fit_a_frame() {
+        let long = "é".repeat(20_000); // 40 000 bytes, 2-byte characters
+        let o = clip(TrialOutcome::failure(1, long), 1 << 20);
+        let why = o.failed.unwrap();
+        assert!(
+            why.len() <= (16 << 10) + 20 && why.ends_with("...(truncated)"),
+            "{}",
+            why.len()
+        );
+        let o = TrialOutcome {
+            trial_id: 2,
+            data_line: "1 ".repeat(100_000),
+            failed: None,
+        };
+        let o = clip(o, 1 << 20);
+        assert!(o.data_line.is_empty());
+        assert!(o.failed.unwrap().contains("data line of 200000 bytes"));
+        let ok = TrialOutcome {
+            trial_id: 3,
+            data_line: "1 0 0 0 0 0 0".into(),
+            failed: None,
+        };
+        assert_eq!(clip(ok.clone(), 1 << 20), ok);
+    }
 }
