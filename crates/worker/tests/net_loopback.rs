@@ -879,3 +879,32 @@ async fn jobs_and_trials_over_the_frame_cap_fail_clearly_instead_of_breaking_con
         (1, 0, 0)
     );
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn shutdown_fails_pending_trials_with_their_ids_and_workers_exit_0() {
+    let c = coordinator().await;
+    let (gated, mut started) = Gated::new();
+    let local = spawn_local_workers(&c, 1, 1, gated.clone());
+    let batch = specs(3, 10);
+    let run = tokio::spawn({
+        let (c, batch) = (c.clone(), batch.clone());
+        async move { c.evaluate(batch).await }
+    });
+    within("worker busy", started.recv()).await.unwrap();
+    c.shutdown();
+    let got = within("evaluate returns", run).await.unwrap();
+    assert_eq!(
+        got.iter().map(|o| o.trial_id).collect::<Vec<_>>(),
+        vec![10, 11, 12]
+    );
+    assert!(
+        got.iter()
+            .all(|o| o.failed.as_deref() == Some("coordinator shut down"))
+    );
+    for r in within("worker exits", local.join()).await {
+        assert!(matches!(r, Some(Ok(()))), "{r:?}");
+    }
+    gated.open();
+    let after = within("after shutdown", c.evaluate(specs(1, 0))).await;
+    assert_eq!(after[0].failed.as_deref(), Some("coordinator shut down"));
+}

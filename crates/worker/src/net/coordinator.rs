@@ -370,15 +370,16 @@ impl Coordinator {
         }
         st.conns.clear();
         st.queue.clear();
-        st.tickets.clear();
+        let tickets = std::mem::take(&mut st.tickets);
         for (_, mut batch) in st.batches.drain() {
-            let outcomes = batch
-                .outcomes
-                .into_iter()
-                .map(|o| {
-                    o.unwrap_or_else(|| TrialOutcome::failure(u64::MAX, "coordinator shut down"))
-                })
-                .collect();
+            for id in &batch.tickets {
+                if let Some(t) = tickets.get(id) {
+                    batch.outcomes[t.index].get_or_insert_with(|| {
+                        TrialOutcome::failure(t.spec.trial_id, "coordinator shut down")
+                    });
+                }
+            }
+            let outcomes = batch.outcomes.into_iter().flatten().collect();
             if let Some(tx) = batch.done.take() {
                 let _ = tx.send(outcomes);
             }
