@@ -280,8 +280,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(own) = report.coordinator_cpu_s() {
         if report.trial_cpu_s > 0.0 {
             eprintln!(
-                "CPU: local trials {:.2} s, coordinator and networking {own:.2} s ({:.2} % of the trials')",
+                "CPU: local trials {:.2} s, motion re-runs {:.2} s, coordinator and networking {own:.2} s ({:.2} % of the trials')",
                 report.trial_cpu_s,
+                report.motion_cpu_s,
                 100.0 * own / report.trial_cpu_s
             );
         } else {

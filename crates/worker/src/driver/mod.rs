@@ -69,7 +69,7 @@ impl RunDir {
 
 #[derive(Debug, thiserror::Error)]
 pub enum DriverError {
-    #[error("{0}")]
+    #[error(transparent)]
     Config(#[from] ConfigError),
     #[error("{file}: {message}")]
     Behavior { file: String, message: String },
@@ -77,7 +77,7 @@ pub enum DriverError {
     Io { path: PathBuf, err: std::io::Error },
     #[error("{}: {message}", path.display())]
     Checkpoint { path: PathBuf, message: String },
-    #[error("{0}")]
+    #[error(transparent)]
     Output(#[from] OutputError),
     #[error("{0}")]
     Invalid(String),
@@ -306,7 +306,9 @@ impl DriveOptions {
             stop,
             stop_at_iteration: None,
             motion: None,
-            report_interval: Duration::from_secs(10),
+            // Plots cost ~0.1 s of CPU each time: often enough to watch, rarely
+            // enough to stay far below the trials' CPU.
+            report_interval: Duration::from_secs(60),
         }
     }
 }
@@ -354,6 +356,8 @@ pub struct Run {
     /// The last checkpoint written (rewritten with the session's final wall time at the
     /// end; never re-made after an abandoned `ask`, whose batch must not be saved).
     last_checkpoint: Option<Checkpoint>,
+    /// CPU spent in motion re-runs, ns (reported apart from the coordinator's own).
+    motion_cpu_ns: std::sync::Arc<std::sync::atomic::AtomicU64>,
 }
 
 /// Makes `runs/<name>-<UTC timestamp>` (with `-2`, `-3`, ... if taken) under `parent`.
@@ -445,6 +449,7 @@ impl Run {
             mcap: None,
             replay: Vec::new(),
             last_checkpoint: None,
+            motion_cpu_ns: Default::default(),
         })
     }
 
@@ -490,6 +495,7 @@ impl Run {
             mcap: None,
             replay,
             last_checkpoint: Some(cp_keep),
+            motion_cpu_ns: Default::default(),
         })
     }
 
@@ -507,6 +513,13 @@ impl Run {
 
     pub fn codec(&self) -> &dyn SkillCodec {
         self.codec.as_ref()
+    }
+
+    /// CPU the motion re-runs have taken so far, s.
+    pub fn motion_cpu_s(&self) -> f64 {
+        self.motion_cpu_ns
+            .load(std::sync::atomic::Ordering::Relaxed) as f64
+            * 1e-9
     }
 
     pub fn iterations_done(&self) -> u64 {

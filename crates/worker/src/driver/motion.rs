@@ -26,8 +26,79 @@ pub trait MotionRecorder: Send + Sync + 'static {
     ) -> Result<RecordedMotion, String>;
 }
 
-/// The recorder `skillopt optimize` uses. None until the simulator's trial runner can
-/// record motion (then: the simulator's).
+/// Records motions on the simulator, with the same runner set-up as
+/// [`crate::trial::SimExecutor`] (robot type, scenario, noise from the job).
+pub struct SimMotionRecorder;
+
+impl MotionRecorder for SimMotionRecorder {
+    fn record(
+        &self,
+        job: &JobSpec,
+        behavior: &Behavior,
+        seed: u64,
+    ) -> Result<RecordedMotion, String> {
+        use crate::output::ShapeKind;
+        use crate::trial::{TrialInput, TrialRunner, executor::job_noise, executor::job_spec};
+        use skillopt_sim::model::{Geometry, RobotModel};
+
+        let spec = job_spec(job)?;
+        let mut runner =
+            TrialRunner::new(job.robot_type, job_noise(job)).map_err(|e| e.to_string())?;
+        // The scenario as the executor sets it up for this job (`job_spec`).
+        let input = TrialInput {
+            behavior,
+            spec,
+            seed,
+            prepare: None,
+        };
+        let mut link_names: Vec<String> = Vec::new();
+        let mut frames: Vec<(f64, Vec<LinkPose>)> = Vec::new();
+        let report = runner.run_observed(&input, &mut |view| {
+            if link_names.is_empty() {
+                link_names = view
+                    .world
+                    .link_poses()
+                    .map(|(n, _, _)| n.to_string())
+                    .collect();
+            }
+            let poses = view
+                .world
+                .link_poses()
+                .enumerate()
+                .map(|(i, (_, p, q))| (i, p, q))
+                .collect();
+            frames.push((view.world.perception().time_s, poses));
+        });
+        if let Some(why) = report.failed {
+            return Err(why);
+        }
+        let model = RobotModel::nao(job.robot_type).map_err(|e| e.to_string())?;
+        let shapes = link_names
+            .iter()
+            .map(|name| {
+                let body = model
+                    .bodies()
+                    .iter()
+                    .find(|b| &b.name == name)
+                    .ok_or_else(|| format!("link {name} not in the robot model"))?;
+                let kind = match body.geometry {
+                    Geometry::Box { size_m } => ShapeKind::Box { size_m },
+                    Geometry::Sphere { radius_m } => ShapeKind::Sphere { radius_m },
+                    Geometry::Capsule { radius_m, length_m } => {
+                        ShapeKind::Capsule { radius_m, length_m }
+                    }
+                };
+                Ok(LinkShape {
+                    name: name.clone(),
+                    kind,
+                })
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        Ok(RecordedMotion { shapes, frames })
+    }
+}
+
+/// The recorder `skillopt optimize` uses: the simulator's.
 pub fn default_recorder() -> Option<std::sync::Arc<dyn MotionRecorder>> {
-    None
+    Some(std::sync::Arc::new(SimMotionRecorder))
 }

@@ -53,9 +53,10 @@ pub fn measure_name(objective: &Objective) -> &'static str {
     }
 }
 
-/// The main measure of one candidate: the mean over its experiments of the quantity the
-/// objective rewards (get-up time; lateral speed in the rewarded direction; heading
-/// change; ball distance forward; forward speed). None without experiments.
+/// The main measure of one candidate: the mean, over the experiments its score counts
+/// (all but the costliest one, thesis 5.5.4), of the quantity the objective rewards:
+/// get-up time; lateral speed in the rewarded direction; heading change; ball distance
+/// forward; forward speed. None without experiments.
 pub fn measure(objective: &Objective, experiments: &[ExperimentData]) -> Option<f64> {
     if experiments.is_empty() {
         return None;
@@ -70,7 +71,24 @@ pub fn measure(objective: &Objective, experiments: &[ExperimentData]) -> Option<
             Objective::WalkSpeed(_) => speed(e.xdist_m),
         }
     };
-    let m = experiments.iter().map(per).sum::<f64>() / experiments.len() as f64;
+    // The first of the costliest experiments is the one the score leaves out.
+    let worst = (experiments.len() > 1).then(|| {
+        let costs: Vec<f64> = experiments.iter().map(|e| objective.cost(e)).collect();
+        let mut w = 0;
+        for (i, c) in costs.iter().enumerate() {
+            if *c > costs[w] {
+                w = i;
+            }
+        }
+        w
+    });
+    let kept: Vec<f64> = experiments
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| Some(*i) != worst)
+        .map(|(_, e)| per(e))
+        .collect();
+    let m = kept.iter().sum::<f64>() / kept.len() as f64;
     m.is_finite().then_some(m)
 }
 
@@ -91,13 +109,23 @@ mod tests {
     }
 
     #[test]
-    fn get_up_measure_is_the_mean_time() {
+    fn get_up_measure_is_the_mean_time_without_the_worst_experiment() {
         let g = Objective::default_for("get_up").unwrap();
         let mut a = ExperimentData::failed();
+        a.fall = false;
         a.time_s = 2.0;
         let mut b = a;
         b.time_s = 4.0;
-        assert_eq!(measure(&g, &[a, b]), Some(3.0));
+        let mut c = a;
+        c.time_s = 3.0;
+        // b costs most (slowest): left out, as the score leaves it out.
+        assert_eq!(measure(&g, &[a, b, c]), Some(2.5));
+        // A fall costs more than any time: the fallen one is left out.
+        let mut f = a;
+        f.time_s = 1.0;
+        f.fall = true;
+        assert_eq!(measure(&g, &[f, b]), Some(4.0));
+        assert_eq!(measure(&g, &[a]), Some(2.0));
         assert_eq!(measure(&g, &[]), None);
     }
 }

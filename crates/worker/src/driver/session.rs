@@ -33,13 +33,16 @@ pub struct SessionReport {
     /// CPU spent inside local trials, s.
     pub trial_cpu_s: f64,
     pub local_trials: u64,
+    /// CPU of the motion re-runs for trials.mcap (trials too, but not the workers'), s.
+    pub motion_cpu_s: f64,
 }
 
 impl SessionReport {
     /// CPU of the coordinator (and the local worker's networking): the process minus
-    /// its trials.
+    /// its trials and motion re-runs.
     pub fn coordinator_cpu_s(&self) -> Option<f64> {
-        self.process_cpu_s.map(|p| (p - self.trial_cpu_s).max(0.0))
+        self.process_cpu_s
+            .map(|p| (p - self.trial_cpu_s - self.motion_cpu_s).max(0.0))
     }
 }
 
@@ -89,6 +92,7 @@ pub fn run_session(
         drive.motion = options.motion.clone();
         let cpu0 = process_cpu_s();
         let t0 = Instant::now();
+        let motion0 = run.motion_cpu_s();
         let end = run.drive(&coordinator, drive, observer).await;
         let wall_s = t0.elapsed().as_secs_f64();
         let cpu1 = process_cpu_s();
@@ -106,6 +110,7 @@ pub fn run_session(
             process_cpu_s: cpu0.zip(cpu1).map(|(a, b)| b - a),
             trial_cpu_s: meter.trial_cpu_s(),
             local_trials: meter.trials(),
+            motion_cpu_s: run.motion_cpu_s() - motion0,
         })
     })
 }
