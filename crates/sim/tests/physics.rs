@@ -165,6 +165,37 @@ fn a_free_arm_joint_turns_at_most_7_035_deg_per_cycle() {
         angles[1].abs() < 0.05,
         "the action delay holds the first cycle: {angles:?}"
     );
+    // Floating in the air nothing touches the feet: no FRP.
+    assert!(w.perception().foot_force.iter().all(Option::is_none));
+}
+
+#[test]
+fn the_ball_rests_on_the_ground_and_can_be_placed() {
+    let cfg = WorldConfig {
+        ball: true,
+        robots: 2,
+        ..WorldConfig::default()
+    };
+    let mut w = World::new(&cfg).unwrap();
+    w.reset(StartState::StandingZero, 0);
+    w.place_ball(1.0, 2.0);
+    let hold = vec![0.0; w.num_joints()];
+    for _ in 0..50 {
+        w.step(&hold).unwrap();
+    }
+    let b = w.perception().ball_pos_m.expect("ball");
+    assert!(
+        (b[0] - 1.0).abs() < 1e-3 && (b[1] - 2.0).abs() < 1e-3,
+        "{b:?}"
+    );
+    assert!((b[2] - 0.042).abs() < 2e-3, "ball at height {}", b[2]);
+    // The second robot stands 1 m to the right (y = -1) of the first.
+    let p1 = w.perception_of(1);
+    assert!(
+        (p1.torso_pos_m[1] + 1.0).abs() < 0.01 && p1.torso_up_z > 0.98,
+        "{:?}",
+        p1.torso_pos_m
+    );
 }
 
 #[test]
