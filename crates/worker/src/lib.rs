@@ -2,6 +2,7 @@
 //! coordinator/worker network that spreads them over cores and machines.
 
 pub mod driver;
+pub mod experiments;
 pub mod net;
 pub mod output;
 pub mod trial;
