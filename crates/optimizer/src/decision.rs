@@ -250,8 +250,7 @@ fn selected_units(
     what: &str,
 ) -> Result<Vec<usize>, ConfigError> {
     match units {
-        Some(u) if !u.value.is_empty() => u
-            .value
+        Some(u) if !u.value.is_empty() => dedup(u.value.clone())
             .iter()
             .map(|v| {
                 let i = *v as usize;
@@ -271,6 +270,17 @@ fn selected_units(
             .collect(),
         _ => Ok((0..count).collect()),
     }
+}
+
+/// `v` without repeats, first occurrences kept in order (a number listed twice is one variable).
+fn dedup(v: Vec<i64>) -> Vec<i64> {
+    let mut out: Vec<i64> = Vec::with_capacity(v.len());
+    for x in v {
+        if !out.contains(&x) {
+            out.push(x);
+        }
+    }
+    out
 }
 
 /// (joint ids, timed units) view of a slot or step list.
@@ -430,6 +440,7 @@ impl DecisionSpace {
                     .chain(joints.iter().map(|j| *j as i64 + 1))
                     .collect(),
             };
+            let chosen = dedup(chosen);
             // Equality groups from `sym`: joint id -> (leader id, factor).
             let mut leader: BTreeMap<usize, (usize, f64)> = BTreeMap::new();
             if let Some(sym) = us.and_then(|s| s.sym.as_ref()) {
@@ -612,6 +623,7 @@ impl DecisionSpace {
                 _ if k == 0 => vec![0],
                 _ => vec![0, 1, 2, 3],
             };
+            let params = dedup(params);
             if k == 0 {
                 if params != [0] {
                     return Err(ConfigError {
@@ -710,6 +722,13 @@ impl DecisionSpace {
 
     pub fn len(&self) -> usize {
         self.variables.len()
+    }
+
+    /// The config's algorithm, started from `b`'s values in this space.
+    pub fn start(&self, config: &Config, b: &Behavior) -> Box<dyn crate::Algorithm> {
+        config
+            .algorithm
+            .build(self.search_space(), self.to_vector(b), config.run)
     }
 
     pub fn is_empty(&self) -> bool {

@@ -354,3 +354,94 @@ fn out_of_range_and_broken_equalities_are_errors_with_the_line() {
         .to_string();
     assert!(e.contains("no joint limits for joint id"), "{e}");
 }
+
+#[test]
+fn step_behaviours_select_waits_and_joints() {
+    use skillopt_skills::{Dialect, Step, StepBehavior, StepController, StepMove, Value};
+    let mv = |joint: usize, a: f64| StepMove {
+        joint,
+        joint_entity: None,
+        angle_deg: Value::lit(a),
+        speed_deg_s: None,
+    };
+    let step = |wait: f64, moves: Vec<StepMove>| Step {
+        wait_s: Value::lit(wait),
+        controller: StepController::Normal,
+        power: None,
+        add_power: None,
+        moves,
+    };
+    let b = Behavior {
+        name: "Kick".into(),
+        dialect: Dialect::Fcp2010,
+        kind: BehaviorKind::Step(StepBehavior {
+            steps: vec![
+                step(0.3, vec![mv(6, 20.0), mv(7, 20.0)]),
+                step(0.2, vec![mv(4, 10.0), mv(5, -10.0), mv(8, -40.0)]),
+            ],
+        }),
+        entities: vec![],
+        description: None,
+        auto_head: None,
+        param_index: None,
+    };
+    let text = r#"
+behavior = "kick.xml"
+type = "StepBehavior"
+objective = "kick_distance"
+algorithm = "hcr"
+num_exp = 3
+n_max = 10
+num_thread = 2
+min_change = -5.0
+max_change = 5.0
+min_change_delta = -0.1
+max_change_delta = 0.1
+steps = [1]
+[step.1]
+joints = [0, 5, 6, 9]
+sym = [5, 6]
+"#;
+    let c = Config::parse(text, "kick.toml").unwrap();
+    let d = DecisionSpace::new(&b, &c, &nao_limits()).unwrap();
+    // step 1's wait, the hip-roll pair (mirrored: 10 / -10) and the knee
+    assert_eq!(d.len(), 3, "{:?}", d.variables);
+    assert_eq!(d.variables[0].target, Target::StepWait { step: 1 });
+    assert_eq!(d.variables[0].kind, VarKind::Time);
+    assert_eq!(
+        (d.variables[0].change_min, d.variables[0].change_max),
+        (-0.1, 0.1)
+    );
+    assert_eq!(
+        d.variables[1].followers,
+        vec![(
+            Target::StepAngle {
+                step: 1,
+                move_index: 1
+            },
+            -1.0
+        )]
+    );
+    // hip roll pair bounds: left [-25, 45], right [-45, 25] mirrored -> [-25, 45]
+    assert_eq!((d.variables[1].lower, d.variables[1].upper), (-25.0, 45.0));
+    let y = d.apply(&b, &[0.0, 30.0, -100.0]);
+    let BehaviorKind::Step(s) = &y.kind else {
+        panic!()
+    };
+    assert_eq!(s.steps[1].wait_s.value, 0.0);
+    assert_eq!(
+        (
+            s.steps[1].moves[0].angle_deg.value,
+            s.steps[1].moves[1].angle_deg.value
+        ),
+        (30.0, -30.0)
+    );
+    assert_eq!(
+        s.steps[0],
+        match &b.kind {
+            BehaviorKind::Step(s) => s.steps[0].clone(),
+            _ => unreachable!(),
+        }
+    );
+    assert_eq!(d.apply(&b, &d.to_vector(&b)), b);
+}
