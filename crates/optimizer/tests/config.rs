@@ -285,3 +285,20 @@ fn thesis_syntax_errors_name_the_line() {
     let e = convert_config("nMax = 1;\nnMax = 2;").unwrap_err();
     assert!(e.message.contains("twice"), "{e}");
 }
+
+#[test]
+fn mirrored_thesis_objectives_get_mirrored_targets() {
+    let text = read("configs/thesis/sideleft.conf").replace("\"sideLeft\"", "\"sideRight\"");
+    let c = Config::parse(&convert_config(&text).unwrap(), "sideright").unwrap();
+    assert!(
+        matches!(c.objective, Objective::SideWalk(w) if w.y_sign == 1.0),
+        "{:?}",
+        c.objective
+    );
+    let text = read("configs/thesis/rotate40.conf")
+        .replace("objectiveRotateLeft40", "objectiveRotateRight40");
+    let c = Config::parse(&convert_config(&text).unwrap(), "rotright").unwrap();
+    assert!(
+        matches!(c.objective, Objective::RotateAround(r) if r.target_y_m == -0.4 && r.target_direction_deg == -90.0)
+    );
+}
