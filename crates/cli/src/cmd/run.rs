@@ -215,6 +215,7 @@ fn print_report(args: &Args, seed: u64, r: &TrialReport) {
             "bdistx": d.bdistx_m,
             "bdisty": d.bdisty_m,
             "torso_height": r.torso_height_m,
+            "torso_up_z": r.torso_up_z,
             "upright": r.upright,
             "seed": seed,
             "scenario": args.scenario.name(),
@@ -224,9 +225,10 @@ fn print_report(args: &Args, seed: u64, r: &TrialReport) {
         println!("{v}");
     } else if args.repeat > 1 {
         println!(
-            "seed {seed}: {}  (torso {:.3} m, {})",
+            "seed {seed}: {}  (torso {:.3} m, up-z {:.2}, {})",
             d.to_line(),
             r.torso_height_m,
+            r.torso_up_z,
             if r.upright { "up" } else { "down" }
         );
     } else {

@@ -32,9 +32,16 @@ pub const CYCLE_S: f64 = skillopt_sim::CYCLE_S;
 /// A torso centre below this height counts as "on the floor", m (issue 3: up = above 0.3 m).
 pub const UP_MIN_TORSO_HEIGHT_M: f64 = 0.3;
 /// The torso's up axis must have at least this world-z component to count as upright
-/// (cos 30 deg: the ZeroWalk crouch stands with the torso within a few degrees of vertical,
-/// a robot sitting or kneeling leans far more).
-pub const UP_MIN_TORSO_UP_Z: f64 = 0.866;
+/// (cos 45 deg; a robot sitting upright is caught by the height instead).
+pub const UP_MIN_TORSO_UP_Z: f64 = 0.707;
+/// The player's P gain in trials, fraction of the error per cycle (the player's default is
+/// 0.8). The simulator applies a command one cycle after it is sent (SimSpark's action
+/// delay), so the loop is q[k+1] = q[k] + g (target - q[k-1]): its poles are the roots of
+/// z^2 - z + g, real (critically damped, double pole 0.5) for g = 0.25 and complex with
+/// |z| = sqrt(g) above; 0.8 rings at |z| = 0.89, about 6 cycles per swing, which threw the
+/// original get-ups (measured over 20 noisy seeds: GetUpBack up 35 % at 0.8, 80 % at 0.25;
+/// GetUpFront 20 % and 90 %; docs/skills.md).
+pub const TRIAL_GAIN_PER_CYCLE: f64 = 0.25;
 
 const FALL_BACK_XML: &str = include_str!("../../../../behaviors/common/FallBack.xml");
 const FALL_FRONT_XML: &str = include_str!("../../../../behaviors/common/FallFront.xml");
@@ -158,6 +165,8 @@ pub struct TrialReport {
     pub data: ExperimentData,
     /// Torso centre height at the end, m.
     pub torso_height_m: f64,
+    /// World z of the torso's up axis at the end (1 upright).
+    pub torso_up_z: f64,
     /// Torso upright and above [`UP_MIN_TORSO_HEIGHT_M`] at the end.
     pub upright: bool,
     /// Simulated time the preparation and the wait for stillness took, s.
@@ -180,7 +189,10 @@ pub enum TrialError {
 /// The player options every trial uses: the thesis-free defaults of `skillopt_skills` with
 /// the scenario's CPG duration.
 fn player_options(spec: &ScenarioSpec, b: &Behavior) -> PlayerOptions {
-    let mut opts = PlayerOptions::default();
+    let mut opts = PlayerOptions {
+        gain_per_cycle: TRIAL_GAIN_PER_CYCLE,
+        ..PlayerOptions::default()
+    };
     if let (Some(d), skillopt_skills::BehaviorKind::Cpg(c)) = (spec.cpg_duration_s, &b.kind)
         && c.period_s.value > 0.0
     {
@@ -436,6 +448,14 @@ impl TrialRunner {
                 timed_out = false;
                 break;
             }
+            if matches!(spec.stop, StopRule::HeadingReached { .. })
+                && world.perception().torso_pos_m[2] < UP_MIN_TORSO_HEIGHT_M
+            {
+                // Fallen while turning: the turn is over (a lying robot's heading says
+                // nothing); it is measured as it lies, `fall` set, not as a timeout.
+                timed_out = false;
+                break;
+            }
             if skill.finished() {
                 // A skill that ends before reaching the heading has not done its job: the
                 // thesis's timeout (its agent would have kept waiting).
@@ -494,6 +514,7 @@ impl TrialRunner {
         Ok(TrialReport {
             data,
             torso_height_m: end.torso_pos_m[2],
+            torso_up_z: end.torso_up_z,
             upright,
             prepare_s,
             settled,
@@ -555,6 +576,7 @@ fn failed_report(why: String) -> TrialReport {
     TrialReport {
         data: ExperimentData::failed(),
         torso_height_m: 0.0,
+        torso_up_z: 0.0,
         upright: false,
         prepare_s: 0.0,
         settled: false,

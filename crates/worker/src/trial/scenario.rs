@@ -144,10 +144,11 @@ impl Scenario {
                 cpg_duration_s: Some(4.0),
                 ..base
             },
-            // The ball marks the centre, 0.4 m in front (the robot faces it); the skill
-            // turns until the robot has turned a quarter circle (6.5.2: direction 90 deg).
+            // The centre is a point 0.4 m in front (the robot faces it), not a ball: with
+            // a ball there the original RotAroundLeft40 walked into it and kicked it about
+            // 0.9 m, which then decided the robot's path. The skill turns until the robot
+            // has turned a quarter circle (6.5.2: direction 90 deg).
             Scenario::RotateLeft40 | Scenario::RotateRight40 => ScenarioSpec {
-                ball_rel_m: Some([ROTATE_RADIUS_M, 0.0]),
                 cpg_duration_s: Some(15.0),
                 stop: StopRule::HeadingReached {
                     deg: if self == Scenario::RotateLeft40 {
