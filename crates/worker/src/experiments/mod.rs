@@ -141,7 +141,7 @@ impl Plan {
             .collect();
         let base = Plan {
             name: name.to_string(),
-            budget: Budget::Trials(6_000),
+            budget: Budget::Trials(2_000),
             skills: Skill::ALL.to_vec(),
             algorithms,
             first_seed: 1,
@@ -517,6 +517,27 @@ impl Runner {
         log: &mut dyn FnMut(&str),
     ) -> anyhow::Result<PlanEnd> {
         std::fs::create_dir_all(&self.out)?;
+        // A campaign continued across sittings must keep its budget and seeds (the skill
+        // and algorithm selection may change: --only runs a part).
+        if let Some(old) = read_json::<Plan>(&self.out.join("plan.json")) {
+            let same = old.budget == plan.budget
+                && old.first_seed == plan.first_seed
+                && old.extra_seeds == plan.extra_seeds
+                && old.top_algorithms == plan.top_algorithms
+                && old.validation_seeds == plan.validation_seeds
+                && old.validation_seed_base == plan.validation_seed_base;
+            if !same {
+                anyhow::bail!(
+                    "{}: this campaign was started with budget {:?}, seeds {}+{:?}, {} validation seeds from {}; continue it with the same settings or use another --out",
+                    self.out.join("plan.json").display(),
+                    old.budget,
+                    old.first_seed,
+                    old.extra_seeds,
+                    old.validation_seeds,
+                    old.validation_seed_base
+                );
+            }
+        }
         write_json(&self.out.join("plan.json"), plan)?;
         let mut records: Vec<RunRecord> = Vec::new();
         let do_run = |key: &RunKey,

@@ -120,6 +120,13 @@ fn plan_skips_complete_runs_and_resumes_an_interrupted_one() {
         std::fs::read_to_string(dir.join("best-GetUpFront.xml")).unwrap(),
         best_xml
     );
+    // The same directory with another budget is refused (results would be mixed).
+    let mut other = plan.clone();
+    other.budget = Budget::Trials(400);
+    let e = runner(&out, None)
+        .run_plan(&other, &mut driver::Silent, &mut |_| {})
+        .unwrap_err();
+    assert!(e.to_string().contains("started with budget"), "{e}");
     let _ = std::fs::remove_dir_all(&tmp);
 }
 
