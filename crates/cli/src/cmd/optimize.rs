@@ -278,16 +278,21 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         end.session_trials as f64 / report.wall_s.max(1e-9)
     );
     if let Some(own) = report.coordinator_cpu_s() {
-        if report.trial_cpu_s > 0.0 {
-            eprintln!(
-                "CPU: local trials {:.2} s, motion re-runs {:.2} s, coordinator and networking {own:.2} s ({:.2} % of the trials')",
-                report.trial_cpu_s,
-                report.motion_cpu_s,
+        let mut line = format!(
+            "CPU: local trials {:.2} s, motion re-runs {:.2} s, coordinator and networking {own:.2} s",
+            report.trial_cpu_s, report.motion_cpu_s
+        );
+        // A share of a near-zero trial time (remote workers only, stand-in trials) says nothing.
+        if report.trial_cpu_s >= 1.0 {
+            line.push_str(&format!(
+                " ({:.2} % of the trials')",
                 100.0 * own / report.trial_cpu_s
-            );
-        } else {
-            eprintln!("CPU: coordinator {own:.2} s (no local trials)");
+            ));
         }
+        if let Some(rss) = report.peak_rss_bytes {
+            line.push_str(&format!("; peak memory {:.1} MB", rss as f64 / 1e6));
+        }
+        eprintln!("{line}");
     }
     eprintln!(
         "outputs in {}: results.json, {}, score.png/svg, measure.png/svg, trials.mcap, checkpoint.json",

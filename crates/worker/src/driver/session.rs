@@ -35,6 +35,8 @@ pub struct SessionReport {
     pub local_trials: u64,
     /// CPU of the motion re-runs for trials.mcap (trials too, but not the workers'), s.
     pub motion_cpu_s: f64,
+    /// Peak resident memory of the process, bytes (Linux).
+    pub peak_rss_bytes: Option<u64>,
 }
 
 impl SessionReport {
@@ -97,6 +99,10 @@ pub fn run_session(
         let wall_s = t0.elapsed().as_secs_f64();
         let cpu1 = process_cpu_s();
         coordinator.shutdown();
+        // shutdown() queues a Shutdown frame for every worker; give the writer tasks a
+        // moment to send them before the runtime (and its tasks) is dropped, so remote
+        // workers exit at once instead of retrying a vanished coordinator until they give up.
+        tokio::time::sleep(std::time::Duration::from_millis(200)).await;
         if let Some(l) = local {
             let _ = l.join().await;
         }
@@ -111,6 +117,7 @@ pub fn run_session(
             trial_cpu_s: meter.trial_cpu_s(),
             local_trials: meter.trials(),
             motion_cpu_s: run.motion_cpu_s() - motion0,
+            peak_rss_bytes: super::cpu::peak_rss_bytes(),
         })
     })
 }
