@@ -6,7 +6,11 @@ use clap::{Parser, Subcommand};
 mod cmd;
 
 #[derive(Parser)]
-#[command(name = "skillopt", version, about = "Simulate the RoboCup 3D Nao and optimize its skills")]
+#[command(
+    name = "skillopt",
+    version,
+    about = "Simulate the RoboCup 3D Nao and optimize its skills"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -26,6 +30,10 @@ enum Command {
     ConvertConfig(cmd::convert_config::Args),
     /// Optimize a skill (the main job). Without a config: a short demonstration.
     Optimize(cmd::optimize::Args),
+    /// Run a skill on N fresh seeds: success rate and the spread of its measure.
+    Validate(cmd::validate::Args),
+    /// The chapter-6 campaign: every algorithm x skill, validation, tables (resumable).
+    Experiments(cmd::experiments::Args),
 }
 
 fn main() {
@@ -37,6 +45,8 @@ fn main() {
         Command::BenchOpt(a) => cmd::bench_opt::run(a),
         Command::ConvertConfig(a) => cmd::convert_config::run(a),
         Command::Optimize(a) => cmd::optimize::run(a),
+        Command::Validate(a) => cmd::validate::run(a),
+        Command::Experiments(a) => cmd::experiments::run(a),
     };
     if let Err(e) = result {
         eprintln!("skillopt: error: {e:#}");
