@@ -51,7 +51,7 @@ struct Lines {
 
 impl Observer for Lines {
     fn on_iteration(&mut self, e: &IterationEvent) {
-        if e.iterations_done % self.every == 0 {
+        if e.iterations_done.is_multiple_of(self.every) {
             eprintln!(
                 "  iteration {}: best score {:.4}, {} trials this session",
                 e.iterations_done,

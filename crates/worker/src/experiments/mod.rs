@@ -623,22 +623,26 @@ impl Runner {
                 Err(e) => return Err(e),
             };
             let out = self.out.join(skill.name()).join("original-validation.json");
-            log(&format!(
-                "{}: validating the original on {} seeds",
-                skill.name(),
-                plan.validation_seeds
-            ));
+            if !out.exists() {
+                log(&format!(
+                    "{}: validating the original on {} seeds",
+                    skill.name(),
+                    plan.validation_seeds
+                ));
+            }
             let v = self.validate_file(&original, skill.scenario(), &out, plan, None)?;
             validations.push((format!("{}/original", skill.name()), v));
         }
         for r in &records {
             let Some(best) = &r.best_skill else { continue };
-            log(&format!(
-                "{}/{}: validating the best skill on {} seeds",
-                r.key.skill.name(),
-                r.key.dir_name(),
-                plan.validation_seeds
-            ));
+            if !r.dir.join(VALIDATION_FILE).exists() {
+                log(&format!(
+                    "{}/{}: validating the best skill on {} seeds",
+                    r.key.skill.name(),
+                    r.key.dir_name(),
+                    plan.validation_seeds
+                ));
+            }
             let v = self.validate_file(
                 best,
                 r.key.skill.scenario(),
