@@ -320,9 +320,9 @@ pub fn convert_config(text: &str) -> Result<String, ConvertError> {
         if name.contains("Right") && OBJECTIVE_NAMES.iter().any(|(t, _)| t == name) {
             // The mirrored skills move the other way.
             let weights = if name.starts_with("side") {
-                "y_sign = 1.0\n"
+                "y_sign = -1.0\n"
             } else {
-                "target_x_m = -0.4\ntarget_y_m = -0.4\ntarget_direction_deg = -90.0\n"
+                "target_x_m = 0.4\ntarget_y_m = 0.4\ntarget_direction_deg = -90.0\n"
             };
             tables.insert(("weights", 0), weights.to_string());
         }

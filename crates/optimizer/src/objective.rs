@@ -27,8 +27,9 @@ impl Default for GetUp {
 }
 
 /// Eq. 6.5-6.6 (SideWalk): `f = 1000 + (-dy / dt) w_y - |dx| w_x - s w_s - k w_k`,
-/// `k` = 1 if `-dy < min_step_m` (0.1 m). `y_sign` = -1 is the thesis's direction (negative y,
-/// SideWalkLeft); +1 optimizes the mirrored skill.
+/// `k` = 1 if `-dy < min_step_m` (0.1 m). The thesis's `-dy` is written `y_sign * dy`: skillopt's
+/// trials measure in the robot's start frame with y to the robot's **left**, so SideWalkLeft is
+/// `y_sign = +1` (the default); -1 optimizes the mirrored skill (SideWalkRight).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SideWalk {
@@ -48,7 +49,7 @@ impl Default for SideWalk {
             w_s: 500.0,
             w_k: 200.0,
             min_step_m: 0.1,
-            y_sign: -1.0,
+            y_sign: 1.0,
         }
     }
 }
@@ -58,8 +59,10 @@ impl Default for SideWalk {
 /// with `E_x, E_y` the absolute errors (m) of the displacement against the target and `E_d`
 /// the heading error (degrees). Thesis: `w_p` = 200 (its `w_x = w_y`), `w_d` = 1, `w_e` = 20
 /// (the "final weight", also called `w_t` there), `w_t` = 10, `w_s` = 5000. The target: a
-/// quarter circle to the left of radius 0.4 m from relative (0.4, 0) to (0, 0.4), i.e. a
-/// displacement of (-0.4, +0.4) m, heading 90 degrees.
+/// quarter circle of radius 0.4 m turning left (heading +90 degrees) around a point 0.4 m in front
+/// of the robot. In skillopt's trial frame (x forward, y left, from where the skill started)
+/// that is a displacement of (+0.4, -0.4) m, heading +90 degrees (the thesis writes it in its
+/// agent's frame as (0, 0.4) from (0.4, 0)).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RotateAround {
@@ -76,8 +79,8 @@ pub struct RotateAround {
 impl Default for RotateAround {
     fn default() -> Self {
         Self {
-            target_x_m: -0.4,
-            target_y_m: 0.4,
+            target_x_m: 0.4,
+            target_y_m: -0.4,
             target_direction_deg: 90.0,
             w_p: 200.0,
             w_d: 1.0,
@@ -285,22 +288,19 @@ mod tests {
             time_s: 5.0,
             fall: false,
             xdist_m: 0.12,
-            ydist_m: -1.2,
+            ydist_m: 1.2,
             ..ExperimentData::failed()
         };
         // 1000 + 0.24 * 10 - 0.12 * 5 = 1001.8 (table 6.7's TS: 1001.81)
         assert!((-o.cost(&e) - 1001.8).abs() < 1e-9);
-        let short = ExperimentData {
-            ydist_m: -0.05,
-            ..e
-        };
+        let short = ExperimentData { ydist_m: 0.05, ..e };
         assert!((-o.cost(&short) - (1000.0 + 0.01 * 10.0 - 0.6 - 200.0)).abs() < 1e-9);
         let right = Objective::SideWalk(SideWalk {
-            y_sign: 1.0,
+            y_sign: -1.0,
             ..SideWalk::default()
         });
         assert!(
-            right.cost(&ExperimentData { ydist_m: 1.2, ..e }) == o.cost(&e),
+            right.cost(&ExperimentData { ydist_m: -1.2, ..e }) == o.cost(&e),
             "mirror"
         );
     }
@@ -311,8 +311,8 @@ mod tests {
         let perfect = ExperimentData {
             time_s: 2.0,
             fall: false,
-            xdist_m: -0.4,
-            ydist_m: 0.4,
+            xdist_m: 0.4,
+            ydist_m: -0.4,
             direction_deg: 90.0,
             bdistx_m: 0.0,
             bdisty_m: 0.0,
@@ -320,7 +320,7 @@ mod tests {
         // 1000 + (200 + 200 + 1) * 20 - 20
         assert!((-o.cost(&perfect) - (1000.0 + 401.0 * 20.0 - 20.0)).abs() < 1e-9);
         let off = ExperimentData {
-            xdist_m: -0.3,
+            xdist_m: 0.3,
             direction_deg: -268.0,
             ..perfect
         }; // 92 deg, wrapped
@@ -329,7 +329,7 @@ mod tests {
                 < 1e-9
         );
         let elsewhere = Objective::RotateAround(RotateAround {
-            target_x_m: -0.3,
+            target_x_m: 0.3,
             target_direction_deg: 92.0,
             ..RotateAround::default()
         });

@@ -107,7 +107,7 @@ fn appendix_a3_sideleft_converts_and_validates() {
 fn appendix_a4_rotate_converts_and_validates() {
     let c = thesis("rotate40");
     assert!(
-        matches!(c.objective, Objective::RotateAround(r) if r.target_y_m == 0.4 && r.w_s == 5000.0)
+        matches!(c.objective, Objective::RotateAround(r) if r.target_y_m == -0.4 && r.target_x_m == 0.4 && r.w_s == 5000.0)
     );
     assert!(matches!(c.algorithm, AlgorithmSpec::Tabu(ref t) if t.listsize == 1000));
     assert_eq!(c.selection.sym.as_ref().unwrap().value, Vec::<i64>::new());
@@ -291,7 +291,7 @@ fn mirrored_thesis_objectives_get_mirrored_targets() {
     let text = read("configs/thesis/sideleft.conf").replace("\"sideLeft\"", "\"sideRight\"");
     let c = Config::parse(&convert_config(&text).unwrap(), "sideright").unwrap();
     assert!(
-        matches!(c.objective, Objective::SideWalk(w) if w.y_sign == 1.0),
+        matches!(c.objective, Objective::SideWalk(w) if w.y_sign == -1.0),
         "{:?}",
         c.objective
     );
@@ -299,6 +299,6 @@ fn mirrored_thesis_objectives_get_mirrored_targets() {
         .replace("objectiveRotateLeft40", "objectiveRotateRight40");
     let c = Config::parse(&convert_config(&text).unwrap(), "rotright").unwrap();
     assert!(
-        matches!(c.objective, Objective::RotateAround(r) if r.target_y_m == -0.4 && r.target_direction_deg == -90.0)
+        matches!(c.objective, Objective::RotateAround(r) if r.target_y_m == 0.4 && r.target_direction_deg == -90.0)
     );
 }
