@@ -6,9 +6,8 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, bail};
-use skillopt_sim::Geometry;
 use skillopt_skills::{Behavior, BehaviorKind, ExperimentData, wire};
-use skillopt_worker::output::{LinkPose, LinkShape, McapLog, ShapeKind, TrialRecord};
+use skillopt_worker::output::{LinkPose, McapLog, TrialRecord};
 use skillopt_worker::trial::{
     CycleView, Scenario, TrialInput, TrialReport, TrialRunner, gyro_norm,
 };
@@ -94,20 +93,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let noise = args.noise == OnOff::On;
     let mut runner = TrialRunner::new(args.robot_type, noise)?;
     let model = skillopt_sim::RobotModel::nao(args.robot_type)?;
-    let shapes: Vec<LinkShape> = model
-        .bodies()
-        .iter()
-        .map(|b| LinkShape {
-            name: b.name.clone(),
-            kind: match b.geometry {
-                Geometry::Box { size_m } => ShapeKind::Box { size_m },
-                Geometry::Sphere { radius_m } => ShapeKind::Sphere { radius_m },
-                Geometry::Capsule { radius_m, length_m } => {
-                    ShapeKind::Capsule { radius_m, length_m }
-                }
-            },
-        })
-        .collect();
+    let shapes = skillopt_worker::trial::link_shapes(&model);
     let mut mcap = match &args.mcap {
         Some(p) => Some(McapLog::create(p)?),
         None => None,
