@@ -103,6 +103,18 @@ impl Local {
         self.pending.iter().map(|m| m.x.clone()).collect()
     }
 
+    /// The thesis's neighbourhood ask (5.6.2-5.6.3): the start point first, then `n` copies
+    /// of the current solution with one random variable changed by a random step.
+    pub fn ask_random_neighbours(&mut self, n: usize) -> Vec<Vec<f64>> {
+        if let Some(b) = self.ask_start() {
+            return b;
+        }
+        self.pending = (0..self.batch_size(n))
+            .map(|_| random_neighbour(&self.space, &self.current, 1.0, &mut self.rng))
+            .collect();
+        self.pending_xs()
+    }
+
     pub fn done(&self) -> bool {
         self.run.n_max.is_some_and(|n| self.iteration >= n)
     }
@@ -127,14 +139,7 @@ impl Algorithm for HillClimbRandom {
     }
 
     fn ask(&mut self, n: usize) -> Vec<Vec<f64>> {
-        if let Some(b) = self.l.ask_start() {
-            return b;
-        }
-        let l = &mut self.l;
-        l.pending = (0..l.batch_size(n))
-            .map(|_| random_neighbour(&l.space, &l.current, 1.0, &mut l.rng))
-            .collect();
-        l.pending_xs()
+        self.l.ask_random_neighbours(n)
     }
 
     fn tell(&mut self, scores: &[f64]) {

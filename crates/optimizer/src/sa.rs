@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::algorithm::{Algorithm, AlgorithmState, RunParams, check_tell, sanitize};
 use crate::hc::Local;
-use crate::neighbour::{argmin, random_neighbour};
+use crate::neighbour::argmin;
 use crate::space::SearchSpace;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -76,14 +76,7 @@ impl Algorithm for SimulatedAnnealing {
     }
 
     fn ask(&mut self, n: usize) -> Vec<Vec<f64>> {
-        if let Some(b) = self.l.ask_start() {
-            return b;
-        }
-        let l = &mut self.l;
-        l.pending = (0..l.batch_size(n))
-            .map(|_| random_neighbour(&l.space, &l.current, 1.0, &mut l.rng))
-            .collect();
-        l.pending_xs()
+        self.l.ask_random_neighbours(n)
     }
 
     fn tell(&mut self, scores: &[f64]) {
