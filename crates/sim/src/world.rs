@@ -795,18 +795,31 @@ impl World {
     /// Sets every motor's max torque of robot 0 (0 = limp), for experiments and tests. Not a
     /// SimSpark feature: its motors always hold with 10 N m.
     pub fn set_max_torque(&mut self, torque_nm: f64) {
-        let h = &self.handles[0];
+        self.for_each_hinge(0, |joint| {
+            joint.set_motor_max_force(JointAxis::AngX, torque_nm as f32);
+        });
+    }
+
+    /// Applies `f` to the joint data of every hinge of robot r (the live data inside the
+    /// multibody: editing a copy would have no effect, rapier issue #344).
+    fn for_each_hinge(&mut self, r: usize, mut f: impl FnMut(&mut GenericJoint)) {
+        let h = &self.handles[r];
         let mb = self
             .phys
             .multibody_joints
             .get_multibody_mut(h.multibody)
             .expect("multibody");
         for l in &h.links {
-            mb.link_mut(*l)
-                .expect("link")
-                .joint
-                .data
-                .set_motor_max_force(JointAxis::AngX, torque_nm as f32);
+            f(&mut mb.link_mut(*l).expect("link").joint.data);
+        }
+    }
+
+    /// Zeroes the linear and angular velocity of every body of robot r.
+    fn zero_body_velocities(&mut self, r: usize) {
+        for hb in &self.handles[r].bodies {
+            let rb = &mut self.phys.bodies[*hb];
+            rb.set_linvel(Vector::ZERO, true);
+            rb.set_angvel(Vector::ZERO, true);
         }
     }
 
@@ -876,11 +889,7 @@ impl World {
         mb.generalized_velocity_mut().fill(0.0);
         mb.forward_kinematics(&self.phys.bodies, false);
         mb.update_rigid_bodies(&mut self.phys.bodies, true);
-        for hb in &h.bodies {
-            let rb = &mut self.phys.bodies[*hb];
-            rb.set_linvel(Vector::ZERO, true);
-            rb.set_angvel(Vector::ZERO, true);
-        }
+        self.zero_body_velocities(r);
     }
 
     /// Moves robot r rigidly so its torso has `pose`; zeroes all velocities.
@@ -895,11 +904,7 @@ impl World {
         mb.generalized_velocity_mut().fill(0.0);
         mb.forward_kinematics(&self.phys.bodies, true);
         mb.update_rigid_bodies(&mut self.phys.bodies, true);
-        for hb in &h.bodies {
-            let rb = &mut self.phys.bodies[*hb];
-            rb.set_linvel(Vector::ZERO, true);
-            rb.set_angvel(Vector::ZERO, true);
-        }
+        self.zero_body_velocities(r);
     }
 
     /// Lowest point of robot r's colliders, world z.
@@ -1008,20 +1013,10 @@ impl World {
             ctl.pending.iter_mut().for_each(|v| *v = 0.0);
             ctl.prev_torso_vel = [0.0; 3];
             // Hold: motors at 0 rad/s.
-            let h = &self.handles[r];
             let gain = self.cfg.physics.motor_gain;
-            let mb = self
-                .phys
-                .multibody_joints
-                .get_multibody_mut(h.multibody)
-                .expect("multibody");
-            for l in &h.links {
-                mb.link_mut(*l)
-                    .expect("link")
-                    .joint
-                    .data
-                    .set_motor_velocity(JointAxis::AngX, 0.0, gain);
-            }
+            self.for_each_hinge(r, |joint| {
+                joint.set_motor_velocity(JointAxis::AngX, 0.0, gain);
+            });
         }
         if let Some(b) = self.ball {
             let rb = &mut self.phys.bodies[b];
