@@ -12,5 +12,5 @@ pub use model::{
 };
 pub use world::{
     CYCLE_S, FootForce, NoiseConfig, Perception, PhysicsSettings, SimError, StartState, World,
-    WorldConfig,
+    WorldConfig, WorldState,
 };

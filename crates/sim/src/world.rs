@@ -239,6 +239,18 @@ struct Snapshot {
     control: Vec<RobotControl>,
 }
 
+/// A saved world state ([`World::save_state`]); opaque.
+#[derive(Clone)]
+pub struct WorldState {
+    phys: Physics,
+    control: Vec<RobotControl>,
+    perceptions: Vec<Perception>,
+    rng: ChaCha8Rng,
+    time_s: f64,
+    diverged: bool,
+    gravity_on: bool,
+}
+
 pub struct World {
     cfg: WorldConfig,
     model: RobotModel,
@@ -756,6 +768,35 @@ impl World {
     /// `(min_deg, max_deg, max_speed_rad_s)` per skill id.
     pub fn joint_limits(&self) -> Vec<(f64, f64, f64)> {
         self.model.joint_limits()
+    }
+
+    /// Everything that decides how the world goes on from here (rapier's sets with their
+    /// contact and warm-start state, the motors' persisting velocities, the pending delayed
+    /// command, the perceptions, the noise generator, the time), for [`World::restore_state`].
+    /// Restoring it into this world, or into another world built from the same
+    /// [`WorldConfig`], continues bit for bit as if nothing had happened in between.
+    pub fn save_state(&self) -> WorldState {
+        WorldState {
+            phys: self.phys.clone(),
+            control: self.control.clone(),
+            perceptions: self.perceptions.clone(),
+            rng: self.rng.clone(),
+            time_s: self.time_s,
+            diverged: self.diverged,
+            gravity_on: self.gravity_on,
+        }
+    }
+
+    /// Puts the world back into a state from [`World::save_state`] (of a world with the same
+    /// configuration: the handles are indices and must match).
+    pub fn restore_state(&mut self, state: &WorldState) {
+        self.phys.clone_from(&state.phys);
+        self.control.clone_from(&state.control);
+        self.perceptions.clone_from(&state.perceptions);
+        self.rng.clone_from(&state.rng);
+        self.time_s = state.time_s;
+        self.diverged = state.diverged;
+        self.gravity_on = state.gravity_on;
     }
 
     /// FNV-1a over the bits of every body's pose and velocity (and the ball's).

@@ -74,3 +74,45 @@ fn same_hashes_in_a_second_process() {
     let child: Vec<u64> = text.lines().map(|l| l.parse().unwrap()).collect();
     assert_eq!(child, run(42, true));
 }
+
+/// A saved state restored later (into the same world after other work, or into a second
+/// world) continues bit for bit: the trial runner's prepared-state cache relies on it.
+#[test]
+fn restored_state_continues_bit_for_bit() {
+    let cfg = WorldConfig {
+        noise: Some(NoiseConfig::default()),
+        ..WorldConfig::default()
+    };
+    let cmd_at = |k: usize, n: usize| -> Vec<f64> {
+        (0..n)
+            .map(|j| 2.0 * ((k as f64) * 0.05 + j as f64).sin())
+            .collect()
+    };
+    let mut a = World::new(&cfg).unwrap();
+    a.reset(StartState::LyingBack, 7);
+    let n = a.num_joints();
+    for k in 0..100 {
+        a.step(&cmd_at(k, n)).unwrap();
+    }
+    let saved = a.save_state();
+    let mut straight = Vec::new();
+    for k in 100..300 {
+        a.step(&cmd_at(k, n)).unwrap();
+        straight.push((a.state_hash(), a.perception().clone()));
+    }
+
+    // The same world after unrelated work, and a second world that never ran these cycles.
+    a.reset(StartState::StandingZero, 99);
+    for k in 0..50 {
+        a.step(&cmd_at(k + 17, n)).unwrap();
+    }
+    let mut b = World::new(&cfg).unwrap();
+    for w in [&mut a, &mut b] {
+        w.restore_state(&saved);
+        for (i, k) in (100..300).enumerate() {
+            w.step(&cmd_at(k, n)).unwrap();
+            assert_eq!(w.state_hash(), straight[i].0, "cycle {k}");
+            assert_eq!(w.perception(), &straight[i].1, "cycle {k}");
+        }
+    }
+}

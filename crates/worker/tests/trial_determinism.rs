@@ -196,3 +196,33 @@ fn a_skill_with_a_non_finite_angle_fails_instead_of_poisoning_the_sim() {
         .run(&stand_input(&good, 0));
     assert_eq!(bits(ok(&a)), bits(ok(&b2)));
 }
+
+/// Trials of one seed share the preparation (fall, settling) through the runner's cache; a
+/// trial that starts from the cached state gives the same bits as one that plays it.
+#[test]
+fn a_cached_preparation_gives_the_same_bits_as_playing_it() {
+    let b = Behavior::from_str(GETUP_BACK, "GetUpBack.xml").unwrap();
+    let input = |seed| {
+        let mut i = TrialInput::new(&b, Scenario::GetUpBack, seed);
+        i.spec.wait_after_s = 0.5;
+        i
+    };
+    let mut cached = TrialRunner::new(0, true).unwrap();
+    let first = cached.run(&input(11));
+    assert_eq!(cached.prepared_hits(), 0);
+    let _other_seed = cached.run(&input(12));
+    let hit = cached.run(&input(11));
+    assert_eq!(cached.prepared_hits(), 1, "the second trial of seed 11 restores");
+
+    // run_observed never uses the cache: it plays the fall and settling every time.
+    let mut played = TrialRunner::new(0, true).unwrap();
+    let reference = played.run_observed(&input(11), &mut |_| {});
+    assert_eq!(played.prepared_hits(), 0);
+    for r in [&first, &hit] {
+        assert_eq!(bits(ok(r)), bits(ok(&reference)));
+        assert_eq!(r.prepare_s.to_bits(), reference.prepare_s.to_bits());
+        assert_eq!(r.settled, reference.settled);
+        assert_eq!(r.torso_height_m.to_bits(), reference.torso_height_m.to_bits());
+    }
+    assert!(reference.prepare_s > 0.5, "the fall was played: {}", reference.prepare_s);
+}

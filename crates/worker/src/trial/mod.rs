@@ -24,7 +24,7 @@ pub use scenario::{
 };
 
 use serde::{Deserialize, Serialize};
-use skillopt_sim::{NoiseConfig, Perception, SimError, World, WorldConfig};
+use skillopt_sim::{NoiseConfig, Perception, SimError, StartState, World, WorldConfig, WorldState};
 use skillopt_skills::{Behavior, Command, ExperimentData, JointLimits, Player, PlayerOptions};
 
 /// Simulator cycle, s (SimSpark's 20 ms).
@@ -212,7 +212,52 @@ pub struct TrialRunner {
     fall_front: Behavior,
     /// Scratch: the velocity command sent to the sim (no allocation per cycle).
     commands: Vec<f64>,
+    /// The world right after preparation and settling, by what decides it (see
+    /// [`PrepKey`]): every candidate of an iteration runs on the same experiment seeds, and
+    /// the robot's fall and settling do not depend on the candidate, so only the first
+    /// trial of a seed plays them. Restoring is bit for bit (`World::save_state`), so a
+    /// trial's result does not depend on whether it hit the cache (tested).
+    prepared: std::collections::VecDeque<(PrepKey, Prepared)>,
+    prepared_hits: u64,
 }
+
+/// Everything the world's state after steps 3-4 (start, beam, preparation, settling)
+/// depends on, besides the runner's robot type and noise switch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct PrepKey {
+    ball: bool,
+    start: StartState,
+    preparation: Preparation,
+    seed: u64,
+    still_gyro_bits: u64,
+    still_cycles: usize,
+    settle_timeout_bits: u64,
+    run_timeout_bits: u64,
+}
+
+impl PrepKey {
+    fn of(input: &TrialInput) -> PrepKey {
+        let spec = &input.spec;
+        PrepKey {
+            ball: spec.ball_rel_m.is_some(),
+            start: spec.start,
+            preparation: spec.preparation,
+            seed: input.seed,
+            still_gyro_bits: spec.still_gyro_deg_s.to_bits(),
+            still_cycles: spec.still_cycles,
+            settle_timeout_bits: spec.settle_timeout_s.to_bits(),
+            run_timeout_bits: spec.run_timeout_s.to_bits(),
+        }
+    }
+}
+
+struct Prepared {
+    state: WorldState,
+    settled: bool,
+}
+
+/// Prepared states kept (an iteration uses at most `num_exp` seeds; the thesis's largest is 14).
+const PREPARED_CAPACITY: usize = 32;
 
 impl TrialRunner {
     /// `noise`: SimSpark-like beam, initial-pose and sensing noise, seeded per trial.
@@ -240,6 +285,8 @@ impl TrialRunner {
             limits,
             fall_back: parse(FALL_BACK_XML, "behaviors/common/FallBack.xml")?,
             fall_front: parse(FALL_FRONT_XML, "behaviors/common/FallFront.xml")?,
+            prepared: std::collections::VecDeque::with_capacity(PREPARED_CAPACITY),
+            prepared_hits: 0,
         })
     }
 
@@ -250,6 +297,12 @@ impl TrialRunner {
             noise: noise.then(NoiseConfig::default),
             ..WorldConfig::default()
         }
+    }
+
+    /// How many trials started from a cached prepared state instead of playing the
+    /// preparation and settling.
+    pub fn prepared_hits(&self) -> u64 {
+        self.prepared_hits
     }
 
     pub fn robot_type(&self) -> u8 {
@@ -277,7 +330,7 @@ impl TrialRunner {
     /// Runs one trial. Never panics on a diverging simulation: that comes back as
     /// `failed` with [`ExperimentData::failed`].
     pub fn run(&mut self, input: &TrialInput) -> TrialReport {
-        self.run_observed(input, &mut |_| {})
+        self.run_guarded(input, &mut |_| {}, true)
     }
 
     /// [`TrialRunner::run`], calling `observer` once after reset and beam and then after
@@ -288,9 +341,19 @@ impl TrialRunner {
         input: &TrialInput,
         observer: &mut dyn FnMut(&CycleView),
     ) -> TrialReport {
+        // An observer sees every cycle, so the preparation is played, not restored.
+        self.run_guarded(input, observer, false)
+    }
+
+    fn run_guarded(
+        &mut self,
+        input: &TrialInput,
+        observer: &mut dyn FnMut(&CycleView),
+        use_prepared: bool,
+    ) -> TrialReport {
         let ball = input.spec.ball_rel_m.is_some();
         let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            self.run_inner(input, observer)
+            self.run_inner(input, observer, use_prepared)
         }));
         match caught {
             Ok(Ok(report)) => report,
@@ -332,6 +395,7 @@ impl TrialRunner {
     }
 
     fn discard_world(&mut self, ball: bool) {
+        self.prepared.clear();
         if ball {
             self.world_with_ball = None;
         } else {
@@ -343,6 +407,7 @@ impl TrialRunner {
         &mut self,
         input: &TrialInput,
         observer: &mut dyn FnMut(&CycleView),
+        use_prepared: bool,
     ) -> Result<TrialReport, TrialError> {
         let spec = &input.spec;
         let player = |b: &Behavior, limits: &[JointLimits]| {
@@ -371,55 +436,32 @@ impl TrialRunner {
         let world = slot.as_mut().expect("just built");
         let commands = &mut self.commands;
 
-        // Step 3: start state and beam (with noise: SimSpark's beam noise).
-        world.reset(spec.start, input.seed);
-        world.beam(0.0, 0.0, 0.0);
-        observer(&CycleView {
-            phase: Phase::Start,
-            world,
-            command: None,
-        });
-
-        // The preparation skill, played to its end (bounded by the run timeout).
-        let max_cycles = cycles(spec.run_timeout_s);
-        if let Some(prep) = prep.as_mut() {
-            for _ in 0..max_cycles {
-                if prep.finished() {
-                    break;
-                }
-                drive(world, prep, commands, Phase::Prepare, observer)?;
-            }
-        }
-        // Step 4: wait until still, holding the preparation's last targets (or the start
-        // pose), at most the settle timeout.
-        let mut settled = false;
-        let mut hold = if prep.is_none() {
-            Some(
-                Player::try_new(
-                    &hold_behavior(),
-                    &self.limits,
-                    CYCLE_S,
-                    PlayerOptions::default(),
-                )
-                .map_err(|e| TrialError::Skill(e.to_string()))?,
-            )
+        // A custom preparation skill is not part of the key: never cached.
+        let key = (use_prepared && input.prepare.is_none()).then(|| PrepKey::of(input));
+        let cached = key.and_then(|k| self.prepared.iter().find(|(pk, _)| *pk == k));
+        let settled = if let Some((_, p)) = cached {
+            world.restore_state(&p.state);
+            self.prepared_hits += 1;
+            p.settled
         } else {
-            None
-        };
-        let mut still_cycles = 0usize;
-        for _ in 0..cycles(spec.settle_timeout_s) {
-            if gyro_norm(world.perception()) < spec.still_gyro_deg_s {
-                still_cycles += 1;
-                if still_cycles >= spec.still_cycles.max(1) {
-                    settled = true;
-                    break;
+            let settled = prepare_and_settle(
+                world,
+                input,
+                prep.as_mut(),
+                &self.limits,
+                commands,
+                observer,
+            )?;
+            if let Some(k) = key {
+                if self.prepared.len() >= PREPARED_CAPACITY {
+                    self.prepared.pop_front();
                 }
-            } else {
-                still_cycles = 0;
+                let state = world.save_state();
+                self.prepared.push_back((k, Prepared { state, settled }));
             }
-            let p = prep.as_mut().or(hold.as_mut()).expect("one of the two");
-            drive(world, p, commands, Phase::Settle, observer)?;
-        }
+            settled
+        };
+        let max_cycles = cycles(spec.run_timeout_s);
         let prepare_s = world.perception().time_s;
 
         // Step 3b: place the ball relative to where the robot now stands, in its frame.
@@ -521,6 +563,67 @@ impl TrialRunner {
             failed: None,
         })
     }
+}
+
+/// Steps 3-4 of a trial: start state and beam, the preparation skill, waiting until still.
+/// Returns whether the robot became still before the settle timeout.
+fn prepare_and_settle(
+    world: &mut World,
+    input: &TrialInput,
+    mut prep: Option<&mut Player>,
+    limits: &[JointLimits],
+    commands: &mut Vec<f64>,
+    observer: &mut dyn FnMut(&CycleView),
+) -> Result<bool, TrialError> {
+    let spec = &input.spec;
+    // Step 3: start state and beam (with noise: SimSpark's beam noise).
+    world.reset(spec.start, input.seed);
+    world.beam(0.0, 0.0, 0.0);
+    observer(&CycleView {
+        phase: Phase::Start,
+        world,
+        command: None,
+    });
+
+    // The preparation skill, played to its end (bounded by the run timeout).
+    let max_cycles = cycles(spec.run_timeout_s);
+    if let Some(prep) = prep.as_deref_mut() {
+        for _ in 0..max_cycles {
+            if prep.finished() {
+                break;
+            }
+            drive(world, prep, commands, Phase::Prepare, observer)?;
+        }
+    }
+    // Step 4: wait until still, holding the preparation's last targets (or the start
+    // pose), at most the settle timeout.
+    let mut settled = false;
+    let mut hold = if prep.is_none() {
+        Some(
+            Player::try_new(&hold_behavior(), limits, CYCLE_S, PlayerOptions::default())
+                .map_err(|e| TrialError::Skill(e.to_string()))?,
+        )
+    } else {
+        None
+    };
+    let mut still_cycles = 0usize;
+    for _ in 0..cycles(spec.settle_timeout_s) {
+        if gyro_norm(world.perception()) < spec.still_gyro_deg_s {
+            still_cycles += 1;
+            if still_cycles >= spec.still_cycles.max(1) {
+                settled = true;
+                break;
+            }
+        } else {
+            still_cycles = 0;
+        }
+        let p = prep
+            .as_deref_mut()
+            .or(hold.as_mut())
+            .expect("one of the two");
+        drive(world, p, commands, Phase::Settle, observer)?;
+    }
+    Ok(settled)
 }
 
 /// Number of whole cycles in `duration_s` (rounded, so 1 s is 50 cycles).
