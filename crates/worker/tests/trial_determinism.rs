@@ -212,7 +212,11 @@ fn a_cached_preparation_gives_the_same_bits_as_playing_it() {
     assert_eq!(cached.prepared_hits(), 0);
     let _other_seed = cached.run(&input(12));
     let hit = cached.run(&input(11));
-    assert_eq!(cached.prepared_hits(), 1, "the second trial of seed 11 restores");
+    assert_eq!(
+        cached.prepared_hits(),
+        1,
+        "the second trial of seed 11 restores"
+    );
 
     // run_observed never uses the cache: it plays the fall and settling every time.
     let mut played = TrialRunner::new(0, true).unwrap();
@@ -222,7 +226,14 @@ fn a_cached_preparation_gives_the_same_bits_as_playing_it() {
         assert_eq!(bits(ok(r)), bits(ok(&reference)));
         assert_eq!(r.prepare_s.to_bits(), reference.prepare_s.to_bits());
         assert_eq!(r.settled, reference.settled);
-        assert_eq!(r.torso_height_m.to_bits(), reference.torso_height_m.to_bits());
+        assert_eq!(
+            r.torso_height_m.to_bits(),
+            reference.torso_height_m.to_bits()
+        );
     }
-    assert!(reference.prepare_s > 0.5, "the fall was played: {}", reference.prepare_s);
+    assert!(
+        reference.prepare_s > 0.5,
+        "the fall was played: {}",
+        reference.prepare_s
+    );
 }

@@ -108,23 +108,26 @@ fn side_left_moves_the_robot_to_its_left() {
     );
 }
 
-/// KNOWN FAILING (4/20 on this sim): in 16 of 20 noisy seeds the original RotAroundLeft40
-/// falls backwards after about 1 s, turning right as it falls (docs/skills.md). Ignored so
-/// the suite stays green until the skill or its scenario is fixed; run with `--ignored`.
+/// The thesis's RotAroundLeft40 as reconstructed falls backwards in 16 of 20 noisy seeds on
+/// this sim (its CPG asks 603 deg/s of joints capped at 352 deg/s); the adjusted file
+/// (`behaviors/thesis/adjusted/`, leg amplitudes x 0.9, docs/skills.md) must turn the robot
+/// around the point 0.4 m ahead: left by at least 60 deg while stepping right, ending near
+/// the quarter circle's end (0.4 m forward, 0.4 m right), without falling.
 #[test]
-#[ignore = "RotAroundLeft40 falls in 16/20 seeds on this sim: open, see docs/skills.md"]
 fn rot_around_left_40_turns_the_robot_around_the_point() {
-    let b = load("thesis/original/RotAroundLeft40.xml");
+    let b = load("thesis/adjusted/RotAroundLeft40.xml");
     let rs = run_seeds(&b, Scenario::RotateLeft40);
-    // Around a point in front, to the left: the heading turns left while the robot steps to
-    // its right (start frame -y). Measured until the quarter turn or a fall.
-    let turned = rs
+    let around = rs
         .iter()
-        .filter(|r| r.data.time_s < 1000.0 && r.data.direction_deg > 20.0 && r.data.ydist_m < -0.1)
+        .filter(|r| {
+            let d = &r.data;
+            let err_m = (d.xdist_m - 0.4).hypot(d.ydist_m + 0.4);
+            !d.fall && d.time_s < 1000.0 && d.direction_deg > 60.0 && err_m < 0.2
+        })
         .count();
     assert!(
-        turned >= 15,
-        "RotAroundLeft40 turned in {turned}/20:\n{}",
+        around >= 18,
+        "RotAroundLeft40 (adjusted) went around the point in {around}/20:\n{}",
         summary(&rs)
     );
 }
@@ -142,8 +145,13 @@ fn table_of_the_thesis_skills_over_20_seeds() {
         ("RotAroundLeft40", Scenario::RotateLeft40),
     ];
     for (name, scenario) in cases {
-        for version in ["original", "optimized"] {
-            let b = load(&format!("thesis/{version}/{name}.xml"));
+        for version in ["original", "adjusted", "optimized"] {
+            let path = format!("thesis/{version}/{name}.xml");
+            let on_disk = format!("{}/../../behaviors/{path}", env!("CARGO_MANIFEST_DIR"));
+            if !std::path::Path::new(&on_disk).exists() {
+                continue; // only RotAroundLeft40 has an adjusted version
+            }
+            let b = load(&path);
             let rs = run_seeds(&b, scenario);
             let up = up_count(&rs);
             let done: Vec<_> = rs.iter().filter(|r| r.data.time_s < 1000.0).collect();

@@ -111,6 +111,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         } else {
             None
         },
+        thesis_motion: if args.test_executor_math {
+            None
+        } else {
+            skillopt_worker::driver::motion::default_recorder()
+        },
         stop_after_iterations: None,
         handle_ctrl_c: true,
     };

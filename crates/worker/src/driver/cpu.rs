@@ -7,16 +7,31 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use crate::net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
 
-/// CPU time of the calling thread, ns (Linux: /proc/thread-self/schedstat, whose first
-/// field is the time on CPU in ns). None elsewhere.
+/// CPU time of the calling thread, ns (exact: `CLOCK_THREAD_CPUTIME_ID`). None where
+/// unsupported. (An earlier version read /proc/thread-self/schedstat, whose counter is only
+/// brought up to date at scheduler events, so short trials were under-counted and the
+/// coordinator's share, process minus trials, came out several times too high.)
 pub fn thread_cpu_ns() -> Option<u64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    s.split_whitespace().next()?.parse().ok()
+    crate::net::throughput::thread_cpu_ns()
 }
 
-/// This process's user + system CPU time over all its threads, s (Linux /proc).
+/// This process's CPU time over all its threads, also those that have exited, s (exact:
+/// `CLOCK_PROCESS_CPUTIME_ID`, not /proc's 10 ms ticks).
 pub fn process_cpu_s() -> Option<f64> {
-    crate::net::throughput::process_cpu_s()
+    #[cfg(unix)]
+    {
+        let mut ts = libc::timespec {
+            tv_sec: 0,
+            tv_nsec: 0,
+        };
+        // SAFETY: clock_gettime only writes the timespec we pass.
+        let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+        (rc == 0).then(|| ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
+    }
+    #[cfg(not(unix))]
+    {
+        None
+    }
 }
 
 /// Wraps an executor and sums the thread CPU time of its trials.

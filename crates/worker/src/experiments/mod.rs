@@ -266,6 +266,10 @@ pub struct Runner {
     pub executor: Arc<dyn TrialExecutor>,
     pub threads: u32,
     pub motion: Option<Arc<dyn driver::MotionRecorder>>,
+    /// Motion recording for the thesis-budget run even without `motion` (its `trials.mcap`
+    /// with the original's and each new best's motion is issue 5's thesis-scale size check;
+    /// a few dozen re-runs against 42,000 trials).
+    pub thesis_motion: Option<Arc<dyn driver::MotionRecorder>>,
     /// Tests: stop a run after this many iterations of its session (as Ctrl-C would).
     pub stop_after_iterations: Option<u64>,
     pub handle_ctrl_c: bool,
@@ -422,7 +426,11 @@ impl Runner {
             token: Token::generate(),
             local_threads: self.threads,
             executor: self.executor.clone(),
-            motion: self.motion.clone(),
+            motion: if key.budget == Budget::Thesis && !key.tag.is_empty() {
+                self.motion.clone().or_else(|| self.thesis_motion.clone())
+            } else {
+                self.motion.clone()
+            },
             coordinator: CoordinatorOptions::default(),
             handle_ctrl_c: self.handle_ctrl_c,
         };

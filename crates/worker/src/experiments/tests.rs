@@ -16,6 +16,7 @@ fn runner(out: &Path, stop: Option<u64>) -> Runner {
         executor: Arc::new(MathExecutor::default()),
         threads: 2,
         motion: None,
+        thesis_motion: None,
         stop_after_iterations: stop,
         handle_ctrl_c: false,
     }
