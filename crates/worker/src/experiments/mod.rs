@@ -305,55 +305,91 @@ fn write_json<T: Serialize>(path: &Path, v: &T) -> anyhow::Result<()> {
 }
 
 /// The iterations (`n_max`) that spend about `budget_trials` trials with `algorithm` on
-/// `setup`'s skill: the algorithm is stepped with stand-in scores (no trials) and its
-/// batches counted. Returns (n_max, trials the run will make).
+/// `setup`'s skill: for each candidate `n_max` the algorithm is run to its end (`should_stop`)
+/// with stand-in scores (no trials) and its trials counted, everything included (a
+/// neighbourhood search's start point, the GA's final hill climbing of its elite); the
+/// `n_max` whose run comes closest to the budget wins. Returns (n_max, trials the run will
+/// make).
 pub fn iterations_for_budget(
     setup: &RunSetup,
     algorithm: &str,
     budget_trials: u64,
 ) -> anyhow::Result<(u64, u64)> {
-    let mut config =
+    let config =
         Config::parse_with_algorithm(&setup.config_text, &setup.config_file, Some(algorithm))?;
-    config.run.n_max = None;
     let base = Behavior::from_str(&setup.behavior_xml, &setup.behavior_file)
         .map_err(|e| anyhow::anyhow!("{}: {e}", setup.behavior_file))?;
     let codec = driver::default_codec(setup, &config, &base)?;
-    let mut alg = config
-        .algorithm
-        .build(codec.search_space(), codec.x0(), config.run);
-    let neighbourhood = matches!(algorithm, "hc" | "hcr" | "sa" | "tabu");
     let num_exp = config.num_exp as u64;
-    let (mut trials, mut iterations) = (0u64, 0u64);
-    let mut z = 0x1234_5678u64;
-    // Neighbourhood searches make their start point's iteration on top of n_max.
-    let min_iterations = if neighbourhood { 2 } else { 1 };
-    while iterations < min_iterations || trials < budget_trials {
-        let xs = alg.ask(0);
-        if xs.is_empty() {
-            break;
+    // Bounded: an algorithm that never stops is counted up to well past any budget.
+    let cap = budget_trials.saturating_mul(4).max(10_000);
+    let total = |n_max: u64| -> u64 {
+        let mut run = config.run;
+        run.n_max = Some(n_max);
+        let mut alg = config
+            .algorithm
+            .build(codec.search_space(), codec.x0(), run);
+        let (mut trials, mut z) = (0u64, 0x1234_5678u64);
+        while !alg.should_stop() && trials <= cap {
+            let xs = alg.ask(0);
+            if xs.is_empty() {
+                break;
+            }
+            trials += xs.len() as u64 * num_exp;
+            let scores: Vec<f64> = xs
+                .iter()
+                .map(|_| {
+                    z = crate::driver::seeds::mix64(z);
+                    (z >> 11) as f64 / (1u64 << 53) as f64
+                })
+                .collect();
+            alg.tell(&scores);
         }
-        let next = trials + xs.len() as u64 * num_exp;
-        if iterations >= min_iterations && next > budget_trials + budget_trials / 20 {
-            // The next batch would overshoot the budget by more than 5 %: stop here.
-            break;
-        }
-        trials = next;
-        iterations += 1;
-        let scores: Vec<f64> = xs
-            .iter()
-            .map(|_| {
-                z = crate::driver::seeds::mix64(z);
-                (z >> 11) as f64 / (1u64 << 53) as f64
-            })
-            .collect();
-        alg.tell(&scores);
-    }
-    let n_max = if neighbourhood {
-        iterations - 1
-    } else {
-        iterations
+        trials
     };
-    Ok((n_max.max(1), trials))
+    let mut best = (1u64, total(1));
+    let mut n = 1u64;
+    while best.1 < budget_trials && n < 100_000 {
+        n += 1;
+        let t = total(n);
+        if t <= best.1 {
+            break; // n_max no longer changes the run
+        }
+        if t >= budget_trials {
+            if t - budget_trials < budget_trials - best.1 {
+                best = (n, t);
+            }
+            break;
+        }
+        best = (n, t);
+    }
+    Ok(best)
+}
+
+/// For a trial budget, the GA's final hill climbing of each elite member gets
+/// `final_hc_iterations` so that it uses about a quarter of the budget (at least one
+/// iteration), unless the config sets it: with the default 20 iterations it alone would
+/// spend 6 x 20 x 6 x 14 = 10,080 GetUpBack trials, five times the whole budget.
+fn ga_polish_override(text: &str, file: &str, budget_trials: u64) -> anyhow::Result<String> {
+    if text
+        .lines()
+        .any(|l| l.trim_start().starts_with("final_hc_iterations"))
+    {
+        return Ok(text.to_string());
+    }
+    let c = Config::parse_with_algorithm(text, file, Some("ga"))?;
+    let n_elite = match &c.algorithm {
+        skillopt_optimizer::AlgorithmSpec::Ga(p) => p.n_elite.max(1) as u64,
+        _ => 1,
+    };
+    let per_iteration = n_elite * c.run.num_thread.max(1) as u64 * c.num_exp as u64;
+    let k = ((budget_trials as f64 / 4.0) / per_iteration as f64)
+        .round()
+        .max(1.0) as u64;
+    // A top-level key must come before the first table.
+    Ok(format!(
+        "# skillopt experiments: the GA's final hill climbing sized to the trial budget\nfinal_hc_iterations = {k}\n{text}"
+    ))
 }
 
 impl Runner {
@@ -362,6 +398,10 @@ impl Runner {
         let text = std::fs::read_to_string(&file)
             .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", file.display()))?;
         let file_s = file.display().to_string();
+        let text = match key.budget {
+            Budget::Trials(t) if key.algorithm == "ga" => ga_polish_override(&text, &file_s, t)?,
+            _ => text,
+        };
         let probe = RunSetup::new(
             &text,
             &file_s,

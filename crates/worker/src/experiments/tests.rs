@@ -52,8 +52,45 @@ fn budget_gives_whole_iterations_near_the_trial_count() {
     assert_eq!(trials, (1 + n2 * 6) * 9);
     assert!((1_900..=2_100).contains(&trials), "{trials}");
     assert_eq!(n, iterations_for_budget(&setup, "hc", 200).unwrap().0);
-    let (_, ga_trials) = iterations_for_budget(&setup, "ga", 2_000).unwrap();
-    assert!((1_500..=2_100).contains(&ga_trials), "{ga_trials}");
+    // The GA's final hill climbing (20 iterations x 6 elite x 6 x 9 by default) alone is
+    // three times the budget: counted now, it makes even one generation overshoot ...
+    let (_, ga_default) = iterations_for_budget(&setup, "ga", 2_000).unwrap();
+    assert!(ga_default > 6_000, "{ga_default}");
+    // ... so a budget run sizes it to about a quarter of the budget.
+    let mut ga_key = key("ga");
+    ga_key.budget = Budget::Trials(2_000);
+    let (ga_setup, _) = r.setup_for(&ga_key).unwrap();
+    // 2,000 / 4 / (6 elite x 6 x 9) = 1.5 -> 2 iterations.
+    assert!(ga_setup.config_text.contains("final_hc_iterations = 2\n"));
+    let (_, ga_trials) = iterations_for_budget(&ga_setup, "ga", 2_000).unwrap();
+    assert!((1_800..=2_200).contains(&ga_trials), "{ga_trials}");
+    for a in ["pso", "cmaes", "sa", "tabu"] {
+        let mut k = key(a);
+        k.budget = Budget::Trials(2_000);
+        let (setup, _) = r.setup_for(&k).unwrap();
+        let (_, t) = iterations_for_budget(&setup, a, 2_000).unwrap();
+        assert!((1_800..=2_200).contains(&t), "{a}: {t}");
+    }
+}
+
+/// The trials a budget run really makes (the driver, to the algorithm's end) are the ones
+/// the budget computation predicted, also for the GA with its final hill climbing.
+#[test]
+fn budget_runs_make_the_predicted_number_of_trials() {
+    let tmp = std::env::temp_dir().join(format!("skillopt-exp-budget-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let r = runner(&tmp, None);
+    for a in ["ga", "hc"] {
+        let mut k = key(a);
+        k.budget = Budget::Trials(600);
+        let (setup, _) = r.setup_for(&k).unwrap();
+        let (_, predicted) = iterations_for_budget(&setup, a, 600).unwrap();
+        let (_, rec) = r.run_one(&k, &mut driver::Silent).unwrap();
+        let rec = rec.unwrap();
+        assert_eq!(rec.trials, predicted, "{a}");
+        assert!((500..=700).contains(&rec.trials), "{a}: {}", rec.trials);
+    }
+    let _ = std::fs::remove_dir_all(&tmp);
 }
 
 #[test]
