@@ -18,6 +18,30 @@ use crate::algorithm::{Algorithm, AlgorithmState, RunParams, check_tell, new_rng
 use crate::neighbour::{Move, apply_change, argmin, random_neighbour};
 use crate::space::SearchSpace;
 
+/// The `Algorithm` accessors every search built on [`Local`] (a field `l`) shares: hc, hcr and
+/// tabu report the current point as the best (they only ever move to a better one, or, for
+/// tabu, keep the best separately in `l`).
+macro_rules! local_search_accessors {
+    () => {
+        fn best(&self) -> Option<(&[f64], f64)> {
+            self.l.current_score.map(|s| (self.l.current.as_slice(), s))
+        }
+
+        fn should_stop(&self) -> bool {
+            self.l.done()
+        }
+
+        fn evaluations(&self) -> u64 {
+            self.l.evaluations
+        }
+
+        fn iteration(&self) -> u64 {
+            self.l.iteration
+        }
+    };
+}
+pub(crate) use local_search_accessors;
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct HcParams {
@@ -159,21 +183,7 @@ impl Algorithm for HillClimbRandom {
         l.pending.clear();
     }
 
-    fn best(&self) -> Option<(&[f64], f64)> {
-        self.l.current_score.map(|s| (self.l.current.as_slice(), s))
-    }
-
-    fn should_stop(&self) -> bool {
-        self.l.done()
-    }
-
-    fn evaluations(&self) -> u64 {
-        self.l.evaluations
-    }
-
-    fn iteration(&self) -> u64 {
-        self.l.iteration
-    }
+    local_search_accessors!();
 
     fn save(&self) -> AlgorithmState {
         AlgorithmState::Hcr(self.clone())
@@ -266,21 +276,7 @@ impl Algorithm for HillClimb {
         self.l.pending.clear();
     }
 
-    fn best(&self) -> Option<(&[f64], f64)> {
-        self.l.current_score.map(|s| (self.l.current.as_slice(), s))
-    }
-
-    fn should_stop(&self) -> bool {
-        self.l.done()
-    }
-
-    fn evaluations(&self) -> u64 {
-        self.l.evaluations
-    }
-
-    fn iteration(&self) -> u64 {
-        self.l.iteration
-    }
+    local_search_accessors!();
 
     fn save(&self) -> AlgorithmState {
         AlgorithmState::Hc(self.clone())

@@ -22,7 +22,7 @@ use std::collections::{BTreeMap, VecDeque};
 use serde::{Deserialize, Serialize};
 
 use crate::algorithm::{Algorithm, AlgorithmState, RunParams, check_tell, sanitize};
-use crate::hc::Local;
+use crate::hc::{Local, local_search_accessors};
 use crate::neighbour::{Move, argmin, random_neighbour};
 use crate::space::SearchSpace;
 
@@ -184,21 +184,7 @@ impl Algorithm for TabuSearch {
         self.l.iteration += 1;
     }
 
-    fn best(&self) -> Option<(&[f64], f64)> {
-        self.l.current_score.map(|s| (self.l.current.as_slice(), s))
-    }
-
-    fn should_stop(&self) -> bool {
-        self.l.done()
-    }
-
-    fn evaluations(&self) -> u64 {
-        self.l.evaluations
-    }
-
-    fn iteration(&self) -> u64 {
-        self.l.iteration
-    }
+    local_search_accessors!();
 
     fn save(&self) -> AlgorithmState {
         AlgorithmState::Tabu(self.clone())

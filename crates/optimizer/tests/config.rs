@@ -130,17 +130,18 @@ fn conversion_keeps_comments_and_writes_tables() {
 
 #[test]
 fn the_project_configs_hold_the_thesis_tables() {
+    // RotAroundLeft40 starts from the adjusted file (leg amplitudes x 0.9, docs/skills.md).
     for (name, behavior) in [
-        ("getupback", "GetUpBack"),
-        ("getupfront", "GetUpFront"),
-        ("sideleft", "SideLeft"),
-        ("rotate40", "RotAroundLeft40"),
+        ("getupback", "original/GetUpBack"),
+        ("getupfront", "original/GetUpFront"),
+        ("sideleft", "original/SideLeft"),
+        ("rotate40", "adjusted/RotAroundLeft40"),
     ] {
         let path = repo(&format!("configs/{name}.toml"));
         let c = Config::load(Path::new(&path)).unwrap_or_else(|e| panic!("{e}"));
         let b = c.behavior_path(Path::new(&path));
         assert!(
-            b.ends_with(format!("behaviors/thesis/original/{behavior}.xml")),
+            b.ends_with(format!("behaviors/thesis/{behavior}.xml")),
             "{}",
             b.display()
         );
