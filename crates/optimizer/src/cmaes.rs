@@ -18,7 +18,13 @@
 //!   population, up to `restarts` times;
 //! * bounds by repair (Hansen 2011, "Injecting external solutions"): a sample outside the box
 //!   is clamped into it, and the update uses the repaired step, shortened to Mahalanobis length
-//!   `sqrt(n) + 2n / (n + 2)` when longer.
+//!   `sqrt(n) + 2n / (n + 2)` when longer;
+//! * per-variable scaling (pycma's `CMA_stds`): the strategy works on `x_i / scale_i` with
+//!   `scale_i` = variable i's change width over the mean change width, so a skill's slot
+//!   durations (width 0.8 s) and joint angles (width 10 deg) start with steps in proportion
+//!   to their change ranges instead of one sigma in mixed units. With equal widths (the test
+//!   functions) every scale is exactly 1 and nothing changes. `sigma0` stays in the units of
+//!   a variable of mean width.
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use rand_chacha::ChaCha8Rng;
@@ -372,6 +378,11 @@ pub struct Cmaes {
     rng: ChaCha8Rng,
     x0: Vec<f64>,
     sigma0: f64,
+    /// Per-variable scale (see the module docs); empty in checkpoints from before it
+    /// existed, which means 1 everywhere.
+    #[serde(default)]
+    scale: Vec<f64>,
+    /// The strategy's coordinates are `x / scale`.
     pub strategy: Strategy,
     pub restarts_done: u32,
     /// Why each finished run ended.
@@ -391,8 +402,21 @@ impl Cmaes {
             (0..n).map(|i| space.change_width(i)).sum::<f64>() / (4.0 * n.max(1) as f64)
         });
         let lambda = params.popsize.unwrap_or_else(|| default_popsize(n));
+        let mean_width = (0..n).map(|i| space.change_width(i)).sum::<f64>() / n.max(1) as f64;
+        let scale: Vec<f64> = (0..n)
+            .map(|i| {
+                let w = space.change_width(i);
+                if w > 0.0 && mean_width > 0.0 && w.is_finite() && mean_width.is_finite() {
+                    w / mean_width
+                } else {
+                    1.0
+                }
+            })
+            .collect();
+        let u0: Vec<f64> = x0.iter().zip(&scale).map(|(x, s)| x / s).collect();
         Self {
-            strategy: Strategy::new(x0.clone(), sigma0, lambda, params.active),
+            strategy: Strategy::new(u0, sigma0, lambda, params.active),
+            scale,
             params,
             space,
             run,
@@ -414,8 +438,15 @@ impl Cmaes {
         self.strategy.sigma
     }
 
-    pub fn mean(&self) -> &[f64] {
-        &self.strategy.mean
+    /// The distribution's mean, in the variables' units.
+    pub fn mean(&self) -> Vec<f64> {
+        (0..self.strategy.mean.len())
+            .map(|i| self.strategy.mean[i] * self.scale_of(i))
+            .collect()
+    }
+
+    fn scale_of(&self, i: usize) -> f64 {
+        self.scale.get(i).copied().unwrap_or(1.0)
     }
 }
 
@@ -436,12 +467,17 @@ impl Algorithm for Cmaes {
                 .map(|i| s.d[i] * Distribution::<f64>::sample(&StandardNormal, &mut self.rng))
                 .collect();
             let y = &b * DVector::from_vec(z);
-            let mut x: Vec<f64> = (0..n).map(|i| s.mean[i] + s.sigma * y[i]).collect();
+            let scale = |i: usize| self.scale.get(i).copied().unwrap_or(1.0);
+            let mut x: Vec<f64> = (0..n)
+                .map(|i| (s.mean[i] + s.sigma * y[i]) * scale(i))
+                .collect();
             let mut y: Vec<f64> = y.iter().copied().collect();
             let raw = x.clone();
             self.space.clamp(&mut x);
             if x != raw {
-                y = (0..n).map(|i| (x[i] - s.mean[i]) / s.sigma).collect();
+                y = (0..n)
+                    .map(|i| (x[i] / scale(i) - s.mean[i]) / s.sigma)
+                    .collect();
                 let len = s.inv_sqrt_c(&b, &y).norm();
                 if len > max_len {
                     y.iter_mut().for_each(|v| *v *= max_len / len);
@@ -492,8 +528,10 @@ impl Algorithm for Cmaes {
             } else {
                 self.restarts_done += 1;
                 let lambda = (s.lambda as f64 * self.params.incpopsize).floor() as usize;
-                self.strategy =
-                    Strategy::new(self.x0.clone(), self.sigma0, lambda, self.params.active);
+                let u0: Vec<f64> = (0..self.x0.len())
+                    .map(|i| self.x0[i] / self.scale_of(i))
+                    .collect();
+                self.strategy = Strategy::new(u0, self.sigma0, lambda, self.params.active);
             }
         }
     }

@@ -355,3 +355,40 @@ fn hc_steps_grow_after_improvements_and_shrink_after_failures() {
     h.tell(&[TestFunction::Sphere.eval(&b[0])]);
     assert_eq!(h.step[0], if better { 1.0 } else { 0.25 });
 }
+
+/// CMA-ES samples each variable in proportion to its change range (a skill mixes slot
+/// durations, width 0.8 s, with joint angles, width 10 deg): one sigma in mixed units made
+/// the first GetUpBack samples 14 s long get-ups.
+#[test]
+fn cmaes_steps_follow_each_variables_change_range() {
+    let space = SearchSpace::new(
+        vec![f64::NEG_INFINITY; 2],
+        vec![f64::INFINITY; 2],
+        vec![-5.0, -0.4],
+        vec![5.0, 0.4],
+    )
+    .unwrap();
+    let run = RunParams {
+        seed: 3,
+        num_thread: 4,
+        n_max: Some(10),
+        sigma0: None,
+    };
+    let mut alg = AlgorithmSpec::Cmaes(CmaesParams {
+        popsize: Some(400),
+        ..CmaesParams::default()
+    })
+    .build(space, vec![10.0, 1.0], run);
+    let xs = alg.ask(0);
+    let sd = |k: usize, centre: f64| {
+        (xs.iter().map(|x| (x[k] - centre).powi(2)).sum::<f64>() / xs.len() as f64).sqrt()
+    };
+    let (sd_angle, sd_delta) = (sd(0, 10.0), sd(1, 1.0));
+    let ratio = sd_angle / sd_delta;
+    // Widths 10 and 0.8: ratio 12.5; the mean width is 5.2, sigma0 = 5.2 / 4 = 1.3.
+    assert!(
+        (10.0..15.0).contains(&ratio),
+        "{sd_angle} / {sd_delta} = {ratio}"
+    );
+    assert!((2.0..3.0).contains(&sd_angle), "{sd_angle}");
+}
