@@ -1,0 +1,27 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+Optimized by skillopt: hcr on ./configs/experiments/rotate40.toml (seed 1), iteration 47 candidate 0, score -8546.969181201977 (lower is better), rotation (deg) 99.28443111068998
+-->
+<!DOCTYPE behavior [
+  <!ENTITY amp4 "21.6">
+  <!ENTITY period "0.25">
+]>
+<behavior name="RotAroundLeft40" type="CPGBehavior">
+  <patterns>
+    &lleg1;: -&amp4; &period; 1.570796327 0;
+    &rleg1;: -&amp4; &period; 1.570796327 0;
+    &lleg2;: -18 &period; 1.570796327 0;
+    &rleg2;: 18.255249712817147 &period; 1.570796327 0;
+    &lleg3;: 7.2 &period; 0 28.44;
+    &rleg3;: -7.2 &period; 0 28.44;
+    &lleg4;: -14.4 &period; -0.008813541314415432 -46.33;
+    &rleg4;: 14.4 &period; 0 -46.33;
+    &lleg5;: 7.2 &period; 0 31;
+    &rleg5;: -7.2 &period; 0 31;
+    &lleg6;: 18 &period; 1.570796327 0;
+    &rleg6;: -18 &period; 1.6427658388289084 0;
+    &larm1;: 0 &period; 0 -90;
+    &rarm1;: 0 &period; 0 -90;
+  </patterns>
+  <delta>&period;</delta>
+</behavior>
