@@ -237,3 +237,30 @@ fn a_cached_preparation_gives_the_same_bits_as_playing_it() {
         reference.prepare_s
     );
 }
+
+/// Runners on different threads that share a `PreparedCache` (as `SimExecutor`'s do) play a
+/// seed's preparation once between them, with the same bits as playing it.
+#[test]
+fn runners_sharing_a_prepared_cache_play_each_seed_once() {
+    use skillopt_worker::trial::PreparedCache;
+    let b = Behavior::from_str(GETUP_BACK, "GetUpBack.xml").unwrap();
+    let cache = PreparedCache::default();
+    let mut a = TrialRunner::with_prepared_cache(0, true, cache.clone()).unwrap();
+    let mut input = TrialInput::new(&b, Scenario::GetUpBack, 21);
+    input.spec.wait_after_s = 0.5;
+    let first = a.run(&input);
+    assert_eq!(a.prepared_hits(), 0);
+    let b2 = b.clone();
+    let (hits, other) = std::thread::spawn(move || {
+        let mut r = TrialRunner::with_prepared_cache(0, true, cache).unwrap();
+        let mut input = TrialInput::new(&b2, Scenario::GetUpBack, 21);
+        input.spec.wait_after_s = 0.5;
+        let rep = r.run(&input);
+        (r.prepared_hits(), rep)
+    })
+    .join()
+    .unwrap();
+    assert_eq!(hits, 1, "the second runner restored the first one's state");
+    assert_eq!(bits(ok(&first)), bits(ok(&other)));
+    assert_eq!(first.prepare_s.to_bits(), other.prepare_s.to_bits());
+}

@@ -5,7 +5,7 @@
 //! and every process caches the parsed base behaviour per job, so a trial costs one world
 //! reset, not a model or XML parse.
 
-use super::{Scenario, ScenarioSpec, TrialInput, TrialRunner};
+use super::{PreparedCache, Scenario, ScenarioSpec, TrialInput, TrialRunner};
 use crate::net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
 use skillopt_skills::{Behavior, ExperimentData, wire};
 use std::cell::RefCell;
@@ -19,6 +19,9 @@ pub const EXT_NOISE: &str = "noise";
 #[derive(Default)]
 pub struct SimExecutor {
     bases: Mutex<HashMap<String, Arc<Behavior>>>,
+    /// One prepared-state cache per (robot type, noise), shared by this executor's
+    /// thread-local runners: the threads play each seed's fall once between them.
+    prepared: Mutex<HashMap<(u8, bool), PreparedCache>>,
 }
 
 thread_local! {
@@ -98,7 +101,14 @@ impl TrialExecutor for SimExecutor {
             let mut runners = cell.borrow_mut();
             let key = (job.robot_type, noise);
             if !runners.contains_key(&key) {
-                match TrialRunner::new(job.robot_type, noise) {
+                let cache = self
+                    .prepared
+                    .lock()
+                    .unwrap_or_else(|p| p.into_inner())
+                    .entry(key)
+                    .or_default()
+                    .clone();
+                match TrialRunner::with_prepared_cache(job.robot_type, noise, cache) {
                     Ok(r) => {
                         runners.insert(key, r);
                     }

@@ -217,14 +217,29 @@ pub struct TrialRunner {
     /// the robot's fall and settling do not depend on the candidate, so only the first
     /// trial of a seed plays them. Restoring is bit for bit (`World::save_state`), so a
     /// trial's result does not depend on whether it hit the cache (tested).
-    prepared: std::collections::VecDeque<(PrepKey, Prepared)>,
+    prepared: PreparedCache,
     prepared_hits: u64,
+}
+
+/// The prepared states of [`TrialRunner`], shareable between the runners of one process
+/// ([`TrialRunner::with_prepared_cache`]): the worker threads of a process then play each
+/// seed's preparation once between them, not once each. Only runners of one robot type and
+/// noise setting may share one (the key does not hold them).
+#[derive(Clone, Default)]
+pub struct PreparedCache {
+    entries: std::sync::Arc<std::sync::Mutex<std::collections::VecDeque<(PrepKey, Prepared)>>>,
+}
+
+impl PreparedCache {
+    fn lock(&self) -> std::sync::MutexGuard<'_, std::collections::VecDeque<(PrepKey, Prepared)>> {
+        self.entries.lock().unwrap_or_else(|p| p.into_inner())
+    }
 }
 
 /// Everything the world's state after steps 3-4 (start, beam, preparation, settling)
 /// depends on, besides the runner's robot type and noise switch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-struct PrepKey {
+pub struct PrepKey {
     ball: bool,
     start: StartState,
     preparation: Preparation,
@@ -285,9 +300,21 @@ impl TrialRunner {
             limits,
             fall_back: parse(FALL_BACK_XML, "behaviors/common/FallBack.xml")?,
             fall_front: parse(FALL_FRONT_XML, "behaviors/common/FallFront.xml")?,
-            prepared: std::collections::VecDeque::with_capacity(PREPARED_CAPACITY),
+            prepared: PreparedCache::default(),
             prepared_hits: 0,
         })
+    }
+
+    /// [`TrialRunner::new`] sharing `cache` with other runners of the same robot type and
+    /// noise setting.
+    pub fn with_prepared_cache(
+        robot_type: u8,
+        noise: bool,
+        cache: PreparedCache,
+    ) -> Result<TrialRunner, TrialError> {
+        let mut r = Self::new(robot_type, noise)?;
+        r.prepared = cache;
+        Ok(r)
     }
 
     fn config(robot_type: u8, noise: bool, ball: bool) -> WorldConfig {
@@ -395,7 +422,8 @@ impl TrialRunner {
     }
 
     fn discard_world(&mut self, ball: bool) {
-        self.prepared.clear();
+        // The cached states are independent of this world (restoring one into a rebuilt
+        // world is exact), so a failed trial does not invalidate them.
         if ball {
             self.world_with_ball = None;
         } else {
@@ -438,11 +466,15 @@ impl TrialRunner {
 
         // A custom preparation skill is not part of the key: never cached.
         let key = (use_prepared && input.prepare.is_none()).then(|| PrepKey::of(input));
-        let cached = key.and_then(|k| self.prepared.iter().find(|(pk, _)| *pk == k));
-        let settled = if let Some((_, p)) = cached {
+        let cached = key.and_then(|k| {
+            let entries = self.prepared.lock();
+            let (_, p) = entries.iter().find(|(pk, _)| *pk == k)?;
             world.restore_state(&p.state);
+            Some(p.settled)
+        });
+        let settled = if let Some(settled) = cached {
             self.prepared_hits += 1;
-            p.settled
+            settled
         } else {
             let settled = prepare_and_settle(
                 world,
@@ -453,11 +485,14 @@ impl TrialRunner {
                 observer,
             )?;
             if let Some(k) = key {
-                if self.prepared.len() >= PREPARED_CAPACITY {
-                    self.prepared.pop_front();
-                }
                 let state = world.save_state();
-                self.prepared.push_back((k, Prepared { state, settled }));
+                let mut entries = self.prepared.lock();
+                if !entries.iter().any(|(pk, _)| *pk == k) {
+                    if entries.len() >= PREPARED_CAPACITY {
+                        entries.pop_front();
+                    }
+                    entries.push_back((k, Prepared { state, settled }));
+                }
             }
             settled
         };
