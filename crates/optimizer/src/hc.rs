@@ -18,15 +18,19 @@ use crate::algorithm::{Algorithm, AlgorithmState, RunParams, check_tell, new_rng
 use crate::neighbour::{Move, apply_change, argmin, random_neighbour};
 use crate::space::SearchSpace;
 
-/// The `Algorithm` accessors every search built on [`Local`] (a field `l`) shares: hc, hcr and
-/// tabu report the current point as the best (they only ever move to a better one, or, for
-/// tabu, keep the best separately in `l`).
+/// The `Algorithm` accessors every search built on [`Local`] (a field `l`) shares. hc, hcr and
+/// tabu report the current point as the best (they only ever move to a better one);
+/// `local_search_accessors!(counters)` leaves `best` out for sa, which keeps its best apart
+/// from the current point.
 macro_rules! local_search_accessors {
     () => {
         fn best(&self) -> Option<(&[f64], f64)> {
             self.l.current_score.map(|s| (self.l.current.as_slice(), s))
         }
 
+        local_search_accessors!(counters);
+    };
+    (counters) => {
         fn should_stop(&self) -> bool {
             self.l.done()
         }

@@ -12,7 +12,7 @@ use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
 use crate::algorithm::{Algorithm, AlgorithmState, RunParams, check_tell, sanitize};
-use crate::hc::Local;
+use crate::hc::{Local, local_search_accessors};
 use crate::neighbour::argmin;
 use crate::space::SearchSpace;
 
@@ -122,17 +122,7 @@ impl Algorithm for SimulatedAnnealing {
         self.best_score.map(|s| (self.best.as_slice(), s))
     }
 
-    fn should_stop(&self) -> bool {
-        self.l.done()
-    }
-
-    fn evaluations(&self) -> u64 {
-        self.l.evaluations
-    }
-
-    fn iteration(&self) -> u64 {
-        self.l.iteration
-    }
+    local_search_accessors!(counters);
 
     fn save(&self) -> AlgorithmState {
         AlgorithmState::Sa(self.clone())

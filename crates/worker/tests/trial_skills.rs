@@ -9,9 +9,12 @@ use skillopt_worker::trial::{Phase, Scenario, TrialInput, TrialReport, TrialRunn
 
 const SEEDS: u64 = 20;
 
+fn behavior_path(rel: &str) -> String {
+    format!("{}/../../behaviors/{rel}", env!("CARGO_MANIFEST_DIR"))
+}
+
 fn load(rel: &str) -> Behavior {
-    let path = format!("{}/../../behaviors/{rel}", env!("CARGO_MANIFEST_DIR"));
-    Behavior::load(&path).unwrap_or_else(|e| panic!("{e}"))
+    Behavior::load(behavior_path(rel)).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn run_seeds(b: &Behavior, scenario: Scenario) -> Vec<TrialReport> {
@@ -153,8 +156,7 @@ fn table_of_the_thesis_skills_over_20_seeds() {
     for (name, scenario) in cases {
         for version in ["original", "adjusted", "optimized"] {
             let path = format!("thesis/{version}/{name}.xml");
-            let on_disk = format!("{}/../../behaviors/{path}", env!("CARGO_MANIFEST_DIR"));
-            if !std::path::Path::new(&on_disk).exists() {
+            if !std::path::Path::new(&behavior_path(&path)).exists() {
                 continue; // only RotAroundLeft40 has an adjusted version
             }
             let b = load(&path);

@@ -15,23 +15,10 @@ pub fn thread_cpu_ns() -> Option<u64> {
     crate::net::throughput::thread_cpu_ns()
 }
 
-/// This process's CPU time over all its threads, also those that have exited, s (exact:
-/// `CLOCK_PROCESS_CPUTIME_ID`, not /proc's 10 ms ticks).
+/// This process's CPU time over all its threads, s (exact; see
+/// [`crate::net::throughput::process_cpu_s`]).
 pub fn process_cpu_s() -> Option<f64> {
-    #[cfg(unix)]
-    {
-        let mut ts = libc::timespec {
-            tv_sec: 0,
-            tv_nsec: 0,
-        };
-        // SAFETY: clock_gettime only writes the timespec we pass.
-        let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
-        (rc == 0).then(|| ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
-    }
-    #[cfg(not(unix))]
-    {
-        None
-    }
+    crate::net::throughput::process_cpu_s()
 }
 
 /// Wraps an executor and sums the thread CPU time of its trials.

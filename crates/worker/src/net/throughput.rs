@@ -119,15 +119,23 @@ impl ThroughputReport {
     }
 }
 
-/// This process's user+system CPU time, s (Linux: /proc/self/stat, in clock ticks
-/// of 1/100 s on every common configuration).
+/// This process's CPU time over all its threads, also those that have exited, s (exact:
+/// `CLOCK_PROCESS_CPUTIME_ID`, not /proc's 10 ms ticks). None where unsupported.
 pub fn process_cpu_s() -> Option<f64> {
-    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
-    // Fields after the parenthesised command name; utime and stime are 14 and 15.
-    let rest = &stat[stat.rfind(')')? + 2..];
-    let f: Vec<&str> = rest.split_whitespace().collect();
-    let ticks: u64 = f.get(11)?.parse::<u64>().ok()? + f.get(12)?.parse::<u64>().ok()?;
-    Some(ticks as f64 / 100.0)
+    #[cfg(unix)]
+    {
+        let mut ts = libc::timespec {
+            tv_sec: 0,
+            tv_nsec: 0,
+        };
+        // SAFETY: clock_gettime only writes the timespec we pass.
+        let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+        (rc == 0).then(|| ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9)
+    }
+    #[cfg(not(unix))]
+    {
+        None
+    }
 }
 
 /// Runs `trials` spin trials of `iterations` each through a loopback coordinator

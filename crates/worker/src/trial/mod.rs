@@ -239,7 +239,7 @@ impl PreparedCache {
 /// Everything the world's state after steps 3-4 (start, beam, preparation, settling)
 /// depends on, besides the runner's robot type and noise switch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct PrepKey {
+struct PrepKey {
     ball: bool,
     start: StartState,
     preparation: Preparation,
