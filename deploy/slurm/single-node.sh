@@ -154,6 +154,8 @@ wait_for() {
         sleep 0.2
     done
 }
+# Seconds since START (an EPOCHREALTIME value), to 0.1 s.
+elapsed_s() { awk -v a="$1" -v b="${EPOCHREALTIME}" 'BEGIN { printf "%.1f", b - a }'; }
 alive() { kill -0 "$1" 2>/dev/null; }
 tail_logs() { for f in "$@"; do [[ -f "$f" ]] && { echo "== $f"; tail -n 20 "$f"; }; done >&2; }
 
@@ -211,7 +213,7 @@ PartitionName=local Nodes=localhost Default=YES MaxTime=01:00:00 State=UP
 EOF
 
 # --- slurmctld, slurmd ---------------------------------------------------------------
-t_start=${SECONDS}
+t_start=${EPOCHREALTIME}
 slurmctld -D -f "${SLURM_CONF}" >"${work}/log/slurmctld.out" 2>&1 &
 daemons+=($!)
 slurmd -D -N localhost -f "${SLURM_CONF}" >"${work}/log/slurmd.out" 2>&1 &
@@ -224,7 +226,7 @@ wait_for 60 "the node to be idle" node_idle || {
     tail_logs "${work}"/log/slurm*.out "${work}"/log/slurm*.log
     exit 1
 }
-node_up_s=$((SECONDS - t_start))
+node_up_s="$(elapsed_s "${t_start}")"
 versions="$(sinfo -V), $(munged -V 2>&1 | head -n 1)"
 say "node localhost idle after ${node_up_s} s (${versions})"
 
@@ -248,7 +250,7 @@ wait_for 60 "the coordinator to listen" listening || { tail_logs "${work}/log/co
 addr="$(sed -n 's/^coordinator listening on \([0-9.]*:[0-9]*\).*/\1/p' "${work}/log/coordinator.log" | head -n 1)"
 say "coordinator on ${addr}; submitting ${tasks} worker tasks"
 
-t_run=${SECONDS}
+t_run=${EPOCHREALTIME}
 job_id="$(
     cd "${work}/jobs" &&
         env -u SKILLOPT_TOKEN SKILLOPT_COORDINATOR="${addr}" SKILLOPT_TOKEN_FILE="${work}/token" \
@@ -276,7 +278,7 @@ done
 coordinator_rc=0
 wait "${coordinator_pid}" || coordinator_rc=$?
 coordinator_pid=""
-slurm_run_s=$((SECONDS - t_run))
+slurm_run_s="$(elapsed_s "${t_run}")"
 [[ ${coordinator_rc} -eq 0 ]] || {
     tail_logs "${work}/log/coordinator.log" "${work}"/jobs/*.log
     die "the coordinator exited ${coordinator_rc}"
@@ -310,10 +312,12 @@ session_line() { grep '^this session: ' "$1" | tail -n 1; }
 echo "== single-node Slurm: ${versions}, ${cpus} CPUs, node idle after ${node_up_s} s"
 echo "config ${config#"${repo}/"}, seed ${seed}, ${iterations} iterations"
 echo "slurm run (coordinator --local-workers 0, job array ${tasks} x ${cpus_per_task} CPU):"
-echo "  $(session_line "${work}/log/coordinator.log") [submit to end: ${slurm_run_s} s]"
+echo "  $(session_line "${work}/log/coordinator.log") [sbatch to coordinator exit: ${slurm_run_s} s]"
 echo "  ${task_states//$'\n'/$'\n'  }"
+sed -n 's/\x1b\[[0-9;]*m//g; s/^[^ ]* *INFO \(worker .* joined .*\)/  coordinator: \1/p' "${work}/log/coordinator.log"
 for f in "${work}"/jobs/skillopt-worker-*.log; do
-    echo "  $(basename "$f"): $(wc -l <"$f") lines; last: $(tail -n 1 "$f")"
+    echo "  $(basename "$f"):"
+    head -n 20 "$f" | sed 's/^/    /'
 done
 echo "local run (--local-workers ${local_threads}):"
 echo "  $(session_line "${work}/log/local.log")"

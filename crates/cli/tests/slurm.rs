@@ -78,6 +78,17 @@ fn slurm_job_array_reaches_the_local_result() {
         .parent()
         .unwrap()
         .to_path_buf();
+    // Two ports the OS just had free (both held at once, so they differ): a Slurm
+    // already running here on the default ports is left alone.
+    let listeners: Vec<_> = (0..2)
+        .map(|_| std::net::TcpListener::bind("127.0.0.1:0").unwrap())
+        .collect();
+    let ports: Vec<String> = listeners
+        .iter()
+        .map(|l| l.local_addr().unwrap().port().to_string())
+        .collect();
+    let ports = ports.join(",");
+    drop(listeners);
     // Every wait inside the script is bounded (daemons 20-60 s, each run --timeout).
     let out = Command::new(repo().join("deploy/slurm/single-node.sh"))
         .arg("--work-dir")
@@ -85,7 +96,7 @@ fn slurm_job_array_reaches_the_local_result() {
         .arg("--bin-dir")
         .arg(&bin_dir)
         .args(["--iterations", "3", "--seed", "11", "--tasks", "2"])
-        .args(["--timeout", "600"])
+        .args(["--timeout", "600", "--ports", &ports])
         .stdin(Stdio::null())
         .output()
         .expect("run deploy/slurm/single-node.sh");
