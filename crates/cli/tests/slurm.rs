@@ -3,10 +3,10 @@
 //! coordinator that has no local workers, and the run must reach exactly the result of the
 //! same config and seed on local workers. Needs root and slurm-wlm, munge and jq
 //! (`deploy/slurm/single-node.sh --install` installs them); skips with a message otherwise.
-//! It takes minutes (two optimizations on the real simulator), hence `#[ignore]`:
+//! Two short optimizations on the real simulator: about 15 s, in the test profile too.
 //!
 //! ```text
-//! cargo test --release -p skillopt-cli --test slurm -- --ignored --nocapture
+//! cargo test -p skillopt-cli --test slurm -- --nocapture
 //! ```
 
 use std::path::{Path, PathBuf};
@@ -53,7 +53,6 @@ fn results_but_timings(run: &Path) -> serde_json::Value {
 }
 
 #[test]
-#[ignore = "starts a single-node Slurm (root, slurm-wlm, munge, jq); takes minutes"]
 fn slurm_job_array_reaches_the_local_result() {
     let missing: Vec<&str> = ["slurmctld", "slurmd", "sbatch", "munged", "jq"]
         .into_iter()
