@@ -107,6 +107,8 @@ done
 if [[ -z "${work}" ]]; then
     work="$(mktemp -d /tmp/skillopt-slurm.XXXXXX)"
 else
+    # A used one would hold another run's Slurm state and run directories.
+    [[ ! -e "${work}" || -z "$(ls -A "${work}")" ]] || die "--work-dir ${work} is not empty"
     mkdir -p "${work}"
     work="$(cd "${work}" && pwd)"
 fi
@@ -122,7 +124,10 @@ cleanup() {
     local rc=$?
     trap - EXIT INT TERM
     if [[ -n "${job_id}" ]]; then
+        # Cancelled tasks are killed by slurmd's step daemons: keep slurmd up until
+        # they are gone (bounded), or the workers would outlive it.
         scancel "${job_id}" 2>/dev/null || true
+        wait_for 30 "the cancelled job to end" not_array_alive || true
     fi
     if [[ -n "${coordinator_pid:-}" ]]; then
         kill "${coordinator_pid}" 2>/dev/null || true
@@ -157,6 +162,8 @@ wait_for() {
 # Seconds since START (an EPOCHREALTIME value), to 0.1 s.
 elapsed_s() { awk -v a="$1" -v b="${EPOCHREALTIME}" 'BEGIN { printf "%.1f", b - a }'; }
 alive() { kill -0 "$1" 2>/dev/null; }
+array_alive() { [[ -n "$(squeue -h -j "${job_id}" -o %i 2>/dev/null)" ]]; }
+not_array_alive() { ! array_alive; }
 tail_logs() { for f in "$@"; do [[ -f "$f" ]] && { echo "== $f"; tail -n 20 "$f"; }; done >&2; }
 
 # --- munge -----------------------------------------------------------------------------
@@ -265,7 +272,6 @@ say "job array ${job_id} submitted"
 
 # The coordinator ends when the optimization does (bounded by its timeout). If every
 # array task ended first, no worker is left to finish it: stop waiting then.
-array_alive() { [[ -n "$(squeue -h -j "${job_id}" -o %i 2>/dev/null)" ]]; }
 while alive "${coordinator_pid}"; do
     if ! array_alive; then
         sleep 2 # a worker's last result may still be in flight; then judge
@@ -283,7 +289,6 @@ slurm_run_s="$(elapsed_s "${t_run}")"
     tail_logs "${work}/log/coordinator.log" "${work}"/jobs/*.log
     die "the coordinator exited ${coordinator_rc}"
 }
-not_array_alive() { ! array_alive; }
 wait_for 60 "the array tasks to end" not_array_alive || { tail_logs "${work}"/jobs/*.log; exit 1; }
 # One line per array task: JobState and ExitCode as Slurm recorded them.
 task_states="$(scontrol -o show job "${job_id}" | sed -n 's/.*ArrayTaskId=\([0-9]*\) .*JobState=\([A-Z]*\) .*ExitCode=\([0-9:]*\) .*/task \1: \2 \3/p' | sort)"
