@@ -1,0 +1,415 @@
+//! Records skillopt's golden traces from the real SimSpark (one fresh server per trace, the
+//! measuring configuration of `skillopt_simspark::server`).
+//!
+//!     . ../shared/simspark/env.sh
+//!     cargo run --release -p skillopt-simspark --bin simspark-record -- --out tests/golden/simspark
+//!     ... --only stand_t0,limp_t0      # some of them;   --list: what there is
+
+use clap::Parser;
+use skillopt_simspark::record::{CYCLE_S, Recorder};
+use skillopt_simspark::trace::Trace;
+use skillopt_simspark::{LocalServer, ServerOptions, Session, SessionConfig};
+use skillopt_skills::{Behavior, PlayerOptions};
+use std::path::{Path, PathBuf};
+
+#[derive(Parser)]
+#[command(about = "Record golden traces from the real SimSpark (rcssserver3d on PATH)")]
+struct Args {
+    /// Directory for the CSV files.
+    #[arg(long, default_value = "tests/golden/simspark")]
+    out: PathBuf,
+    /// Comma-separated trace names (default: all).
+    #[arg(long, value_delimiter = ',')]
+    only: Vec<String>,
+    /// List the traces and exit.
+    #[arg(long)]
+    list: bool,
+    /// The repository root (behaviors/ is read from here).
+    #[arg(long, default_value = ".")]
+    repo: PathBuf,
+    /// P gain per cycle of skillopt's 2010 player for the thesis skills and the falls.
+    #[arg(long, default_value_t = skillopt_skills::player::DEFAULT_GAIN_PER_CYCLE)]
+    player_gain: f64,
+}
+
+#[derive(Clone, Copy)]
+enum Kind {
+    Stand {
+        seconds: f64,
+    },
+    Limp {
+        seconds: f64,
+    },
+    Fall {
+        file: &'static str,
+    },
+    Squat,
+    ArmSwing,
+    /// A thesis skill: optional preparation file, CPG duration cap, wait after.
+    Thesis {
+        file: &'static str,
+        prepare: Option<&'static str>,
+        cpg_s: Option<f64>,
+        wait_s: f64,
+    },
+}
+
+struct Spec {
+    name: &'static str,
+    robot_type: u8,
+    kind: Kind,
+    what: &'static str,
+}
+
+fn specs() -> Vec<Spec> {
+    let th = |name, file, prepare, cpg_s, wait_s, what| Spec {
+        name,
+        robot_type: 0,
+        kind: Kind::Thesis {
+            file,
+            prepare,
+            cpg_s,
+            wait_s,
+        },
+        what,
+    };
+    vec![
+        Spec {
+            name: "stand_t0",
+            robot_type: 0,
+            kind: Kind::Stand { seconds: 5.0 },
+            what: "standing 5 s in the zero pose (P control to 0, gain 0.5/cycle)",
+        },
+        Spec {
+            name: "stand_t4",
+            robot_type: 4,
+            kind: Kind::Stand { seconds: 5.0 },
+            what: "standing 5 s in the zero pose, type 4 (toes)",
+        },
+        Spec {
+            name: "limp_t0",
+            robot_type: 0,
+            kind: Kind::Limp { seconds: 3.0 },
+            what: "limp collapse: motors without torque ($FMax 0 in hingejoint.rsg), beamed standing in the zero pose, speeds 0",
+        },
+        Spec {
+            name: "limp_t2",
+            robot_type: 2,
+            kind: Kind::Limp { seconds: 3.0 },
+            what: "limp collapse, type 2",
+        },
+        Spec {
+            name: "fall_back_t0",
+            robot_type: 0,
+            kind: Kind::Fall {
+                file: "behaviors/common/FallBack.xml",
+            },
+            what: "behaviors/common/FallBack.xml played with skillopt's 2010 player, then 2 s holding its last targets",
+        },
+        Spec {
+            name: "fall_front_t0",
+            robot_type: 0,
+            kind: Kind::Fall {
+                file: "behaviors/common/FallFront.xml",
+            },
+            what: "behaviors/common/FallFront.xml played with skillopt's 2010 player, then 2 s holding its last targets",
+        },
+        Spec {
+            name: "fall_back_t4",
+            robot_type: 4,
+            kind: Kind::Fall {
+                file: "behaviors/common/FallBack.xml",
+            },
+            what: "FallBack.xml, type 4",
+        },
+        Spec {
+            name: "squat_t0",
+            robot_type: 0,
+            kind: Kind::Squat,
+            what: "scripted squat: hip pitch 30 (1-cos)/2, knee -60 (1-cos)/2, ankle pitch 30 (1-cos)/2 deg, period 2 s, 2 periods, P control gain 0.5/cycle",
+        },
+        Spec {
+            name: "squat_t3",
+            robot_type: 3,
+            kind: Kind::Squat,
+            what: "scripted squat, type 3",
+        },
+        Spec {
+            name: "arm_swing_t1",
+            robot_type: 1,
+            kind: Kind::ArmSwing,
+            what: "scripted arm swing: shoulder pitch -90 +- 60 sin(2 pi t / 1.5 s) deg, left and right in antiphase, shoulder roll +-20 deg, 4 s, P control gain 0.5/cycle",
+        },
+        th(
+            "thesis_getup_back_t0",
+            "behaviors/thesis/original/GetUpBack.xml",
+            Some("behaviors/common/FallBack.xml"),
+            None,
+            2.0,
+            "thesis GetUpBack (original): ZeroWalk, FallBack, settle, skill, 2 s wait; skillopt's 2010 player",
+        ),
+        th(
+            "thesis_getup_front_t0",
+            "behaviors/thesis/original/GetUpFront.xml",
+            Some("behaviors/common/FallFront.xml"),
+            None,
+            2.0,
+            "thesis GetUpFront (original): ZeroWalk, FallFront, settle, skill, 2 s wait",
+        ),
+        th(
+            "thesis_side_left_t0",
+            "behaviors/thesis/original/SideLeft.xml",
+            None,
+            Some(4.0),
+            1.0,
+            "thesis SideLeft (original CPG): ZeroWalk, settle, 4 s of CPG, 1 s wait",
+        ),
+        th(
+            "thesis_side_right_t0",
+            "behaviors/thesis/original/SideRight.xml",
+            None,
+            Some(4.0),
+            1.0,
+            "thesis SideRight (original CPG): ZeroWalk, settle, 4 s of CPG, 1 s wait",
+        ),
+        th(
+            "thesis_rot_left_t0",
+            "behaviors/thesis/original/RotAroundLeft40.xml",
+            None,
+            Some(6.0),
+            1.0,
+            "thesis RotAroundLeft40 (original CPG): ZeroWalk, settle, 6 s of CPG (the trial's 15 s cap, shortened to keep the file small), 1 s wait",
+        ),
+        th(
+            "thesis_rot_right_t0",
+            "behaviors/thesis/original/RotAroundRight40.xml",
+            None,
+            Some(6.0),
+            1.0,
+            "thesis RotAroundRight40 (original CPG): as rot_left",
+        ),
+    ]
+}
+
+fn load(repo: &Path, file: &str) -> Result<Behavior, String> {
+    Behavior::load(repo.join(file)).map_err(|e| e.to_string())
+}
+
+fn run(spec: &Spec, args: &Args, rec: &mut Recorder) -> Result<Vec<(String, String)>, String> {
+    let n = rec.num_joints();
+    let zero = vec![0.0; n];
+    let e = |x: skillopt_simspark::ClientError| x.to_string();
+    let opts = PlayerOptions {
+        gain_per_cycle: args.player_gain,
+        ..PlayerOptions::default()
+    };
+    let mut notes = Vec::new();
+    match spec.kind {
+        Kind::Stand { seconds } => {
+            rec.beam_and_settle(-5.0, 0.0, 0.0, 48).map_err(e)?;
+            rec.start_recording();
+            rec.hold(&zero, 0.5, (seconds / CYCLE_S).round() as usize, "stand")
+                .map_err(e)?;
+        }
+        Kind::Limp { seconds } => {
+            rec.step(
+                &zero,
+                &skillopt_simspark::effector::beam(-5.0, 0.0, 0.0),
+                "setup",
+            )
+            .map_err(e)?;
+            rec.start_recording();
+            for _ in 0..(seconds / CYCLE_S).round() as usize {
+                rec.step(&zero, "", "limp").map_err(e)?;
+            }
+        }
+        Kind::Fall { file } => {
+            rec.beam_and_settle(-5.0, 0.0, 0.0, 48).map_err(e)?;
+            rec.start_recording();
+            let mut p = rec.player(&load(&args.repo, file)?, opts).map_err(e)?;
+            let k = rec.play(&mut p, 500, "fall").map_err(e)?;
+            for _ in 0..100 {
+                let s = skillopt_simspark::record::sensed_deg(rec.percept(), n);
+                let v = p.step(&s).velocities_rad_s.clone();
+                rec.step(&v, "", "hold").map_err(e)?;
+            }
+            notes.push(("fall_cycles".into(), k.to_string()));
+        }
+        Kind::Squat | Kind::ArmSwing => {
+            rec.beam_and_settle(-5.0, 0.0, 0.0, 48).map_err(e)?;
+            rec.start_recording();
+            let (period, cycles) = if matches!(spec.kind, Kind::Squat) {
+                (2.0, 200)
+            } else {
+                (1.5, 200)
+            };
+            for k in 0..cycles {
+                // target for the end of this step
+                let t = (k + 1) as f64 * CYCLE_S;
+                let w = 2.0 * std::f64::consts::PI * t / period;
+                let mut tg = vec![0.0; n];
+                if matches!(spec.kind, Kind::Squat) {
+                    let a = (1.0 - w.cos()) / 2.0;
+                    for (l, r, amp) in [(6, 7, 30.0), (8, 9, -60.0), (10, 11, 30.0)] {
+                        tg[l] = amp * a;
+                        tg[r] = amp * a;
+                    }
+                } else {
+                    tg[14] = -90.0 + 60.0 * w.sin();
+                    tg[15] = -90.0 - 60.0 * w.sin();
+                    tg[16] = 20.0 * (0.5 + 0.5 * w.cos());
+                    tg[17] = -20.0 * (0.5 + 0.5 * w.cos());
+                }
+                let c = rec.p_command(&tg, 0.5);
+                rec.step(
+                    &c,
+                    "",
+                    if matches!(spec.kind, Kind::Squat) {
+                        "squat"
+                    } else {
+                        "swing"
+                    },
+                )
+                .map_err(e)?;
+            }
+        }
+        Kind::Thesis {
+            file,
+            prepare,
+            cpg_s,
+            wait_s,
+        } => {
+            rec.beam_and_settle(-5.0, 0.0, 0.0, 48).map_err(e)?;
+            rec.start_recording();
+            let mut zw = rec
+                .player(&load(&args.repo, "behaviors/common/ZeroWalk.xml")?, opts)
+                .map_err(e)?;
+            rec.play(&mut zw, 500, "zerowalk").map_err(e)?;
+            let s1 = rec.settle(&mut zw, 10.0, 10, 150, "settle").map_err(e)?;
+            notes.push(("settled_zerowalk".into(), s1.to_string()));
+            if let Some(prep) = prepare {
+                let mut pp = rec.player(&load(&args.repo, prep)?, opts).map_err(e)?;
+                rec.play(&mut pp, 1000, "prepare").map_err(e)?;
+                let s2 = rec.settle(&mut pp, 10.0, 10, 150, "settle").map_err(e)?;
+                notes.push(("settled_prepare".into(), s2.to_string()));
+            }
+            let b = load(&args.repo, file)?;
+            let mut o = opts;
+            if let (Some(d), skillopt_skills::BehaviorKind::Cpg(c)) = (cpg_s, &b.kind)
+                && c.period_s.value > 0.0
+            {
+                o.cpg_periods = d / c.period_s.value;
+            }
+            let mut p = rec.player(&b, o).map_err(e)?;
+            let k = rec.play(&mut p, 1000, "skill").map_err(e)?;
+            notes.push(("skill_cycles".into(), k.to_string()));
+            for _ in 0..(wait_s / CYCLE_S).round() as usize {
+                let s = skillopt_simspark::record::sensed_deg(rec.percept(), n);
+                let v = p.step(&s).velocities_rad_s.clone();
+                rec.step(&v, "", "wait").map_err(e)?;
+            }
+        }
+    }
+    Ok(notes)
+}
+
+fn main() {
+    let args = Args::parse();
+    let all = specs();
+    if args.list {
+        for s in &all {
+            println!("{:24} type {}  {}", s.name, s.robot_type, s.what);
+        }
+        return;
+    }
+    for o in &args.only {
+        if !all.iter().any(|s| s.name == o) {
+            eprintln!("unknown trace `{o}`; --list shows them");
+            std::process::exit(2);
+        }
+    }
+    if let Err(e) = std::fs::create_dir_all(&args.out) {
+        eprintln!("{}: {e}", args.out.display());
+        std::process::exit(1);
+    }
+    let mut failed = 0;
+    for spec in all
+        .iter()
+        .filter(|s| args.only.is_empty() || args.only.iter().any(|o| o == s.name))
+    {
+        let limp = matches!(spec.kind, Kind::Limp { .. });
+        let r = (|| -> Result<String, String> {
+            let mut srv = LocalServer::start(&ServerOptions {
+                limp,
+                tag: spec.name.into(),
+                ..ServerOptions::default()
+            })
+            .map_err(|e| e.to_string())?;
+            let res = (|| {
+                let cfg = SessionConfig::new(
+                    &srv.agent_addr(),
+                    Some(&srv.monitor_addr()),
+                    spec.robot_type,
+                );
+                let session = Session::connect(cfg).map_err(|e| e.to_string())?;
+                let mut rec = Recorder::new(session).map_err(|e| e.to_string())?;
+                let notes = run(spec, &args, &mut rec)?;
+                let slip = rec.session().monitor_slip();
+                let n = rec.num_joints();
+                let rows = rec.finish(&vec![0.0; n]).map_err(|e| e.to_string())?;
+                Ok::<_, String>((rows, notes, slip))
+            })();
+            let (rows, notes, slip) = match res {
+                Ok(x) => x,
+                Err(e) => {
+                    srv.keep_run_dir();
+                    return Err(format!("{e} (server log in {})", srv.run_dir().display()));
+                }
+            };
+            srv.stop();
+            let last = rows.last().ok_or("no rows")?;
+            let outcome = if last.is_up() { "up" } else { "fallen" };
+            let mut meta: Vec<(String, String)> = vec![
+                ("trace".into(), spec.name.into()),
+                ("robot_type".into(), spec.robot_type.to_string()),
+                ("what".into(), spec.what.into()),
+                ("simulator".into(), "SimSpark 0.3.2 / rcssserver3d 0.7.3 (BerlinUnited/SimSpark-SPL e1f3c0af, ../shared/simspark/build.sh)".into()),
+                ("server".into(), format!("sync mode, single-threaded, monitor every cycle, beam noise 0, referee fallen limits 1e6 s, BeforeKickOff, mypos on{}", if limp { ", hinge $FMax 0 (limp)" } else { "" })),
+                ("command".into(), format!("cargo run --release -p skillopt-simspark --bin simspark-record -- --out tests/golden/simspark --only {}", spec.name)),
+                ("player_gain_per_cycle".into(), args.player_gain.to_string()),
+                ("outcome".into(), outcome.into()),
+                ("monitor_slip".into(), slip.to_string()),
+            ];
+            meta.extend(notes);
+            let nj = if spec.robot_type == 4 { 24 } else { 22 };
+            let t = Trace {
+                meta,
+                robot_type: spec.robot_type,
+                num_joints: nj,
+                rows,
+            };
+            let path = args.out.join(format!("{}.csv", spec.name));
+            std::fs::write(&path, t.to_csv()).map_err(|e| format!("{}: {e}", path.display()))?;
+            let l = t.rows.last().expect("checked");
+            Ok(format!(
+                "{{\"trace\":\"{}\",\"robot_type\":{},\"rows\":{},\"outcome\":\"{outcome}\",\"torso_z_end_m\":{:.4},\"up_z_end\":{:.4},\"exact_rows\":{},\"monitor_slip\":{slip}}}",
+                spec.name,
+                spec.robot_type,
+                t.rows.len(),
+                l.torso_pos_m[2],
+                l.torso_up_z,
+                t.rows.iter().filter(|r| r.torso_exact).count()
+            ))
+        })();
+        match r {
+            Ok(line) => println!("{line}"),
+            Err(e) => {
+                failed += 1;
+                eprintln!("{}: {e}", spec.name);
+            }
+        }
+    }
+    if failed > 0 {
+        std::process::exit(1);
+    }
+}

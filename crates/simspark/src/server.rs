@@ -1,0 +1,398 @@
+//! Starting a local rcssserver3d (SimSpark 0.3.2 / rcssserver3d 0.7.3, as built by
+//! ../shared/simspark/build.sh) with the measuring configuration of
+//! ../shared/simspark/README.md, in a fresh run directory (its cwd and $HOME, so nothing is
+//! read from or written to ~/.simspark):
+//!
+//! * a main script: agent sync mode, no real-time timer, no internal monitor, no log file,
+//!   single-threaded (the multi-threaded server segfaults with Ruby 3.1 once a monitor
+//!   connects), one monitor message per cycle;
+//! * the installed `naosoccersim.rb` with beam noise 0 and the referee's fallen / not
+//!   standing / half-time limits at 1e6 s (it never repositions a fallen robot), seed 1;
+//! * `rsg/agent/nao/naoneckhead.rsg` with `setSenseMyPos` / `setSenseMyOrien` on;
+//! * optionally (`limp`) `rsg/agent/nao/hingejoint.rsg` with `$FMax 0`: motors without
+//!   torque, the only way to make SimSpark's Nao limp (a speed of 0 holds the joint).
+//!
+//! The server reads `rsg/...` relative to its cwd before its install directory, which is
+//! what makes the per-run copies take effect. It is stopped with SIGINT (it ignores the
+//! first SIGTERM) when the handle drops, and gets SIGKILL if this process dies first:
+//! a sync-mode server without agents spins at 100 % CPU.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+#[derive(Debug, Clone)]
+pub struct ServerOptions {
+    /// Motors without torque (see the module doc).
+    pub limp: bool,
+    /// `FoulOnSelfCollisions` (SimSpark's default: on).
+    pub self_collision_fouls: bool,
+    /// Keep the run directory after a clean stop.
+    pub keep_run_dir: bool,
+    /// Tag in the run directory's name.
+    pub tag: String,
+}
+
+impl Default for ServerOptions {
+    fn default() -> Self {
+        ServerOptions {
+            limp: false,
+            self_collision_fouls: true,
+            keep_run_dir: false,
+            tag: "run".into(),
+        }
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ServerError {
+    #[error(
+        "rcssserver3d is not on PATH (build it with ../shared/simspark/build.sh, then `. ../shared/simspark/env.sh`)"
+    )]
+    NotFound,
+    #[error("SimSpark install {prefix}: {what}")]
+    Install { prefix: String, what: String },
+    #[error("{path}: {source}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("rcssserver3d exited during startup ({status}); its log: {log}")]
+    Exited { status: String, log: String },
+}
+
+/// Finds `rcssserver3d` on PATH; its install prefix is two levels up.
+pub fn find_rcssserver3d() -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join("rcssserver3d"))
+        .find(|p| p.is_file())
+}
+
+/// The main script (replaces rcssserver3d.rb).
+fn main_script() -> String {
+    [
+        "# written by skillopt-simspark (crates/simspark/src/server.rs)",
+        "$recordLogfile = false",
+        "$enableInternalMonitor = false",
+        "$enableRealTimeMode = false",
+        "$agentSyncMode = true",
+        "$serverMultiThreadedMode = false",
+        "$monitorStep = 0.02",
+        "sparkSetupServer()",
+        "run \"scripts/materials.rb\"",
+        "sparkResetLogging()",
+        "sparkLogErrorToCerr()",
+        "run \"naosoccersim.rb\"",
+        "",
+    ]
+    .join("\n")
+}
+
+/// Replaces the one line that starts with `prefix` (after indentation) by `line`.
+fn replace_line(text: &str, prefix: &str, line: &str, file: &str) -> Result<String, String> {
+    let mut n = 0;
+    let out: Vec<String> = text
+        .lines()
+        .map(|l| {
+            if l.trim_start().starts_with(prefix) {
+                n += 1;
+                line.to_string()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    if n != 1 {
+        return Err(format!(
+            "{file}: expected exactly one line starting with `{prefix}`, found {n}"
+        ));
+    }
+    Ok(out.join("\n") + "\n")
+}
+
+fn replace_once(text: &str, from: &str, to: &str, file: &str) -> Result<String, String> {
+    match text.matches(from).count() {
+        1 => Ok(text.replacen(from, to, 1)),
+        n => Err(format!(
+            "{file}: expected `{from}` once, found it {n} times"
+        )),
+    }
+}
+
+fn free_port() -> Result<u16, ServerError> {
+    let l = std::net::TcpListener::bind("127.0.0.1:0").map_err(|source| ServerError::Io {
+        path: "127.0.0.1:0".into(),
+        source,
+    })?;
+    Ok(l.local_addr().expect("bound").port())
+}
+
+/// A running rcssserver3d; stopped on drop.
+pub struct LocalServer {
+    child: Option<Child>,
+    run_dir: PathBuf,
+    pub agent_port: u16,
+    pub monitor_port: u16,
+    keep: bool,
+}
+
+impl LocalServer {
+    pub fn start(opts: &ServerOptions) -> Result<LocalServer, ServerError> {
+        let exe = find_rcssserver3d().ok_or(ServerError::NotFound)?;
+        let prefix = exe
+            .parent()
+            .and_then(Path::parent)
+            .ok_or(ServerError::NotFound)?
+            .to_path_buf();
+        let share = prefix.join("share").join("rcssserver3d");
+        let install = |what: String| ServerError::Install {
+            prefix: prefix.display().to_string(),
+            what,
+        };
+        let read = |p: PathBuf| {
+            std::fs::read_to_string(&p).map_err(|source| ServerError::Io {
+                path: p.display().to_string(),
+                source,
+            })
+        };
+        let runs = std::env::var_os("SIMSPARK_BUILD")
+            .map(PathBuf::from)
+            .or_else(|| {
+                std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache/simspark-build"))
+            })
+            .unwrap_or_else(std::env::temp_dir)
+            .join("runs");
+        static SEQ: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
+        let run_dir = runs.join(format!(
+            "skillopt-{}-{}-{}",
+            opts.tag,
+            std::process::id(),
+            SEQ.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+        ));
+        let write = |rel: &str, text: &str| {
+            let p = run_dir.join(rel);
+            std::fs::create_dir_all(p.parent().expect("has a parent"))
+                .and_then(|_| std::fs::write(&p, text))
+                .map_err(|source| ServerError::Io {
+                    path: p.display().to_string(),
+                    source,
+                })
+        };
+        write("home/.keep", "")?;
+        write("anchor.rb", &main_script())?;
+
+        let mut sim = read(share.join("naosoccersim.rb"))?;
+        let mut vars: Vec<(&str, &str)> = vec![
+            ("BeamNoiseXY", "0.0"),
+            ("BeamNoiseAngle", "0.0"),
+            ("NotStandingMaxTime", "1e6"),
+            ("GoalieNotStandingMaxTime", "1e6"),
+            ("GroundMaxTime", "1e6"),
+            ("GoalieGroundMaxTime", "1e6"),
+            ("RuleHalfTime", "1e6"),
+        ];
+        if !opts.self_collision_fouls {
+            vars.push(("FoulOnSelfCollisions", "false"));
+        }
+        for (k, v) in vars {
+            sim = replace_line(
+                &sim,
+                &format!("addSoccerVar('{k}',"),
+                &format!("addSoccerVar('{k}', {v})  # skillopt"),
+                "naosoccersim.rb",
+            )
+            .map_err(install)?;
+        }
+        sim = replace_once(
+            &sim,
+            "randomServer.seed(0)",
+            "randomServer.seed(1)",
+            "naosoccersim.rb",
+        )
+        .map_err(install)?;
+        write("naosoccersim.rb", &sim)?;
+
+        let nao = share.join("rsg").join("agent").join("nao");
+        let mut head = read(nao.join("naoneckhead.rsg"))?;
+        for f in ["setSenseMyPos", "setSenseMyOrien"] {
+            head = replace_once(
+                &head,
+                &format!("({f} false)"),
+                &format!("({f} true)"),
+                "naoneckhead.rsg",
+            )
+            .map_err(install)?;
+        }
+        write("rsg/agent/nao/naoneckhead.rsg", &head)?;
+        if opts.limp {
+            let hinge = read(nao.join("hingejoint.rsg"))?;
+            let hinge = replace_line(
+                &hinge,
+                "(def $FMax",
+                "    (def $FMax 0)  ; skillopt: limp",
+                "hingejoint.rsg",
+            )
+            .map_err(install)?;
+            write("rsg/agent/nao/hingejoint.rsg", &hinge)?;
+        }
+
+        let agent_port = free_port()?;
+        let mut monitor_port = free_port()?;
+        while monitor_port == agent_port {
+            monitor_port = free_port()?;
+        }
+        let log_path = run_dir.join("server.log");
+        let log = std::fs::File::create(&log_path).map_err(|source| ServerError::Io {
+            path: log_path.display().to_string(),
+            source,
+        })?;
+        let log2 = log.try_clone().map_err(|source| ServerError::Io {
+            path: log_path.display().to_string(),
+            source,
+        })?;
+        let lib = format!(
+            "{}:{}",
+            prefix.join("lib/simspark").display(),
+            prefix.join("lib/rcssserver3d").display()
+        );
+        let ld = match std::env::var("LD_LIBRARY_PATH") {
+            Ok(old) if !old.is_empty() => format!("{lib}:{old}"),
+            _ => lib,
+        };
+        let mut cmd = Command::new(&exe);
+        cmd.arg("--script-path")
+            .arg(run_dir.join("anchor.rb"))
+            .arg("--agent-port")
+            .arg(agent_port.to_string())
+            .arg("--server-port")
+            .arg(monitor_port.to_string())
+            .current_dir(&run_dir)
+            .env("HOME", run_dir.join("home"))
+            .env("LD_LIBRARY_PATH", ld)
+            .stdin(Stdio::null())
+            .stdout(log)
+            .stderr(log2);
+        // SAFETY: prctl is async-signal-safe; it only sets this child's parent-death signal.
+        unsafe {
+            use std::os::unix::process::CommandExt;
+            cmd.pre_exec(|| {
+                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL, 0, 0, 0);
+                Ok(())
+            });
+        }
+        let child = cmd.spawn().map_err(|source| ServerError::Io {
+            path: exe.display().to_string(),
+            source,
+        })?;
+        let mut s = LocalServer {
+            child: Some(child),
+            run_dir,
+            agent_port,
+            monitor_port,
+            keep: opts.keep_run_dir,
+        };
+        // Early death (bad install, port taken) is reported here; otherwise the client's
+        // connect retries until the ports open.
+        std::thread::sleep(Duration::from_millis(200));
+        if let Some(st) = s.try_status() {
+            s.keep = true;
+            return Err(ServerError::Exited {
+                status: st,
+                log: s.log_text(),
+            });
+        }
+        Ok(s)
+    }
+
+    pub fn agent_addr(&self) -> String {
+        format!("127.0.0.1:{}", self.agent_port)
+    }
+
+    pub fn monitor_addr(&self) -> String {
+        format!("127.0.0.1:{}", self.monitor_port)
+    }
+
+    pub fn run_dir(&self) -> &Path {
+        &self.run_dir
+    }
+
+    pub fn pid(&self) -> Option<u32> {
+        self.child.as_ref().map(Child::id)
+    }
+
+    /// `Some(exit status)` once the server has exited.
+    pub fn try_status(&mut self) -> Option<String> {
+        let c = self.child.as_mut()?;
+        match c.try_wait() {
+            Ok(Some(st)) => Some(st.to_string()),
+            _ => None,
+        }
+    }
+
+    pub fn log_text(&self) -> String {
+        std::fs::read_to_string(self.run_dir.join("server.log")).unwrap_or_default()
+    }
+
+    /// Keeps the run directory (server.log) after stopping, e.g. after an error.
+    pub fn keep_run_dir(&mut self) {
+        self.keep = true;
+    }
+
+    /// SIGINT, up to 5 s to exit, then SIGKILL.
+    pub fn stop(&mut self) {
+        let Some(mut c) = self.child.take() else {
+            return;
+        };
+        if let Ok(None) = c.try_wait() {
+            // SAFETY: signals our own child by its pid, which it keeps until we wait.
+            unsafe {
+                libc::kill(c.id() as libc::pid_t, libc::SIGINT);
+            }
+            let t0 = Instant::now();
+            while t0.elapsed() < Duration::from_secs(5) {
+                if let Ok(Some(_)) = c.try_wait() {
+                    break;
+                }
+                std::thread::sleep(Duration::from_millis(20));
+            }
+            if let Ok(None) = c.try_wait() {
+                let _ = c.kill();
+            }
+        }
+        let _ = c.wait();
+        if !self.keep {
+            let _ = std::fs::remove_dir_all(&self.run_dir);
+        }
+    }
+
+    /// Kills the server abruptly (tests of a server dying mid-trial).
+    pub fn kill(&mut self) {
+        if let Some(c) = self.child.as_mut() {
+            let _ = c.kill();
+            let _ = c.wait();
+        }
+    }
+}
+
+impl Drop for LocalServer {
+    fn drop(&mut self) {
+        self.stop();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_and_text_replacements_insist_on_exactly_one_match() {
+        let t = "a\n  addSoccerVar('X', 3)\naddSoccerVar('Y', 1)\n";
+        let r = replace_line(t, "addSoccerVar('X',", "addSoccerVar('X', 9)", "f").unwrap();
+        assert_eq!(r, "a\naddSoccerVar('X', 9)\naddSoccerVar('Y', 1)\n");
+        let e = replace_line(t, "addSoccerVar('Z',", "", "f.rb").unwrap_err();
+        assert!(e.contains("f.rb") && e.contains("found 0"), "{e}");
+        assert!(replace_once("(a false)(a false)", "(a false)", "", "g").is_err());
+        assert!(main_script().contains("$agentSyncMode = true"));
+    }
+}
