@@ -5,6 +5,7 @@ mod dom;
 pub mod entities;
 pub mod error;
 pub mod experiment;
+pub mod fcp;
 pub mod joints;
 pub mod mirror;
 pub mod model;
@@ -16,6 +17,10 @@ mod writer;
 
 pub use error::{Location, SkillError, SkillErrorKind};
 pub use experiment::{ExperimentData, ExperimentParseError};
+pub use fcp::{
+    FcpController, FcpError, FcpGetUp, FcpSlotPlayer, GetUpObservation, GetUpOutcome, GetUpPhase,
+    Pose, Side, TargetStatus,
+};
 pub use joints::JointLimits;
 pub use model::{
     Behavior, BehaviorKind, CpgBehavior, Dialect, EntityDecl, EntityRef, Interpolation,
