@@ -12,6 +12,7 @@
 use crate::client::{ClientError, Session};
 use crate::percept::Percept;
 use crate::trace::{TraceRow, quantize_cmd};
+use skillopt_skills::fcp::{FcpGetUp, GetUpObservation, GetUpOutcome, GetUpPhase};
 use skillopt_skills::{Behavior, JointLimits, Player, PlayerOptions};
 
 pub const CYCLE_S: f64 = 0.02;
@@ -231,5 +232,45 @@ impl Recorder {
             self.step(&v, "", phase)?;
         }
         Ok(false)
+    }
+}
+
+impl Recorder {
+    /// FC Portugal's get-up procedure (skills::fcp: Zero until still, the file for the side,
+    /// 2 s of Zero_Bent_Knees), fed each cycle with the newest percept and the monitor's torso
+    /// paired with it: the way FCP's agent and ../shared/simspark/agent.py see the robot, so
+    /// `up_time_s` includes SimSpark's command latency as theirs does.
+    pub fn fcp_getup(&mut self, getup: &mut FcpGetUp) -> Result<GetUpOutcome, ClientError> {
+        let n = self.num_joints();
+        for _ in 0..2000 {
+            let p = self.session.percept();
+            let joints = sensed_deg(p, n);
+            let torso = self
+                .session
+                .torso()
+                .ok_or_else(|| ClientError::Protocol("no torso pose from the monitor".into()))?;
+            let obs = GetUpObservation {
+                joint_deg: &joints,
+                gyro_deg_s: p.gyro_deg_s.unwrap_or([0.0; 3]),
+                accel_m_s2: p.accel_m_s2.unwrap_or([0.0; 3]),
+                torso_height_m: torso.pos_m[2],
+                torso_up_z: torso.up_z,
+            };
+            let Some(cmd) = getup.cycle(&obs) else {
+                return getup.outcome().ok_or_else(|| {
+                    ClientError::Protocol("get-up ended without an outcome".into())
+                });
+            };
+            let cmd = cmd.to_vec();
+            let phase = match getup.last_command() {
+                GetUpPhase::Zero => "fcp_zero",
+                GetUpPhase::Skill => "fcp_skill",
+                GetUpPhase::Hold | GetUpPhase::Done => "fcp_hold",
+            };
+            self.step(&cmd, "", phase)?;
+        }
+        Err(ClientError::Protocol(
+            "get-up did not end in 2000 cycles".into(),
+        ))
     }
 }

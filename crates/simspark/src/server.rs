@@ -9,8 +9,9 @@
 //! * the installed `naosoccersim.rb` with beam noise 0 and the referee's fallen / not
 //!   standing / half-time limits at 1e6 s (it never repositions a fallen robot), seed 1;
 //! * `rsg/agent/nao/naoneckhead.rsg` with `setSenseMyPos` / `setSenseMyOrien` on;
-//! * optionally (`limp`) `rsg/agent/nao/hingejoint.rsg` with `$FMax 0`: motors without
-//!   torque, the only way to make SimSpark's Nao limp (a speed of 0 holds the joint).
+//! * optionally `rsg/agent/nao/hingejoint.rsg` with another `$FMax` (motor torque, N m):
+//!   the only way to make SimSpark's Nao (nearly) limp, since a speed of 0 holds a joint
+//!   with the full 10 N m.
 //!
 //! The server reads `rsg/...` relative to its cwd before its install directory, which is
 //! what makes the per-run copies take effect. It is stopped with SIGINT (it ignores the
@@ -23,8 +24,10 @@ use std::time::{Duration, Instant};
 
 #[derive(Debug, Clone)]
 pub struct ServerOptions {
-    /// Motors without torque (see the module doc).
-    pub limp: bool,
+    /// Max motor torque of every hinge, N m (`$FMax` in hingejoint.rsg; installed: 10).
+    /// `Some(0.0)` is a limp robot, which ODE cannot simulate: the first joint to hit a stop
+    /// (bounce 1) sends the robot flying within 0.4 s (measured). See the module doc.
+    pub motor_max_torque_nm: Option<f64>,
     /// `FoulOnSelfCollisions` (SimSpark's default: on).
     pub self_collision_fouls: bool,
     /// Keep the run directory after a clean stop.
@@ -36,7 +39,7 @@ pub struct ServerOptions {
 impl Default for ServerOptions {
     fn default() -> Self {
         ServerOptions {
-            limp: false,
+            motor_max_torque_nm: None,
             self_collision_fouls: true,
             keep_run_dir: false,
             tag: "run".into(),
@@ -225,12 +228,12 @@ impl LocalServer {
             .map_err(install)?;
         }
         write("rsg/agent/nao/naoneckhead.rsg", &head)?;
-        if opts.limp {
+        if let Some(fmax) = opts.motor_max_torque_nm {
             let hinge = read(nao.join("hingejoint.rsg"))?;
             let hinge = replace_line(
                 &hinge,
                 "(def $FMax",
-                "    (def $FMax 0)  ; skillopt: limp",
+                &format!("    (def $FMax {fmax})  ; skillopt: motor torque"),
                 "hingejoint.rsg",
             )
             .map_err(install)?;

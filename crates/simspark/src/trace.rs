@@ -3,7 +3,8 @@
 //! A file starts with `# key: value` lines (robot type, what was played, the server and the
 //! command that recorded it), then a header row, then one row per 20 ms step:
 //!
-//! * `cycle`, `time_s` (server time of the state), `phase` (what the agent was doing);
+//! * `cycle`, `time_s` (time of the state, s, counted from row 0: the server's own clock
+//!   starts whenever the server did), `phase` (what the agent was doing);
 //! * `cmd_<joint>_rad_s`: the speeds sent for this step (skill-id order, SimSpark's sign
 //!   convention), quantized to 1e-4 rad/s before they were sent, so the file holds exactly
 //!   what the server got;

@@ -2,7 +2,7 @@
 //! measuring configuration of `skillopt_simspark::server`).
 //!
 //!     . ../shared/simspark/env.sh
-//!     cargo run --release -p skillopt-simspark --bin simspark-record -- --out tests/golden/simspark
+//!     cargo run -p skillopt-simspark --bin simspark-record -- --out tests/golden/simspark
 //!     ... --only stand_t0,limp_t0      # some of them;   --list: what there is
 
 use clap::Parser;
@@ -27,6 +27,13 @@ struct Args {
     /// The repository root (behaviors/ is read from here).
     #[arg(long, default_value = ".")]
     repo: PathBuf,
+    /// Motor torque of the "limp" traces, N m (0 makes ODE explode; see server.rs).
+    #[arg(long, default_value_t = 0.1)]
+    limp_torque_nm: f64,
+    /// A directory holding FCPCodebase's behaviors/slot/r1..r3 (GPL-3.0: never committed);
+    /// the fcp_* traces are skipped with a message without it.
+    #[arg(long, default_value = "/tmp/fcp-slots")]
+    fcp_dir: PathBuf,
     /// P gain per cycle of skillopt's 2010 player for the thesis skills and the falls.
     #[arg(long, default_value_t = skillopt_skills::player::DEFAULT_GAIN_PER_CYCLE)]
     player_gain: f64,
@@ -45,6 +52,12 @@ enum Kind {
     },
     Squat,
     ArmSwing,
+    /// FC Portugal's get-up procedure with FCPCodebase's behaviors/slot/rN/<file>, after
+    /// `fall` played with skillopt's 2010 player.
+    Fcp {
+        fall: &'static str,
+        file: &'static str,
+    },
     /// A thesis skill: optional preparation file, CPG duration cap, wait after.
     Thesis {
         file: &'static str,
@@ -73,7 +86,55 @@ fn specs() -> Vec<Spec> {
         },
         what,
     };
+    let fcp = |name, robot_type, fall, file, what| Spec {
+        name,
+        robot_type,
+        kind: Kind::Fcp { fall, file },
+        what,
+    };
     vec![
+        fcp(
+            "fcp_getup_back_t1",
+            1,
+            "behaviors/common/FallBack.xml",
+            "Get_Up_Back.xml",
+            "FallBack.xml (skillopt's 2010 player), then FC Portugal's get-up procedure (skills::fcp) with FCPCodebase behaviors/slot/r1/Get_Up_Back.xml",
+        ),
+        fcp(
+            "fcp_getup_front_t1",
+            1,
+            "behaviors/common/FallFront.xml",
+            "Get_Up_Front.xml",
+            "FallFront.xml, then FCP's get-up with behaviors/slot/r1/Get_Up_Front.xml",
+        ),
+        fcp(
+            "fcp_getup_back_t2",
+            2,
+            "behaviors/common/FallBack.xml",
+            "Get_Up_Back.xml",
+            "FallBack.xml, then FCP's get-up with behaviors/slot/r2/Get_Up_Back.xml",
+        ),
+        fcp(
+            "fcp_getup_front_t2",
+            2,
+            "behaviors/common/FallFront.xml",
+            "Get_Up_Front.xml",
+            "FallFront.xml, then FCP's get-up with behaviors/slot/r2/Get_Up_Front.xml",
+        ),
+        fcp(
+            "fcp_getup_back_t3",
+            3,
+            "behaviors/common/FallBack.xml",
+            "Get_Up_Back.xml",
+            "FallBack.xml, then FCP's get-up with behaviors/slot/r3/Get_Up_Back.xml",
+        ),
+        fcp(
+            "fcp_getup_front_t3",
+            3,
+            "behaviors/common/FallFront.xml",
+            "Get_Up_Front.xml",
+            "FallFront.xml, then FCP's get-up with behaviors/slot/r3/Get_Up_Front.xml",
+        ),
         Spec {
             name: "stand_t0",
             robot_type: 0,
@@ -90,13 +151,7 @@ fn specs() -> Vec<Spec> {
             name: "limp_t0",
             robot_type: 0,
             kind: Kind::Limp { seconds: 3.0 },
-            what: "limp collapse: motors without torque ($FMax 0 in hingejoint.rsg), beamed standing in the zero pose, speeds 0",
-        },
-        Spec {
-            name: "limp_t2",
-            robot_type: 2,
-            kind: Kind::Limp { seconds: 3.0 },
-            what: "limp collapse, type 2",
+            what: "limp collapse (approximation): every hinge motor limited to 0.1 N m ($FMax in hingejoint.rsg; installed 10; 0 makes ODE explode), beamed standing in the zero pose, speeds 0; the weak motors do not hold the joint stops either (knee to +88 deg): compare heights and outcome, not angles",
         },
         Spec {
             name: "fall_back_t0",
@@ -273,6 +328,33 @@ fn run(spec: &Spec, args: &Args, rec: &mut Recorder) -> Result<Vec<(String, Stri
                 .map_err(e)?;
             }
         }
+        Kind::Fcp { fall, file } => {
+            let path = args
+                .fcp_dir
+                .join(format!("behaviors/slot/r{}/{file}", spec.robot_type));
+            let b = Behavior::load(&path).map_err(|e| e.to_string())?;
+            let (back, front) = if file.contains("Back") {
+                (Some(&b), None)
+            } else {
+                (None, Some(&b))
+            };
+            let mut g = skillopt_skills::fcp::FcpGetUp::new(rec.limits(), back, front)
+                .map_err(|e| e.to_string())?;
+            rec.beam_and_settle(-5.0, 0.0, 0.0, 48).map_err(e)?;
+            rec.start_recording();
+            let mut p = rec.player(&load(&args.repo, fall)?, opts).map_err(e)?;
+            rec.play(&mut p, 500, "fall").map_err(e)?;
+            let o = rec.fcp_getup(&mut g).map_err(e)?;
+            notes.push(("fcp_side".into(), o.side.name().into()));
+            notes.push(("fcp_zero_cycles".into(), o.zero_cycles.to_string()));
+            notes.push(("fcp_still".into(), o.still.to_string()));
+            notes.push(("fcp_skill_cycles".into(), o.skill_cycles.to_string()));
+            notes.push(("fcp_up".into(), o.up.to_string()));
+            notes.push((
+                "fcp_up_time_s".into(),
+                o.up_time_s.map_or("null".into(), |t| format!("{t:.2}")),
+            ));
+        }
         Kind::Thesis {
             file,
             prepare,
@@ -337,10 +419,23 @@ fn main() {
         .iter()
         .filter(|s| args.only.is_empty() || args.only.iter().any(|o| o == s.name))
     {
+        if let Kind::Fcp { file, .. } = spec.kind {
+            let f = args
+                .fcp_dir
+                .join(format!("behaviors/slot/r{}/{file}", spec.robot_type));
+            if !f.is_file() {
+                eprintln!(
+                    "{}: SKIPPED: {} is absent (extract FCPCodebase's behaviors/slot/r1..r3 there; see tests/golden/simspark/README.md)",
+                    spec.name,
+                    f.display()
+                );
+                continue;
+            }
+        }
         let limp = matches!(spec.kind, Kind::Limp { .. });
         let r = (|| -> Result<String, String> {
             let mut srv = LocalServer::start(&ServerOptions {
-                limp,
+                motor_max_torque_nm: limp.then_some(args.limp_torque_nm),
                 tag: spec.name.into(),
                 ..ServerOptions::default()
             })
@@ -356,7 +451,14 @@ fn main() {
                 let notes = run(spec, &args, &mut rec)?;
                 let slip = rec.session().monitor_slip();
                 let n = rec.num_joints();
-                let rows = rec.finish(&vec![0.0; n]).map_err(|e| e.to_string())?;
+                let mut rows = rec.finish(&vec![0.0; n]).map_err(|e| e.to_string())?;
+                // Server time starts when the server does (it free-runs a wall-clock
+                // dependent number of cycles until the agent connects; the physics does not
+                // depend on it): count from row 0 so that a re-recording is identical.
+                let t0 = rows.first().map_or(0.0, |r| r.time_s);
+                for r in &mut rows {
+                    r.time_s = ((r.time_s - t0) * 100.0).round() / 100.0;
+                }
                 Ok::<_, String>((rows, notes, slip))
             })();
             let (rows, notes, slip) = match res {
@@ -374,8 +476,8 @@ fn main() {
                 ("robot_type".into(), spec.robot_type.to_string()),
                 ("what".into(), spec.what.into()),
                 ("simulator".into(), "SimSpark 0.3.2 / rcssserver3d 0.7.3 (BerlinUnited/SimSpark-SPL e1f3c0af, ../shared/simspark/build.sh)".into()),
-                ("server".into(), format!("sync mode, single-threaded, monitor every cycle, beam noise 0, referee fallen limits 1e6 s, BeforeKickOff, mypos on{}", if limp { ", hinge $FMax 0 (limp)" } else { "" })),
-                ("command".into(), format!("cargo run --release -p skillopt-simspark --bin simspark-record -- --out tests/golden/simspark --only {}", spec.name)),
+                ("server".into(), format!("sync mode, single-threaded, monitor every cycle, beam noise 0, referee fallen limits 1e6 s, BeforeKickOff, mypos on{}", if limp { format!(", hinge motor torque $FMax {} N m instead of 10 (nearly limp)", args.limp_torque_nm) } else { String::new() })),
+                ("command".into(), format!("cargo run -p skillopt-simspark --bin simspark-record -- --out tests/golden/simspark --only {}", spec.name)),
                 ("player_gain_per_cycle".into(), args.player_gain.to_string()),
                 ("outcome".into(), outcome.into()),
                 ("monitor_slip".into(), slip.to_string()),
