@@ -19,6 +19,7 @@ pub mod record;
 pub mod server;
 pub mod sexp;
 pub mod trace;
+pub mod trial;
 
 pub use client::{ClientError, Session, SessionConfig};
 pub use monitor::{BodyPose, SceneTracker};

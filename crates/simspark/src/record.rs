@@ -70,6 +70,15 @@ impl Recorder {
         &mut self.session
     }
 
+    pub fn session_ref(&self) -> &Session {
+        &self.session
+    }
+
+    /// Stops (or resumes) writing rows; a trial that measures without recording.
+    pub fn set_recording(&mut self, on: bool) {
+        self.recording = on;
+    }
+
     pub fn limits(&self) -> &[JointLimits] {
         &self.limits
     }

@@ -1,0 +1,106 @@
+//! `trial::run_trial` against the real SimSpark: skipped with a message when rcssserver3d is
+//! not on PATH (and the FCP part when FCPCodebase's slot files are absent).
+
+use skillopt_simspark::record::Recorder;
+use skillopt_simspark::server::find_rcssserver3d;
+use skillopt_simspark::trial::{ServerTrial, run_trial};
+use skillopt_simspark::{LocalServer, ServerOptions, Session, SessionConfig};
+use skillopt_skills::{Behavior, PlayerOptions};
+use std::path::PathBuf;
+
+fn repo(p: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(p)
+}
+
+fn recorder(robot_type: u8) -> Option<(LocalServer, Recorder)> {
+    if find_rcssserver3d().is_none() {
+        eprintln!(
+            "SKIPPED: rcssserver3d is not on PATH (build ../shared/simspark, then `. ../shared/simspark/env.sh`)"
+        );
+        return None;
+    }
+    let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
+    let s = Session::connect(SessionConfig::new(
+        &srv.agent_addr(),
+        Some(&srv.monitor_addr()),
+        robot_type,
+    ))
+    .expect("session");
+    Some((srv, Recorder::new(s).unwrap()))
+}
+
+fn trial<'a>(
+    skill: &'a Behavior,
+    start: Option<&'a Behavior>,
+    prepare: Option<&'a Behavior>,
+) -> ServerTrial<'a> {
+    ServerTrial {
+        skill,
+        start,
+        prepare,
+        seed: 0,
+        still_gyro_deg_s: 10.0,
+        still_cycles: 10,
+        settle_timeout_s: 3.0,
+        run_timeout_s: 20.0,
+        wait_after_s: 2.0,
+        cpg_duration_s: None,
+        stop_heading_deg: None,
+        player: PlayerOptions::default(),
+    }
+}
+
+#[test]
+fn thesis_getup_back_gets_up_on_simspark_twice_in_one_session() {
+    let Some((_srv, mut rec)) = recorder(0) else {
+        return;
+    };
+    let skill = Behavior::load(repo("behaviors/thesis/original/GetUpBack.xml")).unwrap();
+    let zw = Behavior::load(repo("behaviors/common/ZeroWalk.xml")).unwrap();
+    let fall = Behavior::load(repo("behaviors/common/FallBack.xml")).unwrap();
+    let t = trial(&skill, Some(&zw), Some(&fall));
+    let a = run_trial(&mut rec, &t).unwrap();
+    // tests/golden/simspark/thesis_getup_back_t0.csv: up, torso 0.359 m at the end
+    assert!(a.upright && !a.data.fall, "{a:?}");
+    assert!((a.torso_height_m - 0.359).abs() < 0.01, "{a:?}");
+    assert!(a.data.time_s < 10.0 && a.settled, "{a:?}");
+    assert!(a.prepare_s > 1.5, "{a:?}");
+    // The reset beams the robot standing again: the second trial does the same.
+    let b = run_trial(&mut rec, &t).unwrap();
+    eprintln!("trial 1: {a:?}\ntrial 2: {b:?}");
+    assert!(b.upright, "{b:?}");
+    assert!(
+        (a.torso_height_m - b.torso_height_m).abs() < 0.01,
+        "{a:?} vs {b:?}"
+    );
+    assert_eq!(a.data.time_s, b.data.time_s);
+    assert!(
+        a.data.xdist_m.abs() < 0.5 && a.data.direction_deg.abs() < 45.0,
+        "{a:?}"
+    );
+}
+
+#[test]
+fn fcp_getup_reports_up_time() {
+    let f = PathBuf::from("/tmp/fcp-slots/behaviors/slot/r1/Get_Up_Back.xml");
+    if !f.is_file() {
+        eprintln!(
+            "SKIPPED: {} is absent (FCPCodebase's slot files, see tests/golden/simspark/README.md)",
+            f.display()
+        );
+        return;
+    }
+    let Some((_srv, mut rec)) = recorder(1) else {
+        return;
+    };
+    let skill = Behavior::load(&f).unwrap();
+    let fall = Behavior::load(repo("behaviors/common/FallBack.xml")).unwrap();
+    let r = run_trial(&mut rec, &trial(&skill, None, Some(&fall))).unwrap();
+    eprintln!("{r:?}");
+    // tests/golden/simspark/fcp_getup_back_t1.csv: 0.86 s
+    let up = r.up_time_s.expect("up");
+    assert!((up - 0.86).abs() <= 0.06, "{r:?}");
+    assert!(r.upright, "{r:?}");
+}
