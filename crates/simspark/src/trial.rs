@@ -3,9 +3,9 @@
 //! the same measured quantities ([`ExperimentData`] + torso height / up-z / upright).
 //!
 //! The caller maps its scenario onto [`ServerTrial`] (this crate does not know skillopt's
-//! scenario table) and keeps one [`crate::Session`] (in a [`Recorder`]) for many trials: each starts with a reset
-//! (zero pose, BeforeKickOff, beam, wake, stand), so a fallen robot from the previous trial
-//! does not matter. Noise: SimSpark is deterministic in sync mode; the seed shifts the
+//! scenario table). Each trial starts with a reset (zero pose, BeforeKickOff, beam, wake,
+//! stand), so a session can run many; but a reused robot carries its history into the next
+//! trial, so for repeatable trials use [`run_trial_fresh_agent`] (a new agent each time). Noise: SimSpark is deterministic in sync mode; the seed shifts the
 //! fall's timing by holding the start pose `seed % 11` extra cycles before the preparation.
 //!
 //! A 2023-dialect skill (FCPCodebase slot file) is played by FC Portugal's get-up
@@ -232,6 +232,18 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         settled,
         up_time_s,
     })
+}
+
+/// [`run_trial`] with a robot of its own: connects an agent (a new robot), plays the trial
+/// and disconnects (the server removes the robot). Trials repeat to ~1e-9 m this way on one
+/// server (measured), while a robot reused across trials carries its history into the next
+/// one (the same thesis get-up twice: heading change -18.1 then -7.9 deg).
+pub fn run_trial_fresh_agent(
+    cfg: crate::SessionConfig,
+    t: &ServerTrial,
+) -> Result<ServerTrialReport, ClientError> {
+    let mut rec = Recorder::new(crate::Session::connect(cfg)?)?;
+    run_trial(&mut rec, t)
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 
 use skillopt_simspark::record::Recorder;
 use skillopt_simspark::server::find_rcssserver3d;
-use skillopt_simspark::trial::{ServerTrial, run_trial};
+use skillopt_simspark::trial::{ServerTrial, run_trial, run_trial_fresh_agent};
 use skillopt_simspark::{LocalServer, ServerOptions, Session, SessionConfig};
 use skillopt_skills::{Behavior, PlayerOptions};
 use std::path::PathBuf;
@@ -103,4 +103,34 @@ fn fcp_getup_reports_up_time() {
     let up = r.up_time_s.expect("up");
     assert!((up - 0.86).abs() <= 0.06, "{r:?}");
     assert!(r.upright, "{r:?}");
+}
+
+#[test]
+fn a_fresh_agent_per_trial_on_one_server_repeats_it() {
+    if find_rcssserver3d().is_none() {
+        eprintln!("SKIPPED: rcssserver3d is not on PATH");
+        return;
+    }
+    let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
+    let skill = Behavior::load(repo("behaviors/thesis/original/GetUpBack.xml")).unwrap();
+    let fall = Behavior::load(repo("behaviors/common/FallBack.xml")).unwrap();
+    let t = trial(&skill, None, Some(&fall));
+    let mut out = Vec::new();
+    for _ in 0..2 {
+        let cfg = SessionConfig::new(&srv.agent_addr(), Some(&srv.monitor_addr()), 0);
+        out.push(run_trial_fresh_agent(cfg, &t).unwrap());
+    }
+    eprintln!("{:?}\n{:?}", out[0], out[1]);
+    let (a, b) = (&out[0].data, &out[1].data);
+    // Measured: equal to ~1e-9 m and ~1e-5 deg, not bit for bit (the server's world is not
+    // fresh); a robot reused across trials differs by degrees instead.
+    assert_eq!((a.time_s, a.fall), (b.time_s, b.fall));
+    assert!(
+        (a.xdist_m - b.xdist_m).abs() < 1e-6 && (a.ydist_m - b.ydist_m).abs() < 1e-6,
+        "{a:?} {b:?}"
+    );
+    assert!(
+        (a.direction_deg - b.direction_deg).abs() < 1e-3,
+        "{a:?} {b:?}"
+    );
 }
