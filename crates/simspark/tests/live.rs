@@ -92,6 +92,10 @@ fn monitor_pairing_agrees_with_mypos_while_the_robot_falls() {
         }
     }
     let t = rec.session().torso().unwrap();
+    eprintln!(
+        "head vs mypos, max error over {count} samples: lag -1 {:.4} m, paired {:.4} m, lag +1 {:.4} m",
+        err[0], err[1], err[2]
+    );
     assert!(t.pos_m[2] < 0.2, "it fell: torso z {}", t.pos_m[2]);
     assert!(count > 10, "{count} mypos samples");
     assert!(
@@ -120,4 +124,25 @@ fn a_server_killed_mid_trial_is_an_error_within_10_s() {
     assert!(t0.elapsed() < Duration::from_secs(10), "{:?}", t0.elapsed());
     let m = e.to_string();
     assert!(m.contains("closed") || m.contains("within"), "{m}");
+}
+
+#[test]
+fn a_stalled_server_is_a_timeout_not_a_hang() {
+    let Some(srv) = server() else { return };
+    let mut cfg = SessionConfig::new(&srv.agent_addr(), Some(&srv.monitor_addr()), 0);
+    cfg.timeout = Duration::from_secs(2);
+    let mut s = Session::connect(cfg).expect("session");
+    s.step(&[0.0; 22], "", false).unwrap();
+    let pid = srv.pid().expect("running") as libc::pid_t;
+    // SAFETY: stops and resumes our own child process.
+    unsafe { libc::kill(pid, libc::SIGSTOP) };
+    let t0 = Instant::now();
+    let e = s.step(&[0.0; 22], "", false).err();
+    unsafe { libc::kill(pid, libc::SIGCONT) };
+    let e = e.expect("a stopped server is an error");
+    assert!(t0.elapsed() < Duration::from_secs(4), "{:?}", t0.elapsed());
+    assert!(
+        e.to_string().contains("no complete message within 2.0 s"),
+        "{e}"
+    );
 }
