@@ -52,6 +52,7 @@ fn main() {
         run_timeout_s: 20.0,
         wait_after_s: a.wait_s,
         cpg_duration_s: None,
+        ball_rel_m: None,
         stop_heading_deg: None,
         player: PlayerOptions::default(),
     };

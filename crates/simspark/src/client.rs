@@ -245,6 +245,11 @@ impl Session {
         self.scene()?.head
     }
 
+    /// The ball's pose, paired like [`Session::torso`].
+    pub fn ball(&self) -> Option<BodyPose> {
+        self.scene()?.ball
+    }
+
     /// One step: joint speeds (rad/s, by skill id; fewer than the robot has: the rest get
     /// nothing, i.e. keep their last speed), `extra` effector text (a beam, ...), `(syn)`;
     /// then the next percept and the monitor message. `full_state`: ask the monitor for

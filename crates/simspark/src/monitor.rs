@@ -86,18 +86,20 @@ pub enum MonitorError {
     BadTransform { index: usize, got: usize },
 }
 
-/// Which bodies to follow, by the mesh their Transform carries.
+/// Which bodies to follow, by the mesh their Transform carries, and how many nodes above
+/// the mesh that Transform is (a Nao body: mesh -> its rotation Transform -> the body's;
+/// the ball: mesh -> the ball's Transform).
 pub const TORSO_MESH: &str = "models/naobody";
 pub const HEAD_MESH: &str = "models/naohead";
+pub const BALL_MESH: &str = "models/soccerball";
+const BODIES: [(&str, usize); 3] = [(TORSO_MESH, 3), (HEAD_MESH, 3), (BALL_MESH, 2)];
 
-/// Follows the torso and head of the first Nao in the scene.
+/// Follows the torso and head of the first Nao in the scene, and the ball.
 #[derive(Debug, Clone, Default)]
 pub struct SceneTracker {
-    /// Pre-order `nd` index of the torso / head Transform (found in the last full state).
-    torso_node: Option<usize>,
-    head_node: Option<usize>,
-    torso: Option<BodyPose>,
-    head: Option<BodyPose>,
+    /// Pre-order `nd` index of each body's Transform (found in the last full state).
+    nodes: [Option<usize>; 3],
+    poses: [Option<BodyPose>; 3],
     /// Messages handled, full ones among them.
     pub messages: u64,
     pub full_messages: u64,
@@ -109,21 +111,18 @@ pub struct SceneUpdate {
     pub full: bool,
     pub torso: Option<BodyPose>,
     pub head: Option<BodyPose>,
+    pub ball: Option<BodyPose>,
 }
 
 struct Walk<'s, 'a> {
     index: usize,
     /// `nd` indices of the open nodes.
     path: Vec<usize>,
-    want: [Option<usize>; 2],
-    slt: [Option<&'s [Sexp<'a>]>; 2],
+    want: [Option<usize>; 3],
+    slt: [Option<&'s [Sexp<'a>]>; 3],
 }
 
-fn walk<'s, 'a>(
-    node: &'s Sexp<'a>,
-    w: &mut Walk<'s, 'a>,
-    found: &mut [(&'static str, Option<usize>)],
-) {
+fn walk<'s, 'a>(node: &'s Sexp<'a>, w: &mut Walk<'s, 'a>, found: &mut [Option<usize>]) {
     let Some(items) = node.list() else { return };
     let is_nd = items.first().and_then(Sexp::atom) == Some("nd");
     if is_nd {
@@ -143,10 +142,9 @@ fn walk<'s, 'a>(
         if it.head() == Some("load")
             && let Some(mesh) = it.list().and_then(|l| l.get(1)?.atom())
         {
-            for (prefix, at) in found.iter_mut() {
-                // mesh node -> its Transform (the model's rotation) -> the body's Transform
-                if at.is_none() && mesh.starts_with(*prefix) && w.path.len() >= 3 {
-                    *at = Some(w.path[w.path.len() - 3]);
+            for (at, (prefix, up)) in found.iter_mut().zip(BODIES) {
+                if at.is_none() && mesh.starts_with(prefix) && w.path.len() >= up {
+                    *at = Some(w.path[w.path.len() - up]);
                 }
             }
         } else if it.list().is_some() {
@@ -164,11 +162,15 @@ impl SceneTracker {
     }
 
     pub fn torso(&self) -> Option<BodyPose> {
-        self.torso
+        self.poses[0]
     }
 
     pub fn head(&self) -> Option<BodyPose> {
-        self.head
+        self.poses[1]
+    }
+
+    pub fn ball(&self) -> Option<BodyPose> {
+        self.poses[2]
     }
 
     /// Reads one monitor message; returns the tracked poses after it.
@@ -183,38 +185,31 @@ impl SceneTracker {
             .get(at + 1)
             .filter(|s| s.list().is_some())
             .ok_or(MonitorError::NoScene)?;
-        let mut found = [(TORSO_MESH, None), (HEAD_MESH, None)];
         if full {
             // First pass: where the bodies are (a new robot changes the indices).
+            let mut found = [None; 3];
             let mut w = Walk {
                 index: 0,
                 path: Vec::with_capacity(32),
-                want: [None, None],
-                slt: [None, None],
+                want: [None; 3],
+                slt: [None; 3],
             };
             walk(scene, &mut w, &mut found);
-            self.torso_node = found[0].1;
-            self.head_node = found[1].1;
-            if self.torso_node.is_none() {
-                self.torso = None;
-            }
-            if self.head_node.is_none() {
-                self.head = None;
+            self.nodes = found;
+            for (p, n) in self.poses.iter_mut().zip(found) {
+                if n.is_none() {
+                    *p = None;
+                }
             }
         }
         let mut w = Walk {
             index: 0,
             path: Vec::with_capacity(32),
-            want: [self.torso_node, self.head_node],
-            slt: [None, None],
+            want: self.nodes,
+            slt: [None; 3],
         };
         walk(scene, &mut w, &mut []);
-        for slot in 0..2 {
-            let target = if slot == 0 {
-                &mut self.torso
-            } else {
-                &mut self.head
-            };
+        for (slot, target) in self.poses.iter_mut().enumerate() {
             match (w.want[slot], w.slt[slot]) {
                 (Some(idx), Some(slt)) => {
                     let vals: Vec<f64> = slt[1..]
@@ -243,8 +238,9 @@ impl SceneTracker {
         self.full_messages += full as u64;
         Ok(SceneUpdate {
             full,
-            torso: self.torso,
-            head: self.head,
+            torso: self.poses[0],
+            head: self.poses[1],
+            ball: self.poses[2],
         })
     }
 }
@@ -270,6 +266,14 @@ pub mod trainer {
     pub fn agent_pos(team: &str, unum: u8, pos_m: [f64; 3]) -> String {
         format!(
             "(agent (unum {unum})(team {team})(pos {} {} {}))",
+            pos_m[0], pos_m[1], pos_m[2]
+        )
+    }
+
+    /// Puts the ball at (x, y, z), at rest.
+    pub fn ball_pos(pos_m: [f64; 3]) -> String {
+        format!(
+            "(ball (pos {} {} {})(vel 0 0 0))",
             pos_m[0], pos_m[1], pos_m[2]
         )
     }

@@ -12,7 +12,9 @@
 //! procedure (`skills::fcp`: its controller, Zero until still, the file, 2 s of
 //! Zero_Bent_Knees) instead of the 2010 player, for whichever side the robot lies on, and
 //! the report carries its `up_time_s`.
-//! Ball scenarios are not supported (no ball placement yet).
+//! A ball scenario switches to PlayOn after settling (before kick-off the referee holds the
+//! ball at the centre), puts the ball (trainer `ball pos`) relative to where the robot
+//! stands, in its frame, and measures the ball's displacement from the monitor.
 
 use crate::client::ClientError;
 use crate::monitor::{BodyPose, trainer};
@@ -24,6 +26,9 @@ use skillopt_skills::{Behavior, BehaviorKind, ExperimentData, PlayerOptions};
 /// skillopt's trial judges "up" like this (crates/worker trial: UP_MIN_*).
 pub const UP_MIN_TORSO_HEIGHT_M: f64 = 0.3;
 pub const UP_MIN_TORSO_UP_Z: f64 = 0.707;
+
+/// SimSpark's ball radius (naosoccersim.rb `BallRadius`).
+pub const BALL_RADIUS_M: f64 = 0.042;
 
 /// Where on the field trials run (own half, away from the ball at the centre).
 pub const BEAM_X_M: f64 = -5.0;
@@ -44,6 +49,8 @@ pub struct ServerTrial<'a> {
     pub wait_after_s: f64,
     /// CPG skills run this long (`PlayerOptions::cpg_periods` from the period).
     pub cpg_duration_s: Option<f64>,
+    /// Put the ball this far (forward, left; m) from the torso after settling.
+    pub ball_rel_m: Option<[f64; 2]>,
     /// Stop when the heading changed by this much (deg, + = left), else when finished.
     pub stop_heading_deg: Option<f64>,
     /// The 2010 player's options (gain etc.).
@@ -158,6 +165,32 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
 
     let start = torso(rec)?;
     let yaw0 = heading_deg(&start);
+    let (sin0, cos0) = yaw0.to_radians().sin_cos();
+    let mut start_ball = None;
+    if let Some([fwd, left]) = t.ball_rel_m {
+        let pos = [
+            start.pos_m[0] + cos0 * fwd - sin0 * left,
+            start.pos_m[1] + sin0 * fwd + cos0 * left,
+            BALL_RADIUS_M,
+        ];
+        // Before kick-off the referee keeps the ball at the centre: play on for the rest of
+        // the trial (the next trial's reset sets BeforeKickOff again; with play on, the
+        // referee's self-collision fouls are live, as in a game).
+        rec.session().trainer(&trainer::play_mode("PlayOn"))?;
+        rec.session().trainer(&trainer::ball_pos(pos))?;
+        // The move happens in the next step; the paired monitor state shows it one later.
+        let p = prep.as_mut().unwrap_or(&mut hold);
+        for _ in 0..2 {
+            let s = crate::record::sensed_deg(rec.percept(), n);
+            let v = p.step(&s).velocities_rad_s.clone();
+            rec.step(&v, "", "ball")?;
+        }
+        start_ball = Some(
+            rec.session_ref()
+                .ball()
+                .ok_or_else(|| ClientError::Protocol("no ball in the monitor's scene".into()))?,
+        );
+    }
     let mut timed_out = true;
     let mut up_time_s = None;
     let skill_cycles;
@@ -208,8 +241,12 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
     }
     let end = torso(rec)?;
     let upright = end.up_z >= UP_MIN_TORSO_UP_Z && end.pos_m[2] >= UP_MIN_TORSO_HEIGHT_M;
-    let (s, c) = yaw0.to_radians().sin_cos();
+    let (s, c) = (sin0, cos0);
     let (dx, dy) = (end.pos_m[0] - start.pos_m[0], end.pos_m[1] - start.pos_m[1]);
+    let (bdx, bdy) = match (start_ball, rec.session_ref().ball()) {
+        (Some(b0), Some(b1)) => (b1.pos_m[0] - b0.pos_m[0], b1.pos_m[1] - b0.pos_m[1]),
+        _ => (0.0, 0.0),
+    };
     let data = ExperimentData {
         time_s: if timed_out {
             ExperimentData::TIMEOUT_S
@@ -220,8 +257,8 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         xdist_m: c * dx + s * dy,
         ydist_m: -s * dx + c * dy,
         direction_deg: wrap_deg(heading_deg(&end) - yaw0),
-        bdistx_m: 0.0,
-        bdisty_m: 0.0,
+        bdistx_m: c * bdx + s * bdy,
+        bdisty_m: -s * bdx + c * bdy,
     };
     Ok(ServerTrialReport {
         data,

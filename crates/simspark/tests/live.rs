@@ -1,6 +1,7 @@
 //! Against the real SimSpark (rcssserver3d 0.7.3): skipped with a message when it is not on
 //! PATH (`. ../shared/simspark/env.sh` after ../shared/simspark/build.sh).
 
+use skillopt_simspark::monitor::trainer;
 use skillopt_simspark::record::Recorder;
 use skillopt_simspark::server::find_rcssserver3d;
 use skillopt_simspark::{LocalServer, ServerOptions, Session, SessionConfig};
@@ -145,4 +146,38 @@ fn a_stalled_server_is_a_timeout_not_a_hang() {
         e.to_string().contains("no complete message within 2.0 s"),
         "{e}"
     );
+}
+
+#[test]
+fn trainer_puts_the_ball_and_the_monitor_sees_it() {
+    let Some(srv) = server() else { return };
+    let mut rec = Recorder::new(session(&srv, 0)).unwrap();
+    rec.beam_and_settle(-5.0, 0.0, 0.0, 10).unwrap();
+    let b = rec.session().ball().expect("ball tracked").pos_m;
+    assert!(
+        b[0].abs() < 1e-6 && b[1].abs() < 1e-6,
+        "at the centre: {b:?}"
+    );
+    let zero = vec![0.0; rec.num_joints()];
+    let place = trainer::ball_pos([-4.8, 0.1, 0.042]);
+    // Before kick-off the referee keeps the ball at the centre.
+    rec.session().trainer(&place).unwrap();
+    for _ in 0..3 {
+        rec.step(&zero, "", "ball").unwrap();
+    }
+    assert_eq!(rec.session().ball().unwrap().pos_m[..2], [0.0, 0.0]);
+    rec.session()
+        .trainer(&trainer::play_mode("PlayOn"))
+        .unwrap();
+    rec.session().trainer(&place).unwrap();
+    for _ in 0..3 {
+        rec.step(&zero, "", "ball").unwrap();
+    }
+    assert_eq!(rec.percept().play_mode.as_deref(), Some("PlayOn"));
+    let b = rec.session().ball().unwrap().pos_m;
+    assert!(
+        (b[0] + 4.8).abs() < 1e-3 && (b[1] - 0.1).abs() < 1e-3,
+        "{b:?}"
+    );
+    assert!((b[2] - 0.042).abs() < 2e-3, "resting on the ground: {b:?}");
 }

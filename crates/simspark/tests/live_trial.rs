@@ -47,6 +47,7 @@ fn trial<'a>(
         run_timeout_s: 20.0,
         wait_after_s: 2.0,
         cpg_duration_s: None,
+        ball_rel_m: None,
         stop_heading_deg: None,
         player: PlayerOptions::default(),
     }

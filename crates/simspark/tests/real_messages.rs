@@ -41,6 +41,12 @@ fn full_state_then_delta_give_the_torso_transform() {
     let q = t.quat_wxyz;
     let h = std::f64::consts::FRAC_1_SQRT_2;
     assert!((q[0] - h).abs() < 1e-6 && (q[3] + h).abs() < 1e-6, "{q:?}");
+    let ball = u.ball.expect("ball found by models/soccerball.obj");
+    assert_eq!(
+        ball.pos_m,
+        [0.0, 0.0, 0.0417605],
+        "the ball rests at the centre"
+    );
     let head = u.head.expect("head found by models/naohead.obj");
     assert!((head.pos_m[2] - 0.551076).abs() < 1e-9, "{:?}", head.pos_m);
     // Two messages later (the robot lands after the beam): a delta carrying the torso.
