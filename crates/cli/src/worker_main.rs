@@ -1,12 +1,12 @@
 //! `skillopt-worker --connect host:port`: joins a running `skillopt optimize` (or any
-//! `skillopt_worker::net::Coordinator`), proves it holds the shared token, and runs
+//! `skillopt_net::Coordinator`), proves it holds the shared token, and runs
 //! the trials it is given until the coordinator ends the run. See docs/distributed.md.
 
 use std::process::ExitCode;
 use std::time::Duration;
 
 use clap::Parser;
-use skillopt_worker::net::{Token, WorkerOptions, run_worker_blocking};
+use skillopt_net::{Token, WorkerOptions, run_worker_blocking};
 
 #[derive(Parser)]
 #[command(
@@ -60,7 +60,10 @@ fn main() -> ExitCode {
     if let Some(name) = args.name {
         options.name = name;
     }
-    match run_worker_blocking(options, skillopt_worker::default_executor()) {
+    match run_worker_blocking(
+        options,
+        std::sync::Arc::new(skillopt_trial::SimExecutor::new()),
+    ) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => fail(&e),
     }

@@ -1,11 +1,68 @@
 //! `skillopt optimize` as a user runs it: the binary, killed with SIGKILL mid-run and
 //! resumed, must reach the result of an uninterrupted run; bad input must end with one
-//! clear message and a non-zero exit. Trials run on the deterministic math stand-in
-//! (`--test-executor`), so these take seconds.
+//! clear message and a non-zero exit. The kill test's trials run on the test kit's
+//! deterministic math stand-in, so it takes seconds: the production binary has no test
+//! executor, so those runs are this test binary re-started as a child process that runs
+//! the CLI's very commands in-process with [`skillopt_cli::Hooks`] (see
+//! [`stand_in_cli_child`]).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
+
+use clap::Parser;
+use skillopt_testkit::MathExecutor;
+
+const CHILD_ARGS_ENV: &str = "SKILLOPT_CLI_TEST_CHILD_ARGS";
+const CHILD_DELAY_ENV: &str = "SKILLOPT_CLI_TEST_CHILD_DELAY_MS";
+
+/// The child process of the tests below (not a test of its own): runs `skillopt ARGS`
+/// (JSON array in [`CHILD_ARGS_ENV`]) in-process on the math stand-in, sleeping
+/// [`CHILD_DELAY_ENV`] ms per trial, and exits as the binary would.
+#[test]
+#[ignore = "the child process of kill_9_mid_run_then_resume_gives_the_uninterrupted_result"]
+fn stand_in_cli_child() {
+    let Ok(args) = std::env::var(CHILD_ARGS_ENV) else {
+        return;
+    };
+    let args: Vec<String> = serde_json::from_str(&args).unwrap();
+    let delay_ms: u64 = std::env::var(CHILD_DELAY_ENV)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0);
+    let hooks = skillopt_cli::Hooks {
+        executor: Some(Arc::new(MathExecutor::with_delay(Duration::from_millis(
+            delay_ms,
+        )))),
+    };
+    let cli =
+        skillopt_cli::Cli::try_parse_from(std::iter::once("skillopt".to_string()).chain(args))
+            .unwrap_or_else(|e| e.exit());
+    let code = match skillopt_cli::run(cli, &hooks) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("skillopt: error: {e:#}");
+            1
+        }
+    };
+    std::process::exit(code);
+}
+
+/// `skillopt ARGS` on the math stand-in (`delay_ms` per trial), as a child process.
+fn stand_in(args: &[&str], delay_ms: u64) -> Command {
+    let mut c = Command::new(std::env::current_exe().unwrap());
+    c.args([
+        "stand_in_cli_child",
+        "--exact",
+        "--ignored",
+        "--nocapture",
+        "--test-threads=1",
+    ])
+    .env(CHILD_ARGS_ENV, serde_json::to_string(args).unwrap())
+    .env(CHILD_DELAY_ENV, delay_ms.to_string());
+    c
+}
 
 fn bin() -> &'static str {
     env!("CARGO_BIN_EXE_skillopt")
@@ -68,17 +125,20 @@ fn kill_9_mid_run_then_resume_gives_the_uninterrupted_result() {
     let config = write_config(&tmp, 12);
 
     let reference = tmp.join("reference");
-    let out = Command::new(bin())
-        .args([
+    let out = stand_in(
+        &[
             "optimize",
             config.to_str().unwrap(),
-            "--test-executor",
-            "math",
-        ])
-        .args(["--local-workers", "2", "--out", reference.to_str().unwrap()])
-        .stdin(Stdio::null())
-        .output()
-        .unwrap();
+            "--local-workers",
+            "2",
+            "--out",
+            reference.to_str().unwrap(),
+        ],
+        0,
+    )
+    .stdin(Stdio::null())
+    .output()
+    .unwrap();
     assert!(
         out.status.success(),
         "{}",
@@ -87,19 +147,22 @@ fn kill_9_mid_run_then_resume_gives_the_uninterrupted_result() {
 
     // The same run, slowed down (10 ms per trial) so it can be killed in the middle.
     let killed = tmp.join("killed");
-    let mut child = Command::new(bin())
-        .args([
+    let mut child = stand_in(
+        &[
             "optimize",
             config.to_str().unwrap(),
-            "--test-executor",
-            "math:10",
-        ])
-        .args(["--local-workers", "2", "--out", killed.to_str().unwrap()])
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+            "--local-workers",
+            "2",
+            "--out",
+            killed.to_str().unwrap(),
+        ],
+        10,
+    )
+    .stdin(Stdio::null())
+    .stdout(Stdio::null())
+    .stderr(Stdio::null())
+    .spawn()
+    .unwrap();
     let deadline = Instant::now() + Duration::from_secs(60);
     loop {
         if next_iteration(&killed).is_some_and(|n| n >= 4) {
@@ -120,12 +183,19 @@ fn kill_9_mid_run_then_resume_gives_the_uninterrupted_result() {
     let at_kill = next_iteration(&killed).unwrap();
     assert!(at_kill < 13, "killed after the run finished ({at_kill})");
 
-    let out = Command::new(bin())
-        .args(["optimize", "--resume", killed.to_str().unwrap()])
-        .args(["--test-executor", "math", "--local-workers", "1"])
-        .stdin(Stdio::null())
-        .output()
-        .unwrap();
+    let out = stand_in(
+        &[
+            "optimize",
+            "--resume",
+            killed.to_str().unwrap(),
+            "--local-workers",
+            "1",
+        ],
+        0,
+    )
+    .stdin(Stdio::null())
+    .output()
+    .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
     assert!(stderr.contains("resuming after iteration"), "{stderr}");
@@ -141,12 +211,13 @@ fn kill_9_mid_run_then_resume_gives_the_uninterrupted_result() {
     let _ = std::fs::remove_dir_all(tmp);
 }
 
-/// Runs `skillopt optimize ARGS`; returns its stderr after checking it failed.
+/// Runs `skillopt optimize ARGS` (the binary; every case fails before a trial runs);
+/// returns its stderr after checking it failed.
 fn fails(args: &[&str]) -> String {
     let out = Command::new(bin())
         .arg("optimize")
         .args(args)
-        .args(["--test-executor", "math", "--local-workers", "1"])
+        .args(["--local-workers", "1"])
         .stdin(Stdio::null())
         .output()
         .unwrap();

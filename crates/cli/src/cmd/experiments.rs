@@ -1,13 +1,13 @@
 //! `skillopt experiments [--plan quick|equal|full] [--only SKILL/ALGO]... [--out DIR]
-//! [--resume]`: the chapter-6 campaign (`skillopt_worker::experiments`,
+//! [--resume]`: the chapter-6 campaign (`skillopt_campaign`,
 //! docs/experiments.md). Every run is resumable; running the same command again skips
 //! what is complete and continues what was interrupted.
 
 use std::path::PathBuf;
 
 use anyhow::{anyhow, bail};
-use skillopt_worker::driver::{IterationEvent, Observer};
-use skillopt_worker::experiments::{Plan, PlanEnd, Runner};
+use skillopt_campaign::{Plan, PlanEnd, Runner};
+use skillopt_driver::{IterationEvent, Observer};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -40,9 +40,6 @@ pub struct Args {
     /// Also re-run the original and each new best with motion recording into trials.mcap.
     #[arg(long)]
     motion: bool,
-    /// Tests only: run trials with the driver's math stand-in instead of the simulator.
-    #[arg(long, hide = true)]
-    test_executor_math: bool,
 }
 
 struct Lines {
@@ -65,7 +62,7 @@ impl Observer for Lines {
     }
 }
 
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
     let mut plan = Plan::named(&args.plan)
         .ok_or_else(|| anyhow!("--plan {:?}: expected quick, equal or full", args.plan))?;
     plan.restrict(&args.only).map_err(|e| anyhow!(e))?;
@@ -73,7 +70,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         if t == 0 {
             bail!("--budget-trials 0: expected at least 1 trial per run");
         }
-        plan.budget = skillopt_worker::experiments::Budget::Trials(t);
+        plan.budget = skillopt_campaign::Budget::Trials(t);
     }
     if let Some(n) = args.validation_seeds {
         if n == 0 {
@@ -100,21 +97,20 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let runner = Runner {
         root: args.root.clone(),
         out: out.clone(),
-        executor: if args.test_executor_math {
-            std::sync::Arc::new(skillopt_worker::driver::math::MathExecutor::default())
-        } else {
-            skillopt_worker::default_executor()
+        executor: match &hooks.executor {
+            Some(e) => e.clone(),
+            None => std::sync::Arc::new(skillopt_trial::SimExecutor::new()),
         },
         threads,
         motion: if args.motion {
-            skillopt_worker::driver::motion::default_recorder()
+            skillopt_driver::motion::default_recorder()
         } else {
             None
         },
-        thesis_motion: if args.test_executor_math {
+        thesis_motion: if hooks.executor.is_some() {
             None
         } else {
-            skillopt_worker::driver::motion::default_recorder()
+            skillopt_driver::motion::default_recorder()
         },
         stop_after_iterations: None,
         handle_ctrl_c: true,

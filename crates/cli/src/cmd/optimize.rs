@@ -1,20 +1,19 @@
 //! `skillopt optimize [CONFIG]`: the main job. Starts the coordinator (loopback unless
 //! `--listen`), one local worker with a slot per core (`--local-workers`), and drives
-//! the optimizer (`skillopt_worker::driver`); remote `skillopt-worker`s may join.
+//! the optimizer (`skillopt_driver`); remote `skillopt-worker`s may join.
 //! Without CONFIG it runs the built-in demonstration, `configs/demo.toml`.
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::time::Duration;
 
 use anyhow::{Context, anyhow, bail};
-use skillopt_worker::driver::session::{SessionOptions, run_session};
-use skillopt_worker::driver::{
-    self, BehaviorSource, EndReason, IterationEvent, Observer, Run, RunSetup, math::MathExecutor,
+use skillopt_driver::session::{SessionOptions, run_session};
+use skillopt_driver::{
+    self as driver, BehaviorSource, EndReason, IterationEvent, Observer, Run, RunSetup,
 };
-use skillopt_worker::net::{CoordinatorOptions, Token, TrialExecutor};
-use skillopt_worker::output::{Progress, ProgressMode, RunSummary, progress::ProgressUpdate};
+use skillopt_net::{CoordinatorOptions, Token, TrialExecutor};
+use skillopt_output::{Progress, ProgressMode, RunSummary, progress::ProgressUpdate};
 
 /// The demonstration's config and skill, embedded so `skillopt optimize` works from any
 /// directory.
@@ -63,10 +62,6 @@ pub struct Args {
     /// Log level of the network layer: error, warn, info, debug or trace.
     #[arg(long, env = "SKILLOPT_LOG", default_value = "warn")]
     log: tracing::Level,
-    /// Tests only: run trials with a deterministic stand-in instead of the simulator,
-    /// `math` or `math:MS` (MS milliseconds of sleep per trial).
-    #[arg(long, hide = true, value_name = "KIND")]
-    test_executor: Option<String>,
 }
 
 /// Progress display + log lines, fed by the driver.
@@ -93,30 +88,12 @@ impl Observer for Display {
     }
 }
 
-fn parse_test_executor(kind: &str) -> anyhow::Result<MathExecutor> {
-    match kind.split_once(':') {
-        None if kind == "math" => Ok(MathExecutor::default()),
-        Some(("math", ms)) => {
-            let ms: u64 = ms.parse().map_err(|_| {
-                anyhow!("--test-executor {kind:?}: expected math or math:MILLISECONDS")
-            })?;
-            Ok(MathExecutor::with_delay(Duration::from_millis(ms)))
-        }
-        _ => bail!("--test-executor {kind:?}: expected math or math:MILLISECONDS"),
-    }
-}
-
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
     tracing_subscriber::fmt()
         .with_writer(std::io::stderr)
         .with_max_level(args.log)
         .with_target(false)
         .init();
-    let math = args
-        .test_executor
-        .as_deref()
-        .map(parse_test_executor)
-        .transpose()?;
 
     // The run: new (config + overrides) or resumed (everything from the checkpoint).
     let mut run = match &args.resume {
@@ -176,11 +153,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         None => std::thread::available_parallelism().map_or(1, |n| n.get() as u32),
     };
 
-    let inner: Arc<dyn TrialExecutor> = match &math {
-        Some(m) => Arc::new(m.clone()),
-        None => skillopt_worker::default_executor(),
+    let inner: Arc<dyn TrialExecutor> = match &hooks.executor {
+        Some(e) => e.clone(),
+        None => Arc::new(skillopt_trial::SimExecutor::new()),
     };
-    let motion = if args.no_motion || math.is_some() {
+    let motion = if args.no_motion || hooks.executor.is_some() {
         None
     } else {
         driver::motion::default_recorder()

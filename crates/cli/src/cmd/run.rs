@@ -6,11 +6,9 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, bail};
+use skillopt_output::{LinkPose, McapLog, TrialRecord};
 use skillopt_skills::{Behavior, BehaviorKind, ExperimentData, wire};
-use skillopt_worker::output::{LinkPose, McapLog, TrialRecord};
-use skillopt_worker::trial::{
-    CycleView, Scenario, TrialInput, TrialReport, TrialRunner, gyro_norm,
-};
+use skillopt_trial::{CycleView, Scenario, TrialInput, TrialReport, TrialRunner, gyro_norm};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum OnOff {
@@ -55,7 +53,7 @@ pub struct Args {
 
 fn parse_scenario(s: &str) -> Result<Scenario, String> {
     s.parse()
-        .map_err(|e: skillopt_worker::trial::UnknownScenario| e.to_string())
+        .map_err(|e: skillopt_trial::UnknownScenario| e.to_string())
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -93,7 +91,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let noise = args.noise == OnOff::On;
     let mut runner = TrialRunner::new(args.robot_type, noise)?;
     let model = skillopt_sim::RobotModel::nao(args.robot_type)?;
-    let shapes = skillopt_worker::trial::link_shapes(&model);
+    let shapes = skillopt_trial::link_shapes(&model);
     let mut mcap = match &args.mcap {
         Some(p) => Some(McapLog::create(p)?),
         None => None,

@@ -1,14 +1,14 @@
 //! `skillopt validate BEHAVIOR.xml --scenario S [--seeds 100] [--seed-base B] [--threads N]
 //! [--noise on|off] [--json]`: the skill on N fresh seeds (noise on), in parallel, with its
 //! success rate (no fall) and the mean and spread of its measure
-//! (`skillopt_worker::experiments::validate`; seed scheme in docs/experiments.md).
+//! (`skillopt_campaign::validate`; seed scheme in docs/experiments.md).
 
 use std::path::PathBuf;
 use std::sync::Arc;
 
+use skillopt_campaign::validate::{VALIDATION_SEED_BASE, validate};
 use skillopt_skills::Behavior;
-use skillopt_worker::experiments::validate::{VALIDATION_SEED_BASE, validate};
-use skillopt_worker::trial::{Scenario, SimExecutor};
+use skillopt_trial::{Scenario, SimExecutor};
 
 use super::run::OnOff;
 
@@ -39,7 +39,7 @@ pub struct Args {
 
 fn parse_scenario(s: &str) -> Result<Scenario, String> {
     s.parse()
-        .map_err(|e: skillopt_worker::trial::UnknownScenario| e.to_string())
+        .map_err(|e: skillopt_trial::UnknownScenario| e.to_string())
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -64,7 +64,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string(&report)?);
         return Ok(());
     }
-    let s = |x: Option<skillopt_worker::experiments::validate::Spread>| {
+    let s = |x: Option<skillopt_campaign::validate::Spread>| {
         x.map_or("-".to_string(), |s| {
             format!("{:.4} ± {:.4} (n = {})", s.mean, s.std, s.n)
         })

@@ -1,0 +1,132 @@
+//! The real [`TrialExecutor`]: decodes a trial's wire string against the job's base
+//! behaviour and runs it on the simulator.
+//!
+//! Each worker thread keeps its own [`TrialRunner`] (worlds are not shared between threads),
+//! and every process caches the parsed base behaviour per job, so a trial costs one world
+//! reset, not a model or XML parse.
+
+use super::{PreparedCache, Scenario, ScenarioSpec, TrialInput, TrialRunner};
+use skillopt_net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
+use skillopt_skills::{Behavior, ExperimentData, wire};
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+
+/// Job extension keys understood by [`SimExecutor`] (inside `JobSpec::extension`).
+pub const EXT_NOISE: &str = "noise";
+
+/// Runs trials on the simulator.
+#[derive(Default)]
+pub struct SimExecutor {
+    bases: Mutex<HashMap<String, Arc<Behavior>>>,
+    /// One prepared-state cache per (robot type, noise), shared by this executor's
+    /// thread-local runners: the threads play each seed's fall once between them.
+    prepared: Mutex<HashMap<(u8, bool), PreparedCache>>,
+}
+
+thread_local! {
+    static RUNNERS: RefCell<HashMap<(u8, bool), TrialRunner>> = RefCell::new(HashMap::new());
+}
+
+impl SimExecutor {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    fn base(&self, job: &JobSpec) -> Result<Arc<Behavior>, String> {
+        // Keyed by the whole XML text: two jobs with one id but different skills must not
+        // share a base.
+        let key = format!("{}\u{0}{}", job.job_id, job.behavior_xml);
+        let mut bases = self.bases.lock().unwrap_or_else(|p| p.into_inner());
+        if let Some(b) = bases.get(&key) {
+            return Ok(b.clone());
+        }
+        let b = Behavior::from_str(&job.behavior_xml, &format!("job {} behaviour", job.job_id))
+            .map_err(|e| e.to_string())?;
+        let b = Arc::new(b);
+        if bases.len() >= 16 {
+            // A long-lived worker sees few jobs; forget old ones rather than grow forever.
+            bases.clear();
+        }
+        bases.insert(key, b.clone());
+        Ok(b)
+    }
+}
+
+/// Whether a job asks for noise (on unless `extension.noise == false`).
+pub fn job_noise(job: &JobSpec) -> bool {
+    job.extension
+        .get(EXT_NOISE)
+        .and_then(|v| v.as_bool())
+        .unwrap_or(true)
+}
+
+/// The scenario of a job with the job's options applied (`max_sim_time_s` bounds the skill's
+/// run, `wait_after_s` replaces the scenario's wait).
+pub fn job_spec(job: &JobSpec) -> Result<ScenarioSpec, String> {
+    let scenario: Scenario = job.scenario.parse().map_err(|e| format!("{e}"))?;
+    let mut spec = scenario.spec();
+    if let Some(t) = job.options.max_sim_time_s {
+        spec.run_timeout_s = t;
+    }
+    if let Some(w) = job.options.wait_after_s {
+        spec.wait_after_s = w;
+    }
+    Ok(spec)
+}
+
+impl TrialExecutor for SimExecutor {
+    fn run(&self, job: &JobSpec, trial: &TrialSpec) -> TrialOutcome {
+        // A failed trial carries the thesis's timeout data, so that it scores as one even
+        // where the caller reads only the data line.
+        let fail = |why: String| TrialOutcome {
+            trial_id: trial.trial_id,
+            data_line: ExperimentData::failed().to_line(),
+            failed: Some(why),
+        };
+        let base = match self.base(job) {
+            Ok(b) => b,
+            Err(e) => return fail(e),
+        };
+        let spec = match job_spec(job) {
+            Ok(s) => s,
+            Err(e) => return fail(e),
+        };
+        let behavior = match wire::decode(&base, &trial.skill_wire) {
+            Ok(b) => b,
+            Err(e) => return fail(format!("wire string: {e}")),
+        };
+        let noise = job_noise(job);
+        RUNNERS.with(|cell| {
+            let mut runners = cell.borrow_mut();
+            let key = (job.robot_type, noise);
+            if !runners.contains_key(&key) {
+                let cache = self
+                    .prepared
+                    .lock()
+                    .unwrap_or_else(|p| p.into_inner())
+                    .entry(key)
+                    .or_default()
+                    .clone();
+                match TrialRunner::with_prepared_cache(job.robot_type, noise, cache) {
+                    Ok(r) => {
+                        runners.insert(key, r);
+                    }
+                    Err(e) => return fail(e.to_string()),
+                }
+            }
+            let runner = runners.get_mut(&key).expect("inserted above");
+            let report = runner.run(&TrialInput {
+                behavior: &behavior,
+                spec,
+                seed: trial.seed,
+                prepare: None,
+            });
+            TrialOutcome {
+                trial_id: trial.trial_id,
+                data_line: report.data.to_line(),
+                failed: report.failed,
+            }
+        })
+    }
+}
