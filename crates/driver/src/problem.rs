@@ -3,15 +3,16 @@
 
 use skillopt_optimizer::Objective;
 use skillopt_skills::ExperimentData;
+use skillopt_trial::Scenario;
 
-/// The trial scenario (`trial::Scenario` name) for an objective and its skill file.
+/// The trial scenario for an objective and its skill file.
 ///
 /// The thesis's configs do not name the experiment; it follows from the objective and,
 /// where an objective has two mirror-image set-ups, from the skill: a get-up skill whose
 /// file name says "Front" gets up from the front, otherwise from the back; a side walk
 /// whose file says "Right" walks right, otherwise left; a rotation whose
 /// target heading is negative (or whose file says "Right") turns right.
-pub fn scenario_for(objective: &Objective, behavior_file: &str) -> &'static str {
+pub fn scenario_for(objective: &Objective, behavior_file: &str) -> Scenario {
     let stem = std::path::Path::new(behavior_file)
         .file_stem()
         .map(|s| s.to_string_lossy().to_lowercase())
@@ -20,25 +21,29 @@ pub fn scenario_for(objective: &Objective, behavior_file: &str) -> &'static str 
     match objective {
         Objective::GetUp(_) => {
             if stem.contains("front") {
-                "getup-front"
+                Scenario::GetUpFront
             } else {
-                "getup-back"
+                Scenario::GetUpBack
             }
         }
         Objective::SideWalk(_) => {
             // Not from `y_sign`: the objective's sign follows the thesis's SimSpark
             // frame, the file name says which skill this is.
-            if right { "side-right" } else { "side-left" }
+            if right {
+                Scenario::SideRight
+            } else {
+                Scenario::SideLeft
+            }
         }
         Objective::RotateAround(w) => {
             if w.target_direction_deg < 0.0 || right {
-                "rotate-right-40"
+                Scenario::RotateRight40
             } else {
-                "rotate-left-40"
+                Scenario::RotateLeft40
             }
         }
-        Objective::KickDistance(_) => "kick",
-        Objective::WalkSpeed(_) => "walk",
+        Objective::KickDistance(_) => Scenario::Kick,
+        Objective::WalkSpeed(_) => Scenario::Walk,
     }
 }
 
@@ -99,13 +104,19 @@ mod tests {
     #[test]
     fn scenarios_follow_objective_and_file() {
         let g = Objective::default_for("get_up").unwrap();
-        assert_eq!(scenario_for(&g, "behaviors/GetUpFront.xml"), "getup-front");
-        assert_eq!(scenario_for(&g, "x/GetUpBack.xml"), "getup-back");
+        assert_eq!(
+            scenario_for(&g, "behaviors/GetUpFront.xml"),
+            Scenario::GetUpFront
+        );
+        assert_eq!(scenario_for(&g, "x/GetUpBack.xml"), Scenario::GetUpBack);
         let s = Objective::default_for("side_walk").unwrap();
-        assert_eq!(scenario_for(&s, "SideLeft.xml"), "side-left");
-        assert_eq!(scenario_for(&s, "SideRight.xml"), "side-right");
+        assert_eq!(scenario_for(&s, "SideLeft.xml"), Scenario::SideLeft);
+        assert_eq!(scenario_for(&s, "SideRight.xml"), Scenario::SideRight);
         let r = Objective::default_for("rotate_around").unwrap();
-        assert_eq!(scenario_for(&r, "RotAroundRight40.xml"), "rotate-right-40");
+        assert_eq!(
+            scenario_for(&r, "RotAroundRight40.xml"),
+            Scenario::RotateRight40
+        );
     }
 
     #[test]

@@ -29,6 +29,7 @@ use serde::{Deserialize, Serialize};
 use crate::cmaes::{Cmaes, CmaesParams};
 use crate::ga::{GaParams, Genetic};
 use crate::hc::{HcParams, HillClimb, HillClimbRandom};
+use crate::names::AlgorithmName;
 use crate::pso::{ParticleSwarm, PsoParams};
 use crate::sa::{SaParams, SimulatedAnnealing};
 use crate::space::SearchSpace;
@@ -103,34 +104,44 @@ pub enum AlgorithmSpec {
 }
 
 impl AlgorithmSpec {
-    /// The names `--algorithm` and the config's `algorithm` accept.
-    pub const NAMES: [&'static str; 7] = ["hc", "hcr", "sa", "tabu", "ga", "pso", "cmaes"];
+    /// The names `--algorithm` and the config's `algorithm` accept ([`AlgorithmName`]).
+    pub const NAMES: [&'static str; 7] = AlgorithmName::NAMES;
 
     /// The algorithm with this name and default parameters (the thesis's table 6.1 where it
     /// has them), or `None` for an unknown name.
     pub fn default_for(name: &str) -> Option<Self> {
-        Some(match name {
-            "hc" => Self::Hc(HcParams::default()),
-            "hcr" => Self::Hcr,
-            "sa" => Self::Sa(SaParams::default()),
-            "tabu" => Self::Tabu(TabuParams::default()),
-            "ga" => Self::Ga(GaParams::default()),
-            "pso" => Self::Pso(PsoParams::default()),
-            "cmaes" => Self::Cmaes(CmaesParams::default()),
-            _ => return None,
-        })
+        name.parse().ok().map(Self::default_of)
+    }
+
+    /// The algorithm `kind` with default parameters (the thesis's table 6.1 where it has
+    /// them).
+    pub fn default_of(kind: AlgorithmName) -> Self {
+        match kind {
+            AlgorithmName::Hc => Self::Hc(HcParams::default()),
+            AlgorithmName::Hcr => Self::Hcr,
+            AlgorithmName::Sa => Self::Sa(SaParams::default()),
+            AlgorithmName::Tabu => Self::Tabu(TabuParams::default()),
+            AlgorithmName::Ga => Self::Ga(GaParams::default()),
+            AlgorithmName::Pso => Self::Pso(PsoParams::default()),
+            AlgorithmName::Cmaes => Self::Cmaes(CmaesParams::default()),
+        }
+    }
+
+    /// Which algorithm this is.
+    pub fn kind(&self) -> AlgorithmName {
+        match self {
+            Self::Hc(_) => AlgorithmName::Hc,
+            Self::Hcr => AlgorithmName::Hcr,
+            Self::Sa(_) => AlgorithmName::Sa,
+            Self::Tabu(_) => AlgorithmName::Tabu,
+            Self::Ga(_) => AlgorithmName::Ga,
+            Self::Pso(_) => AlgorithmName::Pso,
+            Self::Cmaes(_) => AlgorithmName::Cmaes,
+        }
     }
 
     pub fn name(&self) -> &'static str {
-        match self {
-            Self::Hc(_) => "hc",
-            Self::Hcr => "hcr",
-            Self::Sa(_) => "sa",
-            Self::Tabu(_) => "tabu",
-            Self::Ga(_) => "ga",
-            Self::Pso(_) => "pso",
-            Self::Cmaes(_) => "cmaes",
-        }
+        self.kind().as_str()
     }
 
     /// A new run from `x0` (clamped into the space). `run.sigma0` is CMA-ES's initial step and

@@ -11,6 +11,7 @@ pub mod convert;
 pub mod decision;
 pub mod ga;
 pub mod hc;
+pub mod names;
 pub mod neighbour;
 pub mod objective;
 pub mod pso;
@@ -22,6 +23,7 @@ pub mod testfn;
 
 pub use algorithm::{Algorithm, AlgorithmSpec, AlgorithmState, RunParams, minimize};
 pub use decision::DecisionSpace;
+pub use names::{AlgorithmName, UnknownAlgorithm};
 pub use objective::Objective;
 pub use space::{SearchSpace, SpaceError};
 pub use testfn::TestFunction;

@@ -1,9 +1,10 @@
 //! Scenarios: how an experiment is prepared and measured (thesis 5.7).
 //!
-//! Frames: the robot is beamed facing world +x (robot forward = +x, robot left = +y), so
-//! `xdist`/`ydist` of the experiment data are forward/left displacements of the torso from
-//! where it stood when the skill started, and `direction` is the heading change in degrees,
-//! counter-clockwise positive, wrapped to (-180, 180].
+//! Frames: the robot is beamed facing world +x (robot forward = +x, robot left = +y), up to
+//! the beam noise; `xdist`/`ydist` of the experiment data are forward/left displacements of
+//! the torso from where it stood when the skill started, in the robot's frame at that
+//! moment (its heading then, not world x), and `direction` is the heading change in
+//! degrees, counter-clockwise positive, wrapped to (-180, 180] (see the crate docs).
 
 use skillopt_sim::StartState;
 use std::fmt;
@@ -168,6 +169,7 @@ impl Scenario {
     }
 
     /// The scenario names, comma-separated (help texts, error messages).
+
     pub fn list() -> String {
         Scenario::ALL
             .iter()
@@ -200,5 +202,33 @@ impl FromStr for Scenario {
                 given: s.to_string(),
                 expected: Scenario::list(),
             })
+    }
+}
+
+impl ScenarioSpec {
+    /// The longest simulated time a trial of this set-up can take, s: the preparation
+    /// skill (up to `run_timeout_s`, if there is one), the wait until still, the skill (up
+    /// to `run_timeout_s`) and the wait after it. What a default trial timeout is derived
+    /// from.
+    pub fn longest_sim_s(&self) -> f64 {
+        let prepare_s = match self.preparation {
+            Preparation::None => 0.0,
+            Preparation::FallBack | Preparation::FallFront => self.run_timeout_s,
+        };
+        prepare_s + self.settle_timeout_s + self.run_timeout_s + self.wait_after_s
+    }
+}
+
+/// As its name (`"getup-back"`), so checkpoints and plans store what the command line takes.
+impl serde::Serialize for Scenario {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Scenario {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        s.parse().map_err(serde::de::Error::custom)
     }
 }
