@@ -152,26 +152,8 @@ impl SkillCodec for Decision {
 }
 
 /// Joint limits of Nao type `robot_type` indexed by skill id (what `DecisionSpace` and
-/// the player take).
+/// the player take): [`skillopt_trial::joint_limits`], the rule trials play skills with.
 pub fn joint_limits(robot_type: u8) -> Result<Vec<skillopt_skills::JointLimits>, String> {
     let model = skillopt_sim::model::RobotModel::nao(robot_type).map_err(|e| e.to_string())?;
-    let mut joints: Vec<_> = model.joints().to_vec();
-    joints.sort_by_key(|j| j.id);
-    let n = joints.iter().map(|j| j.id + 1).max().unwrap_or(0);
-    let mut out = vec![
-        skillopt_skills::JointLimits {
-            min_deg: -180.0,
-            max_deg: 180.0,
-            max_speed_rad_s: 7.0,
-        };
-        n
-    ];
-    for j in joints {
-        out[j.id] = skillopt_skills::JointLimits {
-            min_deg: j.min_deg,
-            max_deg: j.max_deg,
-            max_speed_rad_s: j.max_speed_rad_s,
-        };
-    }
-    Ok(out)
+    Ok(skillopt_trial::joint_limits(&model))
 }

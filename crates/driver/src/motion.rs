@@ -37,64 +37,26 @@ impl MotionRecorder for SimMotionRecorder {
         behavior: &Behavior,
         seed: u64,
     ) -> Result<RecordedMotion, String> {
-        use skillopt_output::ShapeKind;
-        use skillopt_sim::model::{Geometry, RobotModel};
         use skillopt_trial::{TrialInput, TrialRunner, executor::job_noise, executor::job_spec};
 
+        // The scenario as the executor sets it up for this job (`job_spec`).
         let spec = job_spec(job)?;
         let mut runner =
             TrialRunner::new(job.robot_type, job_noise(job)).map_err(|e| e.to_string())?;
-        // The scenario as the executor sets it up for this job (`job_spec`).
         let input = TrialInput {
             behavior,
             spec,
             seed,
             prepare: None,
         };
-        let mut link_names: Vec<String> = Vec::new();
-        let mut frames: Vec<(f64, Vec<LinkPose>)> = Vec::new();
-        let report = runner.run_observed(&input, &mut |view| {
-            if link_names.is_empty() {
-                link_names = view
-                    .world
-                    .link_poses()
-                    .map(|(n, _, _)| n.to_string())
-                    .collect();
-            }
-            let poses = view
-                .world
-                .link_poses()
-                .enumerate()
-                .map(|(i, (_, p, q))| (i, p, q))
-                .collect();
-            frames.push((view.world.perception().time_s, poses));
-        });
-        if let Some(why) = report.failed {
+        let recorded = runner.run_with_motion(&input).map_err(|e| e.to_string())?;
+        if let Some(why) = recorded.report.failed {
             return Err(why);
         }
-        let model = RobotModel::nao(job.robot_type).map_err(|e| e.to_string())?;
-        let shapes = link_names
-            .iter()
-            .map(|name| {
-                let body = model
-                    .bodies()
-                    .iter()
-                    .find(|b| &b.name == name)
-                    .ok_or_else(|| format!("link {name} not in the robot model"))?;
-                let kind = match body.geometry {
-                    Geometry::Box { size_m } => ShapeKind::Box { size_m },
-                    Geometry::Sphere { radius_m } => ShapeKind::Sphere { radius_m },
-                    Geometry::Capsule { radius_m, length_m } => {
-                        ShapeKind::Capsule { radius_m, length_m }
-                    }
-                };
-                Ok(LinkShape {
-                    name: name.clone(),
-                    kind,
-                })
-            })
-            .collect::<Result<Vec<_>, String>>()?;
-        Ok(RecordedMotion { shapes, frames })
+        Ok(RecordedMotion {
+            shapes: recorded.shapes,
+            frames: recorded.frames,
+        })
     }
 }
 

@@ -56,32 +56,12 @@ pub struct Checkpoint {
     pub journal_bytes: u64,
 }
 
-/// Writes `bytes` to `path` atomically (temp file, fsync, rename, fsync of the directory).
+/// Writes `bytes` to `path` atomically and durably ([`skillopt_output::write_atomic`]).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), DriverError> {
-    let io = |p: &Path| {
-        let p = p.to_path_buf();
-        move |err| DriverError::Io { path: p, err }
-    };
-    let mut tmp_name = path.as_os_str().to_owned();
-    tmp_name.push(".tmp");
-    let tmp = PathBuf::from(tmp_name);
-    {
-        let mut f = File::create(&tmp).map_err(io(&tmp))?;
-        f.write_all(bytes).map_err(io(&tmp))?;
-        f.sync_all().map_err(io(&tmp))?;
-    }
-    std::fs::rename(&tmp, path).map_err(io(path))?;
-    if let Some(dir) = path.parent() {
-        // Makes the rename itself durable; not every platform can open a directory.
-        if let Ok(d) = File::open(if dir.as_os_str().is_empty() {
-            Path::new(".")
-        } else {
-            dir
-        }) {
-            let _ = d.sync_all();
-        }
-    }
-    Ok(())
+    skillopt_output::write_atomic(path, bytes).map_err(|err| DriverError::Io {
+        path: path.to_path_buf(),
+        err,
+    })
 }
 
 impl Checkpoint {

@@ -33,16 +33,6 @@ pub fn mix64(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// The shell command a person runs on another machine to join `addr` (printed by a
-/// coordinator that generated its token). The token goes in the environment, not
-/// on the command line, where `ps` would show it to every user of that machine.
-pub fn join_command(addr: std::net::SocketAddr, token: &Token) -> String {
-    format!(
-        "SKILLOPT_TOKEN={} skillopt-worker --connect {addr}",
-        token.expose_secret()
-    )
-}
-
 /// What every trial of one run shares; sent once per connection (and again only if
 /// the coordinator's job changes).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -135,16 +125,21 @@ pub fn run_trial_caught(
     let mut outcome = match result {
         Ok(outcome) => outcome,
         Err(payload) => {
-            let msg = if let Some(s) = payload.downcast_ref::<&str>() {
-                (*s).to_string()
-            } else if let Some(s) = payload.downcast_ref::<String>() {
-                s.clone()
-            } else {
-                "non-string panic payload".to_string()
-            };
+            let msg = panic_message(&*payload);
             TrialOutcome::failure(trial.trial_id, format!("trial panicked: {msg}"))
         }
     };
     outcome.trial_id = trial.trial_id;
     outcome
+}
+
+/// The text of a caught panic's payload (`panic!` with a literal or a formatted message).
+pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "non-string panic payload".to_string()
+    }
 }

@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 pub use self::mcap::{
-    LinkPose, LinkShape, McapLog, McapSummary, MotionInfo, ResumeInfo, ShapeKind, TrialRecord,
+    LinkPose, LinkShape, McapLog, McapSummary, MotionInfo, ShapeKind, TrialRecord,
 };
 pub use self::plots::write_progress_plots;
 pub use self::progress::{Progress, ProgressMode, RunSummary};
@@ -61,6 +61,35 @@ pub enum OutputError {
 }
 
 pub type Result<T, E = OutputError> = std::result::Result<T, E>;
+
+/// Writes `bytes` to `path` atomically and durably: a temporary file next to it
+/// (`<name>.tmp`), fsync, rename over `path`, fsync of the directory (so the rename itself
+/// survives a power cut). A run killed mid-write leaves the previous file intact. The
+/// workspace's one such helper (checkpoints, results.json, the campaign's records).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    use std::io::Write;
+    let mut tmp_name = path.as_os_str().to_owned();
+    tmp_name.push(".tmp");
+    let tmp = PathBuf::from(tmp_name);
+    {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+    }
+    std::fs::rename(&tmp, path)?;
+    if let Some(dir) = path.parent() {
+        // Not every platform can open a directory; the rename is done either way.
+        let dir = if dir.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            dir
+        };
+        if let Ok(d) = std::fs::File::open(dir) {
+            let _ = d.sync_all();
+        }
+    }
+    Ok(())
+}
 
 pub(crate) fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError + '_ {
     move |err| OutputError::Io {

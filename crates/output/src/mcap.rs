@@ -56,28 +56,16 @@ pub const ITERATION_SCHEMA: &str = "skillopt.Iteration";
 pub const MOTION_SCHEMA: &str = "skillopt.Motion";
 
 /// Geometry of one robot body, in its own link frame (centred on the body).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct LinkShape {
     pub name: String,
     pub kind: ShapeKind,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub enum ShapeKind {
-    /// Full edge lengths along the link's x, y, z.
-    Box {
-        size_m: [f64; 3],
-    },
-    Sphere {
-        radius_m: f64,
-    },
-    /// Cylinder of `length_m` along the link's z, capped by two half-spheres
-    /// (total length `length_m + 2 radius_m`), as SimSpark's and rapier's capsules.
-    Capsule {
-        radius_m: f64,
-        length_m: f64,
-    },
-}
+/// A link's primitive: the simulator's own geometry type (full sizes in metres; a capsule's
+/// `length_m` is its cylinder part along the link's z, capped by two half-spheres, as
+/// SimSpark's and rapier's capsules).
+pub use skillopt_sim::Geometry as ShapeKind;
 
 /// One link's pose in the world at one cycle: (index into the motion's shapes, position
 /// in metres, orientation quaternion in x, y, z, w order).
@@ -120,16 +108,6 @@ pub struct MotionInfo {
     /// Log time of its last frame (equal to `start_ns` if it has none).
     pub end_ns: u64,
     pub frames: u64,
-}
-
-/// What [`McapLog::resume`] found in the interrupted file.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct ResumeInfo {
-    /// Whether the file had its summary (the earlier run finished its log).
-    pub file_was_complete: bool,
-    pub kept_messages: u64,
-    /// Messages after the kept iteration (or unreadable), to be logged again.
-    pub dropped_messages: u64,
 }
 
 #[derive(Serialize)]
@@ -685,8 +663,7 @@ impl McapLog {
         serde_json::to_writer(&mut self.scratch, &update)
             .map_err(|e| self.invalid(e.to_string()))?;
         // The cursor already stands at or after `delete_ns` (each frame moves it one tick
-        // past itself), so the deletion needs no room of its own on the timeline; keeping
-        // the cursor put also makes a resumed file's timeline equal the uninterrupted one.
+        // past itself), so the deletion needs no room of its own on the timeline.
         self.write_scratch(self.channels.scene, delete_ns)?;
         self.motions.push(MotionInfo {
             label: motion.label,
@@ -714,8 +691,10 @@ impl McapLog {
     }
 
     /// Closes the current chunk and hands it to the OS, so everything logged so far
-    /// survives a crash (call it after each checkpoint). A run killed later leaves a
-    /// file without a summary whose complete chunks [`McapLog::resume`] recovers.
+    /// survives a crash of this process (not of the machine: no fsync). A file cut off
+    /// later has no summary: streaming readers read its complete chunks, indexed readers
+    /// refuse it. The driver does not resume a file: a resumed run writes a fresh
+    /// trials.mcap from its journal.
     pub fn flush(&mut self) -> Result<()> {
         self.writer.flush().map_err(mcap_err(&self.path))
     }
@@ -725,175 +704,6 @@ impl McapLog {
         let mut labels: Vec<String> = self.motions.iter().map(|m| m.label.clone()).collect();
         labels.extend(self.motion.as_ref().map(|m| m.label.clone()));
         labels
-    }
-
-    /// Reopens the `trials.mcap` of an interrupted run to continue it after its last
-    /// checkpoint. Reads `path` leniently (a file cut off mid-chunk by `kill -9` loses only
-    /// its unfinished tail), keeps what belongs to iterations up to
-    /// `keep_through_iteration` (`None`: none) -- trial and iteration records, the
-    /// motions not labelled `best-iter-N` and those with `N <=` it -- and drops the rest,
-    /// which the resumed run logs again. The kept messages are rewritten into a fresh
-    /// file that atomically replaces `path`; logging then continues on the same timeline.
-    pub fn resume(
-        path: impl AsRef<Path>,
-        keep_through_iteration: Option<u32>,
-    ) -> Result<(McapLog, ResumeInfo)> {
-        let path = path.as_ref().to_path_buf();
-        let bytes = std::fs::read(&path).map_err(io_err(&path))?;
-        // An empty file is a run killed before its first flush: nothing to keep.
-        if !bytes.is_empty() && !bytes.starts_with(::mcap::MAGIC) {
-            return Err(OutputError::Invalid {
-                path,
-                message: "not an MCAP file (it does not start with the MCAP magic bytes)"
-                    .to_string(),
-            });
-        }
-        let keep_iteration = |i: u64| keep_through_iteration.is_some_and(|k| i <= u64::from(k));
-        let keep_label = |label: &str| match label.strip_prefix("best-iter-").map(str::parse::<u64>)
-        {
-            Some(Ok(n)) => keep_iteration(n),
-            _ => true,
-        };
-        let label_of = |id: &str| id.split('/').next().unwrap_or("").to_string();
-
-        let tmp = path.with_extension("mcap.resuming");
-        let mut log = McapLog::create(&tmp)?;
-        let mut info = ResumeInfo {
-            file_was_complete: ::mcap::Summary::read(&bytes).ok().flatten().is_some(),
-            kept_messages: 0,
-            dropped_messages: 0,
-        };
-        // Per kept motion: (start, last frame, frames, entity ids, ended).
-        struct Seen {
-            start_ns: u64,
-            last_ns: u64,
-            frames: u64,
-            ids: Vec<String>,
-            ended: bool,
-        }
-        let mut seen: Vec<(String, Seen)> = Vec::new();
-        let stream = ::mcap::MessageStream::new_with_options(
-            &bytes,
-            ::mcap::read::Options::IgnoreEndMagic.into(),
-        )
-        .map_err(mcap_err(&path))?;
-        for message in stream {
-            // The first broken record is where the interrupted write stopped.
-            let Ok(message) = message else { break };
-            let Ok(value) = serde_json::from_slice::<serde_json::Value>(&message.data) else {
-                info.dropped_messages += 1;
-                continue;
-            };
-            let topic = message.channel.topic.as_str();
-            let (channel, keep) = match topic {
-                TRIALS_TOPIC => (
-                    log.channels.trials,
-                    value["iteration"].as_u64().is_some_and(keep_iteration),
-                ),
-                ITERATIONS_TOPIC => (
-                    log.channels.iterations,
-                    value["iteration"].as_u64().is_some_and(keep_iteration),
-                ),
-                MOTIONS_TOPIC => {
-                    let label = value["label"].as_str().unwrap_or("").to_string();
-                    let keep = !label.is_empty() && keep_label(&label);
-                    if keep {
-                        seen.push((
-                            label,
-                            Seen {
-                                start_ns: message.log_time,
-                                last_ns: message.log_time,
-                                frames: 0,
-                                ids: Vec::new(),
-                                ended: false,
-                            },
-                        ));
-                    }
-                    (log.channels.motions, keep)
-                }
-                TF_TOPIC => {
-                    let label = label_of(
-                        value["transforms"][0]["child_frame_id"]
-                            .as_str()
-                            .unwrap_or(""),
-                    );
-                    let motion = seen.iter_mut().find(|(l, _)| *l == label);
-                    let keep = motion.is_some() && keep_label(&label);
-                    if let (true, Some((_, m))) = (keep, motion) {
-                        m.last_ns = m.last_ns.max(message.log_time);
-                        m.frames += 1;
-                    }
-                    (log.channels.tf, keep)
-                }
-                SCENE_TOPIC => {
-                    let entities = value["entities"].as_array().cloned().unwrap_or_default();
-                    let deletions = value["deletions"].as_array().cloned().unwrap_or_default();
-                    let first_id = entities
-                        .first()
-                        .or(deletions.first())
-                        .and_then(|e| e["id"].as_str())
-                        .unwrap_or("");
-                    let label = label_of(first_id);
-                    let motion = seen.iter_mut().find(|(l, _)| *l == label);
-                    let keep = motion.is_some() && keep_label(&label);
-                    if let (true, Some((_, m))) = (keep, motion) {
-                        m.ids.extend(
-                            entities
-                                .iter()
-                                .filter_map(|e| e["id"].as_str().map(str::to_string)),
-                        );
-                        m.ended |= !deletions.is_empty();
-                    }
-                    (log.channels.scene, keep)
-                }
-                _ => (0, false),
-            };
-            if !keep {
-                info.dropped_messages += 1;
-                continue;
-            }
-            log.scratch.clear();
-            log.scratch.extend_from_slice(&message.data);
-            log.write_scratch(channel, message.log_time)?;
-            // As in `end_motion`, a deletion takes no room on the timeline.
-            let is_deletion =
-                topic == SCENE_TOPIC && value["entities"].as_array().is_some_and(|e| e.is_empty());
-            if !is_deletion {
-                log.cursor_ns = log.cursor_ns.max(message.log_time + RECORD_TICK_NS);
-            }
-            info.kept_messages += 1;
-            match topic {
-                TRIALS_TOPIC => log.trial_records += 1,
-                ITERATIONS_TOPIC => log.iteration_records += 1,
-                _ => {}
-            }
-        }
-        for (label, m) in seen {
-            if !m.ended {
-                // Cut off mid-motion: close it so its robot does not linger.
-                log.motion = Some(OpenMotion {
-                    label: label.clone(),
-                    start_ns: m.start_ns,
-                    frame_ids: m.ids,
-                    last_time_s: None,
-                    last_ns: m.last_ns,
-                    frames: m.frames,
-                });
-                log.end_motion()?;
-            } else {
-                log.motions.push(MotionInfo {
-                    label: label.clone(),
-                    start_ns: m.start_ns,
-                    end_ns: m.last_ns,
-                    frames: m.frames,
-                });
-            }
-            log.labels_used.insert(label);
-        }
-        log.flush()?;
-        std::fs::rename(&tmp, &path).map_err(io_err(&path))?;
-        log.path = path;
-        Ok((log, info))
     }
 
     /// Ends the open motion, writes a `skillopt.motions` metadata record (label ->

@@ -63,8 +63,8 @@ impl RunResults {
         }
     }
 
-    /// Writes pretty-printed JSON, atomically (temporary file then rename), so a run
-    /// killed mid-write leaves the previous `results.json` intact.
+    /// Writes pretty-printed JSON with [`crate::write_atomic`], so a run killed mid-write
+    /// leaves the previous `results.json` intact.
     pub fn write(&self, path: &Path) -> Result<()> {
         self.check_finite(path)?;
         let mut text = serde_json::to_string_pretty(self).map_err(|e| OutputError::Invalid {
@@ -72,9 +72,7 @@ impl RunResults {
             message: e.to_string(),
         })?;
         text.push('\n');
-        let tmp = path.with_extension("json.tmp");
-        std::fs::write(&tmp, text).map_err(io_err(&tmp))?;
-        std::fs::rename(&tmp, path).map_err(io_err(path))
+        crate::write_atomic(path, text.as_bytes()).map_err(io_err(path))
     }
 
     /// Reads `results.json`; a malformed file is reported with its line and column.

@@ -453,7 +453,7 @@ fn thesis_scale_run_fits_the_size_budget() {
 
 /// The official Python reader (`pip install mcap`) reads the file and sees the same
 /// topics and counts. Needs python3 with the `mcap` package:
-/// `cargo test -p skillopt-worker --test output_mcap -- --ignored python`.
+/// `cargo test -p skillopt-output --test mcap -- --ignored python`.
 #[test]
 #[ignore = "needs python3 with `pip install mcap`"]
 fn python_mcap_reader_reads_the_file() {
@@ -510,120 +510,6 @@ with open(sys.argv[1], "rb") as f:
             "missing {line:?} in:\n{stdout}"
         );
     }
-}
-
-/// A run killed with `kill -9` after flushing its checkpoint at iteration 1 (and part of
-/// iteration 2 on disk, plus a torn tail) resumes: iterations 0-1 and their motions are
-/// kept, the rest dropped, and the continued file reads like an uninterrupted one.
-#[test]
-fn resume_after_a_kill_keeps_checkpointed_iterations_and_continues() {
-    let path = tmp_path("resume.mcap");
-    let links = nao();
-    let shapes: Vec<LinkShape> = links.iter().map(|l| l.0.clone()).collect();
-    let motion = |log: &mut McapLog, label: &str, cycles: u32| {
-        log.begin_motion(label, &shapes).unwrap();
-        for cycle in 0..cycles {
-            let t = 0.02 * f64::from(cycle);
-            log.log_motion_frame(t, &poses_at(&links, t)).unwrap();
-        }
-    };
-    let iteration = |log: &mut McapLog, i: u32| {
-        for candidate in 0..2 {
-            for experiment in 0..3 {
-                log.log_trial_record(&trial(i, candidate, experiment))
-                    .unwrap();
-            }
-        }
-        log.log_iteration(&IterationRecord {
-            iteration: i,
-            best_score: 1.0,
-            mean_score: 2.0,
-            measure: None,
-            improved: i == 1,
-        })
-        .unwrap();
-    };
-
-    // The uninterrupted run, for comparison.
-    let full_path = tmp_path("resume_reference.mcap");
-    let mut full = McapLog::create(&full_path).unwrap();
-    motion(&mut full, "original", 4);
-    for i in 0..3 {
-        iteration(&mut full, i);
-        if i == 1 {
-            motion(&mut full, "best-iter-1", 3);
-        }
-    }
-    full.finish().unwrap();
-
-    let mut log = McapLog::create(&path).unwrap();
-    motion(&mut log, "original", 4);
-    iteration(&mut log, 0);
-    log.flush().unwrap();
-    iteration(&mut log, 1);
-    motion(&mut log, "best-iter-1", 3);
-    log.flush().unwrap(); // checkpoint after iteration 1
-    iteration(&mut log, 2);
-    motion(&mut log, "best-iter-2", 2); // a best of iteration 2, never checkpointed
-    log.flush().unwrap();
-    iteration(&mut log, 3);
-    // kill -9: no summary, the buffered tail never reaches the file...
-    std::mem::forget(log);
-    // ... and the last write was torn.
-    let mut bytes = std::fs::read(&path).unwrap();
-    bytes.extend_from_slice(&[0x06, 0xff, 0x10, 0, 0, 0, 0, 0, 1, 2, 3]);
-    std::fs::write(&path, &bytes).unwrap();
-    assert!(mcap::Summary::read(&bytes).is_err() || mcap::Summary::read(&bytes).unwrap().is_none());
-
-    let (mut log, info) = McapLog::resume(&path, Some(1)).unwrap();
-    assert!(!info.file_was_complete);
-    // Kept: 2 motions (1 + 1 + frames + 2 scene each), 2 iterations x (6 trials + 1).
-    assert_eq!(info.kept_messages, (1 + 4 + 2) + (1 + 3 + 2) + 2 * 7);
-    // Dropped: iteration 2 (7 records) and the best-iter-2 motion (1 + 2 frames + its
-    // entity update; it was still open, so its deletion was never written).
-    assert_eq!(info.dropped_messages, 7 + 4);
-    assert_eq!(log.motion_labels(), vec!["original", "best-iter-1"]);
-    let e = log
-        .begin_motion("best-iter-1", &shapes)
-        .unwrap_err()
-        .to_string();
-    assert!(e.contains("already used"), "{e}");
-    iteration(&mut log, 2);
-    let summary = log.finish().unwrap();
-    assert_eq!(summary.trial_records, 18);
-    assert!(!tmp_path("resume.mcap.resuming").exists());
-
-    let resumed = read_back(&path);
-    let reference = read_back(&full_path);
-    // Same messages at the same log times. File order may differ: the resumed file
-    // closes the motion that was open at the checkpoint right away, the uninterrupted
-    // one when the next motion starts; both deletions carry the same log time.
-    let sorted = |r: &Read| {
-        let mut m: Vec<(u64, String, String)> = r
-            .messages
-            .iter()
-            .map(|(topic, t, v)| (*t, topic.clone(), v.to_string()))
-            .collect();
-        m.sort();
-        m
-    };
-    let (resumed, reference) = (sorted(&resumed), sorted(&reference));
-    assert_eq!(resumed.len(), reference.len());
-    if let Some(i) = (0..resumed.len()).find(|&i| resumed[i] != reference[i]) {
-        panic!(
-            "message {i} differs: {:?} at {} vs {:?} at {}",
-            resumed[i].1, resumed[i].0, reference[i].1, reference[i].0
-        );
-    }
-}
-
-/// A file that was never an MCAP is refused with its name.
-#[test]
-fn resume_of_a_non_mcap_file_names_it() {
-    let path = tmp_path("not_mcap.mcap");
-    std::fs::write(&path, b"hello, not an mcap").unwrap();
-    let e = McapLog::resume(&path, Some(0)).err().unwrap().to_string();
-    assert!(e.contains("not_mcap.mcap"), "{e}");
 }
 
 /// `skillopt run --mcap`: one motion on exactly its simulated time, nothing else.

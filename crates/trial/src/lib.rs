@@ -24,6 +24,7 @@ pub use scenario::{
 };
 
 use serde::{Deserialize, Serialize};
+use skillopt_output::{LinkPose, LinkShape};
 use skillopt_sim::{NoiseConfig, Perception, SimError, StartState, World, WorldConfig, WorldState};
 use skillopt_skills::{Behavior, Command, ExperimentData, JointLimits, Player, PlayerOptions};
 
@@ -121,42 +122,78 @@ impl CycleView<'_> {
     }
 }
 
-/// One recorded cycle: simulated time and every link's (position, quaternion xyzw), in the
-/// order of [`RecordedTrial::link_names`].
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct MotionFrame {
-    pub time_s: f64,
-    pub poses: Vec<([f64; 3], [f64; 4])>,
-}
-
-/// A trial with its motion (for MCAP logs): [`TrialRunner::run_recorded`].
-#[derive(Debug, Clone, PartialEq)]
-pub struct RecordedTrial {
-    pub report: TrialReport,
-    /// Body names of robot 0, the order of every frame's poses.
-    pub link_names: Vec<String>,
-    /// One frame after reset and beam, then one per simulated cycle.
-    pub motion: Vec<MotionFrame>,
+/// The joint limits of `model` indexed by skill id, as the player and the decision space
+/// take them: the one builder (trials and the optimizer's bounds use the same numbers). The
+/// model's ids are dense (0-21, 0-23 with toes); an id it lacks, should there be one, gets
+/// no limit (+-180 deg, 7 rad/s) rather than shifting the others.
+pub fn joint_limits(model: &skillopt_sim::RobotModel) -> Vec<JointLimits> {
+    let n = model.joints().iter().map(|j| j.id + 1).max().unwrap_or(0);
+    let mut out = vec![
+        JointLimits {
+            min_deg: -180.0,
+            max_deg: 180.0,
+            max_speed_rad_s: 7.0,
+        };
+        n
+    ];
+    for j in model.joints() {
+        out[j.id] = JointLimits {
+            min_deg: j.min_deg,
+            max_deg: j.max_deg,
+            max_speed_rad_s: j.max_speed_rad_s,
+        };
+    }
+    out
 }
 
 /// The robot's bodies as MCAP link shapes, in the order of `World::link_poses`.
-pub fn link_shapes(model: &skillopt_sim::RobotModel) -> Vec<skillopt_output::LinkShape> {
-    use skillopt_output::{LinkShape, ShapeKind};
-    use skillopt_sim::Geometry;
+pub fn link_shapes(model: &skillopt_sim::RobotModel) -> Vec<LinkShape> {
     model
         .bodies()
         .iter()
         .map(|b| LinkShape {
             name: b.name.clone(),
-            kind: match b.geometry {
-                Geometry::Box { size_m } => ShapeKind::Box { size_m },
-                Geometry::Sphere { radius_m } => ShapeKind::Sphere { radius_m },
-                Geometry::Capsule { radius_m, length_m } => {
-                    ShapeKind::Capsule { radius_m, length_m }
-                }
-            },
+            kind: b.geometry,
         })
         .collect()
+}
+
+/// One MCAP motion frame of a cycle: simulated time and every link's pose, in the order of
+/// `World::link_poses` (that of [`link_shapes`]). The one place a cycle's poses are
+/// recorded (`skillopt run --mcap`, the driver's motion re-runs).
+pub fn motion_frame(view: &CycleView) -> (f64, Vec<LinkPose>) {
+    (
+        view.world.perception().time_s,
+        view.world
+            .link_poses()
+            .enumerate()
+            .map(|(i, (_, p, q))| (i, p, q))
+            .collect(),
+    )
+}
+
+/// A trial with its motion: the links' shapes and one frame after reset and beam, then
+/// one per simulated cycle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordedMotion {
+    pub report: TrialReport,
+    pub shapes: Vec<LinkShape>,
+    pub frames: Vec<(f64, Vec<LinkPose>)>,
+}
+
+impl TrialRunner {
+    /// [`TrialRunner::run`] with every cycle's link poses recorded ([`motion_frame`]).
+    pub fn run_with_motion(&mut self, input: &TrialInput) -> Result<RecordedMotion, TrialError> {
+        let model = skillopt_sim::RobotModel::nao(self.robot_type).map_err(SimError::from)?;
+        let shapes = link_shapes(&model);
+        let mut frames = Vec::new();
+        let report = self.run_observed(input, &mut |view| frames.push(motion_frame(view)));
+        Ok(RecordedMotion {
+            report,
+            shapes,
+            frames,
+        })
+    }
 }
 
 /// What a trial produced.
@@ -180,7 +217,9 @@ pub struct TrialReport {
 
 #[derive(Debug, thiserror::Error)]
 pub enum TrialError {
-    #[error("simulator: {0}")]
+    // Transparent: the simulator's message says what failed; a "simulator: {0}" wrapper
+    // with the error as its source too made `{:#}` print that message twice.
+    #[error(transparent)]
     Sim(#[from] SimError),
     #[error("skill: {0}")]
     Skill(String),
@@ -278,16 +317,7 @@ impl TrialRunner {
     /// `noise`: SimSpark-like beam, initial-pose and sensing noise, seeded per trial.
     pub fn new(robot_type: u8, noise: bool) -> Result<TrialRunner, TrialError> {
         let world = World::new(&Self::config(robot_type, noise, false))?;
-        let limits: Vec<JointLimits> = world
-            .model()
-            .joints()
-            .iter()
-            .map(|j| JointLimits {
-                min_deg: j.min_deg,
-                max_deg: j.max_deg,
-                max_speed_rad_s: j.max_speed_rad_s,
-            })
-            .collect();
+        let limits = joint_limits(world.model());
         let parse = |xml: &str, name: &str| {
             Behavior::from_str(xml, name).map_err(|e| TrialError::Skill(e.to_string()))
         };
@@ -391,33 +421,11 @@ impl TrialRunner {
             Err(payload) => {
                 // The world may be half-stepped: build a fresh one for the next trial.
                 self.discard_world(ball);
-                failed_report(format!("trial panicked: {}", panic_message(&*payload)))
+                failed_report(format!(
+                    "trial panicked: {}",
+                    skillopt_net::panic_message(&*payload)
+                ))
             }
-        }
-    }
-
-    /// [`TrialRunner::run`] recording every link's pose after reset and after each cycle.
-    pub fn run_recorded(&mut self, input: &TrialInput) -> RecordedTrial {
-        let mut link_names = Vec::new();
-        let mut motion = Vec::new();
-        let report = self.run_observed(input, &mut |v| {
-            if v.phase == Phase::Start {
-                link_names = v
-                    .world
-                    .link_poses()
-                    .map(|(n, _, _)| n.to_string())
-                    .collect();
-                motion.clear();
-            }
-            motion.push(MotionFrame {
-                time_s: v.world.perception().time_s,
-                poses: v.world.link_poses().map(|(_, p, q)| (p, q)).collect(),
-            });
-        });
-        RecordedTrial {
-            report,
-            link_names,
-            motion,
         }
     }
 
@@ -496,108 +504,129 @@ impl TrialRunner {
             }
             settled
         };
-        let max_cycles = cycles(spec.run_timeout_s);
         let prepare_s = world.perception().time_s;
-
-        // Step 3b: place the ball relative to where the robot now stands, in its frame.
         let start = world.perception().clone();
-        let yaw0 = start.torso_yaw_deg.to_radians();
-        if let Some([fwd, left]) = spec.ball_rel_m {
-            let (s, c) = yaw0.sin_cos();
-            world.place_ball(
-                start.torso_pos_m[0] + c * fwd - s * left,
-                start.torso_pos_m[1] + s * fwd + c * left,
-            );
-        }
-        let start_ball = world.perception().ball_pos_m;
-
-        // Step 5: the experiment proper.
-        let mut timed_out = true;
-        for _ in 0..max_cycles {
-            drive(world, &mut skill, commands, Phase::Skill, observer)?;
-            let turned = wrap_deg(world.perception().torso_yaw_deg - start.torso_yaw_deg);
-            let reached = match spec.stop {
-                StopRule::Finished => false,
-                StopRule::HeadingReached { deg } if deg >= 0.0 => turned >= deg,
-                StopRule::HeadingReached { deg } => turned <= deg,
-            };
-            if reached {
-                timed_out = false;
-                break;
-            }
-            if matches!(spec.stop, StopRule::HeadingReached { .. })
-                && world.perception().torso_pos_m[2] < UP_MIN_TORSO_HEIGHT_M
-            {
-                // Fallen while turning: the turn is over (a lying robot's heading says
-                // nothing); it is measured as it lies, `fall` set, not as a timeout.
-                timed_out = false;
-                break;
-            }
-            if skill.finished() {
-                // A skill that ends before reaching the heading has not done its job: the
-                // thesis's timeout (its agent would have kept waiting).
-                timed_out = !matches!(spec.stop, StopRule::Finished);
-                break;
-            }
-        }
+        let start_ball = place_ball(world, spec, &start);
+        let timed_out = run_skill(world, &mut skill, commands, spec, &start, observer)?;
         let skill_time_s = skill.cycles() as f64 * CYCLE_S;
         // Step 6: wait, holding the skill's last targets.
         for _ in 0..cycles(spec.wait_after_s) {
             drive(world, &mut skill, commands, Phase::WaitAfter, observer)?;
         }
-
-        // Step 7: measure.
-        let end = world.perception();
-        let upright = is_up(end);
-        let (s, c) = yaw0.sin_cos();
-        let in_start_frame = |dx: f64, dy: f64| (c * dx + s * dy, -s * dx + c * dy);
-        let (xdist_m, ydist_m) = in_start_frame(
-            end.torso_pos_m[0] - start.torso_pos_m[0],
-            end.torso_pos_m[1] - start.torso_pos_m[1],
-        );
-        let (bdistx_m, bdisty_m) = match (end.ball_pos_m, start_ball) {
-            (Some(e), Some(b)) => in_start_frame(e[0] - b[0], e[1] - b[1]),
-            _ => (0.0, 0.0),
+        let time_s = if timed_out {
+            ExperimentData::TIMEOUT_S
+        } else {
+            skill_time_s
         };
-        let data = ExperimentData {
-            time_s: if timed_out {
-                ExperimentData::TIMEOUT_S
-            } else {
-                skill_time_s
-            },
-            fall: !upright,
-            xdist_m,
-            ydist_m,
-            direction_deg: wrap_deg(end.torso_yaw_deg - start.torso_yaw_deg),
-            bdistx_m,
-            bdisty_m,
-        };
-        if ![
-            data.xdist_m,
-            data.ydist_m,
-            data.direction_deg,
-            data.bdistx_m,
-            data.bdisty_m,
-            end.torso_pos_m[2],
-        ]
-        .iter()
-        .all(|v| v.is_finite())
-        {
-            return Err(TrialError::Sim(SimError::Diverged {
-                time_s: end.time_s,
-                what: "non-finite measurement".into(),
-            }));
-        }
-        Ok(TrialReport {
-            data,
-            torso_height_m: end.torso_pos_m[2],
-            torso_up_z: end.torso_up_z,
-            upright,
-            prepare_s,
-            settled,
-            failed: None,
-        })
+        measure(world.perception(), &start, start_ball, time_s, prepare_s, settled)
     }
+}
+
+/// Step 3b: places the ball (if the scenario has one) relative to where the robot now
+/// stands, in its frame; returns the ball's start position.
+fn place_ball(world: &mut World, spec: &ScenarioSpec, start: &Perception) -> Option<[f64; 3]> {
+    if let Some([fwd, left]) = spec.ball_rel_m {
+        let (s, c) = start.torso_yaw_deg.to_radians().sin_cos();
+        world.place_ball(
+            start.torso_pos_m[0] + c * fwd - s * left,
+            start.torso_pos_m[1] + s * fwd + c * left,
+        );
+    }
+    world.perception().ball_pos_m
+}
+
+/// Step 5, the experiment proper: plays the skill until the scenario's stop rule, the
+/// skill's end or `run_timeout_s`. Returns whether it timed out (the thesis's 1000 s).
+fn run_skill(
+    world: &mut World,
+    skill: &mut Player,
+    commands: &mut Vec<f64>,
+    spec: &ScenarioSpec,
+    start: &Perception,
+    observer: &mut dyn FnMut(&CycleView),
+) -> Result<bool, TrialError> {
+    for _ in 0..cycles(spec.run_timeout_s) {
+        drive(world, skill, commands, Phase::Skill, observer)?;
+        let turned = wrap_deg(world.perception().torso_yaw_deg - start.torso_yaw_deg);
+        let reached = match spec.stop {
+            StopRule::Finished => false,
+            StopRule::HeadingReached { deg } if deg >= 0.0 => turned >= deg,
+            StopRule::HeadingReached { deg } => turned <= deg,
+        };
+        if reached {
+            return Ok(false);
+        }
+        if matches!(spec.stop, StopRule::HeadingReached { .. })
+            && world.perception().torso_pos_m[2] < UP_MIN_TORSO_HEIGHT_M
+        {
+            // Fallen while turning: the turn is over (a lying robot's heading says
+            // nothing); it is measured as it lies, `fall` set, not as a timeout.
+            return Ok(false);
+        }
+        if skill.finished() {
+            // A skill that ends before reaching the heading has not done its job: the
+            // thesis's timeout (its agent would have kept waiting).
+            return Ok(!matches!(spec.stop, StopRule::Finished));
+        }
+    }
+    Ok(true)
+}
+
+/// Step 7: the experiment data in the robot's start frame (see the crate docs), or an
+/// error if a measurement is not finite (diverged physics).
+fn measure(
+    end: &Perception,
+    start: &Perception,
+    start_ball: Option<[f64; 3]>,
+    time_s: f64,
+    prepare_s: f64,
+    settled: bool,
+) -> Result<TrialReport, TrialError> {
+    let upright = is_up(end);
+    let (s, c) = start.torso_yaw_deg.to_radians().sin_cos();
+    let in_start_frame = |dx: f64, dy: f64| (c * dx + s * dy, -s * dx + c * dy);
+    let (xdist_m, ydist_m) = in_start_frame(
+        end.torso_pos_m[0] - start.torso_pos_m[0],
+        end.torso_pos_m[1] - start.torso_pos_m[1],
+    );
+    let (bdistx_m, bdisty_m) = match (end.ball_pos_m, start_ball) {
+        (Some(e), Some(b)) => in_start_frame(e[0] - b[0], e[1] - b[1]),
+        _ => (0.0, 0.0),
+    };
+    let data = ExperimentData {
+        time_s,
+        fall: !upright,
+        xdist_m,
+        ydist_m,
+        direction_deg: wrap_deg(end.torso_yaw_deg - start.torso_yaw_deg),
+        bdistx_m,
+        bdisty_m,
+    };
+    if ![
+        data.xdist_m,
+        data.ydist_m,
+        data.direction_deg,
+        data.bdistx_m,
+        data.bdisty_m,
+        end.torso_pos_m[2],
+    ]
+    .iter()
+    .all(|v| v.is_finite())
+    {
+        return Err(TrialError::Sim(SimError::Diverged {
+            time_s: end.time_s,
+            what: "non-finite measurement".into(),
+        }));
+    }
+    Ok(TrialReport {
+        data,
+        torso_height_m: end.torso_pos_m[2],
+        torso_up_z: end.torso_up_z,
+        upright,
+        prepare_s,
+        settled,
+        failed: None,
+    })
 }
 
 /// Steps 3-4 of a trial: start state and beam, the preparation skill, waiting until still.
@@ -741,16 +770,6 @@ pub fn wrap_deg(a: f64) -> f64 {
         a += 360.0;
     }
     a
-}
-
-fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "non-string panic payload".to_string()
-    }
 }
 
 #[cfg(test)]

@@ -135,14 +135,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 );
             }
             if record {
-                frames.push((
-                    p.time_s,
-                    v.world
-                        .link_poses()
-                        .enumerate()
-                        .map(|(i, (_, pos, q))| (i, pos, q))
-                        .collect(),
-                ));
+                frames.push(skillopt_trial::motion_frame(v));
             }
         };
         let report = runner.run_observed(&input, &mut observer);
