@@ -20,6 +20,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
+use skillopt_optimizer::AlgorithmName;
 use skillopt_optimizer::config::Config;
 use skillopt_skills::Behavior;
 
@@ -298,10 +299,8 @@ fn read_json<T: for<'de> Deserialize<'de>>(path: &Path) -> Option<T> {
 
 fn write_json<T: Serialize>(path: &Path, v: &T) -> anyhow::Result<()> {
     let text = serde_json::to_string_pretty(v)?;
-    let tmp = path.with_extension("json.tmp");
-    std::fs::write(&tmp, text)?;
-    std::fs::rename(&tmp, path)?;
-    Ok(())
+    skillopt_output::write_atomic(path, text.as_bytes())
+        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))
 }
 
 /// The iterations (`n_max`) that spend about `budget_trials` trials with `algorithm` on
@@ -315,8 +314,18 @@ pub fn iterations_for_budget(
     algorithm: &str,
     budget_trials: u64,
 ) -> anyhow::Result<(u64, u64)> {
-    let config =
-        Config::parse_with_algorithm(&setup.config_text, &setup.config_file, Some(algorithm))?;
+    let mut setup = setup.clone();
+    setup.algorithm = Some(
+        algorithm
+            .parse()
+            .map_err(|e| anyhow::anyhow!("{}: {e}", setup.config_file))?,
+    );
+    let setup = &setup;
+    // The setup's algorithm override (the GA's final hill climbing) counts; its run
+    // parameters are the config file's (n_max is varied below).
+    let mut config = setup.config()?;
+    config.run =
+        Config::parse_with_algorithm(&setup.config_text, &setup.config_file, Some(algorithm))?.run;
     let base = Behavior::from_str(&setup.behavior_xml, &setup.behavior_file)
         .map_err(|e| anyhow::anyhow!("{}: {e}", setup.behavior_file))?;
     let codec = driver::default_codec(setup, &config, &base)?;
@@ -368,16 +377,21 @@ pub fn iterations_for_budget(
 
 /// For a trial budget, the GA's final hill climbing of each elite member gets
 /// `final_hc_iterations` so that it uses about a quarter of the budget (at least one
-/// iteration), unless the config sets it: with the default 20 iterations it alone would
-/// spend 6 x 20 x 6 x 14 = 10,080 GetUpBack trials, five times the whole budget.
-fn ga_polish_override(text: &str, file: &str, budget_trials: u64) -> anyhow::Result<String> {
+/// iteration), unless the config sets it (`None`): with the default 20 iterations it alone
+/// would spend 6 x 20 x 6 x 14 = 10,080 GetUpBack trials, five times the whole budget.
+/// The driver applies it as [`RunSetup::ga_final_hc_iterations`].
+fn ga_final_hc_iterations(
+    text: &str,
+    file: &str,
+    budget_trials: u64,
+) -> anyhow::Result<Option<u64>> {
     if text
         .lines()
         .any(|l| l.trim_start().starts_with("final_hc_iterations"))
     {
-        return Ok(text.to_string());
+        return Ok(None);
     }
-    let c = Config::parse_with_algorithm(text, file, Some("ga"))?;
+    let c = Config::parse_with_algorithm(text, file, Some(AlgorithmName::Ga.as_str()))?;
     let n_elite = match &c.algorithm {
         skillopt_optimizer::AlgorithmSpec::Ga(p) => p.n_elite.max(1) as u64,
         _ => 1,
@@ -386,10 +400,7 @@ fn ga_polish_override(text: &str, file: &str, budget_trials: u64) -> anyhow::Res
     let k = ((budget_trials as f64 / 4.0) / per_iteration as f64)
         .round()
         .max(1.0) as u64;
-    // A top-level key must come before the first table.
-    Ok(format!(
-        "# skillopt experiments: the GA's final hill climbing sized to the trial budget\nfinal_hc_iterations = {k}\n{text}"
-    ))
+    Ok(Some(k))
 }
 
 impl Runner {
@@ -398,11 +409,17 @@ impl Runner {
         let text = std::fs::read_to_string(&file)
             .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", file.display()))?;
         let file_s = file.display().to_string();
-        let text = match key.budget {
-            Budget::Trials(t) if key.algorithm == "ga" => ga_polish_override(&text, &file_s, t)?,
-            _ => text,
+        let algorithm: AlgorithmName = key
+            .algorithm
+            .parse()
+            .map_err(|e| anyhow::anyhow!("{}: {e}", key.dir_name()))?;
+        let ga_final_hc_iterations = match key.budget {
+            Budget::Trials(t) if algorithm == AlgorithmName::Ga => {
+                ga_final_hc_iterations(&text, &file_s, t)?
+            }
+            _ => None,
         };
-        let probe = RunSetup::new(
+        let mut probe = RunSetup::new(
             &text,
             &file_s,
             BehaviorSource::FromConfig,
@@ -410,12 +427,13 @@ impl Runner {
             Some(&key.algorithm),
             None,
         )?;
+        probe.ga_final_hc_iterations = ga_final_hc_iterations;
         let n_max = match key.budget {
             Budget::Trials(t) => iterations_for_budget(&probe, &key.algorithm, t)?.0,
             Budget::Thesis => {
                 let c = Config::parse_with_algorithm(&text, &file_s, Some(&key.algorithm))?;
                 let n = c.run.n_max.unwrap_or(500);
-                if matches!(key.algorithm.as_str(), "hc" | "hcr" | "sa" | "tabu") {
+                if algorithm.is_local_search() {
                     n
                 } else {
                     let hc_trials = (1 + n * c.run.num_thread as u64) * c.num_exp as u64;
@@ -423,7 +441,7 @@ impl Runner {
                 }
             }
         };
-        let setup = RunSetup::new(
+        let mut setup = RunSetup::new(
             &text,
             &file_s,
             BehaviorSource::FromConfig,
@@ -431,6 +449,7 @@ impl Runner {
             Some(&key.algorithm),
             Some(n_max),
         )?;
+        setup.ga_final_hc_iterations = ga_final_hc_iterations;
         Ok((setup, n_max))
     }
 

@@ -5,7 +5,7 @@ use super::*;
 use skillopt_testkit::MathExecutor;
 
 fn root() -> PathBuf {
-    // crates/worker -> the repository root (configs/experiments/ live there).
+    // crates/campaign -> the repository root (configs/experiments/ live there).
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
@@ -61,7 +61,7 @@ fn budget_gives_whole_iterations_near_the_trial_count() {
     ga_key.budget = Budget::Trials(2_000);
     let (ga_setup, _) = r.setup_for(&ga_key).unwrap();
     // 2,000 / 4 / (6 elite x 6 x 9) = 1.5 -> 2 iterations.
-    assert!(ga_setup.config_text.contains("final_hc_iterations = 2\n"));
+    assert_eq!(ga_setup.ga_final_hc_iterations, Some(2));
     let (_, ga_trials) = iterations_for_budget(&ga_setup, "ga", 2_000).unwrap();
     assert!((1_800..=2_200).contains(&ga_trials), "{ga_trials}");
     for a in ["pso", "cmaes", "sa", "tabu"] {

@@ -32,8 +32,9 @@ use std::time::{Duration, Instant};
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 use skillopt_optimizer::config::{Config, ConfigError};
-use skillopt_optimizer::{Algorithm, AlgorithmState, Objective};
+use skillopt_optimizer::{Algorithm, AlgorithmName, AlgorithmState, Objective};
 use skillopt_skills::{Behavior, ExperimentData};
+use skillopt_trial::Scenario;
 use tokio::sync::watch;
 use tokio::task::JoinHandle;
 
@@ -100,17 +101,21 @@ pub struct RunSetup {
     pub config_file: String,
     pub config_text: String,
     /// `--algorithm`, replacing the config's.
-    pub algorithm: Option<String>,
+    pub algorithm: Option<AlgorithmName>,
     /// `--iterations`, replacing the config's `n_max`.
     pub iterations: Option<u64>,
+    /// Replaces the GA's `final_hc_iterations` (the campaign sizes the GA's final hill
+    /// climbing to its trial budget); ignored by the other algorithms.
+    #[serde(default)]
+    pub ga_final_hc_iterations: Option<u64>,
     /// The run seed (`--seed`, else the config's `seed`).
     pub seed: u64,
     pub behavior_file: String,
     /// The base behaviour as self-contained XML in its dialect (what workers decode the
     /// candidates' wire strings against).
     pub behavior_xml: String,
-    /// `trial::Scenario` name.
-    pub scenario: String,
+    /// What every trial runs (from the objective and the skill file's name).
+    pub scenario: Scenario,
     pub robot_type: u8,
     /// SimSpark-like noise in the trials (seeded per trial).
     pub noise: bool,
@@ -127,20 +132,19 @@ impl RunSetup {
         algorithm: Option<&str>,
         iterations: Option<u64>,
     ) -> Result<RunSetup, DriverError> {
-        if let Some(a) = algorithm {
-            if !skillopt_optimizer::AlgorithmSpec::NAMES.contains(&a) {
-                return Err(DriverError::Invalid(format!(
-                    "--algorithm {a:?}: unknown algorithm; expected one of {}",
-                    skillopt_optimizer::AlgorithmSpec::NAMES.join(", ")
-                )));
-            }
-        }
+        let algorithm: Option<AlgorithmName> = algorithm
+            .map(|a| {
+                a.parse()
+                    .map_err(|e| DriverError::Invalid(format!("--algorithm: {e}")))
+            })
+            .transpose()?;
         if iterations == Some(0) {
             return Err(DriverError::Invalid(
                 "--iterations 0: expected at least 1 iteration".into(),
             ));
         }
-        let config = Config::parse_with_algorithm(config_text, config_file, algorithm)?;
+        let config =
+            Config::parse_with_algorithm(config_text, config_file, algorithm.map(|a| a.as_str()))?;
         let (behavior_file, loaded) = match behavior {
             BehaviorSource::FromConfig => {
                 let path = config.behavior_path(Path::new(config_file));
@@ -172,10 +176,11 @@ impl RunSetup {
             name,
             config_file: config_file.to_string(),
             config_text: config_text.to_string(),
-            algorithm: algorithm.map(str::to_string),
+            algorithm,
             iterations,
+            ga_final_hc_iterations: None,
             seed: seed.unwrap_or(config.run.seed),
-            scenario: problem::scenario_for(&config.objective, &behavior_file).to_string(),
+            scenario: problem::scenario_for(&config.objective, &behavior_file),
             behavior_file,
             behavior_xml,
             robot_type: 0,
@@ -186,18 +191,30 @@ impl RunSetup {
         Ok(setup)
     }
 
-    /// The config with the overrides applied, and the base behaviour parsed from
-    /// `behavior_xml`.
-    fn prepare(&self) -> Result<(Config, Behavior), DriverError> {
+    /// The config with every override of this setup applied (algorithm, seed,
+    /// iterations, the GA's final hill climbing).
+    pub fn config(&self) -> Result<Config, DriverError> {
         let mut config = Config::parse_with_algorithm(
             &self.config_text,
             &self.config_file,
-            self.algorithm.as_deref(),
+            self.algorithm.map(|a| a.as_str()),
         )?;
         config.run.seed = self.seed;
         if let Some(n) = self.iterations {
             config.run.n_max = Some(n);
         }
+        if let (Some(k), skillopt_optimizer::AlgorithmSpec::Ga(p)) =
+            (self.ga_final_hc_iterations, &mut config.algorithm)
+        {
+            p.final_hc_iterations = k;
+        }
+        Ok(config)
+    }
+
+    /// The config with the overrides applied, and the base behaviour parsed from
+    /// `behavior_xml`.
+    fn prepare(&self) -> Result<(Config, Behavior), DriverError> {
+        let config = self.config()?;
         if config.num_exp == 0 {
             return Err(DriverError::Invalid(format!(
                 "{}: num_exp must be at least 1",
@@ -219,7 +236,7 @@ impl RunSetup {
             job_id: self.name.clone(),
             behavior_xml: self.behavior_xml.clone(),
             robot_type: self.robot_type,
-            scenario: self.scenario.clone(),
+            scenario: self.scenario.to_string(),
             options: Default::default(),
             extension: {
                 let mut ext = serde_json::Map::new();
@@ -230,8 +247,26 @@ impl RunSetup {
     }
 }
 
-/// `JobSpec::extension` key of the trial noise switch (the trial executor's).
-pub const EXT_NOISE: &str = "noise";
+/// `JobSpec::extension` key of the trial noise switch: the trial executor's own constant.
+pub use skillopt_trial::executor::EXT_NOISE;
+
+/// The least default trial timeout, s (a scenario of a few simulated seconds still gets
+/// this much wall time).
+pub const MIN_TRIAL_TIMEOUT_S: f64 = 30.0;
+/// Default trial timeout per simulated second of the scenario's longest trial, wall s:
+/// the simulator runs about 100 times faster than real time on one idle core
+/// (docs/performance.md), so a trial only times out if it runs 100 times slower than that.
+pub const TRIAL_TIMEOUT_PER_SIM_S: f64 = 1.0;
+
+/// The trial timeout a run uses unless told otherwise (`CoordinatorOptions::trial_timeout`):
+/// `max(MIN_TRIAL_TIMEOUT_S, TRIAL_TIMEOUT_PER_SIM_S x ScenarioSpec::longest_sim_s)`, e.g.
+/// 45 s for getup-back (20 s fall + 3 s settle + 20 s skill + 2 s wait). A worker that
+/// keeps sending heartbeats but holds a trial longer than this has it given to another
+/// worker too (the first result wins), so a hung trial cannot stall the run.
+pub fn default_trial_timeout(scenario: Scenario) -> Duration {
+    let s = (TRIAL_TIMEOUT_PER_SIM_S * scenario.spec().longest_sim_s()).max(MIN_TRIAL_TIMEOUT_S);
+    Duration::from_secs_f64(s)
+}
 
 /// Builds the decision-vector mapping for a config and base behaviour. The same
 /// function must be used for a run and its resumes.
@@ -533,9 +568,10 @@ impl Run {
     /// the neighbourhood searches (their first batch is the original skill alone).
     pub fn total_iterations(&self) -> u64 {
         let n = self.config.run.n_max.unwrap_or(0);
-        match self.algorithm.name() {
-            "hc" | "hcr" | "sa" | "tabu" => n + 1,
-            _ => n,
+        if self.config.algorithm.kind().is_local_search() {
+            n + 1
+        } else {
+            n
         }
     }
 
@@ -665,19 +701,7 @@ impl Run {
         let started = Instant::now();
         let wall = |before: f64| before + started.elapsed().as_secs_f64();
         coordinator.set_job(self.setup.job());
-
-        // trials.mcap: a fresh file per session; earlier sessions' trials come back from
-        // the journal, their motions are re-recorded (trials are deterministic).
-        let mcap_path = self.dir.join(RunDir::MCAP);
-        let mut mcap = McapLog::create(&mcap_path)?;
-        for entry in &self.replay {
-            for r in entry.trial_records() {
-                mcap.log_trial_record(&r)?;
-            }
-            mcap.log_iteration(&entry.record)?;
-        }
-        self.replay.clear();
-        self.mcap = Some(mcap);
+        self.open_mcap()?;
         let mut motions: VecDeque<PendingMotion> = VecDeque::new();
         if let Some(rec) = &motion {
             motions.extend(self.spawn_motion(rec, None));
@@ -686,7 +710,6 @@ impl Run {
             }
         }
 
-        let num_exp = self.config.num_exp;
         let mut session_trials = 0u64;
         let mut last_report = Instant::now();
         let reason = loop {
@@ -700,20 +723,7 @@ impl Run {
             let xs = self.algorithm.ask(0);
             let wires: Vec<Result<String, String>> =
                 xs.iter().map(|x| self.codec.wire(x)).collect();
-            let mut specs = Vec::with_capacity(xs.len() * num_exp);
-            for (c, w) in wires.iter().enumerate() {
-                if let Ok(wire) = w {
-                    for e in 0..num_exp as u32 {
-                        specs.push(TrialSpec {
-                            trial_id: seeds::trial_id(iteration, c, e),
-                            candidate: c as u64,
-                            experiment: e,
-                            seed: seeds::experiment_seed(self.setup.seed, iteration, e),
-                            skill_wire: wire.clone(),
-                        });
-                    }
-                }
-            }
+            let specs = self.trial_specs(iteration, &wires)?;
             let n_specs = specs.len() as u64;
             let outcomes = tokio::select! {
                 o = coordinator.evaluate(specs) => o,
@@ -726,93 +736,10 @@ impl Run {
                     break EndReason::Stopped;
                 }
             };
-            let mut by_id: std::collections::HashMap<u64, TrialOutcome> =
-                outcomes.into_iter().map(|o| (o.trial_id, o)).collect();
-
-            let mut candidates = Vec::with_capacity(xs.len());
-            let mut scores = Vec::with_capacity(xs.len());
-            let mut measures = Vec::with_capacity(xs.len());
-            for (c, w) in wires.iter().enumerate() {
-                let mut trials = Vec::with_capacity(num_exp);
-                let mut data = Vec::with_capacity(num_exp);
-                for e in 0..num_exp as u32 {
-                    let seed = seeds::experiment_seed(self.setup.seed, iteration, e);
-                    let (d, t) = match w {
-                        Err(why) => (
-                            ExperimentData::failed(),
-                            JournalTrial {
-                                seed,
-                                data_line: String::new(),
-                                failed: Some(format!("candidate not encodable: {why}")),
-                            },
-                        ),
-                        Ok(_) => {
-                            let id = seeds::trial_id(iteration, c, e);
-                            let o = by_id.remove(&id).unwrap_or_else(|| {
-                                TrialOutcome::failure(id, "no outcome returned")
-                            });
-                            parse_outcome(o, seed)
-                        }
-                    };
-                    data.push(d);
-                    trials.push(t);
-                }
-                let mut score = self.objective.score(&data);
-                if !score.is_finite() {
-                    score = f64::MAX;
-                }
-                scores.push(score);
-                measures.push(problem::measure(&self.objective, &data));
-                candidates.push(JournalCandidate {
-                    wire: w.clone().unwrap_or_default(),
-                    score,
-                    trials,
-                });
-            }
-            self.algorithm.tell(&scores);
-
-            // The driver's own best: the lowest score ever seen (the algorithm's current
-            // solution may be worse, e.g. simulated annealing).
-            let had_best = self.best.is_some();
-            let mut improved = false;
-            for (c, &s) in scores.iter().enumerate() {
-                if self.best.as_ref().is_none_or(|b| s < b.score) {
-                    improved = had_best;
-                    self.best = Some(BestSoFar {
-                        iteration,
-                        candidate: c as u32,
-                        score: s,
-                        measure: measures[c],
-                        x: xs[c].clone(),
-                        wire: candidates[c].wire.clone(),
-                    });
-                }
-            }
-            let new_best = self
-                .best
-                .as_ref()
-                .filter(|b| b.iteration == iteration)
-                .cloned();
-            let best = self.best.clone().expect("at least one candidate scored");
-            let record = IterationRecord {
-                iteration: iteration as u32,
-                best_score: best.score,
-                mean_score: scores.iter().map(|s| s / scores.len() as f64).sum(),
-                measure: best.measure,
-                improved,
-            };
-            let entry = JournalEntry {
-                iteration,
-                candidates,
-                record: record.clone(),
-            };
-            self.journal.append(&entry)?;
-            if let Some(m) = self.mcap.as_mut() {
-                for r in entry.trial_records() {
-                    m.log_trial_record(&r)?;
-                }
-                m.log_iteration(&record)?;
-            }
+            let scored = self.score_candidates(iteration, &wires, outcomes)?;
+            self.algorithm.tell(&scored.scores);
+            let (improved, new_best) = self.update_best(iteration, &xs, &scored);
+            let record = self.log_iteration(iteration, scored, improved)?;
             if let Some(b) = &new_best {
                 let x0_is_best = b.x == self.codec.x0();
                 if improved || !x0_is_best {
@@ -833,12 +760,10 @@ impl Run {
             }
             self.records.push(record.clone());
             self.next_iteration += 1;
-            self.trials_run += (xs.len() * num_exp) as u64;
+            self.trials_run += (xs.len() * self.config.num_exp) as u64;
             self.candidates_evaluated += xs.len() as u64;
             session_trials += n_specs;
-            let cp = self.checkpoint(wall(self.wall_time_before_s));
-            cp.write(&self.dir)?;
-            self.last_checkpoint = Some(cp);
+            self.write_checkpoint(wall(self.wall_time_before_s))?;
             self.flush_motions(&mut motions, false).await?;
             if last_report.elapsed() >= report_interval {
                 self.write_reports(wall(self.wall_time_before_s))?;
@@ -851,15 +776,218 @@ impl Run {
                 best: self.best.clone(),
             });
         };
+        // A finished run ends with its best skill's motion under the label "best", the one
+        // a newcomer looks for in Foxglove (the same skill as the last `best-iter-N`, or the
+        // original if nothing beat it).
+        if reason == EndReason::Finished
+            && let (Some(rec), Some(b)) = (&motion, self.best.clone())
+        {
+            motions.extend(self.spawn_motion(rec, Some(&b)).map(|mut p| {
+                p.label = "best".into();
+                p
+            }));
+        }
+        self.end_session(
+            reason,
+            started,
+            wall(self.wall_time_before_s),
+            session_trials,
+            &mut motions,
+        )
+        .await
+    }
 
-        let wall_time_s = wall(self.wall_time_before_s);
+    /// trials.mcap: a fresh file per session; earlier sessions' trials come back from the
+    /// journal, their motions are re-recorded (trials are deterministic).
+    fn open_mcap(&mut self) -> Result<(), DriverError> {
+        let mcap_path = self.dir.join(RunDir::MCAP);
+        let mut mcap = McapLog::create(&mcap_path)?;
+        for entry in &self.replay {
+            for r in entry.trial_records() {
+                mcap.log_trial_record(&r)?;
+            }
+            mcap.log_iteration(&entry.record)?;
+        }
+        self.replay.clear();
+        self.mcap = Some(mcap);
+        Ok(())
+    }
+
+    /// One trial per encodable candidate and experiment; ids and seeds from [`seeds`]
+    /// (an id out of range is an error, not a collision).
+    fn trial_specs(
+        &self,
+        iteration: u64,
+        wires: &[Result<String, String>],
+    ) -> Result<Vec<TrialSpec>, DriverError> {
+        let num_exp = self.config.num_exp;
+        let mut specs = Vec::with_capacity(wires.len() * num_exp);
+        for (c, w) in wires.iter().enumerate() {
+            if let Ok(wire) = w {
+                for e in 0..num_exp as u32 {
+                    specs.push(TrialSpec {
+                        trial_id: seeds::trial_id(iteration, c, e).map_err(DriverError::Invalid)?,
+                        candidate: c as u64,
+                        experiment: e,
+                        seed: seeds::experiment_seed(self.setup.seed, iteration, e),
+                        skill_wire: wire.clone(),
+                    });
+                }
+            }
+        }
+        Ok(specs)
+    }
+
+    /// Each candidate's experiments (a failed trial, a missing outcome or a candidate that
+    /// could not be encoded scores as [`ExperimentData::failed`]) and its score and measure.
+    fn score_candidates(
+        &self,
+        iteration: u64,
+        wires: &[Result<String, String>],
+        outcomes: Vec<TrialOutcome>,
+    ) -> Result<Scored, DriverError> {
+        let num_exp = self.config.num_exp;
+        let mut by_id: std::collections::HashMap<u64, TrialOutcome> =
+            outcomes.into_iter().map(|o| (o.trial_id, o)).collect();
+        let mut scored = Scored {
+            candidates: Vec::with_capacity(wires.len()),
+            scores: Vec::with_capacity(wires.len()),
+            measures: Vec::with_capacity(wires.len()),
+        };
+        for (c, w) in wires.iter().enumerate() {
+            let mut trials = Vec::with_capacity(num_exp);
+            let mut data = Vec::with_capacity(num_exp);
+            for e in 0..num_exp as u32 {
+                let seed = seeds::experiment_seed(self.setup.seed, iteration, e);
+                let (d, t) = match w {
+                    Err(why) => (
+                        ExperimentData::failed(),
+                        JournalTrial {
+                            seed,
+                            data_line: String::new(),
+                            failed: Some(format!("candidate not encodable: {why}")),
+                        },
+                    ),
+                    Ok(_) => {
+                        let id = seeds::trial_id(iteration, c, e).map_err(DriverError::Invalid)?;
+                        let o = by_id
+                            .remove(&id)
+                            .unwrap_or_else(|| TrialOutcome::failure(id, "no outcome returned"));
+                        parse_outcome(o, seed)
+                    }
+                };
+                data.push(d);
+                trials.push(t);
+            }
+            let mut score = self.objective.score(&data);
+            if !score.is_finite() {
+                score = f64::MAX;
+            }
+            scored.scores.push(score);
+            scored
+                .measures
+                .push(problem::measure(&self.objective, &data));
+            scored.candidates.push(JournalCandidate {
+                wire: w.clone().unwrap_or_default(),
+                score,
+                trials,
+            });
+        }
+        Ok(scored)
+    }
+
+    /// The driver's own best: the lowest score ever seen (the algorithm's current solution
+    /// may be worse, e.g. simulated annealing). Returns whether an earlier best was beaten
+    /// and the best if this iteration found it.
+    fn update_best(
+        &mut self,
+        iteration: u64,
+        xs: &[Vec<f64>],
+        scored: &Scored,
+    ) -> (bool, Option<BestSoFar>) {
+        let had_best = self.best.is_some();
+        let mut improved = false;
+        for (c, &s) in scored.scores.iter().enumerate() {
+            if self.best.as_ref().is_none_or(|b| s < b.score) {
+                improved = had_best;
+                self.best = Some(BestSoFar {
+                    iteration,
+                    candidate: c as u32,
+                    score: s,
+                    measure: scored.measures[c],
+                    x: xs[c].clone(),
+                    wire: scored.candidates[c].wire.clone(),
+                });
+            }
+        }
+        let new_best = self
+            .best
+            .as_ref()
+            .filter(|b| b.iteration == iteration)
+            .cloned();
+        (improved, new_best)
+    }
+
+    /// The iteration's record, appended to the journal and logged to trials.mcap.
+    fn log_iteration(
+        &mut self,
+        iteration: u64,
+        scored: Scored,
+        improved: bool,
+    ) -> Result<IterationRecord, DriverError> {
+        let best = self.best.clone().expect("at least one candidate scored");
+        let n = scored.scores.len() as f64;
+        let record = IterationRecord {
+            iteration: iteration as u32,
+            best_score: best.score,
+            mean_score: scored.scores.iter().map(|s| s / n).sum(),
+            measure: best.measure,
+            improved,
+        };
+        let entry = JournalEntry {
+            iteration,
+            candidates: scored.candidates,
+            record: record.clone(),
+        };
+        self.journal.append(&entry)?;
+        if let Some(m) = self.mcap.as_mut() {
+            for r in entry.trial_records() {
+                m.log_trial_record(&r)?;
+            }
+            m.log_iteration(&record)?;
+        }
+        Ok(record)
+    }
+
+    /// The checkpoint after an iteration, then trials.mcap flushed up to it (so a crash of
+    /// this process loses nothing of the file that the checkpoint covers).
+    fn write_checkpoint(&mut self, wall_time_s: f64) -> Result<(), DriverError> {
+        let cp = self.checkpoint(wall_time_s);
+        cp.write(&self.dir)?;
+        self.last_checkpoint = Some(cp);
+        if let Some(m) = self.mcap.as_mut() {
+            m.flush()?;
+        }
+        Ok(())
+    }
+
+    /// After the loop: the last checkpoint carries the session's whole wall time, the
+    /// motions are waited for, trials.mcap and the reports are written.
+    async fn end_session(
+        &mut self,
+        reason: EndReason,
+        started: Instant,
+        wall_time_s: f64,
+        session_trials: u64,
+        motions: &mut VecDeque<PendingMotion>,
+    ) -> Result<DriveEnd, DriverError> {
         // The checkpoint's wall time covers this session up to its last iteration; store
         // the session's whole time so the resumed run's trials/s stays honest.
         if let Some(cp) = self.last_checkpoint.as_mut() {
             cp.wall_time_s = wall_time_s;
             cp.write(&self.dir)?;
         }
-        self.flush_motions(&mut motions, true).await?;
+        self.flush_motions(motions, true).await?;
         if let Some(m) = self.mcap.take() {
             m.finish()?;
         }
@@ -909,6 +1037,13 @@ impl Run {
         }
         Ok(())
     }
+}
+
+/// One iteration's candidates as scored (journal entries, scores, measures).
+struct Scored {
+    candidates: Vec<JournalCandidate>,
+    scores: Vec<f64>,
+    measures: Vec<Option<f64>>,
 }
 
 struct PendingMotion {

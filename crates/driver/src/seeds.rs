@@ -27,11 +27,30 @@ pub fn experiment_seed(run_seed: u64, iteration: u64, experiment: u32) -> u64 {
 pub const MAX_CANDIDATES_PER_ITERATION: usize = 1 << 20;
 pub const MAX_EXPERIMENTS: usize = 1 << 20;
 
-/// Unique id of one trial of a run.
-pub fn trial_id(iteration: u64, candidate: usize, experiment: u32) -> u64 {
-    debug_assert!(candidate < MAX_CANDIDATES_PER_ITERATION);
-    debug_assert!((experiment as usize) < MAX_EXPERIMENTS);
-    (iteration << 40) | ((candidate as u64) << 20) | u64::from(experiment)
+/// Most iterations whose trial ids stay unique (24 bits).
+pub const MAX_ITERATIONS: u64 = 1 << 24;
+
+/// Unique id of one trial of a run, or an error naming the part out of range (ids of
+/// out-of-range parts would collide, and the driver matches outcomes by id).
+pub fn trial_id(iteration: u64, candidate: usize, experiment: u32) -> Result<u64, String> {
+    if iteration >= MAX_ITERATIONS {
+        return Err(format!(
+            "iteration {iteration}: trial ids are unique for at most {MAX_ITERATIONS} iterations"
+        ));
+    }
+    if candidate >= MAX_CANDIDATES_PER_ITERATION {
+        return Err(format!(
+            "{} candidates in one iteration: trial ids are unique for at most {MAX_CANDIDATES_PER_ITERATION}",
+            candidate + 1
+        ));
+    }
+    if experiment as usize >= MAX_EXPERIMENTS {
+        return Err(format!(
+            "{} experiments per candidate: trial ids are unique for at most {MAX_EXPERIMENTS}",
+            u64::from(experiment) + 1
+        ));
+    }
+    Ok((iteration << 40) | ((candidate as u64) << 20) | u64::from(experiment))
 }
 
 #[cfg(test)]
@@ -55,7 +74,7 @@ mod tests {
         for it in 0..20u64 {
             for c in 0..6 {
                 for e in 0..14u32 {
-                    let id = trial_id(it, c, e);
+                    let id = trial_id(it, c, e).unwrap();
                     assert!(seen.insert(id));
                     assert_eq!(id >> 40, it);
                     assert_eq!(((id >> 20) & 0xfffff) as usize, c);
@@ -63,5 +82,11 @@ mod tests {
                 }
             }
         }
+        // Out of range would collide with another trial's id: an error, in release too.
+        assert!(trial_id(MAX_ITERATIONS, 0, 0).is_err());
+        let e = trial_id(0, MAX_CANDIDATES_PER_ITERATION, 0).unwrap_err();
+        assert!(e.contains("candidates in one iteration"), "{e}");
+        assert!(trial_id(0, 0, MAX_EXPERIMENTS as u32).is_err());
+        assert!(trial_id(MAX_ITERATIONS - 1, MAX_CANDIDATES_PER_ITERATION - 1, 0).is_ok());
     }
 }

@@ -64,10 +64,14 @@ pub fn run_session(
         .build()
         .map_err(|e| DriverError::Invalid(format!("cannot start the async runtime: {e}")))?;
     rt.block_on(async move {
+        let mut coordinator_options = options.coordinator.clone();
+        coordinator_options
+            .trial_timeout
+            .get_or_insert_with(|| super::default_trial_timeout(run.setup().scenario));
         let coordinator = Coordinator::bind(
             options.listen.as_str(),
             options.token.clone(),
-            options.coordinator.clone(),
+            coordinator_options,
         )
         .await
         .map_err(|e| DriverError::Invalid(format!("cannot listen on {}: {e}", options.listen)))?;

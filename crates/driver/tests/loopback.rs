@@ -16,7 +16,7 @@ use skillopt_net::{
     spawn_local_workers,
 };
 use skillopt_output::RunResults;
-use skillopt_testkit::MathExecutor;
+use skillopt_testkit::{MathExecutor, StallingExecutor};
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
@@ -172,6 +172,55 @@ fn population_method_is_worker_count_independent_too() {
     assert_eq!(one, two);
     let _ = std::fs::remove_dir_all(d1);
     let _ = std::fs::remove_dir_all(d2);
+}
+
+/// A worker that keeps its connection (heartbeats) but never finishes a trial: the
+/// coordinator's trial timeout gives its trials to the other worker too, and the run
+/// reaches the result of an undisturbed one instead of waiting forever.
+#[test]
+fn a_worker_that_never_finishes_its_trials_does_not_stall_the_run() {
+    let (d0, reference) = run_plain("hcr", 1, MathExecutor::default());
+    let dir = tmpdir("stall");
+    // Holds each trial until released after the run (at most 120 s if the test fails).
+    let stall = StallingExecutor::new(Duration::from_secs(120));
+    let rt = runtime();
+    rt.block_on(async {
+        let opts = CoordinatorOptions {
+            trial_timeout: Some(Duration::from_millis(300)),
+            ..options()
+        };
+        let coord = Coordinator::bind("127.0.0.1:0", Token::generate(), opts)
+            .await
+            .unwrap();
+        let stalled = spawn_local_workers(&coord, 1, 2, Arc::new(stall.clone()));
+        let mut run = Run::create(setup("hcr"), &dir, default_codec).unwrap();
+        let (_tx, rx) = tokio::sync::watch::channel(false);
+        let mut quiet = Quiet;
+        let drive = run.drive(&coord, DriveOptions::new(rx), &mut quiet);
+        // The healthy worker joins once the stalling one holds trials of the first batch.
+        let join_late = async {
+            let deadline = std::time::Instant::now() + Duration::from_secs(60);
+            while stall.trials_taken() == 0 {
+                assert!(
+                    std::time::Instant::now() < deadline,
+                    "the stalling worker got no trial"
+                );
+                tokio::time::sleep(Duration::from_millis(5)).await;
+            }
+            spawn_local_workers(&coord, 1, 1, Arc::new(MathExecutor::default()))
+        };
+        let (end, good) = tokio::join!(drive, join_late);
+        let end = end.unwrap();
+        assert_eq!(end.reason, EndReason::Finished);
+        stall.release();
+        coord.shutdown();
+        stalled.join().await;
+        good.join().await;
+    });
+    assert!(stall.trials_taken() >= 1);
+    assert_eq!(outcome_of(&dir), reference);
+    let _ = std::fs::remove_dir_all(d0);
+    let _ = std::fs::remove_dir_all(dir);
 }
 
 /// Spawns a remote worker at iteration 2 and stops it at iteration 4.

@@ -49,7 +49,7 @@ fn run(workers: usize, tag: &str) -> PathBuf {
         None,
     )
     .unwrap();
-    assert_eq!(setup.scenario, "getup-back");
+    assert_eq!(setup.scenario.name(), "getup-back");
     let dir =
         std::env::temp_dir().join(format!("skillopt-driver-sim-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);

@@ -251,7 +251,8 @@ impl Coordinator {
     /// Runs `trials` on whatever workers are (or become) connected and returns their
     /// outcomes in the order of `trials`. Waits as long as it takes: with no worker
     /// connected it waits for one. Without a job set, or after `shutdown`, every
-    /// trial comes back failed. Dropping the future withdraws its trials.
+    /// trial comes back failed. A trial id repeated within `trials` fails (its first
+    /// occurrence runs). Dropping the future withdraws its trials.
     pub async fn evaluate(&self, trials: Vec<TrialSpec>) -> Vec<TrialOutcome> {
         if trials.is_empty() {
             return Vec::new();
@@ -282,15 +283,27 @@ impl Coordinator {
             let mut tickets = Vec::with_capacity(n);
             let mut outcomes = vec![None; n];
             let max = self.shared.options.max_frame_bytes as usize;
+            let mut ids = std::collections::HashSet::with_capacity(n);
             for (index, spec) in trials.into_iter().enumerate() {
-                // A trial too large for one frame would break every connection it
-                // is sent on; it fails here instead.
+                // Outcomes are matched to trials by id: a repeated id would hand one
+                // trial's result to another, so the repeat fails (the first runs). A trial
+                // too large for one frame would break every connection it is sent on; it
+                // fails here instead.
                 let bytes = trial_message_bytes(&spec);
-                if bytes > max {
-                    let why = format!(
+                let refused = if !ids.insert(spec.trial_id) {
+                    Some(format!(
+                        "trial id {} appears more than once in the batch; ids must be unique",
+                        spec.trial_id
+                    ))
+                } else if bytes > max {
+                    Some(format!(
                         "trial {} is {bytes} bytes as a message, over the frame cap of {max} bytes",
                         spec.trial_id
-                    );
+                    ))
+                } else {
+                    None
+                };
+                if let Some(why) = refused {
                     error!("{why}");
                     outcomes[index] = Some(TrialOutcome::failure(spec.trial_id, why));
                     continue;

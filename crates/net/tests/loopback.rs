@@ -846,6 +846,27 @@ async fn port_in_use_is_an_addr_in_use_error_and_harms_nothing() {
     );
 }
 
+/// Outcomes are matched by trial id: a repeated id in one batch fails (in release builds
+/// too) instead of one trial's result standing in for another's.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_repeated_trial_id_in_a_batch_fails_and_the_others_run() {
+    let c = coordinator().await;
+    c.set_job(job());
+    let _w = spawn_local_workers(&c, 1, 2, Arc::new(math_trial));
+    let mut batch = specs(3, 0);
+    batch[2].trial_id = batch[0].trial_id;
+    batch[2].seed ^= 1; // a different trial under the same id
+    let got = within("batch with a repeated id", c.evaluate(batch.clone())).await;
+    assert_eq!(got.len(), 3);
+    assert_eq!(got[0], reference(&batch)[0]);
+    assert_eq!(got[1], reference(&batch)[1]);
+    let why = got[2].failed.as_deref().unwrap_or("");
+    assert!(
+        why.contains(&format!("trial id {} appears more than once", batch[0].trial_id)),
+        "{why:?}"
+    );
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn jobs_and_trials_over_the_frame_cap_fail_clearly_instead_of_breaking_connections() {
     let c = coordinator().await;

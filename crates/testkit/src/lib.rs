@@ -6,11 +6,13 @@
 //! cannot be reached from the `skillopt` or `skillopt-worker` binaries.
 
 pub mod math;
+pub mod stall;
 
 use std::path::{Path, PathBuf};
 
 pub use math::MathExecutor;
 use skillopt_net::JobSpec;
+pub use stall::StallingExecutor;
 
 /// The repository root (the workspace's top directory).
 pub fn repo_root() -> PathBuf {
