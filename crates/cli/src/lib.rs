@@ -11,6 +11,7 @@ use clap::{Parser, Subcommand};
 use skillopt_net::TrialExecutor;
 
 pub mod cmd;
+pub mod token;
 
 /// What a caller of [`run`] may replace (tests only; the binary uses the defaults).
 #[derive(Clone, Default)]
@@ -68,9 +69,22 @@ pub fn run(cli: Cli, hooks: &Hooks) -> anyhow::Result<()> {
 /// The binary's `main`: parses the process's arguments, runs the command, prints an error
 /// as one line and exits 1.
 pub fn main_with(hooks: &Hooks) {
+    restore_sigpipe();
     let cli = Cli::parse();
     if let Err(e) = run(cli, hooks) {
         eprintln!("skillopt: error: {e:#}");
         std::process::exit(1);
+    }
+}
+
+/// Lets a closed pipe end the process quietly (`skillopt model --json | head`), as it
+/// does for other command-line tools: Rust ignores SIGPIPE, which turns the next write
+/// into an error and `println!` into a panic with a backtrace.
+pub fn restore_sigpipe() {
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to the default at the start of `main`,
+    // before any thread is started; no handler is installed.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
 }

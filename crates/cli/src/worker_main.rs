@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use std::time::Duration;
 
 use clap::Parser;
-use skillopt_net::{Token, WorkerOptions, run_worker_blocking};
+use skillopt_net::{WorkerOptions, run_worker_blocking};
 
 #[derive(Parser)]
 #[command(
@@ -18,10 +18,19 @@ struct Args {
     /// The coordinator's address, as `skillopt optimize` prints it.
     #[arg(long, value_name = "HOST:PORT")]
     connect: String,
-    /// The shared token. Prefer the environment variable: a command line is
-    /// visible to every user of the machine (`ps`).
-    #[arg(long, env = "SKILLOPT_TOKEN", hide_env_values = true)]
-    token: String,
+    /// The shared token. Prefer the environment variable or --token-file: a command
+    /// line is visible to every user of the machine (`ps`).
+    #[arg(
+        long,
+        env = "SKILLOPT_TOKEN",
+        hide_env_values = true,
+        required_unless_present = "token_file"
+    )]
+    token: Option<String>,
+    /// File holding the shared token (its first line), e.g. the RUN_DIR/token that
+    /// `skillopt optimize` writes; wins over SKILLOPT_TOKEN.
+    #[arg(long, env = "SKILLOPT_TOKEN_FILE", value_name = "FILE")]
+    token_file: Option<std::path::PathBuf>,
     /// Trials run at once [default: the cores this process may use].
     #[arg(long, value_name = "N")]
     threads: Option<u32>,
@@ -37,6 +46,7 @@ struct Args {
 }
 
 fn main() -> ExitCode {
+    skillopt_cli::restore_sigpipe();
     let args = Args::parse();
     use std::io::IsTerminal;
     tracing_subscriber::fmt()
@@ -45,10 +55,12 @@ fn main() -> ExitCode {
         .with_max_level(args.log)
         .with_target(false)
         .init();
-    let token = match Token::new(args.token) {
-        Ok(t) => t,
-        Err(e) => return fail(&e),
-    };
+    let token =
+        match skillopt_cli::token::given_token(args.token_file.as_deref(), args.token.as_deref()) {
+            Ok(Some(t)) => t,
+            Ok(None) => return fail(&"no token: set SKILLOPT_TOKEN or give --token-file FILE"),
+            Err(e) => return fail(&format!("{e:#}")),
+        };
     // available_parallelism honours CPU affinity and cgroup quotas, so under Slurm,
     // Kubernetes or HTCondor it is the CPUs granted to this job.
     let threads = args

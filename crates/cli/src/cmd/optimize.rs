@@ -7,7 +7,7 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use anyhow::{Context, anyhow, bail};
+use anyhow::{Context, bail};
 use skillopt_driver::session::{SessionOptions, run_session};
 use skillopt_driver::{
     self as driver, BehaviorSource, EndReason, IterationEvent, Observer, Run, RunSetup,
@@ -45,10 +45,11 @@ pub struct Args {
     /// 0.0.0.0:7878 to take workers from other machines (the token keeps strangers out).
     #[arg(long, value_name = "ADDR", default_value = "127.0.0.1:0")]
     listen: String,
-    /// Shared secret workers must prove they hold. Prefer the environment variable (a
-    /// command line is visible in `ps`). None given: one is generated and printed.
-    #[arg(long, env = "SKILLOPT_TOKEN", hide_env_values = true, value_name = "T")]
-    token: Option<String>,
+    /// File holding the shared secret workers must prove they hold (its first line).
+    /// Or the environment variable SKILLOPT_TOKEN. Neither given: one is generated and
+    /// written to RUN_DIR/token (mode 0600); workers are told that file's path.
+    #[arg(long, env = "SKILLOPT_TOKEN_FILE", value_name = "FILE")]
+    token_file: Option<PathBuf>,
     /// Run directory [default: runs/<config name>-<UTC time>].
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
@@ -95,45 +96,7 @@ pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
         .with_target(false)
         .init();
 
-    // The run: new (config + overrides) or resumed (everything from the checkpoint).
-    let mut run = match &args.resume {
-        Some(dir) => {
-            if !dir.is_dir() {
-                bail!("--resume {}: no such run directory", dir.display());
-            }
-            Run::resume(dir, driver::default_codec)?
-        }
-        None => {
-            let (text, file, behavior) = match &args.config {
-                Some(path) => {
-                    let text = std::fs::read_to_string(path)
-                        .with_context(|| format!("cannot read config {}", path.display()))?;
-                    (text, path.display().to_string(), BehaviorSource::FromConfig)
-                }
-                None => (
-                    DEMO_CONFIG.to_string(),
-                    DEMO_CONFIG_NAME.to_string(),
-                    BehaviorSource::Text {
-                        name: DEMO_BEHAVIOR_NAME.into(),
-                        xml: DEMO_BEHAVIOR.into(),
-                    },
-                ),
-            };
-            let setup = RunSetup::new(
-                &text,
-                &file,
-                behavior,
-                args.seed,
-                args.algorithm.as_deref(),
-                args.iterations,
-            )?;
-            let dir = match &args.out {
-                Some(d) => d.clone(),
-                None => driver::new_run_dir(Path::new("runs"), &setup.name)?,
-            };
-            Run::create(setup, &dir, driver::default_codec)?
-        }
-    };
+    let mut run = open_run(&args)?;
     if run.algorithm_finished() {
         eprintln!(
             "{}: the run is already complete ({} iterations); results are in {}",
@@ -143,16 +106,11 @@ pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
         );
         return Ok(());
     }
-
-    let token = match &args.token {
-        Some(t) => Token::new(t.clone()).map_err(|e| anyhow!("--token / SKILLOPT_TOKEN: {e}"))?,
-        None => Token::generate(),
-    };
+    let (token, join_token) = token_and_join_hint(&args, &run)?;
     let local_threads = match args.local_workers {
         Some(n) => n,
         None => std::thread::available_parallelism().map_or(1, |n| n.get() as u32),
     };
-
     let inner: Arc<dyn TrialExecutor> = match &hooks.executor {
         Some(e) => e.clone(),
         None => Arc::new(skillopt_trial::SimExecutor::new()),
@@ -163,7 +121,102 @@ pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
         driver::motion::default_recorder()
     };
     let total = run.total_iterations();
-    let progress = if std::io::stderr().is_terminal() {
+    let mut display = Display {
+        progress: Some(progress_for(total)),
+    };
+    print_start(&run, total);
+    let options = SessionOptions {
+        listen: args.listen.clone(),
+        token,
+        local_threads,
+        executor: inner,
+        motion,
+        coordinator: CoordinatorOptions::default(),
+        handle_ctrl_c: true,
+    };
+    let report = run_session(
+        &mut run,
+        options,
+        |addr| print_listening(addr, &join_token, local_threads),
+        &mut display,
+    )?;
+    let end = &report.end;
+    let summary = RunSummary::from_results(&end.results, Some(end.dir.clone()));
+    let progress = display.progress.take().expect("still there");
+    progress.finish(&summary);
+    print_end(&run, &report);
+    match end.reason {
+        EndReason::Finished => Ok(()),
+        EndReason::Stopped => {
+            eprintln!(
+                "stopped after {} of {total} iterations; continue with: skillopt optimize --resume {}",
+                run.iterations_done(),
+                end.dir.display()
+            );
+            std::process::exit(130);
+        }
+    }
+}
+
+/// The run: new (config + overrides, or the built-in demonstration) or resumed
+/// (everything from the checkpoint).
+fn open_run(args: &Args) -> anyhow::Result<Run> {
+    if let Some(dir) = &args.resume {
+        if !dir.is_dir() {
+            bail!("--resume {}: no such run directory", dir.display());
+        }
+        return Ok(Run::resume(dir, driver::default_codec)?);
+    }
+    let (text, file, behavior) = match &args.config {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("cannot read config {}", path.display()))?;
+            (text, path.display().to_string(), BehaviorSource::FromConfig)
+        }
+        None => (
+            DEMO_CONFIG.to_string(),
+            DEMO_CONFIG_NAME.to_string(),
+            BehaviorSource::Text {
+                name: DEMO_BEHAVIOR_NAME.into(),
+                xml: DEMO_BEHAVIOR.into(),
+            },
+        ),
+    };
+    let setup = RunSetup::new(
+        &text,
+        &file,
+        behavior,
+        args.seed,
+        args.algorithm.as_deref(),
+        args.iterations,
+    )?;
+    let dir = match &args.out {
+        Some(d) => d.clone(),
+        None => driver::new_run_dir(Path::new("runs"), &setup.name)?,
+    };
+    Ok(Run::create(setup, &dir, driver::default_codec)?)
+}
+
+/// The shared token (from `--token-file`/`SKILLOPT_TOKEN_FILE` or `SKILLOPT_TOKEN`, never a
+/// command line, which `ps` shows to every user; else generated and written to
+/// RUN_DIR/token, mode 0600) and how workers get it, for the join hint: never the token.
+fn token_and_join_hint(args: &Args, run: &Run) -> anyhow::Result<(Token, String)> {
+    let env_token = std::env::var("SKILLOPT_TOKEN").ok();
+    let given = crate::token::given_token(args.token_file.as_deref(), env_token.as_deref())?;
+    Ok(match (given, &args.token_file) {
+        (Some(t), Some(f)) => (t, format!("SKILLOPT_TOKEN_FILE={}", f.display())),
+        (Some(t), None) => (t, "SKILLOPT_TOKEN=<the token>".to_string()),
+        (None, _) => {
+            let t = Token::generate();
+            let f = crate::token::write_token_file(run.dir(), &t)?;
+            (t, format!("SKILLOPT_TOKEN_FILE={}", f.display()))
+        }
+    })
+}
+
+/// A progress bar on a terminal, else a line every 5 % of the iterations.
+fn progress_for(total: u64) -> Progress {
+    if std::io::stderr().is_terminal() {
         Progress::new(total)
     } else {
         Progress::with_mode(
@@ -173,11 +226,11 @@ pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
                 out: Box::new(std::io::stderr()),
             },
         )
-    };
-    let mut display = Display {
-        progress: Some(progress),
-    };
-    let setup = run.setup().clone();
+    }
+}
+
+fn print_start(run: &Run, total: u64) {
+    let setup = run.setup();
     eprintln!(
         "skillopt optimize: {} ({} on {}, scenario {}, seed {}, {}), run directory {}",
         setup.config_file,
@@ -194,47 +247,26 @@ pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
             run.iterations_done() - 1
         );
     }
-    let token_generated = args.token.is_none();
-    let options = SessionOptions {
-        listen: args.listen.clone(),
-        token: token.clone(),
-        local_threads,
-        executor: inner,
-        motion,
-        coordinator: CoordinatorOptions::default(),
-        handle_ctrl_c: true,
-    };
-    let report = run_session(
-        &mut run,
-        options,
-        |addr| {
-            eprintln!("coordinator listening on {addr}");
-            if token_generated {
-                eprintln!(
-                    "workers join with: skillopt-worker --connect {addr} --token {}",
-                    token.expose_secret()
-                );
-            } else {
-                eprintln!(
-                    "workers join with: SKILLOPT_TOKEN=<the token> skillopt-worker --connect {addr}"
-                );
-            }
-            if !addr.ip().is_loopback() {
-                eprintln!(
-                    "(reachable from other machines: they connect to this host's address, port {})",
-                    addr.port()
-                );
-            }
-            if local_threads == 0 {
-                eprintln!("no local workers (--local-workers 0): waiting for remote workers");
-            }
-        },
-        &mut display,
-    )?;
+}
+
+fn print_listening(addr: std::net::SocketAddr, join_token: &str, local_threads: u32) {
+    eprintln!("coordinator listening on {addr}");
+    // The token itself is never printed: where it is, or that the environment has it.
+    eprintln!("workers join with: {join_token} skillopt-worker --connect {addr}");
+    if !addr.ip().is_loopback() {
+        eprintln!(
+            "(reachable from other machines: they connect to this host's address, port {})",
+            addr.port()
+        );
+    }
+    if local_threads == 0 {
+        eprintln!("no local workers (--local-workers 0): waiting for remote workers");
+    }
+}
+
+/// The session's result: best, throughput, CPU shares, where the outputs are.
+fn print_end(run: &Run, report: &skillopt_driver::session::SessionReport) {
     let end = &report.end;
-    let summary = RunSummary::from_results(&end.results, Some(end.dir.clone()));
-    let progress = display.progress.take().expect("still there");
-    progress.finish(&summary);
     if let Some(b) = &end.best {
         eprintln!(
             "best: score {:.6} at iteration {} (candidate {}), {} {}",
@@ -274,17 +306,6 @@ pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
     eprintln!(
         "outputs in {}: results.json, {}, score.png/svg, measure.png/svg, trials.mcap, checkpoint.json",
         end.dir.display(),
-        driver::RunDir::best_skill_file(&setup.behavior_file)
+        driver::RunDir::best_skill_file(&run.setup().behavior_file)
     );
-    match end.reason {
-        EndReason::Finished => Ok(()),
-        EndReason::Stopped => {
-            eprintln!(
-                "stopped after {} of {total} iterations; continue with: skillopt optimize --resume {}",
-                run.iterations_done(),
-                end.dir.display()
-            );
-            std::process::exit(130);
-        }
-    }
 }
