@@ -1,7 +1,7 @@
 //! Throughput measurement of the network layer with a CPU-bound stand-in trial,
 //! for `docs/performance.md` (issue 5: trials/s with 1 vs 2 local workers, and the
 //! coordinator's share of the CPU). Run it with
-//! `cargo test -p skillopt-worker --test net_throughput -- --ignored --nocapture`.
+//! `cargo test -p skillopt-net --test throughput -- --ignored --nocapture`.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};

@@ -4,7 +4,7 @@
 //! ```text
 //! cargo build -p skillopt-cli --bin skillopt-worker
 //! SKILLOPT_WORKER_BIN=$PWD/target/debug/skillopt-worker \
-//!   cargo test -p skillopt-worker --test net_binary -- --ignored
+//!   cargo test -p skillopt-net --test binary -- --ignored
 //! ```
 
 use std::path::{Path, PathBuf};

@@ -1,7 +1,7 @@
 //! Throughput of the network layer (issue 5 asks for 1 vs 2 local workers at least
 //! 1.8x apart on the 2-core machine, and the coordinator's CPU below 2 % of the
 //! workers'). A measurement, not a gate, so it is ignored by default:
-//! `cargo test -p skillopt-worker --test net_throughput -- --ignored --nocapture`.
+//! `cargo test -p skillopt-net --test throughput -- --ignored --nocapture`.
 
 use skillopt_net::throughput::{ThroughputReport, measure};
 

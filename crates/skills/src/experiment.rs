@@ -10,15 +10,17 @@ pub struct ExperimentData {
     pub time_s: f64,
     /// The robot was on the floor after the skill (and its wait) finished.
     pub fall: bool,
-    /// Distance travelled along world x, m.
+    /// Torso displacement since the skill started, forward, m: in the robot's frame at
+    /// that moment (x its heading then, y to its left), not the world's (skillopt-trial).
     pub xdist_m: f64,
-    /// Distance travelled along world y, m.
+    /// Torso displacement since the skill started, to the robot's left, m (same frame).
     pub ydist_m: f64,
-    /// Orientation (heading) after the skill finished, degrees.
+    /// Heading change since the skill started, degrees, counter-clockwise (left)
+    /// positive, wrapped to (-180, 180].
     pub direction_deg: f64,
-    /// Distance travelled by the ball along x, m.
+    /// Ball displacement, forward in the robot's start frame, m.
     pub bdistx_m: f64,
-    /// Distance travelled by the ball along y, m.
+    /// Ball displacement, to the left in the robot's start frame, m.
     pub bdisty_m: f64,
 }
 

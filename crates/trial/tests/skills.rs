@@ -143,7 +143,7 @@ fn rot_around_left_40_turns_the_robot_around_the_point() {
 
 /// The table of docs/skills.md ("On the simulator"): every thesis skill, original and
 /// optimized, over 20 noisy seeds. Run with
-/// `cargo test -p skillopt-worker --test trial_skills -- --ignored --nocapture table`.
+/// `cargo test -p skillopt-trial --test skills -- --ignored --nocapture table`.
 #[test]
 #[ignore]
 fn table_of_the_thesis_skills_over_20_seeds() {
