@@ -243,10 +243,10 @@ impl Observer for RemoteJoinsAndLeaves {
             }));
             self.joined = true;
         }
-        if e.iterations_done == 4 {
-            if let Some(h) = self.remote.take() {
-                h.abort();
-            }
+        if e.iterations_done == 4
+            && let Some(h) = self.remote.take()
+        {
+            h.abort();
         }
     }
 }

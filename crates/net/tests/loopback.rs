@@ -862,7 +862,10 @@ async fn a_repeated_trial_id_in_a_batch_fails_and_the_others_run() {
     assert_eq!(got[1], reference(&batch)[1]);
     let why = got[2].failed.as_deref().unwrap_or("");
     assert!(
-        why.contains(&format!("trial id {} appears more than once", batch[0].trial_id)),
+        why.contains(&format!(
+            "trial id {} appears more than once",
+            batch[0].trial_id
+        )),
         "{why:?}"
     );
 }

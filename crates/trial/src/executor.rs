@@ -100,22 +100,22 @@ impl TrialExecutor for SimExecutor {
         RUNNERS.with(|cell| {
             let mut runners = cell.borrow_mut();
             let key = (job.robot_type, noise);
-            if !runners.contains_key(&key) {
-                let cache = self
-                    .prepared
-                    .lock()
-                    .unwrap_or_else(|p| p.into_inner())
-                    .entry(key)
-                    .or_default()
-                    .clone();
-                match TrialRunner::with_prepared_cache(job.robot_type, noise, cache) {
-                    Ok(r) => {
-                        runners.insert(key, r);
+            let runner = match runners.entry(key) {
+                std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
+                std::collections::hash_map::Entry::Vacant(e) => {
+                    let cache = self
+                        .prepared
+                        .lock()
+                        .unwrap_or_else(|p| p.into_inner())
+                        .entry(key)
+                        .or_default()
+                        .clone();
+                    match TrialRunner::with_prepared_cache(job.robot_type, noise, cache) {
+                        Ok(r) => e.insert(r),
+                        Err(err) => return fail(err.to_string()),
                     }
-                    Err(e) => return fail(e.to_string()),
                 }
-            }
-            let runner = runners.get_mut(&key).expect("inserted above");
+            };
             let report = runner.run(&TrialInput {
                 behavior: &behavior,
                 spec,

@@ -518,7 +518,14 @@ impl TrialRunner {
         } else {
             skill_time_s
         };
-        measure(world.perception(), &start, start_ball, time_s, prepare_s, settled)
+        measure(
+            world.perception(),
+            &start,
+            start_ball,
+            time_s,
+            prepare_s,
+            settled,
+        )
     }
 }
 
@@ -540,7 +547,7 @@ fn place_ball(world: &mut World, spec: &ScenarioSpec, start: &Perception) -> Opt
 fn run_skill(
     world: &mut World,
     skill: &mut Player,
-    commands: &mut Vec<f64>,
+    commands: &mut [f64],
     spec: &ScenarioSpec,
     start: &Perception,
     observer: &mut dyn FnMut(&CycleView),
@@ -636,7 +643,7 @@ fn prepare_and_settle(
     input: &TrialInput,
     mut prep: Option<&mut Player>,
     limits: &[JointLimits],
-    commands: &mut Vec<f64>,
+    commands: &mut [f64],
     observer: &mut dyn FnMut(&CycleView),
 ) -> Result<bool, TrialError> {
     let spec = &input.spec;

@@ -169,7 +169,6 @@ impl Scenario {
     }
 
     /// The scenario names, comma-separated (help texts, error messages).
-
     pub fn list() -> String {
         Scenario::ALL
             .iter()

@@ -62,7 +62,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if a.dim == 0 {
         bail!("--dim must be at least 1");
     }
-    if !(a.sigma0 > 0.0) {
+    if a.sigma0.is_nan() || a.sigma0 <= 0.0 {
         bail!("--sigma0 must be > 0");
     }
     let setup = BenchSetup {
