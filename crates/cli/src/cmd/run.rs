@@ -2,6 +2,11 @@
 //! [--noise on|off] [--json] [--mcap FILE] [--repeat K] [--trace]`: one experiment (or K,
 //! seeds N..N+K-1) of a skill on the simulator, run the way the thesis's agent does (5.7),
 //! printing the experiment data.
+//!
+//! A 2023-dialect (FCPCodebase) file in getup-back/getup-front is played FCP's way on its
+//! own: the fall, then FCP's get-up procedure and controller (`skillopt_skills::fcp`); its
+//! JSON then carries `up_time` (s from the first skill cycle, null when not up) and
+//! `fcp_getup` (side read, cycles, up). `up_time` is null for every other trial.
 
 use std::path::PathBuf;
 
@@ -207,6 +212,8 @@ fn print_report(args: &Args, seed: u64, r: &TrialReport) {
             "scenario": args.scenario.name(),
             "settled": r.settled,
             "failed": r.failed,
+            "up_time": r.fcp_getup.and_then(|o| o.up_time_s),
+            "fcp_getup": r.fcp_getup,
         });
         println!("{v}");
     } else if args.repeat > 1 {
@@ -232,11 +239,40 @@ fn print_report(args: &Args, seed: u64, r: &TrialReport) {
             if r.upright { "upright" } else { "not upright" }
         );
     }
+    if !args.json
+        && let Some(o) = r.fcp_getup
+    {
+        eprintln!(
+            "fcp get-up: lying on the {} (Zero {} cycles, {}), {} {} skill cycles, {}",
+            o.side.name(),
+            o.zero_cycles,
+            if o.still { "still" } else { "not still" },
+            if o.played {
+                "played"
+            } else {
+                "no file for that side,"
+            },
+            o.skill_cycles,
+            match o.up_time_s {
+                Some(t) => format!("up after {t:.2} s"),
+                None => "not up".to_string(),
+            }
+        );
+    }
 }
 
 fn mean(v: impl Iterator<Item = f64>) -> f64 {
     let (s, n) = v.fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
     if n == 0 { f64::NAN } else { s / n as f64 }
+}
+
+/// Mean `up_time` of the FCP get-ups that got up (None when none did).
+fn fcp_mean_up_time(reports: &[TrialReport]) -> Option<f64> {
+    let t: Vec<f64> = reports
+        .iter()
+        .filter_map(|r| r.fcp_getup.and_then(|o| o.up_time_s))
+        .collect();
+    (!t.is_empty()).then(|| mean(t.into_iter()))
 }
 
 fn print_summary(args: &Args, reports: &[TrialReport]) {
@@ -259,6 +295,7 @@ fn print_summary(args: &Args, reports: &[TrialReport]) {
         "mean_ydist": mean(ok.iter().map(|d| d.ydist_m)),
         "mean_direction": mean(ok.iter().map(|d| d.direction_deg)),
         "mean_bdistx": mean(ok.iter().map(|d| d.bdistx_m)),
+        "mean_up_time": fcp_mean_up_time(reports),
     });
     if args.json {
         println!("{line}");

@@ -16,9 +16,11 @@
 //! the ball's displacement in the same frame.
 
 pub mod executor;
+mod fcp_getup;
 pub mod scenario;
 
 pub use executor::SimExecutor;
+pub use fcp_getup::applies as plays_fcp_getup;
 pub use scenario::{
     Preparation, ROTATE_RADIUS_M, Scenario, ScenarioSpec, StopRule, UnknownScenario,
 };
@@ -176,6 +178,11 @@ pub struct TrialReport {
     pub settled: bool,
     /// Why the trial could not produce real data (diverged physics, bad skill).
     pub failed: Option<String>,
+    /// A 2023-dialect get-up played FCP's way ([`plays_fcp_getup`]): the procedure's
+    /// outcome (side read, cycles, FCP's up rule, `up_time_s`). Then `upright` and `fall`
+    /// follow FCP's up rule, not [`is_up`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fcp_getup: Option<skillopt_skills::GetUpOutcome>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -380,7 +387,11 @@ impl TrialRunner {
     ) -> TrialReport {
         let ball = input.spec.ball_rel_m.is_some();
         let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            self.run_inner(input, observer, use_prepared)
+            if fcp_getup::applies(input) {
+                self.run_fcp_getup(input, observer)
+            } else {
+                self.run_inner(input, observer, use_prepared)
+            }
         }));
         match caught {
             Ok(Ok(report)) => report,
@@ -596,6 +607,7 @@ impl TrialRunner {
             prepare_s,
             settled,
             failed: None,
+            fcp_getup: None,
         })
     }
 }
@@ -719,6 +731,7 @@ fn failed_report(why: String) -> TrialReport {
         prepare_s: 0.0,
         settled: false,
         failed: Some(why),
+        fcp_getup: None,
     }
 }
 
