@@ -2,6 +2,8 @@
 //! every later error can name the line and column of the attribute or text it is about.
 
 use crate::entities::{RawEntityDecl, parse_doctype};
+use crate::error::SkillErrorKind;
+use crate::limits::{Limits, bytes};
 use quick_xml::events::{BytesStart, Event};
 
 #[derive(Debug, Clone)]
@@ -35,8 +37,35 @@ pub(crate) struct Document {
     pub entities: Vec<RawEntityDecl>,
 }
 
-/// (byte offset, message) of a well-formedness problem.
-pub(crate) type DomError = (usize, String);
+/// A well-formedness problem or a limit exceeded, at a byte offset.
+#[derive(Debug)]
+pub(crate) struct DomError {
+    pub offset: usize,
+    pub message: String,
+    pub kind: SkillErrorKind,
+}
+
+fn malformed(offset: usize, message: impl Into<String>) -> DomError {
+    DomError {
+        offset,
+        message: message.into(),
+        kind: SkillErrorKind::Malformed,
+    }
+}
+
+fn limit(offset: usize, message: impl Into<String>) -> DomError {
+    DomError {
+        offset,
+        message: message.into(),
+        kind: SkillErrorKind::Limit,
+    }
+}
+
+impl From<(usize, String)> for DomError {
+    fn from((offset, message): (usize, String)) -> Self {
+        malformed(offset, message)
+    }
+}
 
 fn offset_in(src: &str, s: &str, fallback: usize) -> usize {
     let sp = s.as_ptr() as usize;
@@ -48,7 +77,12 @@ fn offset_in(src: &str, s: &str, fallback: usize) -> usize {
     }
 }
 
-fn element(src: &str, e: &BytesStart<'_>, offset: usize) -> Result<Elem, DomError> {
+fn element(
+    src: &str,
+    e: &BytesStart<'_>,
+    offset: usize,
+    limits: &Limits,
+) -> Result<Elem, DomError> {
     let name = {
         let q = e.name();
         let n: &str = q.as_ref();
@@ -57,16 +91,35 @@ fn element(src: &str, e: &BytesStart<'_>, offset: usize) -> Result<Elem, DomErro
     let mut attrs = Vec::new();
     for a in e.attributes() {
         let a = a.map_err(|err| {
-            (
+            malformed(
                 offset,
                 format!("in <{name}>: {err}; expected attributes of the form key=\"value\""),
             )
         })?;
+        if attrs.len() == limits.max_attributes {
+            return Err(limit(
+                offset,
+                format!(
+                    "<{name}> has more than {} attributes; expected at most {} (the attribute limit)",
+                    limits.max_attributes, limits.max_attributes
+                ),
+            ));
+        }
         let key = {
             let k: &str = a.key.as_ref();
             k.to_string()
         };
         let value_offset = offset_in(src, &a.value, offset);
+        if a.value.len() > limits.max_attribute_bytes {
+            return Err(limit(
+                value_offset,
+                format!(
+                    "<{name}> attribute `{key}` is {} long; expected at most {} (the attribute length limit)",
+                    bytes(a.value.len()),
+                    bytes(limits.max_attribute_bytes)
+                ),
+            ));
+        }
         attrs.push(Attr {
             key,
             raw: a.value.into_owned(),
@@ -82,7 +135,37 @@ fn element(src: &str, e: &BytesStart<'_>, offset: usize) -> Result<Elem, DomErro
     })
 }
 
-pub(crate) fn parse(src: &str) -> Result<Document, DomError> {
+/// Refuses documents over the size limit and characters XML 1.0 forbids (NUL and the other
+/// C0 controls but tab, line feed and carriage return), before any parsing.
+fn check_text(src: &str, limits: &Limits) -> Result<(), DomError> {
+    if src.len() > limits.max_file_bytes {
+        return Err(limit(
+            limits.max_file_bytes,
+            format!(
+                "the document is {} bytes; expected at most {} (the file size limit), exceeded here",
+                src.len(),
+                bytes(limits.max_file_bytes)
+            ),
+        ));
+    }
+    if let Some(i) = src
+        .bytes()
+        .position(|b| b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r'))
+    {
+        return Err(malformed(
+            i,
+            format!(
+                "control character U+{:04X}: expected text without NUL or other control characters (XML 1.0 allows only tab, line feed and carriage return below U+0020)",
+                src.as_bytes()[i]
+            ),
+        ));
+    }
+    Ok(())
+}
+
+pub(crate) fn parse(src: &str, limits: &Limits) -> Result<Document, DomError> {
+    check_text(src, limits)?;
+    let mut elements = 0usize;
     let mut reader = quick_xml::Reader::from_str(src);
     reader.config_mut().check_end_names = true;
     let mut stack: Vec<Elem> = Vec::new();
@@ -91,26 +174,47 @@ pub(crate) fn parse(src: &str) -> Result<Document, DomError> {
     loop {
         let before = reader.buffer_position() as usize;
         let ev = reader.read_event().map_err(|e| {
-            (
+            malformed(
                 reader.error_position() as usize,
                 format!("not well-formed XML: {e}"),
             )
         })?;
         let after = reader.buffer_position() as usize;
+        if let Event::Start(_) | Event::Empty(_) = ev {
+            elements += 1;
+            if elements > limits.max_elements {
+                return Err(limit(
+                    before,
+                    format!(
+                        "more than {} elements; expected at most {} (the element count limit)",
+                        limits.max_elements, limits.max_elements
+                    ),
+                ));
+            }
+            if stack.len() >= limits.max_depth {
+                return Err(limit(
+                    before,
+                    format!(
+                        "elements nested more than {} deep; expected at most {} (the nesting limit)",
+                        limits.max_depth, limits.max_depth
+                    ),
+                ));
+            }
+        }
         match ev {
             Event::Start(e) => {
                 if root.is_some() {
-                    return Err((before, "expected nothing after the root element".into()));
+                    return Err(malformed(before, "expected nothing after the root element"));
                 }
-                let mut el = element(src, &e, before)?;
+                let mut el = element(src, &e, before, limits)?;
                 el.content.0 = after;
                 stack.push(el);
             }
             Event::Empty(e) => {
                 if root.is_some() && stack.is_empty() {
-                    return Err((before, "expected nothing after the root element".into()));
+                    return Err(malformed(before, "expected nothing after the root element"));
                 }
-                let mut el = element(src, &e, before)?;
+                let mut el = element(src, &e, before, limits)?;
                 el.content = (after, after);
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(el),
@@ -120,7 +224,7 @@ pub(crate) fn parse(src: &str) -> Result<Document, DomError> {
             Event::End(_) => {
                 let mut el = stack
                     .pop()
-                    .ok_or((before, "unexpected end tag".to_string()))?;
+                    .ok_or_else(|| malformed(before, "unexpected end tag"))?;
                 el.content.1 = before;
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(el),
@@ -130,20 +234,29 @@ pub(crate) fn parse(src: &str) -> Result<Document, DomError> {
             Event::DocType(t) => {
                 let base = offset_in(src, &t, before);
                 entities = parse_doctype(&t, base)?;
+                if entities.len() > limits.max_entities {
+                    return Err(limit(
+                        entities[limits.max_entities].offset,
+                        format!(
+                            "more than {} entity declarations; expected at most {} (the entity count limit)",
+                            limits.max_entities, limits.max_entities
+                        ),
+                    ));
+                }
             }
             Event::Text(t) => {
                 if stack.is_empty() && !t.trim().is_empty() {
-                    return Err((
+                    return Err(malformed(
                         before,
-                        "expected an element, found text outside the root element".into(),
+                        "expected an element, found text outside the root element",
                     ));
                 }
             }
             Event::GeneralRef(_) | Event::CData(_) => {
                 if stack.is_empty() {
-                    return Err((
+                    return Err(malformed(
                         before,
-                        "expected an element, found text outside the root element".into(),
+                        "expected an element, found text outside the root element",
                     ));
                 }
             }
@@ -152,7 +265,7 @@ pub(crate) fn parse(src: &str) -> Result<Document, DomError> {
         }
     }
     if let Some(open) = stack.last() {
-        return Err((
+        return Err(malformed(
             src.len(),
             format!(
                 "not well-formed XML: expected `</{}>` before the end of the file",
@@ -160,10 +273,8 @@ pub(crate) fn parse(src: &str) -> Result<Document, DomError> {
             ),
         ));
     }
-    let root = root.ok_or((
-        0,
-        "expected a root element <behavior>, found none".to_string(),
-    ))?;
+    let root =
+        root.ok_or_else(|| malformed(0, "expected a root element <behavior>, found none"))?;
     Ok(Document { root, entities })
 }
 

@@ -104,9 +104,10 @@ pub(crate) fn parse_doctype(dtd: &str, base: usize) -> Result<Vec<RawEntityDecl>
             skip_ws(&mut i);
         }
         let name_start = i;
-        while i < bytes.len() && is_name_char(bytes[i] as char) {
-            i += 1;
-        }
+        // By characters: a name may hold non-ASCII letters (a byte-wise scan cut one in two).
+        i += dtd[i..]
+            .find(|c: char| !is_name_char(c))
+            .unwrap_or(dtd.len() - i);
         if i == name_start {
             return Err((
                 base + name_start,
@@ -215,9 +216,56 @@ pub(crate) fn predefined(name: &str) -> Option<String> {
             } else {
                 return None;
             };
-            char::from_u32(code)?.to_string()
+            let c = char::from_u32(code)?;
+            // XML 1.0's Char production: no NUL, no C0 controls but tab, LF, CR, no U+FFFE/F.
+            if (c < ' ' && !matches!(c, '\t' | '\n' | '\r')) || matches!(c, '\u{fffe}' | '\u{ffff}')
+            {
+                return None;
+            }
+            c.to_string()
         }
     })
+}
+
+/// What an entity's text means: its references expanded as the reader expands them
+/// (entities declared in `decls` first, then predefined and character references, then the
+/// joint-name entities), so the writer knows the number a declaration stands for. None when
+/// the text refers to something undeclared, nests deeper than 16 or grows over 4 KiB.
+pub(crate) fn expand_text(
+    text: &str,
+    decls: &std::collections::HashMap<String, String>,
+) -> Option<String> {
+    fn go(
+        text: &str,
+        decls: &std::collections::HashMap<String, String>,
+        depth: usize,
+        out: &mut String,
+    ) -> Option<()> {
+        for p in pieces(text, 0).ok()? {
+            match p {
+                Piece::Text(t, _) => out.push_str(t),
+                Piece::Ref(name, _) => {
+                    if let Some(t) = decls.get(name) {
+                        if depth >= 16 {
+                            return None;
+                        }
+                        go(t, decls, depth + 1, out)?;
+                    } else if let Some(t) = predefined(name) {
+                        out.push_str(&t);
+                    } else {
+                        out.push_str(&joint_entity(name)?.to_string());
+                    }
+                }
+            }
+            if out.len() > 4096 {
+                return None;
+            }
+        }
+        Some(())
+    }
+    let mut out = String::new();
+    go(text, decls, 0, &mut out)?;
+    Some(out)
 }
 
 /// Escapes text for an XML attribute value in double quotes (apostrophes stay literal,

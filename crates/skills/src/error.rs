@@ -40,6 +40,9 @@ pub enum SkillErrorKind {
     Structure,
     /// The file could not be read at all.
     Io,
+    /// A cap of [`crate::Limits`] was reached (file size, element or attribute count,
+    /// entity expansion budget, slot count, number length, ...): the message names the limit.
+    Limit,
 }
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

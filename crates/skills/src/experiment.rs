@@ -3,6 +3,11 @@
 
 use serde::{Deserialize, Serialize};
 
+/// A field longer than this is refused without parsing. Above what the writers write:
+/// Rust's shortest round-trip form of an f64 has no exponent, so 1e308 takes 309 digits and
+/// 5e-324 takes 326 characters.
+pub const MAX_NUMBER_CHARS: usize = 400;
+
 /// The measurements of one experiment, as in thesis 5.7.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ExperimentData {
@@ -55,23 +60,39 @@ impl ExperimentData {
     }
 
     pub fn from_line(line: &str) -> Result<Self, ExperimentParseError> {
-        let fields: Vec<&str> = line.split_whitespace().collect();
-        if fields.len() != 7 {
-            return Err(ExperimentParseError::FieldCount(fields.len()));
+        // At most 8 fields are looked at: a hostile line costs no memory beyond itself.
+        let mut fields = [""; 7];
+        let mut n = 0;
+        for f in line.split_whitespace().take(8) {
+            if n < 7 {
+                fields[n] = f;
+            }
+            n += 1;
+        }
+        if n != 7 {
+            return Err(ExperimentParseError::FieldCount(if n > 7 {
+                line.split_whitespace().count()
+            } else {
+                n
+            }));
         }
         let num = |i: usize, name: &'static str| -> Result<f64, ExperimentParseError> {
-            fields[i]
-                .parse::<f64>()
-                .map_err(|_| ExperimentParseError::NotANumber {
+            let f = fields[i];
+            f.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite() && f.len() <= MAX_NUMBER_CHARS)
+                .ok_or_else(|| ExperimentParseError::NotANumber {
                     field: name,
-                    text: fields[i].to_string(),
+                    text: f.chars().take(MAX_NUMBER_CHARS).collect(),
                 })
         };
         let fall = match fields[1] {
             "0" | "false" => false,
             "1" | "true" => true,
             other => {
-                return Err(ExperimentParseError::NotABool(other.to_string()));
+                return Err(ExperimentParseError::NotABool(
+                    other.chars().take(MAX_NUMBER_CHARS).collect(),
+                ));
             }
         };
         Ok(Self {
@@ -92,7 +113,7 @@ pub enum ExperimentParseError {
         "experiment data: expected 7 space-separated fields (time fall xdist ydist direction bdistx bdisty), found {0}"
     )]
     FieldCount(usize),
-    #[error("experiment data: field `{field}` is not a number: {text:?}")]
+    #[error("experiment data: field `{field}` is not a finite number: {text:?}")]
     NotANumber { field: &'static str, text: String },
     #[error("experiment data: field `fall` must be 0 or 1, found {0:?}")]
     NotABool(String),

@@ -6,6 +6,7 @@ pub mod entities;
 pub mod error;
 pub mod experiment;
 pub mod joints;
+pub mod limits;
 pub mod mirror;
 pub mod model;
 pub mod numbering;
@@ -17,6 +18,7 @@ mod writer;
 pub use error::{Location, SkillError, SkillErrorKind};
 pub use experiment::{ExperimentData, ExperimentParseError};
 pub use joints::JointLimits;
+pub use limits::Limits;
 pub use model::{
     Behavior, BehaviorKind, CpgBehavior, Dialect, EntityDecl, EntityRef, Interpolation,
     ParamBehavior, Pattern, Slot, SlotBehavior, SlotMove, Step, StepBehavior, StepController,

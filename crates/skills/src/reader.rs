@@ -5,8 +5,11 @@
 use crate::dom::{self, Attr, Elem};
 use crate::entities::{Piece, joint_entity, pieces, predefined};
 use crate::error::{Location, SkillError, SkillErrorKind};
+use crate::limits::{self, Limits};
 use crate::model::*;
+use std::cell::Cell;
 use std::collections::HashMap;
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 /// Ids the 2023 dialect writes negated relative to the simulator (skill-formats.md 2).
@@ -20,16 +23,19 @@ pub struct LoadOptions {
     /// Entity overrides (thesis 5.1.1): (entity name, replacement text). Each must name an
     /// entity the file's DTD declares.
     pub entities: Vec<(String, String)>,
+    /// Caps on sizes, counts and entity expansion (hostile input is refused with a
+    /// [`SkillErrorKind::Limit`] error naming the limit).
+    pub limits: Limits,
 }
 
 impl LoadOptions {
     pub fn with_entities(pairs: &[(&str, &str)]) -> Self {
         Self {
-            robot_type: None,
             entities: pairs
                 .iter()
                 .map(|(a, b)| (a.to_string(), b.to_string()))
                 .collect(),
+            ..Default::default()
         }
     }
 
@@ -59,10 +65,10 @@ impl Behavior {
     pub fn load_with(path: impl AsRef<Path>, opts: &LoadOptions) -> Result<Behavior, SkillError> {
         let path = path.as_ref();
         if path.is_dir() {
-            return load_param_dir(path, opts, &path.display().to_string());
+            return load_param_dir(path, opts, &path.display().to_string(), 0);
         }
-        let text = read_text(path)?;
-        parse_document(&text, &path.display().to_string(), path.parent(), opts)
+        let text = read_text(path, &opts.limits)?;
+        parse_document(&text, &path.display().to_string(), path.parent(), opts, 0)
     }
 
     /// Parses skill XML held in memory; `name_for_errors` is used in error messages and, for
@@ -77,7 +83,7 @@ impl Behavior {
         name_for_errors: &str,
         opts: &LoadOptions,
     ) -> Result<Behavior, SkillError> {
-        parse_document(text, name_for_errors, None, opts)
+        parse_document(text, name_for_errors, None, opts, 0)
     }
 
     /// Re-parametrizes an already-loaded behaviour: the same as loading its XML with these
@@ -94,19 +100,63 @@ impl Behavior {
 }
 
 /// Reads a file as UTF-8, or as ISO-8859-1 (which the thesis's files declare) when it is
-/// not valid UTF-8.
-fn read_text(path: &Path) -> Result<String, SkillError> {
-    let bytes = std::fs::read(path).map_err(|e| SkillError::Io {
+/// not valid UTF-8. At most `max_file_bytes` + 1 bytes are read: a larger file is refused
+/// at the line and column where it crosses the limit.
+fn read_text(path: &Path, limits: &Limits) -> Result<String, SkillError> {
+    let io = |e: std::io::Error| SkillError::Io {
         file: path.display().to_string(),
         message: e.to_string(),
-    })?;
+    };
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(limits.max_file_bytes as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() > limits.max_file_bytes {
+        let head = &bytes[..limits.max_file_bytes];
+        let line_start = head.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+        return Err(SkillError::At {
+            kind: SkillErrorKind::Limit,
+            location: Location {
+                file: path.display().to_string(),
+                line: head.iter().filter(|&&b| b == b'\n').count() + 1,
+                column: head.len() - line_start + 1,
+            },
+            message: format!(
+                "the file is larger than {}; expected at most that (the file size limit), exceeded here",
+                limits::bytes(limits.max_file_bytes)
+            ),
+        });
+    }
     Ok(match String::from_utf8(bytes) {
         Ok(s) => s,
         Err(e) => e.into_bytes().iter().map(|&b| b as char).collect(),
     })
 }
 
-fn load_param_dir(dir: &Path, opts: &LoadOptions, label: &str) -> Result<Behavior, SkillError> {
+fn load_param_dir(
+    dir: &Path,
+    opts: &LoadOptions,
+    label: &str,
+    param_depth: usize,
+) -> Result<Behavior, SkillError> {
+    let limits = &opts.limits;
+    let refuse = |message: String| SkillError::At {
+        kind: SkillErrorKind::Limit,
+        location: Location {
+            file: label.to_string(),
+            line: 1,
+            column: 1,
+        },
+        message,
+    };
+    if param_depth > limits.max_param_depth {
+        return Err(refuse(format!(
+            "ParamBehaviors nested more than {} deep (a `directory` that leads back to itself?); expected at most {} (the ParamBehavior nesting limit)",
+            limits.max_param_depth, limits.max_param_depth
+        )));
+    }
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
         .map_err(|e| SkillError::Io {
             file: label.to_string(),
@@ -114,13 +164,20 @@ fn load_param_dir(dir: &Path, opts: &LoadOptions, label: &str) -> Result<Behavio
         })?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.is_file() && p.extension().is_some_and(|x| x.eq_ignore_ascii_case("xml")))
+        .take(limits.max_param_entries + 1)
         .collect();
+    if files.len() > limits.max_param_entries {
+        return Err(refuse(format!(
+            "the ParamBehavior directory holds more than {} .xml files; expected at most {} (the ParamBehavior entry limit)",
+            limits.max_param_entries, limits.max_param_entries
+        )));
+    }
     files.sort();
     let mut entries = Vec::new();
     for f in &files {
-        let text = read_text(f)?;
+        let text = read_text(f, limits)?;
         let file = f.display().to_string();
-        let b = parse_document(&text, &file, f.parent(), opts)?;
+        let b = parse_document(&text, &file, f.parent(), opts, param_depth)?;
         if b.param_index.is_none() {
             return Err(SkillError::At {
                 kind: SkillErrorKind::Structure,
@@ -156,6 +213,10 @@ struct Ctx<'a> {
     opts: &'a LoadOptions,
     /// Declared entities: name -> replacement text (overrides applied).
     entities: HashMap<String, String>,
+    /// Bytes charged to the entity expansion budget so far (see [`Limits`]).
+    expanded: Cell<usize>,
+    /// How many ParamBehaviors enclose this document (through `directory`).
+    param_depth: usize,
 }
 
 type R<T> = Result<T, SkillError>;
@@ -174,14 +235,51 @@ impl Ctx<'_> {
         }
     }
 
-    /// Expands every reference in raw text (recursively through entity texts).
+    /// Charges `n` bytes of entity expansion to the document's budget, before they are
+    /// allocated; `offset` is where the outermost reference is.
+    fn charge(&self, n: usize, offset: usize) -> R<()> {
+        let l = &self.opts.limits;
+        let spent = self.expanded.get().saturating_add(n);
+        self.expanded.set(spent);
+        let amplified = spent > l.expansion_allowance_bytes
+            && spent > l.max_amplification.saturating_mul(self.src.len().max(1));
+        if spent > l.max_expanded_bytes || amplified {
+            return Err(self.err(
+                SkillErrorKind::Limit,
+                offset,
+                format!(
+                    "entity expansion exceeds its budget (over {} expanded from a {}-byte document); \
+                     expected at most {} in all and, beyond {}, at most {} times the document's size \
+                     (the entity expansion limits)",
+                    limits::bytes(spent),
+                    self.src.len(),
+                    limits::bytes(l.max_expanded_bytes),
+                    limits::bytes(l.expansion_allowance_bytes),
+                    l.max_amplification
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Expands every reference in raw text (recursively through entity texts). Text that
+    /// comes out of an entity (`depth` > 0) is charged to the expansion budget.
     fn expand(&self, raw: &str, offset: usize, depth: usize) -> R<String> {
         let ps = pieces(raw, offset).map_err(|(o, m)| self.err(SkillErrorKind::Malformed, o, m))?;
         let mut out = String::new();
         for p in ps {
             match p {
-                Piece::Text(t, _) => out.push_str(t),
-                Piece::Ref(name, o) => out.push_str(&self.resolve(name, o, depth)?),
+                Piece::Text(t, _) => {
+                    if depth > 0 {
+                        self.charge(t.len(), offset)?;
+                    }
+                    out.push_str(t)
+                }
+                Piece::Ref(name, o) => {
+                    // Inner references are reported at the outer reference's position.
+                    let at = if depth > 0 { offset } else { o };
+                    out.push_str(&self.resolve(name, at, depth)?)
+                }
             }
         }
         Ok(out)
@@ -189,20 +287,24 @@ impl Ctx<'_> {
 
     fn resolve(&self, name: &str, offset: usize, depth: usize) -> R<String> {
         if let Some(t) = self.entities.get(name) {
-            if depth > 16 {
+            if depth >= self.opts.limits.max_entity_depth {
                 return Err(self.err(
                     SkillErrorKind::Malformed,
                     offset,
-                    format!("entity `&{name};` expands recursively; expected a finite expansion"),
+                    format!(
+                        "entity `&{name};` expands recursively or nests more than {} deep; expected a finite expansion (the entity nesting limit)",
+                        self.opts.limits.max_entity_depth
+                    ),
                 ));
             }
-            // Inner references are reported at the outer reference's position.
+            self.charge(self.opts.limits.reference_cost_bytes, offset)?;
             return self.expand(t, offset, depth + 1).map_err(|e| match e {
                 SkillError::At {
                     kind,
                     location,
                     message,
-                } => SkillError::At {
+                    // Named once, for the reference the location points at (the outermost).
+                } if kind != SkillErrorKind::Limit && depth == 0 => SkillError::At {
                     kind,
                     location,
                     message: format!("in the expansion of `&{name};`: {message}"),
@@ -215,6 +317,15 @@ impl Ctx<'_> {
         }
         if let Some(id) = joint_entity(name) {
             return Ok(id.to_string());
+        }
+        if name.starts_with('#') {
+            return Err(self.err(
+                SkillErrorKind::Malformed,
+                offset,
+                format!(
+                    "character reference `&{name};`: expected `&#N;` or `&#xH;` naming a character XML allows (not NUL or another control character)"
+                ),
+            ));
         }
         Err(self.err(
             SkillErrorKind::UndeclaredEntity,
@@ -241,11 +352,15 @@ impl Ctx<'_> {
             && self.entities.contains_key(name)
         {
             let text = self.resolve(name, ro, 0)?;
+            self.number_length(&text, o, what)?;
             let v: f64 = parse_f64(&text).ok_or_else(|| {
                 self.err(
                     SkillErrorKind::NotANumber,
                     o,
-                    format!("{what}: expected a number, found `{t}` (entity `{name}` expands to `{text}`)"),
+                    format!(
+                        "{what}: expected a number, found `{t}` (entity `{name}` expands to `{text}`){}",
+                        not_finite(&text)
+                    ),
                 )
             })?;
             return Ok(Value::from_entity(
@@ -255,17 +370,55 @@ impl Ctx<'_> {
             ));
         }
         let text = self.expand(t, o, 0)?;
+        self.number_length(&text, o, what)?;
         parse_f64(&text).map(Value::lit).ok_or_else(|| {
             self.err(
                 SkillErrorKind::NotANumber,
                 o,
                 if text == t {
-                    format!("{what}: expected a number, found `{t}`")
+                    format!(
+                        "{what}: expected a number, found `{t}`{}",
+                        not_finite(&text)
+                    )
                 } else {
-                    format!("{what}: expected a number, found `{t}` (expands to `{text}`)")
+                    format!(
+                        "{what}: expected a number, found `{t}` (expands to `{text}`){}",
+                        not_finite(&text)
+                    )
                 },
             )
         })
+    }
+
+    /// Refuses a number (or joint id) longer than `max_number_chars` before parsing it.
+    fn number_length(&self, text: &str, offset: usize, what: &str) -> R<()> {
+        let max = self.opts.limits.max_number_chars;
+        let n = text.trim().chars().count();
+        if n > max {
+            return Err(self.err(
+                SkillErrorKind::Limit,
+                offset,
+                format!(
+                    "{what}: a number of {n} characters; expected at most {max} (the number length limit)"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Refuses more than `max` children (slots, steps, ParamBehavior entries).
+    fn count(&self, el: &Elem, what: &str, max: usize) -> R<()> {
+        if let Some(c) = el.children.get(max) {
+            return Err(self.err(
+                SkillErrorKind::Limit,
+                c.offset,
+                format!(
+                    "<{}> has more than {max} {what}; expected at most {max} (the {what} limit)",
+                    el.name
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// A joint id: an integer or a joint-name entity; checked against the robot type.
@@ -274,11 +427,16 @@ impl Ctx<'_> {
         let t = raw.trim();
         let o = offset + lead;
         let ps = pieces(t, o).map_err(|(oo, m)| self.err(SkillErrorKind::Malformed, oo, m))?;
+        // Remembered only for names the writer can write back as references (a character
+        // reference `&#50;` is just the number).
         let entity = match ps.as_slice() {
-            [Piece::Ref(n, _)] => Some(n.to_string()),
+            [Piece::Ref(n, _)] if self.entities.contains_key(*n) || joint_entity(n).is_some() => {
+                Some(n.to_string())
+            }
             _ => None,
         };
         let text = self.expand(t, o, 0)?;
+        self.number_length(&text, o, "joint id")?;
         let id: usize = text.trim().parse().map_err(|_| {
             self.err(
                 SkillErrorKind::NotANumber,
@@ -372,6 +530,14 @@ impl Ctx<'_> {
     }
 }
 
+/// Why a text Rust reads as a float is still refused.
+fn not_finite(t: &str) -> &'static str {
+    match t.trim().parse::<f64>() {
+        Ok(v) if !v.is_finite() => ", which is not finite (NaN, infinity or beyond 1.8e308)",
+        _ => "",
+    }
+}
+
 fn parse_f64(t: &str) -> Option<f64> {
     let t = t.trim();
     // Rust accepts "inf"/"nan" spellings; a skill file's numbers must be finite.
@@ -391,22 +557,27 @@ pub(crate) fn parse_document(
     file: &str,
     dir: Option<&Path>,
     opts: &LoadOptions,
+    param_depth: usize,
 ) -> R<Behavior> {
-    let doc = dom::parse(src).map_err(|(o, m)| {
-        let (line, column) = dom::line_col(src, o);
+    let doc = dom::parse(src, &opts.limits).map_err(|e| {
+        let (line, column) = dom::line_col(src, e.offset);
         SkillError::At {
-            kind: SkillErrorKind::Malformed,
+            kind: e.kind,
             location: Location {
                 file: file.to_string(),
                 line,
                 column,
             },
-            message: m,
+            message: e.message,
         }
     })?;
     let mut entities = HashMap::new();
     let mut decls = Vec::new();
     for d in &doc.entities {
+        // XML 1.0 4.2: when an entity is declared more than once, the first declaration binds.
+        if entities.contains_key(&d.name) {
+            continue;
+        }
         entities.insert(d.name.clone(), d.text.clone());
         decls.push(EntityDecl {
             name: d.name.clone(),
@@ -439,6 +610,8 @@ pub(crate) fn parse_document(
         dir,
         opts,
         entities,
+        expanded: Cell::new(0),
+        param_depth,
     };
     let mut b = behavior(&cx, &doc.root)?;
     if b.dialect == Dialect::Fcp2010 {
@@ -545,6 +718,7 @@ fn slots(
     interpolation: Interpolation,
 ) -> R<SlotBehavior> {
     cx.expect_children(root, &["slot"])?;
+    cx.count(root, "slots", cx.opts.limits.max_slots)?;
     let mut out = Vec::new();
     for s in &root.children {
         let d = cx.req(s, "delta")?;
@@ -565,6 +739,7 @@ fn slots(
 
 fn steps(cx: &Ctx<'_>, root: &Elem) -> R<StepBehavior> {
     cx.expect_children(root, &["step"])?;
+    cx.count(root, "steps", cx.opts.limits.max_steps)?;
     let mut out = Vec::new();
     for s in &root.children {
         let w = cx.req(s, "wait")?;
@@ -662,11 +837,15 @@ fn text_only(cx: &Ctx<'_>, el: &Elem) -> R<(String, usize)> {
             break;
         }
     }
-    // Only ASCII bytes were replaced, with ASCII: still UTF-8.
-    Ok((
-        String::from_utf8(bytes).expect("ASCII replaced by ASCII"),
-        start,
-    ))
+    // Only whole runs of characters were replaced, with ASCII: still UTF-8.
+    let text = String::from_utf8(bytes).map_err(|_| {
+        cx.err(
+            SkillErrorKind::Malformed,
+            start,
+            format!("<{}>: expected UTF-8 text", el.name),
+        )
+    })?;
+    Ok((text, start))
 }
 
 fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
@@ -832,12 +1011,18 @@ fn param(cx: &Ctx<'_>, root: &Elem) -> R<ParamBehavior> {
             Some(base) => base.join(&rel),
             None => PathBuf::from(&rel),
         };
-        let b = load_param_dir(&dir, cx.opts, &dir.display().to_string())?;
+        let b = load_param_dir(
+            &dir,
+            cx.opts,
+            &dir.display().to_string(),
+            cx.param_depth + 1,
+        )?;
         return match b.kind {
             BehaviorKind::Param(p) => Ok(p),
             _ => unreachable!(),
         };
     }
+    cx.count(root, "entries", cx.opts.limits.max_param_entries)?;
     let mut entries = Vec::new();
     for c in &root.children {
         let b = behavior(cx, c)?;
@@ -881,6 +1066,7 @@ fn behavior_2023(cx: &Ctx<'_>, root: &Elem) -> R<Behavior> {
         ));
     }
     cx.expect_children(root, &["slot"])?;
+    cx.count(root, "slots", cx.opts.limits.max_slots)?;
     let mut out = Vec::new();
     for s in &root.children {
         let d = cx.req(s, "delta")?;

@@ -16,6 +16,11 @@
 use crate::model::*;
 use std::fmt::Write;
 
+/// A field longer than this is refused without parsing. Above what the writers write:
+/// Rust's shortest round-trip form of an f64 has no exponent, so 1e308 takes 309 digits and
+/// 5e-324 takes 326 characters.
+pub const MAX_NUMBER_CHARS: usize = 400;
+
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum WireError {
     #[error("wire string line {line}: expected {expected} numbers ({what}), found {found}")]
@@ -25,10 +30,11 @@ pub enum WireError {
         found: usize,
         what: String,
     },
-    #[error("wire string line {line}, field {field}: expected a number, found `{text}`")]
+    #[error("wire string line {line}, field {field}: expected a finite number, found `{text}`")]
     NotANumber {
         line: usize,
         field: usize,
+        /// The field (its first [`MAX_NUMBER_CHARS`] characters).
         text: String,
     },
     #[error("wire string: expected {expected} lines for behaviour `{behavior}`, found {found}")]
@@ -190,21 +196,22 @@ pub fn decode(base: &Behavior, wire: &str) -> Result<Behavior, WireError> {
 }
 
 fn decode_into(b: &mut Behavior, wire: &str, first_line: usize) -> Result<(), WireError> {
+    // Counted before anything is collected: a hostile string costs no memory beyond itself.
     if let BehaviorKind::Param(p) = &mut b.kind {
-        let parts: Vec<&str> = if wire.is_empty() && p.entries.is_empty() {
-            Vec::new()
+        let found = if wire.is_empty() && p.entries.is_empty() {
+            0
         } else {
-            wire.split("\n\n").collect()
+            wire.split("\n\n").count()
         };
-        if parts.len() != p.entries.len() {
+        if found != p.entries.len() {
             return Err(WireError::LineCount {
                 behavior: b.name.clone(),
                 expected: p.entries.len(),
-                found: parts.len(),
+                found,
             });
         }
         let mut line = first_line;
-        for (e, part) in p.entries.iter_mut().zip(parts) {
+        for (e, part) in p.entries.iter_mut().zip(wire.split("\n\n")) {
             decode_into(e, part, line)?;
             line += part.lines().count() + 1;
         }
@@ -212,38 +219,48 @@ fn decode_into(b: &mut Behavior, wire: &str, first_line: usize) -> Result<(), Wi
     }
     let name = b.name.clone();
     let mut targets = line_values_mut(b);
-    let lines: Vec<&str> = if wire.is_empty() {
-        Vec::new()
+    let found = if wire.is_empty() {
+        0
     } else {
-        wire.split('\n').collect()
+        wire.split('\n').count()
     };
-    if lines.len() != targets.len() {
+    if found != targets.len() {
         return Err(WireError::LineCount {
             behavior: name,
             expected: targets.len(),
-            found: lines.len(),
+            found,
         });
     }
-    for (i, (text, vals)) in lines.iter().zip(targets.iter_mut()).enumerate() {
+    let lines = wire.split('\n').filter(|_| !wire.is_empty());
+    for (i, (text, vals)) in lines.zip(targets.iter_mut()).enumerate() {
         let line = first_line + i;
-        let fields: Vec<&str> = text.split_whitespace().collect();
-        if fields.len() != vals.len() {
+        let found = text.split_whitespace().count();
+        if found != vals.len() {
             return Err(WireError::FieldCount {
                 line,
                 expected: vals.len(),
-                found: fields.len(),
+                found,
                 what: describe(&name, i, vals.len()),
             });
         }
-        for (k, (f, v)) in fields.iter().zip(vals.iter_mut()).enumerate() {
-            v.value = f.parse::<f64>().map_err(|_| WireError::NotANumber {
+        for (k, (f, v)) in text.split_whitespace().zip(vals.iter_mut()).enumerate() {
+            v.value = parse_field(f).ok_or_else(|| WireError::NotANumber {
                 line,
                 field: k + 1,
-                text: f.to_string(),
+                text: f.chars().take(MAX_NUMBER_CHARS).collect(),
             })?;
         }
     }
     Ok(())
+}
+
+/// A finite number of at most [`MAX_NUMBER_CHARS`] characters. NaN and infinities are
+/// refused: no joint, time or gain takes them, and a skill file could not hold them.
+fn parse_field(f: &str) -> Option<f64> {
+    if f.len() > MAX_NUMBER_CHARS {
+        return None;
+    }
+    f.parse::<f64>().ok().filter(|v| v.is_finite())
 }
 
 fn describe(name: &str, line_index: usize, n: usize) -> String {

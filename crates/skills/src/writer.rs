@@ -12,7 +12,7 @@
 //! - otherwise the declaration keeps its text, and the uses whose number no longer matches
 //!   it are written as plain numbers.
 
-use crate::entities::{escape_attr, joint_entity};
+use crate::entities::{escape_attr, expand_text, joint_entity};
 use crate::model::*;
 use crate::reader::FLIPPED_2023;
 use std::collections::HashMap;
@@ -90,6 +90,8 @@ impl Behavior {
 struct EntityPlan {
     text: HashMap<String, String>,
     value: HashMap<String, Option<f64>>,
+    /// The joint id each declaration means, if it means one.
+    joint: HashMap<String, Option<usize>>,
 }
 
 fn collect_values<'a>(b: &'a Behavior, out: &mut Vec<&'a Value>) {
@@ -160,10 +162,22 @@ fn declarations(b: &Behavior) -> Vec<EntityDecl> {
 fn plan(b: &Behavior, decls: &[EntityDecl]) -> EntityPlan {
     let mut values = Vec::new();
     collect_values(b, &mut values);
+    let declared_texts: HashMap<String, String> = decls
+        .iter()
+        .map(|d| (d.name.clone(), d.text.clone()))
+        .collect();
+    // A declaration that refers to others, or that others refer to, keeps its text: changing
+    // it would change what the others mean.
+    let referenced = |name: &str| {
+        let r = format!("&{name};");
+        decls.iter().any(|d| d.text.contains(&r))
+    };
     let mut text = HashMap::new();
     let mut value = HashMap::new();
     for d in decls {
-        let declared: Option<f64> = d.text.trim().parse().ok();
+        let meaning = expand_text(&d.text, &declared_texts);
+        let declared: Option<f64> = meaning.as_deref().and_then(|m| m.trim().parse().ok());
+        let fixed = d.text.contains('&') || referenced(&d.name);
         let uses: Vec<f64> = values
             .iter()
             .filter(|v| v.entity.as_ref().is_some_and(|e| e.name == d.name))
@@ -171,16 +185,23 @@ fn plan(b: &Behavior, decls: &[EntityDecl]) -> EntityPlan {
             .collect();
         let all_same = uses.windows(2).all(|w| w[0].to_bits() == w[1].to_bits());
         let (t, v) = match (uses.first(), declared) {
-            (Some(&u), Some(dv)) if all_same && u.to_bits() != dv.to_bits() => {
+            (Some(&u), Some(dv)) if all_same && !fixed && u.to_bits() != dv.to_bits() => {
                 (format!("{u}"), Some(u))
             }
-            (Some(&u), None) if all_same => (format!("{u}"), Some(u)),
+            (Some(&u), None) if all_same && !fixed => (format!("{u}"), Some(u)),
             _ => (d.text.clone(), declared),
         };
         text.insert(d.name.clone(), t);
         value.insert(d.name.clone(), v);
     }
-    EntityPlan { text, value }
+    let joint = text
+        .iter()
+        .map(|(name, t)| {
+            let id = expand_text(t, &text).and_then(|m| m.trim().parse::<usize>().ok());
+            (name.clone(), id)
+        })
+        .collect();
+    EntityPlan { text, value, joint }
 }
 
 impl EntityPlan {
@@ -196,8 +217,8 @@ impl EntityPlan {
 
     fn joint(&self, id: usize, entity: &Option<String>) -> String {
         if let Some(name) = entity {
-            let resolves = match self.text.get(name) {
-                Some(t) => t.trim().parse::<usize>().ok() == Some(id),
+            let resolves = match self.joint.get(name) {
+                Some(declared) => *declared == Some(id),
                 None => joint_entity(name) == Some(id),
             };
             if resolves {

@@ -1,0 +1,1 @@
+<behavior name="loop" type="ParamBehavior" index_a="0" index_b="0" directory="."/>
