@@ -55,6 +55,8 @@ pub trait Algorithm {
 }
 
 /// Everything an algorithm needs to be resumed, tagged by algorithm name.
+// One per run (built, checkpointed, resumed): the variants' size difference costs nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(tag = "algorithm", content = "state", rename_all = "lowercase")]
 pub enum AlgorithmState {

@@ -260,6 +260,8 @@ impl Strategy {
     }
 
     /// One generation's update from the steps `ys` sorted best first.
+    // Index loops: they follow the paper's equations term by term.
+    #[allow(clippy::needless_range_loop)]
     fn update(&mut self, ys_sorted: &[Vec<f64>]) {
         let n = self.n();
         let b = self.b_matrix();
@@ -527,7 +529,9 @@ impl Algorithm for Cmaes {
                 self.stopped = true;
             } else {
                 self.restarts_done += 1;
-                let lambda = (s.lambda as f64 * self.params.incpopsize).floor() as usize;
+                // Capped: repeated restarts must not grow the population past what fits in memory.
+                let lambda = ((s.lambda as f64 * self.params.incpopsize).floor() as usize)
+                    .min(crate::config::MAX_POPULATION);
                 let u0: Vec<f64> = (0..self.x0.len())
                     .map(|i| self.x0[i] / self.scale_of(i))
                     .collect();

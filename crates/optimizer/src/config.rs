@@ -59,6 +59,132 @@ pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, col)
 }
 
+// Sanity caps: far above any real run (the thesis's tables use 500 iterations, populations
+// of 24, lists of 1000) and low enough that no config can make the optimizer allocate
+// without bound or loop for ever.
+/// Size of a config file, bytes.
+pub const MAX_CONFIG_BYTES: usize = 1 << 20;
+/// Nesting of `[` / `{` in a config file (arrays in arrays, inline tables).
+pub const MAX_NESTING: usize = 32;
+/// Entries of one list (`slots`, `joints`, `sym`, ...) and `[slot.N]` tables in all.
+pub const MAX_LIST: usize = 10_000;
+/// `n_max`, `restart`, `final_hc_iterations`, `server_restart_time`.
+pub const MAX_ITERATIONS: u64 = 100_000_000;
+/// `num_exp`: experiments per candidate.
+pub const MAX_NUM_EXP: u64 = 10_000;
+/// `num_thread`.
+pub const MAX_THREADS: u64 = 4_096;
+/// `pop_size`, `n_elite`, `swarm_size`, `popsize` (and CMA-ES's population after restarts).
+pub const MAX_POPULATION: usize = 100_000;
+/// `listsize`, `direction_tenure`.
+pub const MAX_TABU_LIST: u64 = 100_000;
+/// `restarts` (CMA-ES).
+pub const MAX_RESTARTS: u64 = 1_000;
+/// `acceleration`, `change_multiplier`, `incpopsize`, PSO's coefficients.
+pub const MAX_FACTOR: f64 = 1e6;
+/// Magnitude of a change range or `sigma0`.
+pub const MAX_CHANGE: f64 = 1e6;
+/// The narrowest change range (max - min).
+pub const MIN_CHANGE_SPAN: f64 = 1e-9;
+
+/// Refuses a text over [`MAX_CONFIG_BYTES`] or nested deeper than [`MAX_NESTING`] before the
+/// TOML parser sees it (its recursion and the values it builds are bounded by these).
+fn check_text(text: &str, file: &str) -> Result<(), ConfigError> {
+    let at = |offset: usize, message: String| {
+        let (line, column) = line_col(text, offset);
+        ConfigError {
+            file: file.to_string(),
+            line,
+            column,
+            message,
+        }
+    };
+    if text.len() > MAX_CONFIG_BYTES {
+        let mut o = MAX_CONFIG_BYTES;
+        while !text.is_char_boundary(o) {
+            o -= 1;
+        }
+        return Err(at(
+            o,
+            format!(
+                "the file is {} bytes; expected at most {MAX_CONFIG_BYTES} (the config size limit), exceeded here",
+                text.len()
+            ),
+        ));
+    }
+    // Nesting: open `[` / `{` outside strings and comments, plus the dots of the dotted key
+    // being read (`a.b.c = 1` nests as deep as `a = {b = {c = 1}}`). Strings: "..." and
+    // '...' (their triple forms read as empty strings side by side: the same nesting).
+    let b = text.as_bytes();
+    let mut open: Vec<u8> = Vec::new();
+    let mut in_key = true;
+    let mut dots = 0usize;
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            b'#' => {
+                while i < b.len() && b[i] != b'\n' {
+                    i += 1;
+                }
+                continue;
+            }
+            b'\n' if open.is_empty() => {
+                in_key = true;
+                dots = 0;
+            }
+            q @ (b'"' | b'\'') => {
+                i += 1;
+                while i < b.len() && b[i] != q {
+                    if q == b'"' && b[i] == b'\\' {
+                        i += 1;
+                    }
+                    i += 1;
+                }
+            }
+            c @ (b'[' | b'{') => {
+                open.push(c);
+                if c == b'{' {
+                    in_key = true;
+                    dots = 0;
+                }
+                if open.len() > MAX_NESTING {
+                    return Err(at(
+                        i,
+                        format!(
+                            "arrays or tables nested more than {MAX_NESTING} deep; expected at most {MAX_NESTING} (the nesting limit)"
+                        ),
+                    ));
+                }
+            }
+            b']' | b'}' => {
+                open.pop();
+                if open.is_empty() {
+                    in_key = false;
+                }
+            }
+            b',' if open.last() == Some(&b'{') => {
+                in_key = true;
+                dots = 0;
+            }
+            b'=' => in_key = false,
+            b'.' if in_key => {
+                dots += 1;
+                if open.len() + dots > MAX_NESTING {
+                    return Err(at(
+                        i,
+                        format!(
+                            "a dotted key nested more than {MAX_NESTING} deep; expected at most {MAX_NESTING} (the nesting limit)"
+                        ),
+                    ));
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    Ok(())
+}
+
 /// serde's wording, in the words of a config file.
 fn friendly(message: &str) -> String {
     let m = message
@@ -252,14 +378,22 @@ impl Ctx<'_> {
         }
     }
 
-    fn count(&self, key: &str, v: &Spanned<i64>, min: i64) -> Result<u64, ConfigError> {
-        if *v.get_ref() < min {
+    /// An integer in `min..=max` (the max is a sanity cap: see the `MAX_` constants).
+    fn count(&self, key: &str, v: &Spanned<i64>, min: i64, max: u64) -> Result<u64, ConfigError> {
+        let x = *v.get_ref();
+        if x < min {
             return Err(self.err(
                 v.span(),
-                format!("`{key}` must be an integer >= {min}, found {}", v.get_ref()),
+                format!("`{key}` must be an integer >= {min}, found {x}"),
             ));
         }
-        Ok(*v.get_ref() as u64)
+        if x as u64 > max {
+            return Err(self.err(
+                v.span(),
+                format!("`{key}` must be at most {max} (a sanity limit), found {x}"),
+            ));
+        }
+        Ok(x as u64)
     }
 
     fn range(&self, key: &str, v: &Spanned<f64>, lo: f64, hi: f64) -> Result<f64, ConfigError> {
@@ -305,6 +439,7 @@ impl Config {
         file: &str,
         algorithm: Option<&str>,
     ) -> Result<Config, ConfigError> {
+        check_text(text, file)?;
         let ctx = Ctx { file, text };
         let mut raw: Raw = toml::from_str(text).map_err(|e| {
             let span = e.span().unwrap_or(0..0);
@@ -333,261 +468,57 @@ impl Config {
     /// Reads and parses a TOML config file.
     pub fn load(path: &std::path::Path) -> Result<Config, ConfigError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ConfigError {
+        let cannot = |e: std::io::Error| ConfigError {
             file: file.clone(),
             line: 0,
             column: 0,
             message: format!("cannot read: {e}"),
-        })?;
+        };
+        // Read at most one byte over the limit: check_text then names where it is crossed.
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(
+            &mut std::io::Read::take(
+                std::fs::File::open(path).map_err(cannot)?,
+                MAX_CONFIG_BYTES as u64 + 1,
+            ),
+            &mut bytes,
+        )
+        .map_err(cannot)?;
+        if bytes.len() > MAX_CONFIG_BYTES {
+            let head = String::from_utf8_lossy(&bytes[..MAX_CONFIG_BYTES]);
+            let (line, column) = line_col(&head, head.len());
+            return Err(ConfigError {
+                file,
+                line,
+                column,
+                message: format!(
+                    "the file is larger than {MAX_CONFIG_BYTES} bytes; expected at most that (the config size limit), exceeded here"
+                ),
+            });
+        }
+        let text = match String::from_utf8(bytes) {
+            Ok(t) => t,
+            Err(e) => {
+                let ok = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+                let ok = std::str::from_utf8(ok).unwrap_or_default();
+                let (line, column) = line_col(ok, ok.len());
+                return Err(ConfigError {
+                    file,
+                    line,
+                    column,
+                    message: "expected UTF-8 text (TOML is UTF-8)".into(),
+                });
+            }
+        };
         Self::parse(&text, &file)
     }
 
     fn validate(raw: Raw, ctx: &Ctx) -> Result<Config, ConfigError> {
-        let behavior_type =
-            BehaviorType::from_name(raw.behavior_type.get_ref()).ok_or_else(|| {
-                ctx.err(
-                    raw.behavior_type.span(),
-                    format!(
-                        "unknown `type` {:?}, expected one of {:?}",
-                        raw.behavior_type.get_ref(),
-                        BehaviorType::NAMES
-                    ),
-                )
-            })?;
-
-        let mut objective = Objective::default_for(raw.objective.get_ref()).ok_or_else(|| {
-            ctx.err(
-                raw.objective.span(),
-                format!(
-                    "unknown `objective` {:?}, expected one of {:?}",
-                    raw.objective.get_ref(),
-                    Objective::NAMES
-                ),
-            )
-        })?;
-        if let Some(w) = &raw.weights {
-            let table = w.get_ref().clone();
-            let bad = |e: toml::de::Error| {
-                ctx.err(
-                    w.span(),
-                    format!(
-                        "[weights] for objective \"{}\": {}",
-                        objective.name(),
-                        e.message().trim_end()
-                    ),
-                )
-            };
-            objective = match objective {
-                Objective::GetUp(_) => Objective::GetUp(table.try_into().map_err(bad)?),
-                Objective::SideWalk(_) => Objective::SideWalk(table.try_into().map_err(bad)?),
-                Objective::RotateAround(_) => {
-                    Objective::RotateAround(table.try_into().map_err(bad)?)
-                }
-                Objective::KickDistance(_) => {
-                    Objective::KickDistance(table.try_into().map_err(bad)?)
-                }
-                Objective::WalkSpeed(_) => Objective::WalkSpeed(table.try_into().map_err(bad)?),
-            };
-        }
-
-        let alg = &raw.algorithm;
-        let algorithm = match alg.get_ref().as_str() {
-            "hc" => AlgorithmSpec::Hc(HcParams {
-                acceleration: match &raw.acceleration {
-                    Some(a) => {
-                        let v = *a.get_ref();
-                        if !(v > 1.0) {
-                            return Err(
-                                ctx.err(a.span(), format!("`acceleration` must be > 1, found {v}"))
-                            );
-                        }
-                        v
-                    }
-                    None => HcParams::default().acceleration,
-                },
-            }),
-            "hcr" => AlgorithmSpec::Hcr,
-            "sa" => {
-                let t = ctx.required(
-                    alg,
-                    "temperature",
-                    &raw.temperature,
-                    "initial temperature, e.g. 450.0",
-                )?;
-                let c = ctx.required(alg, "cool", &raw.cool, "cooling factor, e.g. 0.95")?;
-                let r = ctx.required(
-                    alg,
-                    "restart",
-                    &raw.restart,
-                    "iterations without a new best, e.g. 30",
-                )?;
-                if !(*t.get_ref() > 0.0) {
-                    return Err(ctx.err(
-                        t.span(),
-                        format!("`temperature` must be > 0, found {}", t.get_ref()),
-                    ));
-                }
-                AlgorithmSpec::Sa(SaParams {
-                    temperature: *t.get_ref(),
-                    cool: ctx.range("cool", c, 0.0, 1.0)?,
-                    restart: ctx.count("restart", r, 1)?,
-                })
-            }
-            "tabu" => {
-                let l = ctx.required(
-                    alg,
-                    "listsize",
-                    &raw.listsize,
-                    "size of the tabu list, e.g. 1000",
-                )?;
-                AlgorithmSpec::Tabu(TabuParams {
-                    listsize: ctx.count("listsize", l, 0)? as usize,
-                    resolution: match &raw.tabu_resolution {
-                        Some(r) => ctx.range("tabu_resolution", r, 0.0, 1.0)?,
-                        None => TabuParams::default().resolution,
-                    },
-                    direction_tenure: match &raw.direction_tenure {
-                        Some(d) => Some(ctx.count("direction_tenure", d, 0)? as usize),
-                        None => None,
-                    },
-                })
-            }
-            "ga" => {
-                let e = ctx.required(alg, "n_elite", &raw.n_elite, "elite size, e.g. 6")?;
-                let p = ctx.required(alg, "pop_size", &raw.pop_size, "population size, e.g. 24")?;
-                let m = ctx.required(
-                    alg,
-                    "p_mutate",
-                    &raw.p_mutate,
-                    "mutation probability, e.g. 0.5",
-                )?;
-                let c = ctx.required(
-                    alg,
-                    "p_crossover",
-                    &raw.p_crossover,
-                    "crossover probability, e.g. 0.2",
-                )?;
-                let pop = ctx.count("pop_size", p, 2)?;
-                let elite = ctx.count("n_elite", e, 0)?;
-                if elite >= pop {
-                    return Err(ctx.err(
-                        e.span(),
-                        format!("`n_elite` ({elite}) must be smaller than `pop_size` ({pop})"),
-                    ));
-                }
-                let d = GaParams::default();
-                AlgorithmSpec::Ga(GaParams {
-                    pop_size: pop as usize,
-                    n_elite: elite as usize,
-                    p_mutate: ctx.range("p_mutate", m, 0.0, 1.0)?,
-                    p_crossover: ctx.range("p_crossover", c, 0.0, 1.0)?,
-                    change_multiplier: match &raw.change_multiplier {
-                        Some(v) => ctx.range("change_multiplier", v, 0.0, f64::MAX)?,
-                        None => d.change_multiplier,
-                    },
-                    final_hc_iterations: match &raw.final_hc_iterations {
-                        Some(v) => ctx.count("final_hc_iterations", v, 0)?,
-                        None => d.final_hc_iterations,
-                    },
-                })
-            }
-            "pso" => {
-                let d = PsoParams::default();
-                let f = |v: &Option<Spanned<f64>>, key: &str, dflt: f64| match v {
-                    Some(v) => ctx.range(key, v, 0.0, f64::MAX),
-                    None => Ok(dflt),
-                };
-                AlgorithmSpec::Pso(PsoParams {
-                    swarm_size: match &raw.swarm_size {
-                        Some(s) => Some(ctx.count("swarm_size", s, 1)? as usize),
-                        None => None,
-                    },
-                    inertia: f(&raw.inertia, "inertia", d.inertia)?,
-                    c1: f(&raw.c1, "c1", d.c1)?,
-                    c2: f(&raw.c2, "c2", d.c2)?,
-                    v_max_factor: f(&raw.v_max_factor, "v_max_factor", d.v_max_factor)?,
-                })
-            }
-            "cmaes" => {
-                let d = CmaesParams::default();
-                AlgorithmSpec::Cmaes(CmaesParams {
-                    popsize: match &raw.popsize {
-                        Some(s) => Some(ctx.count("popsize", s, 2)? as usize),
-                        None => None,
-                    },
-                    restarts: match &raw.restarts {
-                        Some(s) => ctx.count("restarts", s, 0)? as u32,
-                        None => d.restarts,
-                    },
-                    incpopsize: match &raw.incpopsize {
-                        Some(v) => ctx.range("incpopsize", v, 1.0, f64::MAX)?,
-                        None => d.incpopsize,
-                    },
-                    active: raw.active.unwrap_or(d.active),
-                    ..d
-                })
-            }
-            other => {
-                return Err(ctx.err(
-                    alg.span(),
-                    format!(
-                        "unknown `algorithm` {other:?}, expected one of {:?}",
-                        AlgorithmSpec::NAMES
-                    ),
-                ));
-            }
-        };
-
-        let change = ChangeRanges {
-            min_change: ctx.range("min_change", &raw.min_change, f64::MIN, 0.0)?,
-            max_change: ctx.range("max_change", &raw.max_change, 0.0, f64::MAX)?,
-            min_change_delta: ctx.range(
-                "min_change_delta",
-                &raw.min_change_delta,
-                f64::MIN,
-                0.0,
-            )?,
-            max_change_delta: ctx.range(
-                "max_change_delta",
-                &raw.max_change_delta,
-                0.0,
-                f64::MAX,
-            )?,
-        };
-        if change.min_change == change.max_change {
-            return Err(ctx.err(
-                raw.max_change.span(),
-                "`min_change` and `max_change` must not both be 0",
-            ));
-        }
-        if change.min_change_delta == change.max_change_delta {
-            return Err(ctx.err(
-                raw.max_change_delta.span(),
-                "`min_change_delta` and `max_change_delta` must not both be 0",
-            ));
-        }
-        let sigma0 = match &raw.sigma0 {
-            Some(s) => {
-                if !(*s.get_ref() > 0.0) {
-                    return Err(ctx.err(
-                        s.span(),
-                        format!("`sigma0` must be > 0, found {}", s.get_ref()),
-                    ));
-                }
-                Some(*s.get_ref())
-            }
-            None => None,
-        };
-        let run = RunParams {
-            seed: match &raw.seed {
-                Some(s) => ctx.count("seed", s, 0)?,
-                None => 0,
-            },
-            num_thread: ctx.count("num_thread", &raw.num_thread, 1)? as usize,
-            n_max: Some(ctx.count("n_max", &raw.n_max, 1)?),
-            sigma0,
-        };
-
+        let behavior_type = Self::behavior_type(&raw, ctx)?;
+        let objective = Self::objective(&raw, ctx)?;
+        let algorithm = Self::algorithm(&raw, ctx)?;
+        let change = Self::change_ranges(&raw, ctx)?;
+        let run = Self::run_params(&raw, ctx)?;
         let selection = Self::selection(&raw, behavior_type, ctx)?;
         Ok(Config {
             file: ctx.file.to_string(),
@@ -597,162 +528,569 @@ impl Config {
             script: raw.script,
             algorithm,
             run,
-            num_exp: ctx.count("num_exp", &raw.num_exp, 1)? as usize,
+            num_exp: ctx.count("num_exp", &raw.num_exp, 1, MAX_NUM_EXP)? as usize,
             change,
             server_restart_time_s: match &raw.server_restart_time {
-                Some(s) => Some(ctx.count("server_restart_time", s, 0)?),
+                Some(s) => Some(ctx.count("server_restart_time", s, 0, MAX_ITERATIONS)?),
                 None => None,
             },
             selection,
         })
     }
 
-    fn selection(raw: &Raw, ty: BehaviorType, ctx: &Ctx) -> Result<Selection, ConfigError> {
-        let (list_key, table_key, units, tables, item_key, item_max) = match ty {
-            BehaviorType::Slot | BehaviorType::ExpediteSlot => {
-                ("slots", "slot", &raw.slots, &raw.slot, "joints", 24)
-            }
-            BehaviorType::Step => ("steps", "step", &raw.steps, &raw.step, "joints", 24),
-            BehaviorType::Cpg => ("joints", "joint", &raw.joints, &raw.joint, "params", 3),
+    /// `type`: one of [`BehaviorType::NAMES`].
+    fn behavior_type(raw: &Raw, ctx: &Ctx) -> Result<BehaviorType, ConfigError> {
+        BehaviorType::from_name(raw.behavior_type.get_ref()).ok_or_else(|| {
+            ctx.err(
+                raw.behavior_type.span(),
+                format!(
+                    "unknown `type` {:?}, expected one of {:?}",
+                    raw.behavior_type.get_ref(),
+                    BehaviorType::NAMES
+                ),
+            )
+        })
+    }
+
+    /// `objective` with its `[weights]` (the objective's defaults for the keys not given).
+    fn objective(raw: &Raw, ctx: &Ctx) -> Result<Objective, ConfigError> {
+        let objective = Objective::default_for(raw.objective.get_ref()).ok_or_else(|| {
+            ctx.err(
+                raw.objective.span(),
+                format!(
+                    "unknown `objective` {:?}, expected one of {:?}",
+                    raw.objective.get_ref(),
+                    Objective::NAMES
+                ),
+            )
+        })?;
+        let Some(w) = &raw.weights else {
+            return Ok(objective);
         };
-        // Keys that belong to another behaviour type are mistakes, not things to ignore.
+        let table = w.get_ref().clone();
+        let bad = |e: toml::de::Error| {
+            ctx.err(
+                w.span(),
+                format!(
+                    "[weights] for objective \"{}\": {}",
+                    objective.name(),
+                    e.message().trim_end()
+                ),
+            )
+        };
+        Ok(match objective {
+            Objective::GetUp(_) => Objective::GetUp(table.try_into().map_err(bad)?),
+            Objective::SideWalk(_) => Objective::SideWalk(table.try_into().map_err(bad)?),
+            Objective::RotateAround(_) => Objective::RotateAround(table.try_into().map_err(bad)?),
+            Objective::KickDistance(_) => Objective::KickDistance(table.try_into().map_err(bad)?),
+            Objective::WalkSpeed(_) => Objective::WalkSpeed(table.try_into().map_err(bad)?),
+        })
+    }
+
+    /// `algorithm` and the parameters of the one it names.
+    fn algorithm(raw: &Raw, ctx: &Ctx) -> Result<AlgorithmSpec, ConfigError> {
+        let alg = &raw.algorithm;
+        Ok(match alg.get_ref().as_str() {
+            "hc" => AlgorithmSpec::Hc(Self::hc(raw, ctx)?),
+            "hcr" => AlgorithmSpec::Hcr,
+            "sa" => AlgorithmSpec::Sa(Self::sa(raw, ctx)?),
+            "tabu" => AlgorithmSpec::Tabu(Self::tabu(raw, ctx)?),
+            "ga" => AlgorithmSpec::Ga(Self::ga(raw, ctx)?),
+            "pso" => AlgorithmSpec::Pso(Self::pso(raw, ctx)?),
+            "cmaes" => AlgorithmSpec::Cmaes(Self::cmaes(raw, ctx)?),
+            other => {
+                return Err(ctx.err(
+                    alg.span(),
+                    format!(
+                        "unknown `algorithm` {other:?}, expected one of {:?}",
+                        AlgorithmSpec::NAMES
+                    ),
+                ));
+            }
+        })
+    }
+
+    fn hc(raw: &Raw, ctx: &Ctx) -> Result<HcParams, ConfigError> {
+        Ok(HcParams {
+            acceleration: match &raw.acceleration {
+                Some(a) => {
+                    let v = *a.get_ref();
+                    if !(v > 1.0 && v <= MAX_FACTOR) {
+                        return Err(ctx.err(
+                            a.span(),
+                            format!("`acceleration` must be > 1 and <= {MAX_FACTOR}, found {v}"),
+                        ));
+                    }
+                    v
+                }
+                None => HcParams::default().acceleration,
+            },
+        })
+    }
+
+    fn sa(raw: &Raw, ctx: &Ctx) -> Result<SaParams, ConfigError> {
+        let alg = &raw.algorithm;
+        let t = ctx.required(
+            alg,
+            "temperature",
+            &raw.temperature,
+            "initial temperature, e.g. 450.0",
+        )?;
+        let c = ctx.required(alg, "cool", &raw.cool, "cooling factor, e.g. 0.95")?;
+        let r = ctx.required(
+            alg,
+            "restart",
+            &raw.restart,
+            "iterations without a new best, e.g. 30",
+        )?;
+        if !(*t.get_ref() > 0.0 && t.get_ref().is_finite()) {
+            return Err(ctx.err(
+                t.span(),
+                format!(
+                    "`temperature` must be finite and > 0, found {}",
+                    t.get_ref()
+                ),
+            ));
+        }
+        Ok(SaParams {
+            temperature: *t.get_ref(),
+            cool: ctx.range("cool", c, 0.0, 1.0)?,
+            restart: ctx.count("restart", r, 1, MAX_ITERATIONS)?,
+        })
+    }
+
+    fn tabu(raw: &Raw, ctx: &Ctx) -> Result<TabuParams, ConfigError> {
+        let l = ctx.required(
+            &raw.algorithm,
+            "listsize",
+            &raw.listsize,
+            "size of the tabu list, e.g. 1000",
+        )?;
+        Ok(TabuParams {
+            listsize: ctx.count("listsize", l, 0, MAX_TABU_LIST)? as usize,
+            resolution: match &raw.tabu_resolution {
+                Some(r) => ctx.range("tabu_resolution", r, 0.0, 1.0)?,
+                None => TabuParams::default().resolution,
+            },
+            direction_tenure: match &raw.direction_tenure {
+                Some(d) => Some(ctx.count("direction_tenure", d, 0, MAX_TABU_LIST)? as usize),
+                None => None,
+            },
+        })
+    }
+
+    fn ga(raw: &Raw, ctx: &Ctx) -> Result<GaParams, ConfigError> {
+        let alg = &raw.algorithm;
+        let e = ctx.required(alg, "n_elite", &raw.n_elite, "elite size, e.g. 6")?;
+        let p = ctx.required(alg, "pop_size", &raw.pop_size, "population size, e.g. 24")?;
+        let m = ctx.required(
+            alg,
+            "p_mutate",
+            &raw.p_mutate,
+            "mutation probability, e.g. 0.5",
+        )?;
+        let c = ctx.required(
+            alg,
+            "p_crossover",
+            &raw.p_crossover,
+            "crossover probability, e.g. 0.2",
+        )?;
+        let pop = ctx.count("pop_size", p, 2, MAX_POPULATION as u64)?;
+        let elite = ctx.count("n_elite", e, 0, MAX_POPULATION as u64)?;
+        if elite >= pop {
+            return Err(ctx.err(
+                e.span(),
+                format!("`n_elite` ({elite}) must be smaller than `pop_size` ({pop})"),
+            ));
+        }
+        let d = GaParams::default();
+        Ok(GaParams {
+            pop_size: pop as usize,
+            n_elite: elite as usize,
+            p_mutate: ctx.range("p_mutate", m, 0.0, 1.0)?,
+            p_crossover: ctx.range("p_crossover", c, 0.0, 1.0)?,
+            change_multiplier: match &raw.change_multiplier {
+                Some(v) => ctx.range("change_multiplier", v, 0.0, MAX_FACTOR)?,
+                None => d.change_multiplier,
+            },
+            final_hc_iterations: match &raw.final_hc_iterations {
+                Some(v) => ctx.count("final_hc_iterations", v, 0, MAX_ITERATIONS)?,
+                None => d.final_hc_iterations,
+            },
+        })
+    }
+
+    fn pso(raw: &Raw, ctx: &Ctx) -> Result<PsoParams, ConfigError> {
+        let d = PsoParams::default();
+        let f = |v: &Option<Spanned<f64>>, key: &str, dflt: f64| match v {
+            Some(v) => ctx.range(key, v, 0.0, MAX_FACTOR),
+            None => Ok(dflt),
+        };
+        Ok(PsoParams {
+            swarm_size: match &raw.swarm_size {
+                Some(s) => Some(ctx.count("swarm_size", s, 1, MAX_POPULATION as u64)? as usize),
+                None => None,
+            },
+            inertia: f(&raw.inertia, "inertia", d.inertia)?,
+            c1: f(&raw.c1, "c1", d.c1)?,
+            c2: f(&raw.c2, "c2", d.c2)?,
+            v_max_factor: f(&raw.v_max_factor, "v_max_factor", d.v_max_factor)?,
+        })
+    }
+
+    fn cmaes(raw: &Raw, ctx: &Ctx) -> Result<CmaesParams, ConfigError> {
+        let d = CmaesParams::default();
+        Ok(CmaesParams {
+            popsize: match &raw.popsize {
+                Some(s) => Some(ctx.count("popsize", s, 2, MAX_POPULATION as u64)? as usize),
+                None => None,
+            },
+            restarts: match &raw.restarts {
+                Some(s) => ctx.count("restarts", s, 0, MAX_RESTARTS)? as u32,
+                None => d.restarts,
+            },
+            incpopsize: match &raw.incpopsize {
+                Some(v) => ctx.range("incpopsize", v, 1.0, MAX_FACTOR)?,
+                None => d.incpopsize,
+            },
+            active: raw.active.unwrap_or(d.active),
+            ..d
+        })
+    }
+
+    /// `min_change` ... `max_change_delta`: each range straddles 0 and is not empty.
+    fn change_ranges(raw: &Raw, ctx: &Ctx) -> Result<ChangeRanges, ConfigError> {
+        let change = ChangeRanges {
+            min_change: ctx.range("min_change", &raw.min_change, -MAX_CHANGE, 0.0)?,
+            max_change: ctx.range("max_change", &raw.max_change, 0.0, MAX_CHANGE)?,
+            min_change_delta: ctx.range(
+                "min_change_delta",
+                &raw.min_change_delta,
+                -MAX_CHANGE,
+                0.0,
+            )?,
+            max_change_delta: ctx.range(
+                "max_change_delta",
+                &raw.max_change_delta,
+                0.0,
+                MAX_CHANGE,
+            )?,
+        };
+        // A range narrower than this is no search (and would vanish converted to radians).
+        if change.max_change - change.min_change < MIN_CHANGE_SPAN {
+            return Err(ctx.err(
+                raw.max_change.span(),
+                format!(
+                    "`min_change` and `max_change` must not both be 0 (they must span at least {MIN_CHANGE_SPAN})"
+                ),
+            ));
+        }
+        if change.max_change_delta - change.min_change_delta < MIN_CHANGE_SPAN {
+            return Err(ctx.err(
+                raw.max_change_delta.span(),
+                format!(
+                    "`min_change_delta` and `max_change_delta` must not both be 0 (they must span at least {MIN_CHANGE_SPAN})"
+                ),
+            ));
+        }
+        Ok(change)
+    }
+
+    /// seed, num_thread, n_max, sigma0.
+    fn run_params(raw: &Raw, ctx: &Ctx) -> Result<RunParams, ConfigError> {
+        let sigma0 = match &raw.sigma0 {
+            Some(s) => {
+                if !(*s.get_ref() > 0.0 && *s.get_ref() <= MAX_CHANGE) {
+                    return Err(ctx.err(
+                        s.span(),
+                        format!(
+                            "`sigma0` must be > 0 and <= {MAX_CHANGE}, found {}",
+                            s.get_ref()
+                        ),
+                    ));
+                }
+                Some(*s.get_ref())
+            }
+            None => None,
+        };
+        Ok(RunParams {
+            seed: match &raw.seed {
+                Some(s) => ctx.count("seed", s, 0, i64::MAX as u64)?,
+                None => 0,
+            },
+            num_thread: ctx.count("num_thread", &raw.num_thread, 1, MAX_THREADS)? as usize,
+            n_max: Some(ctx.count("n_max", &raw.n_max, 1, MAX_ITERATIONS)?),
+            sigma0,
+        })
+    }
+
+    /// Refuses lists longer than [`MAX_LIST`] and more than [`MAX_LIST`] unit tables.
+    fn list_lengths(raw: &Raw, ctx: &Ctx) -> Result<(), ConfigError> {
+        let units = [&raw.step, &raw.slot, &raw.joint];
+        let mut lists: Vec<(&str, &Spanned<Vec<i64>>)> = [
+            ("slots", &raw.slots),
+            ("steps", &raw.steps),
+            ("joints", &raw.joints),
+            ("sym", &raw.sym),
+        ]
+        .into_iter()
+        .filter_map(|(k, l)| l.as_ref().map(|l| (k, l)))
+        .collect();
+        let mut tables = 0usize;
+        for map in units.into_iter().flatten() {
+            for u in map.values() {
+                tables += 1;
+                if tables > MAX_LIST {
+                    return Err(ctx.err(
+                        u.span(),
+                        format!("more than {MAX_LIST} [slot.N] / [step.N] / [joint.N] tables; expected at most {MAX_LIST} (the list limit)"),
+                    ));
+                }
+                let r = u.get_ref();
+                for (k, l) in [
+                    ("joints", &r.joints),
+                    ("params", &r.params),
+                    ("sym", &r.sym),
+                ] {
+                    if let Some(l) = l {
+                        lists.push((k, l));
+                    }
+                }
+            }
+        }
+        for (key, l) in lists {
+            if l.get_ref().len() > MAX_LIST {
+                return Err(ctx.err(
+                    l.span(),
+                    format!(
+                        "`{key}` has {} entries; expected at most {MAX_LIST} (the list limit)",
+                        l.get_ref().len()
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn selection(raw: &Raw, ty: BehaviorType, ctx: &Ctx) -> Result<Selection, ConfigError> {
+        Self::list_lengths(raw, ctx)?;
+        let keys = SelectionKeys::of(raw, ty);
+        Self::foreign_keys(raw, &keys, ctx)?;
+        Self::unit_list(ty, &keys, ctx)?;
+        let per_unit = Self::unit_tables(ty, &keys, ctx)?;
+        Self::cpg_sym(raw, ty, &keys, ctx)?;
+        Ok(Selection {
+            units: keys.units.as_ref().map(|s| ctx.located(s)),
+            per_unit,
+            sym: raw.sym.as_ref().map(|s| ctx.located(s)),
+        })
+    }
+
+    /// Keys that belong to another behaviour type are mistakes, not things to ignore.
+    fn foreign_keys(raw: &Raw, keys: &SelectionKeys, ctx: &Ctx) -> Result<(), ConfigError> {
+        let first = |m: &Option<BTreeMap<String, Spanned<RawUnit>>>| {
+            m.as_ref().and_then(|m| m.values().next()).map(|s| s.span())
+        };
         let foreign: [(&str, Option<Range<usize>>); 6] = [
             ("slots", raw.slots.as_ref().map(|s| s.span())),
             ("steps", raw.steps.as_ref().map(|s| s.span())),
             ("joints", raw.joints.as_ref().map(|s| s.span())),
-            (
-                "slot",
-                raw.slot
-                    .as_ref()
-                    .and_then(|m| m.values().next())
-                    .map(|s| s.span()),
-            ),
-            (
-                "step",
-                raw.step
-                    .as_ref()
-                    .and_then(|m| m.values().next())
-                    .map(|s| s.span()),
-            ),
-            (
-                "joint",
-                raw.joint
-                    .as_ref()
-                    .and_then(|m| m.values().next())
-                    .map(|s| s.span()),
-            ),
+            ("slot", first(&raw.slot)),
+            ("step", first(&raw.step)),
+            ("joint", first(&raw.joint)),
         ];
         for (key, span) in foreign {
-            if let Some(span) = span {
-                if key != list_key && key != table_key {
-                    return Err(ctx.err(
-                        span,
-                        format!("`{key}` does not apply to type = \"{}\" (use `{list_key}` and [{table_key}.N])", raw.behavior_type.get_ref()),
-                    ));
-                }
+            if let Some(span) = span
+                && key != keys.list
+                && key != keys.table
+            {
+                return Err(ctx.err(
+                    span,
+                    format!(
+                        "`{key}` does not apply to type = \"{}\" (use `{}` and [{}.N])",
+                        raw.behavior_type.get_ref(),
+                        keys.list,
+                        keys.table
+                    ),
+                ));
             }
         }
+        Ok(())
+    }
+
+    /// `slots` / `steps` / `joints`: unit numbers (CPG: 0..=24).
+    fn unit_list(ty: BehaviorType, keys: &SelectionKeys, ctx: &Ctx) -> Result<(), ConfigError> {
         let max_unit = if ty == BehaviorType::Cpg {
             24
         } else {
             i64::MAX
         };
-        if let Some(u) = units {
+        if let Some(u) = keys.units {
             for v in u.get_ref() {
                 if *v < 0 || *v > max_unit {
                     return Err(ctx.err(
                         u.span(),
                         format!(
-                            "`{list_key}`: index {v} out of range (0..={})",
+                            "`{}`: index {v} out of range (0..={})",
+                            keys.list,
                             max_unit.min(9999)
                         ),
                     ));
                 }
             }
         }
+        Ok(())
+    }
+
+    /// `[slot.N]` / `[step.N]` / `[joint.N]`: each unit's items and (slots, steps) `sym` pairs.
+    fn unit_tables(
+        ty: BehaviorType,
+        keys: &SelectionKeys,
+        ctx: &Ctx,
+    ) -> Result<BTreeMap<usize, UnitSelection>, ConfigError> {
+        let table_key = keys.table;
         let mut per_unit = BTreeMap::new();
-        if let Some(map) = tables {
-            for (key, unit) in map {
-                let index: usize = key.parse().map_err(|_| {
-                    ctx.err(
-                        unit.span(),
-                        format!("[{table_key}.{key}]: `{key}` is not a {table_key} number"),
-                    )
-                })?;
-                let u = unit.get_ref();
-                let (items, wrong) = if ty == BehaviorType::Cpg {
-                    (&u.params, &u.joints)
-                } else {
-                    (&u.joints, &u.params)
-                };
-                if let Some(w) = wrong {
-                    let wrong_key = if ty == BehaviorType::Cpg {
-                        "joints"
-                    } else {
-                        "params"
-                    };
-                    return Err(ctx.err(w.span(), format!("[{table_key}.{index}]: unknown key `{wrong_key}`, expected `{item_key}`")));
-                }
-                if ty == BehaviorType::Cpg && u.sym.is_some() {
-                    return Err(ctx.err(
-                        u.sym.as_ref().unwrap().span(),
-                        "[joint.N] has no `sym`: CPG symmetries are the top-level `sym` list",
-                    ));
-                }
-                for list in [items, &u.sym].into_iter().flatten() {
-                    for v in list.get_ref() {
-                        if *v < 0 || *v > item_max {
-                            return Err(ctx.err(
-                                list.span(),
-                                format!(
-                                    "[{table_key}.{index}]: index {v} out of range (0..={item_max})"
-                                ),
-                            ));
-                        }
+        let Some(map) = keys.tables else {
+            return Ok(per_unit);
+        };
+        for (key, unit) in map {
+            let index: usize = key.parse().map_err(|_| {
+                ctx.err(
+                    unit.span(),
+                    format!("[{table_key}.{key}]: `{key}` is not a {table_key} number"),
+                )
+            })?;
+            let u = unit.get_ref();
+            let cpg = ty == BehaviorType::Cpg;
+            let (items, wrong) = if cpg {
+                (&u.params, &u.joints)
+            } else {
+                (&u.joints, &u.params)
+            };
+            if let Some(w) = wrong {
+                let wrong_key = if cpg { "joints" } else { "params" };
+                return Err(ctx.err(
+                    w.span(),
+                    format!(
+                        "[{table_key}.{index}]: unknown key `{wrong_key}`, expected `{}`",
+                        keys.item
+                    ),
+                ));
+            }
+            if let (true, Some(sym)) = (cpg, &u.sym) {
+                return Err(ctx.err(
+                    sym.span(),
+                    "[joint.N] has no `sym`: CPG symmetries are the top-level `sym` list",
+                ));
+            }
+            for list in [items, &u.sym].into_iter().flatten() {
+                for v in list.get_ref() {
+                    if *v < 0 || *v > keys.item_max {
+                        return Err(ctx.err(
+                            list.span(),
+                            format!(
+                                "[{table_key}.{index}]: index {v} out of range (0..={})",
+                                keys.item_max
+                            ),
+                        ));
                     }
                 }
-                if let Some(s) = &u.sym {
-                    if s.get_ref().len() % 2 != 0 {
-                        return Err(ctx.err(s.span(), format!("[{table_key}.{index}] sym: needs pairs of joints, found {} entries", s.get_ref().len())));
-                    }
-                }
-                let (line, _) = line_col(ctx.text, unit.span().start);
-                per_unit.insert(
-                    index,
-                    UnitSelection {
-                        items: items.as_ref().map(|s| ctx.located(s)),
-                        sym: u.sym.as_ref().map(|s| ctx.located(s)),
-                        line,
-                    },
-                );
             }
-        }
-        if let Some(s) = &raw.sym {
-            if ty != BehaviorType::Cpg {
-                return Err(ctx.err(s.span(), format!("top-level `sym` is for CPGBehavior; for type = \"{}\" use [{table_key}.N] sym", raw.behavior_type.get_ref())));
-            }
-            if s.get_ref().len() % 2 != 0 {
+            if let Some(s) = &u.sym
+                && s.get_ref().len() % 2 != 0
+            {
                 return Err(ctx.err(
                     s.span(),
                     format!(
-                        "`sym`: needs pairs of joints, found {} entries",
+                        "[{table_key}.{index}] sym: needs pairs of joints, found {} entries",
                         s.get_ref().len()
                     ),
                 ));
             }
-            for v in s.get_ref() {
-                if v.abs() > 24 || *v == 0 {
-                    return Err(ctx.err(
-                        s.span(),
-                        format!("`sym`: joint {v} out of range (1..=24, optionally with a minus)"),
-                    ));
-                }
+            let (line, _) = line_col(ctx.text, unit.span().start);
+            per_unit.insert(
+                index,
+                UnitSelection {
+                    items: items.as_ref().map(|s| ctx.located(s)),
+                    sym: u.sym.as_ref().map(|s| ctx.located(s)),
+                    line,
+                },
+            );
+        }
+        Ok(per_unit)
+    }
+
+    /// The top-level `sym` (CPG only): pairs of joints 1..=24, a minus for equal amplitudes.
+    fn cpg_sym(
+        raw: &Raw,
+        ty: BehaviorType,
+        keys: &SelectionKeys,
+        ctx: &Ctx,
+    ) -> Result<(), ConfigError> {
+        let Some(s) = &raw.sym else {
+            return Ok(());
+        };
+        if ty != BehaviorType::Cpg {
+            return Err(ctx.err(
+                s.span(),
+                format!(
+                    "top-level `sym` is for CPGBehavior; for type = \"{}\" use [{}.N] sym",
+                    raw.behavior_type.get_ref(),
+                    keys.table
+                ),
+            ));
+        }
+        if s.get_ref().len() % 2 != 0 {
+            return Err(ctx.err(
+                s.span(),
+                format!(
+                    "`sym`: needs pairs of joints, found {} entries",
+                    s.get_ref().len()
+                ),
+            ));
+        }
+        for v in s.get_ref() {
+            // unsigned_abs: `abs()` of i64::MIN overflows.
+            if v.unsigned_abs() > 24 || *v == 0 {
+                return Err(ctx.err(
+                    s.span(),
+                    format!("`sym`: joint {v} out of range (1..=24, optionally with a minus)"),
+                ));
             }
         }
-        Ok(Selection {
-            units: units.as_ref().map(|s| ctx.located(s)),
-            per_unit,
-            sym: raw.sym.as_ref().map(|s| ctx.located(s)),
-        })
+        Ok(())
+    }
+}
+
+/// Which keys select the units of a behaviour type, and what their lists hold.
+struct SelectionKeys<'a> {
+    /// `slots` / `steps` / `joints`.
+    list: &'static str,
+    /// `slot` / `step` / `joint` (the `[table.N]` name).
+    table: &'static str,
+    units: &'a Option<Spanned<Vec<i64>>>,
+    tables: &'a Option<BTreeMap<String, Spanned<RawUnit>>>,
+    /// `joints` (slots, steps) or `params` (CPG).
+    item: &'static str,
+    item_max: i64,
+}
+
+impl<'a> SelectionKeys<'a> {
+    fn of(raw: &'a Raw, ty: BehaviorType) -> Self {
+        let (list, table, units, tables, item, item_max) = match ty {
+            BehaviorType::Slot | BehaviorType::ExpediteSlot => {
+                ("slots", "slot", &raw.slots, &raw.slot, "joints", 24)
+            }
+            BehaviorType::Step => ("steps", "step", &raw.steps, &raw.step, "joints", 24),
+            BehaviorType::Cpg => ("joints", "joint", &raw.joints, &raw.joint, "params", 3),
+        };
+        Self {
+            list,
+            table,
+            units,
+            tables,
+            item,
+            item_max,
+        }
     }
 }

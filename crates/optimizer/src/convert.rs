@@ -4,13 +4,27 @@
 use std::collections::BTreeMap;
 use std::fmt::Write;
 
-/// An error in a thesis-style file: 1-based line and what was wrong.
+/// An error in a thesis-style file: 1-based line and column (in characters) and what was
+/// wrong.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("line {line}: {message}")]
+#[error("line {line}, column {column}: {message}")]
 pub struct ConvertError {
     pub line: usize,
+    pub column: usize,
     pub message: String,
 }
+
+// Sanity caps: the thesis's files are about 1 KiB with 30 statements.
+/// Size of a thesis-style file, bytes.
+pub const MAX_CONF_BYTES: usize = 1 << 20;
+/// Statements in one file.
+pub const MAX_STATEMENTS: usize = 10_000;
+/// Items of one `[a, b]` list.
+pub const MAX_LIST_ITEMS: usize = 10_000;
+/// Characters of one number.
+pub const MAX_NUMBER_CHARS: usize = 64;
+/// The largest N of `slotN`, `symN`, `stepN`, `jointN`.
+pub const MAX_UNIT_NUMBER: u64 = 9_999;
 
 /// Thesis objective names -> ours.
 pub const OBJECTIVE_NAMES: [(&str, &str); 6] = [
@@ -85,19 +99,14 @@ impl Value {
     }
 }
 
-struct Stmt {
-    line: usize,
-    key: String,
-    value: Value,
-    /// Comments written before the statement (since the previous one).
-    comments: Vec<String>,
-    /// A comment on the same line after the `;`.
-    trailing: Option<String>,
-}
+/// Where a value starts: (line, column) of its first non-blank character.
+type Pos = (usize, usize);
 
-fn parse_value(text: &str, line: usize) -> Result<Value, ConvertError> {
+fn parse_value(text: &str, at: Pos) -> Result<Value, ConvertError> {
     let t = text.trim();
-    let err = |m: String| ConvertError { line, message: m };
+    let lead = &text[..text.len() - text.trim_start().len()];
+    let at = advance(at, lead);
+    let err = |m: String| error(at, m);
     if let Some(rest) = t.strip_prefix('"') {
         let inner = rest
             .strip_suffix('"')
@@ -110,112 +119,222 @@ fn parse_value(text: &str, line: usize) -> Result<Value, ConvertError> {
             .ok_or_else(|| err(format!("list without `]`: {t}")))?;
         let mut out = Vec::new();
         for item in inner.split(',').map(str::trim).filter(|s| !s.is_empty()) {
-            out.push(
-                item.parse::<i64>()
-                    .map_err(|_| err(format!("list item {item:?} is not an integer")))?,
-            );
+            if out.len() == MAX_LIST_ITEMS {
+                return Err(err(format!(
+                    "a list of more than {MAX_LIST_ITEMS} items; expected at most {MAX_LIST_ITEMS} (the list limit)"
+                )));
+            }
+            out.push(integer(item).map_err(|why| err(format!("list item {why}")))?);
         }
         return Ok(Value::List(out));
     }
-    if t.contains(['.', 'e', 'E']) {
-        return t
-            .parse::<f64>()
-            .map(Value::Float)
-            .map_err(|_| err(format!("{t:?} is not a number")));
+    if t.chars().count() > MAX_NUMBER_CHARS {
+        return Err(err(format!(
+            "a value of {} characters that is not a string; expected a number of at most {MAX_NUMBER_CHARS} characters (the number length limit)",
+            t.chars().count()
+        )));
     }
-    t.parse::<i64>().map(Value::Int).map_err(|_| {
-        err(format!(
-            "{t:?} is not a string (\"...\"), a number or a [list]"
-        ))
+    if t.contains(['.', 'e', 'E']) {
+        return match t.parse::<f64>() {
+            Ok(f) if f.is_finite() => Ok(Value::Float(f)),
+            Ok(_) => Err(err(format!(
+                "{t:?} is not a finite number (NaN, infinity or beyond 1.8e308)"
+            ))),
+            Err(_) => Err(err(format!("{t:?} is not a number"))),
+        };
+    }
+    if is_integer_text(t) {
+        return integer(t).map(Value::Int).map_err(err);
+    }
+    Err(err(format!(
+        "{t:?} is not a string (\"...\"), a number or a [list]"
+    )))
+}
+
+/// Digits with an optional sign.
+fn is_integer_text(t: &str) -> bool {
+    let digits = t.strip_prefix(['-', '+']).unwrap_or(t);
+    !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit())
+}
+
+/// An i64, with the reason when it is not one.
+fn integer(t: &str) -> Result<i64, String> {
+    if t.chars().count() > MAX_NUMBER_CHARS {
+        return Err(format!(
+            "of {} characters: expected an integer of at most {MAX_NUMBER_CHARS} characters (the number length limit)",
+            t.chars().count()
+        ));
+    }
+    t.parse::<i64>().map_err(|_| {
+        if is_integer_text(t) {
+            format!(
+                "{t:?} is out of range: expected an integer in {}..={}",
+                i64::MIN,
+                i64::MAX
+            )
+        } else {
+            format!("{t:?} is not an integer")
+        }
     })
 }
 
+/// The position after `text`, starting at `at`.
+fn advance(mut at: Pos, text: &str) -> Pos {
+    for c in text.chars() {
+        if c == '\n' {
+            at = (at.0 + 1, 1);
+        } else {
+            at.1 += 1;
+        }
+    }
+    at
+}
+
+struct Stmt {
+    line: usize,
+    column: usize,
+    key: String,
+    value: Value,
+    /// Comments written before the statement (since the previous one).
+    comments: Vec<String>,
+    /// A comment on the same line after the `;`.
+    trailing: Option<String>,
+}
+
+fn error(at: Pos, message: impl Into<String>) -> ConvertError {
+    ConvertError {
+        line: at.0,
+        column: at.1,
+        message: message.into(),
+    }
+}
+
 fn statements(text: &str) -> Result<Vec<Stmt>, ConvertError> {
+    if text.len() > MAX_CONF_BYTES {
+        let mut o = MAX_CONF_BYTES;
+        while !text.is_char_boundary(o) {
+            o -= 1;
+        }
+        return Err(error(
+            advance((1, 1), &text[..o]),
+            format!(
+                "the file is {} bytes; expected at most {MAX_CONF_BYTES} (the size limit), exceeded here",
+                text.len()
+            ),
+        ));
+    }
+    // Control characters (but tab and line ends) belong in no config, and TOML refuses them
+    // even in comments, which the conversion keeps.
+    if let Some(i) = text.find(|c: char| c.is_control() && !matches!(c, '\t' | '\n' | '\r')) {
+        let c = text[i..].chars().next().unwrap_or('\0');
+        return Err(error(
+            advance((1, 1), &text[..i]),
+            format!(
+                "control character U+{:04X}: expected text without control characters (tab and line ends aside)",
+                c as u32
+            ),
+        ));
+    }
     let mut out: Vec<Stmt> = Vec::new();
     let mut pending_comments: Vec<String> = Vec::new();
     let mut current = String::new();
-    let mut current_line = 0usize;
-    let mut line = 1usize;
+    // Where the current statement's first non-blank character is.
+    let mut current_at: Pos = (1, 1);
+    let mut at: Pos = (1, 1);
     let mut last_stmt_line = 0usize;
     let chars: Vec<char> = text.chars().collect();
     let mut i = 0;
     let mut in_string = false;
+    let step = |at: &mut Pos, c: char| {
+        if c == '\n' {
+            *at = (at.0 + 1, 1);
+        } else {
+            at.1 += 1;
+        }
+    };
     while i < chars.len() {
         let c = chars[i];
         if !in_string && c == '/' && chars.get(i + 1) == Some(&'*') {
-            let start_line = line;
+            let start = at;
             let mut j = i + 2;
+            at.1 += 2;
             let mut body = String::new();
             while j < chars.len() && !(chars[j] == '*' && chars.get(j + 1) == Some(&'/')) {
-                if chars[j] == '\n' {
-                    line += 1;
-                }
+                step(&mut at, chars[j]);
                 body.push(chars[j]);
                 j += 1;
             }
             if j >= chars.len() {
-                return Err(ConvertError {
-                    line: start_line,
-                    message: "comment `/*` is never closed with `*/`".into(),
-                });
+                return Err(error(start, "comment `/*` is never closed with `*/`"));
             }
+            at.1 += 2;
             i = j + 2;
             let body = body.trim().to_string();
-            if current.trim().is_empty() && start_line == last_stmt_line && !out.is_empty() {
-                out.last_mut().unwrap().trailing = Some(body);
-            } else {
-                pending_comments.push(body);
+            match out.last_mut() {
+                Some(last) if current.trim().is_empty() && start.0 == last_stmt_line => {
+                    last.trailing = Some(body)
+                }
+                _ => pending_comments.push(body),
             }
             continue;
         }
         if c == '"' {
             in_string = !in_string;
         }
-        if c == '\n' {
-            line += 1;
-        }
         if c == ';' && !in_string {
             let stmt = current.trim();
             if stmt.is_empty() {
-                return Err(ConvertError {
-                    line,
-                    message: "empty statement (a `;` with nothing before it)".into(),
-                });
+                return Err(error(at, "empty statement (a `;` with nothing before it)"));
             }
-            let (key, value) = stmt.split_once('=').ok_or_else(|| ConvertError {
-                line: current_line,
-                message: format!("expected `parameter = value;`, found {stmt:?}"),
+            if out.len() == MAX_STATEMENTS {
+                return Err(error(
+                    current_at,
+                    format!(
+                        "more than {MAX_STATEMENTS} statements; expected at most {MAX_STATEMENTS} (the statement limit)"
+                    ),
+                ));
+            }
+            let (key, value) = stmt.split_once('=').ok_or_else(|| {
+                error(
+                    current_at,
+                    format!("expected `parameter = value;`, found {stmt:?}"),
+                )
             })?;
+            let value_at = advance(current_at, &stmt[..key.len() + 1]);
             let key = key.trim();
             if key.is_empty() || !key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
-                return Err(ConvertError {
-                    line: current_line,
-                    message: format!("{key:?} is not a parameter name"),
-                });
+                return Err(error(
+                    current_at,
+                    format!("{key:?} is not a parameter name"),
+                ));
             }
             out.push(Stmt {
-                line: current_line,
+                line: current_at.0,
+                column: current_at.1,
                 key: key.to_string(),
-                value: parse_value(value, current_line)?,
+                value: parse_value(value, value_at)?,
                 comments: std::mem::take(&mut pending_comments),
                 trailing: None,
             });
-            last_stmt_line = line;
+            last_stmt_line = at.0;
             current.clear();
+            step(&mut at, c);
             i += 1;
             continue;
         }
         if current.trim().is_empty() && !c.is_whitespace() {
-            current_line = line;
+            current_at = at;
+            current.clear();
         }
+        step(&mut at, c);
         current.push(c);
         i += 1;
     }
     if !current.trim().is_empty() {
-        return Err(ConvertError {
-            line: current_line,
-            message: format!("missing `;` after {:?}", current.trim()),
-        });
+        return Err(error(
+            current_at,
+            format!("missing `;` after {:?}", current.trim()),
+        ));
     }
     Ok(out)
 }
@@ -223,6 +342,8 @@ fn statements(text: &str) -> Result<Vec<Stmt>, ConvertError> {
 fn push_comments(out: &mut String, comments: &[String]) {
     for c in comments {
         for l in c.lines() {
+            // A lone carriage return is no line end to TOML.
+            let l = l.replace('\r', " ");
             let l = l.trim();
             if l.is_empty() {
                 out.push_str("#\n");
@@ -241,31 +362,44 @@ pub fn convert_config(text: &str) -> Result<String, ConvertError> {
     let mut tables: BTreeMap<(&'static str, u64), String> = BTreeMap::new();
     let mut seen: BTreeMap<String, usize> = BTreeMap::new();
     for s in &stmts {
+        let at = (s.line, s.column);
         if let Some(first) = seen.insert(s.key.clone(), s.line) {
-            return Err(ConvertError {
-                line: s.line,
-                message: format!("`{}` is set twice (first on line {first})", s.key),
-            });
+            return Err(error(
+                at,
+                format!("`{}` is set twice (first on line {first})", s.key),
+            ));
         }
         let numbered = ["slot", "sym", "step", "joint"].iter().find_map(|p| {
             s.key
                 .strip_prefix(p)
                 .filter(|r| !r.is_empty() && r.chars().all(|c| c.is_ascii_digit()))
-                .map(|r| (*p, r.parse::<u64>().unwrap()))
+                .map(|r| (*p, r))
         });
+        let numbered = match numbered {
+            Some((p, r)) => match r.parse::<u64>() {
+                Ok(n) if n <= MAX_UNIT_NUMBER => Some((p, n)),
+                _ => {
+                    return Err(error(
+                        at,
+                        format!(
+                            "`{}`: {p} number {r} is too large; expected at most {MAX_UNIT_NUMBER}",
+                            s.key
+                        ),
+                    ));
+                }
+            },
+            None => None,
+        };
         let mut line = String::new();
         push_comments(&mut line, &s.comments);
         let trailing = s
             .trailing
             .as_ref()
-            .map(|t| format!(" # {}", t.replace('\n', " ")))
+            .map(|t| format!(" # {}", t.replace(['\n', '\r'], " ")))
             .unwrap_or_default();
         if let Some((prefix, n)) = numbered {
             if !matches!(s.value, Value::List(_)) {
-                return Err(ConvertError {
-                    line: s.line,
-                    message: format!("`{}` must be a list like [1, 2]", s.key),
-                });
+                return Err(error(at, format!("`{}` must be a list like [1, 2]", s.key)));
             }
             let (table, key) = match prefix {
                 "slot" => ("slot", "joints"),
@@ -281,13 +415,15 @@ pub fn convert_config(text: &str) -> Result<String, ConvertError> {
             .iter()
             .find(|(t, _)| *t == s.key)
             .map(|(_, k)| *k)
-            .ok_or_else(|| ConvertError {
-                line: s.line,
-                message: format!(
-                    "unknown parameter `{}` (appendix C names: {})",
-                    s.key,
-                    KEY_NAMES.map(|k| k.0).join(", ")
-                ),
+            .ok_or_else(|| {
+                error(
+                    at,
+                    format!(
+                        "unknown parameter `{}` (appendix C names: {})",
+                        s.key,
+                        KEY_NAMES.map(|k| k.0).join(", ")
+                    ),
+                )
             })?;
         let converted = match (&s.value, key) {
             (Value::Str(name), "objective") => {
@@ -316,16 +452,16 @@ pub fn convert_config(text: &str) -> Result<String, ConvertError> {
         value: Value::Str(name),
         ..
     }) = objective
+        && name.contains("Right")
+        && OBJECTIVE_NAMES.iter().any(|(t, _)| t == name)
     {
-        if name.contains("Right") && OBJECTIVE_NAMES.iter().any(|(t, _)| t == name) {
-            // The mirrored skills move the other way.
-            let weights = if name.starts_with("side") {
-                "y_sign = -1.0\n"
-            } else {
-                "target_x_m = 0.4\ntarget_y_m = 0.4\ntarget_direction_deg = -90.0\n"
-            };
-            tables.insert(("weights", 0), weights.to_string());
-        }
+        // The mirrored skills move the other way.
+        let weights = if name.starts_with("side") {
+            "y_sign = -1.0\n"
+        } else {
+            "target_x_m = 0.4\ntarget_y_m = 0.4\ntarget_direction_deg = -90.0\n"
+        };
+        tables.insert(("weights", 0), weights.to_string());
     }
     let mut out = top;
     for ((table, n), body) in tables {

@@ -71,6 +71,10 @@ pub enum Target {
     },
 }
 
+/// Most decision variables a space may have: CMA-ES keeps an n x n covariance (2,000
+/// variables: 32 MB), and no skill of the thesis has more than about 50.
+pub const MAX_VARIABLES: usize = 2_000;
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum VarKind {
     /// Degrees: slot/step target angles and CPG offsets.
@@ -82,6 +86,55 @@ pub enum VarKind {
     Amplitude,
     /// Radians.
     Phase,
+}
+
+impl VarKind {
+    /// Decimal places a value of this kind is snapped to when [`DecisionSpace::apply`] writes
+    /// it into a behaviour (so the XML writer's shortest form is that short): 0.01 deg for
+    /// angles, offsets and amplitudes (the servos resolve no finer), 0.0001 s for deltas, waits
+    /// and periods (a 50th of the 20 ms cycle), 0.0001 rad for phases.
+    pub fn decimals(self) -> i32 {
+        match self {
+            VarKind::Angle | VarKind::Amplitude => 2,
+            VarKind::Time | VarKind::Period | VarKind::Phase => 4,
+        }
+    }
+}
+
+/// `x` rounded to `decimals` places: the f64 nearest to k / 10^decimals, whose shortest
+/// decimal form is k / 10^decimals itself. Idempotent. Values too large to have that many
+/// places in an f64 are returned as they are.
+pub fn snap(x: f64, decimals: i32) -> f64 {
+    let scale = 10f64.powi(decimals);
+    let k = x * scale;
+    if !k.is_finite() || k.abs() >= 2f64.powi(52) {
+        return x;
+    }
+    k.round() / scale
+}
+
+/// [`snap`], kept inside `[lower, upper]`: a value the rounding would push out goes to the
+/// nearest grid value inside; when no grid value is inside, `x` stays as it is.
+pub fn snap_within(x: f64, decimals: i32, lower: f64, upper: f64) -> f64 {
+    let scale = 10f64.powi(decimals);
+    let mut y = snap(x, decimals);
+    if y > upper {
+        y = (upper * scale).floor() / scale;
+    }
+    if y < lower {
+        y = (lower * scale).ceil() / scale;
+    }
+    if y >= lower && y <= upper { y } else { x }
+}
+
+/// Scores for people (logs, summaries, tables): 10 significant digits, so float noise
+/// (`-992.3999999999999`) is shown as the number it stands for (`-992.4`). Non-finite scores
+/// are returned as they are. For display only: the optimizer compares the exact scores.
+pub fn round_score(x: f64) -> f64 {
+    if !x.is_finite() || x == 0.0 {
+        return x;
+    }
+    format!("{x:.9e}").parse().unwrap_or(x)
 }
 
 /// One decision variable: a primary number and the numbers tied to it (`value = factor * x`).
@@ -134,9 +187,40 @@ fn value_mut(b: &mut Behavior, t: Target) -> &mut f64 {
     }
 }
 
+/// The number `t` names in `b`; None when the target does not fit the behaviour.
+fn try_value(b: &Behavior, t: Target) -> Option<f64> {
+    Some(match (&b.kind, t) {
+        (BehaviorKind::Slot(s), Target::SlotDelta { slot }) => s.slots.get(slot)?.delta_s.value,
+        (BehaviorKind::Slot(s), Target::SlotAngle { slot, move_index }) => {
+            s.slots.get(slot)?.moves.get(move_index)?.angle_deg.value
+        }
+        (BehaviorKind::Step(s), Target::StepWait { step }) => s.steps.get(step)?.wait_s.value,
+        (BehaviorKind::Step(s), Target::StepAngle { step, move_index }) => {
+            s.steps.get(step)?.moves.get(move_index)?.angle_deg.value
+        }
+        (BehaviorKind::Cpg(c), Target::CpgPeriod) => c.period_s.value,
+        (BehaviorKind::Cpg(c), Target::Amplitude { pattern }) => {
+            c.patterns.get(pattern)?.amplitude_deg.value
+        }
+        (BehaviorKind::Cpg(c), Target::Phase { pattern }) => {
+            c.patterns.get(pattern)?.phase_rad.value
+        }
+        (BehaviorKind::Cpg(c), Target::PatternPeriod { pattern }) => {
+            c.patterns.get(pattern)?.period_s.value
+        }
+        (BehaviorKind::Cpg(c), Target::Offset { pattern }) => {
+            c.patterns.get(pattern)?.offset_deg.value
+        }
+        _ => return None,
+    })
+}
+
 fn value(b: &Behavior, t: Target) -> f64 {
-    let mut c = b.clone();
-    *value_mut(&mut c, t)
+    try_value(b, t).unwrap_or_else(|| {
+        panic!(
+            "decision space target {t:?} does not fit this behaviour (a space is tied to the behaviour it was built from)"
+        )
+    })
 }
 
 /// Where errors point and which joint limits apply.
@@ -253,7 +337,7 @@ fn selected_units(
         Some(u) if !u.value.is_empty() => dedup(u.value.clone())
             .iter()
             .map(|v| {
-                let i = *v as usize;
+                let i = usize::try_from(*v).unwrap_or(usize::MAX);
                 if i >= count {
                     Err(err_at(
                         file,
@@ -381,10 +465,27 @@ impl DecisionSpace {
                 });
             }
         }
-        Ok(DecisionSpace {
+        let at_file = |message: String| ConfigError {
+            file: file.to_string(),
+            line: selection.units.as_ref().map_or(1, |u| u.line),
+            column: selection.units.as_ref().map_or(1, |u| u.column),
+            message,
+        };
+        if bld.variables.len() > MAX_VARIABLES {
+            return Err(at_file(format!(
+                "the selection makes {} decision variables; expected at most {MAX_VARIABLES} (the variable limit)",
+                bld.variables.len()
+            )));
+        }
+        let space = DecisionSpace {
             variables: bld.variables,
             notes: bld.notes,
-        })
+        };
+        // So that search_space() cannot fail later.
+        space
+            .try_search_space()
+            .map_err(|e| at_file(e.to_string()))?;
+        Ok(space)
     }
 
     fn sequence(
@@ -411,24 +512,25 @@ impl DecisionSpace {
                 });
             }
         }
-        let (time_t, angle_t): (fn(usize) -> Target, fn(usize, usize) -> Target) =
-            if seq.unit == "slot" {
-                (
-                    |u| Target::SlotDelta { slot: u },
-                    |u, m| Target::SlotAngle {
-                        slot: u,
-                        move_index: m,
-                    },
-                )
-            } else {
-                (
-                    |u| Target::StepWait { step: u },
-                    |u, m| Target::StepAngle {
-                        step: u,
-                        move_index: m,
-                    },
-                )
-            };
+        type TimeTarget = fn(usize) -> Target;
+        type AngleTarget = fn(usize, usize) -> Target;
+        let (time_t, angle_t): (TimeTarget, AngleTarget) = if seq.unit == "slot" {
+            (
+                |u| Target::SlotDelta { slot: u },
+                |u, m| Target::SlotAngle {
+                    slot: u,
+                    move_index: m,
+                },
+            )
+        } else {
+            (
+                |u| Target::StepWait { step: u },
+                |u, m| Target::StepAngle {
+                    step: u,
+                    move_index: m,
+                },
+            )
+        };
         for u in units {
             let joints = &seq.joints[u];
             let us = sel.per_unit.get(&u);
@@ -445,7 +547,7 @@ impl DecisionSpace {
             let mut leader: BTreeMap<usize, (usize, f64)> = BTreeMap::new();
             if let Some(sym) = us.and_then(|s| s.sym.as_ref()) {
                 for pair in sym.value.chunks(2) {
-                    let (a, b2) = (pair[0], pair[1]);
+                    let (a, b2) = (pair[0], *pair.get(1).unwrap_or(&0));
                     if a < 1 || b2 < 1 {
                         return Err(err_at(
                             file,
@@ -555,13 +657,22 @@ impl DecisionSpace {
         let mut leader: BTreeMap<usize, (usize, f64)> = BTreeMap::new();
         if let Some(sym) = &sel.sym {
             for pair in sym.value.chunks(2) {
-                let equal = pair[0] < 0 || pair[1] < 0;
-                let (ja, jb) = ((pair[0].abs() - 1) as usize, (pair[1].abs() - 1) as usize);
+                let [a, b2] = [pair[0], *pair.get(1).unwrap_or(&0)];
+                let equal = a < 0 || b2 < 0;
+                let (ua, ub) = (a.unsigned_abs(), b2.unsigned_abs());
+                if !(1..=24).contains(&ua) || !(1..=24).contains(&ub) {
+                    return Err(err_at(
+                        file,
+                        sym,
+                        format!("sym ({a}, {b2}): joints are 1..=24, optionally with a minus"),
+                    ));
+                }
+                let (ja, jb) = ((ua - 1) as usize, (ub - 1) as usize);
                 let (Some(pa), Some(pb)) = (pattern_of(ja), pattern_of(jb)) else {
                     bld.notes.push(format!(
                         "sym pair ({}, {}) skipped: joint id {} has no pattern",
-                        pair[0],
-                        pair[1],
+                        a,
+                        b2,
                         if pattern_of(ja).is_some() { jb } else { ja }
                     ));
                     continue;
@@ -577,8 +688,8 @@ impl DecisionSpace {
                         sym,
                         format!(
                             "sym ({}, {}): the amplitudes of joint ids {ja} and {jb} must be {} in the behaviour, found {aa} and {ab}",
-                            pair[0],
-                            pair[1],
+                            a,
+                            b2,
                             if equal { "equal" } else { "opposite" }
                         ),
                     ));
@@ -607,7 +718,7 @@ impl DecisionSpace {
         };
         let mut amp_groups: Vec<usize> = Vec::new();
         for k in units {
-            if k < 0 || k > 24 {
+            if !(0..=24).contains(&k) {
                 return Err(ConfigError {
                     file: file.to_string(),
                     line: units_at.0,
@@ -737,6 +848,12 @@ impl DecisionSpace {
 
     /// Bounds and change ranges for the algorithms.
     pub fn search_space(&self) -> SearchSpace {
+        self.try_search_space().expect(
+            "a decision space's bounds contain the original and its change ranges straddle 0 (checked when it was built)",
+        )
+    }
+
+    fn try_search_space(&self) -> Result<SearchSpace, crate::SpaceError> {
         let v = &self.variables;
         SearchSpace::new(
             v.iter().map(|x| x.lower).collect(),
@@ -744,7 +861,16 @@ impl DecisionSpace {
             v.iter().map(|x| x.change_min).collect(),
             v.iter().map(|x| x.change_max).collect(),
         )
-        .expect("a decision space's bounds contain the original and its change ranges straddle 0")
+    }
+
+    /// `x` as [`DecisionSpace::apply`] writes it: each value rounded to its kind's
+    /// [`VarKind::decimals`] inside its bounds ([`snap_within`]).
+    pub fn snap(&self, x: &[f64]) -> Vec<f64> {
+        self.variables
+            .iter()
+            .zip(x)
+            .map(|(v, xi)| snap_within(*xi, v.kind.decimals(), v.lower, v.upper))
+            .collect()
     }
 
     /// The variables' values in `b` (the primary number of each group).
@@ -753,21 +879,52 @@ impl DecisionSpace {
     }
 
     /// `b` with the variables set to `x` (followers set to `factor * x`); everything else kept.
+    ///
+    /// The value written is the value evaluated: each `x[i]` that differs from `b`'s value is
+    /// snapped to its kind's precision ([`VarKind::decimals`], inside the bounds) before it is
+    /// written, so a written skill holds `-130.01`, not `-130.00000002334068`, and the
+    /// behaviour a trial runs is exactly the one written. A value equal to `b`'s stays as the
+    /// file wrote it (the thesis writes pi/2 as 1.570796327): `apply(b, to_vector(b)) == b`,
+    /// and `to_vector(apply(b, x)) == snap(x)` wherever `x` differs from `b`.
+    ///
+    /// Panics when `x` does not have one value per variable or `b` is not the behaviour the
+    /// space was built from; [`DecisionSpace::try_apply`] reports that instead.
     pub fn apply(&self, b: &Behavior, x: &[f64]) -> Behavior {
-        assert_eq!(
-            x.len(),
-            self.len(),
-            "candidate has {} values, the decision space {} variables",
-            x.len(),
-            self.len()
-        );
+        self.try_apply(b, x).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// [`DecisionSpace::apply`] for candidates that come from outside (a network peer, a
+    /// file): a wrong length or a behaviour of another shape is an error, not a panic.
+    pub fn try_apply(&self, b: &Behavior, x: &[f64]) -> Result<Behavior, String> {
+        if x.len() != self.len() {
+            return Err(format!(
+                "candidate has {} values, the decision space {} variables",
+                x.len(),
+                self.len()
+            ));
+        }
+        let fits = |t: Target| {
+            try_value(b, t).ok_or_else(|| {
+                format!(
+                    "decision space target {t:?} does not fit behaviour `{}`",
+                    b.name
+                )
+            })
+        };
         let mut out = b.clone();
         for (v, xi) in self.variables.iter().zip(x) {
-            *value_mut(&mut out, v.target) = *xi;
+            let base = fits(v.target)?;
+            let xi = if xi.to_bits() == base.to_bits() {
+                *xi
+            } else {
+                snap_within(*xi, v.kind.decimals(), v.lower, v.upper)
+            };
+            *value_mut(&mut out, v.target) = xi;
             for (t, f) in &v.followers {
+                fits(*t)?;
                 *value_mut(&mut out, *t) = f * xi;
             }
         }
-        out
+        Ok(out)
     }
 }

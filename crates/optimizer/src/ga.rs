@@ -134,6 +134,8 @@ impl Genetic {
         idx
     }
 
+    // `!(total > 0.0)` on purpose: it is also true for NaN.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     fn roulette(&mut self, ranked: &[usize]) -> usize {
         let worst = self.scores[*ranked.last().unwrap()].unwrap();
         let weights: Vec<f64> = ranked

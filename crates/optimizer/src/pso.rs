@@ -134,6 +134,8 @@ impl Algorithm for ParticleSwarm {
         self.position.clone()
     }
 
+    // Index loops: position, velocity and bests are indexed together.
+    #[allow(clippy::needless_range_loop)]
     fn tell(&mut self, scores: &[f64]) {
         check_tell(
             "pso",

@@ -41,6 +41,8 @@ pub enum SpaceError {
 }
 
 impl SearchSpace {
+    // `!(lower <= upper)` on purpose: it is also true for NaN bounds.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn new(
         lower: Vec<f64>,
         upper: Vec<f64>,

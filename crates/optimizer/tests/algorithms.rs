@@ -205,7 +205,7 @@ fn neighbourhood_searches_score_the_start_first_then_batches_of_num_thread() {
                 spec.name()
             );
         }
-        alg.tell(&vec![0.0; 4]);
+        alg.tell(&[0.0; 4]);
         assert_eq!(alg.ask(7).len(), 7, "{}: an explicit n wins", spec.name());
     }
 }

@@ -8,7 +8,7 @@ use rand::{RngExt, SeedableRng};
 use skillopt_optimizer::config::Config;
 use skillopt_optimizer::decision::{Target, VarKind};
 use skillopt_optimizer::{AlgorithmSpec, DecisionSpace, RunParams};
-use skillopt_skills::{Behavior, BehaviorKind, JointLimits};
+use skillopt_skills::{Behavior, BehaviorKind, JointLimits, wire};
 
 fn repo(p: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(p)
@@ -99,14 +99,18 @@ fn angle(b: &Behavior, slot: usize, joint: usize) -> f64 {
         .value
 }
 
+/// Random candidates inside the bounds, on the grid `apply` writes (see `DecisionSpace::snap`),
+/// so `to_vector(apply(x)) == x` holds for them.
 fn random_candidates(d: &DecisionSpace, n: usize, seed: u64) -> Vec<Vec<f64>> {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     (0..n)
         .map(|_| {
-            d.variables
+            let x: Vec<f64> = d
+                .variables
                 .iter()
                 .map(|v| v.lower + (v.upper - v.lower) * rng.random::<f64>())
-                .collect()
+                .collect();
+            d.snap(&x)
         })
         .collect()
 }
@@ -444,4 +448,77 @@ sym = [5, 6]
         }
     );
     assert_eq!(d.apply(&b, &d.to_vector(&b)), b);
+}
+
+#[test]
+fn applied_values_are_snapped_to_the_written_precision_and_round_trip_exactly() {
+    use skillopt_optimizer::decision::{round_score, snap, snap_within};
+    for config in ["getupback", "sideleft", "rotate40"] {
+        let (_, b, d) = load(config);
+        let space = d.search_space();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for _ in 0..50 {
+            // Raw candidates (what an algorithm asks for), not on the grid.
+            let x: Vec<f64> = d
+                .variables
+                .iter()
+                .map(|v| v.lower + (v.upper - v.lower) * rng.random::<f64>())
+                .collect();
+            let y = d.apply(&b, &x);
+            let written = d.to_vector(&y);
+            for (v, (w, xi)) in d.variables.iter().zip(written.iter().zip(&x)) {
+                // On the grid of its kind, within half a step of the candidate, inside the bounds.
+                let scale = 10f64.powi(v.kind.decimals());
+                assert_eq!(snap(*w, v.kind.decimals()), *w, "{}: {w}", v.name);
+                assert!(
+                    (w - xi).abs() <= 0.5 / scale + 1e-12,
+                    "{}: {xi} -> {w}",
+                    v.name
+                );
+                assert!(*w >= v.lower && *w <= v.upper, "{}: {w}", v.name);
+                // Its shortest form is short: at most the kind's decimals after the point.
+                let text = format!("{w}");
+                let decimals = text.split('.').nth(1).map_or(0, str::len);
+                assert!(decimals <= v.kind.decimals() as usize, "{}: {text}", v.name);
+            }
+            assert!(space.contains(&written));
+            // The value written is the value evaluated: write -> read gives the same numbers
+            // bit for bit (the wire string is their shortest round-trip form) and the same
+            // text written again (the declarations the writer updated are in `back`'s model,
+            // not in `y`'s), and applying the written values again changes nothing.
+            let xml = y.to_xml();
+            let back = Behavior::from_str(&xml, &y.name).unwrap();
+            assert_eq!(wire::encode(&back), wire::encode(&y));
+            assert_eq!(back.to_xml(), xml);
+            let again = Behavior::from_str(&back.to_xml(), &y.name).unwrap();
+            assert_eq!(format!("{again:?}"), format!("{back:?}"));
+            assert_eq!(d.apply(&b, &written), y);
+        }
+    }
+    // Snapping: nearest grid value, kept inside the bounds; non-finite and huge values kept.
+    assert_eq!(format!("{}", snap(-130.00000002334068, 2)), "-130");
+    assert_eq!(format!("{}", snap(0.123456789, 4)), "0.1235");
+    assert_eq!(snap_within(0.24695, 4, 0.04, 0.246912), 0.2469);
+    assert_eq!(snap_within(0.04001, 4, 0.040005, 1.0), 0.0401);
+    assert_eq!(
+        snap_within(0.123, 2, 0.1231, 0.1239),
+        0.123,
+        "no grid value inside: kept"
+    );
+    assert_eq!(snap(1e300, 4), 1e300);
+    assert!(snap(f64::NAN, 2).is_nan());
+    // Scores for people.
+    assert_eq!(format!("{}", round_score(-992.3999999999999)), "-992.4");
+    assert_eq!(round_score(1000.0), 1000.0);
+    assert_eq!(round_score(f64::INFINITY), f64::INFINITY);
+}
+
+#[test]
+fn try_apply_reports_a_candidate_that_does_not_fit() {
+    let (_, b, d) = load("getupback");
+    let e = d.try_apply(&b, &[1.0, 2.0]).unwrap_err();
+    assert!(e.contains("candidate has 2 values"), "{e}");
+    let (_, other, _) = load("sideleft");
+    let e = d.try_apply(&other, &d.to_vector(&b)).unwrap_err();
+    assert!(e.contains("does not fit behaviour"), "{e}");
 }
