@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 pub const FLIPPED_2023: [usize; 5] = [5, 13, 17, 18, 20];
 
 /// Options for loading a behaviour.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct LoadOptions {
     /// Robot type 0-4: ids 22/23 (toes) are only valid for type 4. None: accept 0-23.
     pub robot_type: Option<u8>,
@@ -26,6 +26,21 @@ pub struct LoadOptions {
     /// Caps on sizes, counts and entity expansion (hostile input is refused with a
     /// [`SkillErrorKind::Limit`] error naming the limit).
     pub limits: Limits,
+    /// Whether a ParamBehavior's `directory` attribute is followed (default true). Turn it
+    /// off for XML from the network: a peer could otherwise make this process read local
+    /// `*.xml` files (relative to the working directory for [`Behavior::from_str`]).
+    pub param_directories: bool,
+}
+
+impl Default for LoadOptions {
+    fn default() -> Self {
+        Self {
+            robot_type: None,
+            entities: Vec::new(),
+            limits: Limits::default(),
+            param_directories: true,
+        }
+    }
 }
 
 impl LoadOptions {
@@ -999,6 +1014,13 @@ fn pattern_lines(cx: &Ctx<'_>, text: &str, base: usize) -> R<Vec<Pattern>> {
 fn param(cx: &Ctx<'_>, root: &Elem) -> R<ParamBehavior> {
     cx.expect_children(root, &["behavior"])?;
     if let Some(d) = root.attr("directory") {
+        if !cx.opts.param_directories {
+            return Err(cx.err(
+                SkillErrorKind::Structure,
+                d.offset,
+                "ParamBehavior `directory`: not followed here (LoadOptions::param_directories is off, as for XML from the network); expected inline <behavior> entries",
+            ));
+        }
         if !root.children.is_empty() {
             return Err(cx.err(
                 SkillErrorKind::Structure,

@@ -276,6 +276,23 @@ fn a_param_directory_that_contains_itself_is_refused() {
     );
 }
 
+#[test]
+fn a_param_directory_is_not_followed_when_the_options_forbid_it() {
+    // XML from the network must not make a worker read local files.
+    let t = "<behavior name=\"p\" type=\"ParamBehavior\" directory=\"/etc\"/>";
+    let opts = LoadOptions {
+        param_directories: false,
+        ..Default::default()
+    };
+    let e = Behavior::from_str_with(t, "net.xml", &opts).unwrap_err();
+    assert_eq!(e.kind(), SkillErrorKind::Structure, "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("net.xml:1:52: ParamBehavior `directory`: not followed"),
+        "{e}"
+    );
+}
+
 /// Writes `text` to a temporary file named `name` (removed when dropped).
 struct TempFile(PathBuf);
 
