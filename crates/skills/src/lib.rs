@@ -7,6 +7,7 @@ pub mod error;
 pub mod experiment;
 pub mod fcp;
 pub mod joints;
+pub mod limits;
 pub mod mirror;
 pub mod model;
 pub mod numbering;
@@ -22,6 +23,7 @@ pub use fcp::{
     Pose, Side, TargetStatus,
 };
 pub use joints::JointLimits;
+pub use limits::Limits;
 pub use model::{
     Behavior, BehaviorKind, CpgBehavior, Dialect, EntityDecl, EntityRef, Interpolation,
     ParamBehavior, Pattern, Slot, SlotBehavior, SlotMove, Step, StepBehavior, StepController,
