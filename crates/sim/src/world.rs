@@ -828,6 +828,16 @@ impl World {
         self.params.num_internal_pgs_iterations = pgs_iterations.max(1);
     }
 
+    /// Robot 0's rapier multibody, for tests and benchmarks of the vendored rapier's
+    /// mass-matrix code (vendor/rapier3d/VENDORED.md).
+    #[doc(hidden)]
+    pub fn multibody(&self) -> &Multibody {
+        self.phys
+            .multibody_joints
+            .get_multibody(self.handles[0].multibody)
+            .expect("robot 0's multibody")
+    }
+
     /// Mutable rapier integration parameters, for experiments (benchmarks, tuning).
     pub fn integration_parameters_mut(&mut self) -> &mut IntegrationParameters {
         &mut self.params

@@ -1,0 +1,55 @@
+//! `cargo bench -p skillopt-sim --bench mass_matrix`: the vendored rapier's tree-sparse
+//! factorization of the Nao's augmented mass matrix and its solves (vendor/rapier3d/VENDORED.md)
+//! against the dense LU rapier used before, on a state from the get-up-back scenario.
+use criterion::{Criterion, criterion_group, criterion_main};
+use rapier3d::na::{DMatrix, DVector};
+use rapier3d::prelude::TreeFactorization;
+use skillopt_sim::bench::{Driver, Scenario, bench_world};
+use std::hint::black_box;
+
+fn mass_matrix(c: &mut Criterion) {
+    let mut w = bench_world().unwrap();
+    let scenario = Scenario::GetupBack;
+    w.reset(scenario.start(), 1);
+    let mut d = Driver::new(scenario, &w);
+    let mut angles = w.perception().joint_deg.clone();
+    for _ in 0..40 {
+        let cmd = d.next(&angles);
+        angles.copy_from_slice(&w.step(cmd).unwrap().joint_deg);
+    }
+    let mb = w.multibody();
+    let n = mb.ndofs();
+    let m: DMatrix<f32> = mb.acc_augmented_mass_matrix().clone();
+    let mut tree = TreeFactorization::<f32>::new();
+    tree.set_tree(mb.dof_parents());
+    tree.factorize(&m, |_| false);
+    let lu = m.clone().lu();
+    // A motor row (unit vector on a knee DoF) and a dense right-hand side (a contact row).
+    let unit = DVector::from_fn(n, |k, _| if k == n - 3 { 1.0f32 } else { 0.0 });
+    let dense = DVector::from_fn(n, |k, _| ((k as f32) * 0.37).sin());
+
+    c.bench_function(&format!("factorize/tree/nao-{n}dof"), |b| {
+        b.iter(|| tree.factorize(black_box(&m), |_| false))
+    });
+    c.bench_function(&format!("factorize/dense-lu/nao-{n}dof"), |b| {
+        b.iter(|| black_box(m.clone()).lu())
+    });
+    for (name, rhs) in [("unit", &unit), ("dense", &dense)] {
+        let mut x = rhs.clone();
+        c.bench_function(&format!("solve-{name}/tree/nao-{n}dof"), |b| {
+            b.iter(|| {
+                x.copy_from(rhs);
+                tree.solve_mut(black_box(&mut x))
+            })
+        });
+        c.bench_function(&format!("solve-{name}/dense-lu/nao-{n}dof"), |b| {
+            b.iter(|| {
+                x.copy_from(rhs);
+                lu.solve_mut(black_box(&mut x))
+            })
+        });
+    }
+}
+
+criterion_group! { name = benches; config = Criterion::default().sample_size(30); targets = mass_matrix }
+criterion_main!(benches);
