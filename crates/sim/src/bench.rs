@@ -153,28 +153,57 @@ pub fn run(
     warmup_cycles: usize,
     seconds: f64,
 ) -> Result<BenchResult, SimError> {
-    world.reset(scenario.start(), 1);
-    let mut driver = Driver::new(scenario, world);
-    let mut angles = world.perception().joint_deg.clone();
-    for _ in 0..warmup_cycles {
-        let cmd = driver.next(&angles);
-        angles.copy_from_slice(&world.step(cmd)?.joint_deg);
+    run_worlds(
+        std::slice::from_mut(world),
+        scenario,
+        warmup_cycles,
+        seconds,
+    )
+}
+
+/// As [`run`], for several independent worlds stepped in turn on this thread (as a worker
+/// with several trials per core would): each world runs `seconds` of simulated time, and
+/// `cycles` counts the cycles of all worlds, so `cycles_per_s` is the thread's total and
+/// `realtime_factor` the one of each world.
+pub fn run_worlds(
+    worlds: &mut [World],
+    scenario: Scenario,
+    warmup_cycles: usize,
+    seconds: f64,
+) -> Result<BenchResult, SimError> {
+    assert!(!worlds.is_empty(), "run_worlds: no world");
+    let mut drivers = Vec::with_capacity(worlds.len());
+    let mut angles = Vec::with_capacity(worlds.len());
+    for world in worlds.iter_mut() {
+        world.reset(scenario.start(), 1);
+        drivers.push(Driver::new(scenario, world));
+        angles.push(world.perception().joint_deg.clone());
     }
-    let cycles = (seconds / CYCLE_S).round().max(1.0) as usize;
+    let mut step_all = |worlds: &mut [World]| -> Result<(), SimError> {
+        for ((world, driver), angles) in worlds.iter_mut().zip(&mut drivers).zip(&mut angles) {
+            let cmd = driver.next(angles);
+            angles.copy_from_slice(&world.step(cmd)?.joint_deg);
+        }
+        Ok(())
+    };
+    for _ in 0..warmup_cycles {
+        step_all(worlds)?;
+    }
+    let rounds = (seconds / CYCLE_S).round().max(1.0) as usize;
     let c0 = thread_cpu_s();
     let t0 = Instant::now();
-    for _ in 0..cycles {
-        let cmd = driver.next(&angles);
-        angles.copy_from_slice(&world.step(cmd)?.joint_deg);
+    for _ in 0..rounds {
+        step_all(worlds)?;
     }
     let wall_s = t0.elapsed().as_secs_f64();
     let cpu_s = c0.zip(thread_cpu_s()).map(|(a, b)| b - a);
+    let cycles = rounds * worlds.len();
     Ok(BenchResult {
         cycles,
         wall_s,
         cpu_s,
         cycles_per_s: cycles as f64 / wall_s,
-        realtime_factor: cycles as f64 * CYCLE_S / wall_s,
+        realtime_factor: rounds as f64 * CYCLE_S / wall_s,
     })
 }
 

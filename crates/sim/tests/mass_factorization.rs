@@ -69,7 +69,10 @@ fn check_multibody(mb: &Multibody, rng: &mut ChaCha8Rng) -> (f64, f64) {
             let mut x = b.clone();
             assert!(tree64.solve_mut(&mut x));
             let e = rel(&x, &reference);
-            assert!(e < 1e-9, "f64 tree solve differs from the LU by {e:e} (n = {n})");
+            assert!(
+                e < 1e-9,
+                "f64 tree solve differs from the LU by {e:e} (n = {n})"
+            );
 
             // In the engine (f32, as rapier3d is built): no worse than rapier's f32 LU was.
             let b32: DVector<f32> = b.clone().cast();
@@ -136,7 +139,9 @@ fn random_tree_world(rng: &mut ChaCha8Rng, links: usize, steps: usize) -> Multib
         handles.push(h);
         positions.push(pos);
     }
-    let link = *joints.rigid_body_link(handles[0]).expect("root in multibody");
+    let link = *joints
+        .rigid_body_link(handles[0])
+        .expect("root in multibody");
     {
         let mb = joints.get_multibody_mut(link.multibody).expect("multibody");
         let armature = rng.random_range(0.0..0.02);

@@ -38,6 +38,10 @@ pub struct SimArgs {
     /// rapier sub-steps per 20 ms cycle (default: 1).
     #[arg(long)]
     pub substeps: Option<usize>,
+    /// Independent worlds stepped in turn on the one thread (several trials per core);
+    /// `cycles_per_s` is then the thread's total over all worlds.
+    #[arg(long, default_value_t = 1)]
+    pub worlds: usize,
     #[arg(long)]
     pub json: bool,
 }
@@ -64,15 +68,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(s) = a.substeps {
         cfg.physics.substeps = s;
     }
-    let mut world = World::new(&cfg)?;
-    let r = bench::run(&mut world, scenario, 50, a.seconds)?;
-    let reset_s = bench::reset_time_s(&mut world, scenario.start(), 200);
+    anyhow::ensure!(a.worlds >= 1, "--worlds must be at least 1, got 0");
+    let mut worlds = (0..a.worlds)
+        .map(|_| World::new(&cfg))
+        .collect::<Result<Vec<_>, _>>()?;
+    let r = bench::run_worlds(&mut worlds, scenario, 50, a.seconds)?;
+    let reset_s = bench::reset_time_s(&mut worlds[0], scenario.start(), 200);
     let rss = bench::resident_mb();
     if a.json {
         let v = serde_json::json!({
             "scenario": scenario.name(),
             "robot_type": a.robot_type,
             "seconds": a.seconds,
+            "worlds": a.worlds,
             "cycles": r.cycles,
             "wall_s": r.wall_s,
             "cpu_s": r.cpu_s,
