@@ -8,7 +8,8 @@
 # MuJoCo:   bench.py of the MuJoCo Nao (nao.xml, generated from the same robot facts,
 #           ../shared/reference/nao-model.md; 5 ms steps, 4 mj_step per 20 ms cycle), its
 #           "pure mj_step" figure (the recorded commands replayed: MuJoCo's own cost).
-#           Set MUJOCO_NAO_DIR (default: ../shared/mujoco_nao beside the repository) and have
+#           Set MUJOCO_NAO_DIR (default: ../shared/mujoco_nao beside the repository or its
+#           worktree directory) and have
 #           `python3 -c 'import mujoco'` work (pip install mujoco numpy).
 # Workloads: (a) standing in the zero pose under holding commands, 20 s simulated, both;
 #           (b) a get-up from lying on the back: skillopt's `getup-back` scenario (a looping
@@ -32,7 +33,14 @@ while [ $# -gt 0 ]; do
 done
 
 root="$(cd "$(dirname "$0")/.." && pwd)"
-mj_dir="${MUJOCO_NAO_DIR:-$root/../shared/mujoco_nao}"
+mj_dir="${MUJOCO_NAO_DIR:-}"
+if [ -z "$mj_dir" ]; then
+    # ../shared beside the repository (or beside its worktree directory)
+    for d in "$root/../shared/mujoco_nao" "$root/../../shared/mujoco_nao"; do
+        [ -f "$d/bench.py" ] && { mj_dir="$d"; break; }
+    done
+    mj_dir="${mj_dir:-$root/../shared/mujoco_nao}"
+fi
 if [ ! -f "$mj_dir/bench.py" ]; then
     echo "bench-compare.sh: no MuJoCo Nao bench at $mj_dir/bench.py (set MUJOCO_NAO_DIR)" >&2
     exit 1
