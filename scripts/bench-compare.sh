@@ -70,7 +70,7 @@ echo "machine: $(nproc) CPUs, load average $(cut -d' ' -f1-3 /proc/loadavg); pin
 for r in $(seq "$runs"); do
     for scenario in standing getup-back; do
         taskset -c "$cpu" "$skillopt" bench sim --scenario "$scenario" --seconds "$seconds" --json \
-            | python3 -c 'import json,sys; print(json.load(sys.stdin)["cycles_per_s"])' \
+            | python3 -c 'import json,sys; print(round(json.load(sys.stdin)["cycles_per_s"]))' \
             >>"$tmp/so_${scenario%%-*}"
     done
     args=(--dt 0.005 --runs 1)
