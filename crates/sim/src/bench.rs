@@ -207,3 +207,33 @@ pub fn resident_mb() -> Option<f64> {
 pub fn bench_world() -> Result<World, SimError> {
     World::new(&WorldConfig::default())
 }
+
+/// The T1 (`T1World`) holding Booster's "prepare" stand from the server's beam: `warmup_cycles`
+/// untimed, then `seconds` of simulated time timed. Only the standing scenario exists for the
+/// T1 so far.
+pub fn run_t1_standing(
+    world: &mut crate::t1::T1World,
+    warmup_cycles: usize,
+    seconds: f64,
+) -> Result<BenchResult, SimError> {
+    world.reset();
+    let cmds = crate::t1::prepare_stand_commands();
+    for _ in 0..warmup_cycles {
+        world.step(&cmds)?;
+    }
+    let cycles = (seconds / crate::t1::T1_CYCLE_S).round().max(1.0) as usize;
+    let c0 = thread_cpu_s();
+    let t0 = Instant::now();
+    for _ in 0..cycles {
+        world.step(&cmds)?;
+    }
+    let wall_s = t0.elapsed().as_secs_f64();
+    let cpu_s = c0.zip(thread_cpu_s()).map(|(a, b)| b - a);
+    Ok(BenchResult {
+        cycles,
+        wall_s,
+        cpu_s,
+        cycles_per_s: cycles as f64 / wall_s,
+        realtime_factor: cycles as f64 * crate::t1::T1_CYCLE_S / wall_s,
+    })
+}

@@ -1,15 +1,18 @@
-//! skillopt-sim: SimSpark's RoboCup 3D Nao on rapier3d.
+//! skillopt-sim: SimSpark's RoboCup 3D Nao on rapier3d, and the Booster T1 on RCSSServerMJ's
+//! rules beside it (`t1`).
 //!
 //! See `crates/sim/README.md` for the frames, the SimSpark semantics implemented here and the
 //! deviations from SimSpark (with the measurements behind them).
 
 pub mod bench;
 pub mod model;
+pub mod t1;
 pub mod world;
 
 pub use model::{
     BodySpec, Geometry, JOINT_NAMES_BY_ID, JointSpec, ModelError, RobotModel, joint_id,
 };
+pub use t1::{MotorCommand, T1Config, T1Model, T1Perception, T1Physics, T1World, T1WorldState};
 pub use world::{
     CYCLE_S, FootForce, NoiseConfig, Perception, PhysicsSettings, SimError, StartState, World,
     WorldConfig, WorldState,

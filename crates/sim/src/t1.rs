@@ -1,0 +1,1137 @@
+//! The Booster T1 on RCSSServerMJ's rules (rcsssmj 0.2.1, MuJoCo 3.5.0), beside the Nao.
+//!
+//! The model is `robots/t1/t1.json`, converted from rcsssmj's `resources/robots/T1/robot.xml`
+//! by `robots/t1/convert.py` (Apache-2.0, Booster Robotics; see `robots/t1/NOTICE`). Frames are
+//! MuJoCo's body frames (x forward, y left, z up at the zero pose); a rapier body's frame is the
+//! MuJoCo body frame, its centre of mass and principal inertia frame sit where MuJoCo's do.
+//!
+//! The world is the server's: a 20 ms cycle of 4 physics steps of 5 ms; per joint a PD command
+//! `(q, dq, kp, kd, tau)` gives `torque = kp (q - q_now) + kd (dq - dq_now) + tau`, clamped to
+//! the joint's force limit, recomputed at every 5 ms step (MuJoCo's position/velocity/motor
+//! actuators); a command acts one cycle late by default (the server's parallel loop). The
+//! perception is taken at the start of the last step, 5 ms before the end of the cycle, like
+//! the server's sensors. Approximations are listed in `crates/sim/README.md` ("The Booster T1").
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use rapier3d::prelude::*;
+use serde::Deserialize;
+
+use crate::model::ModelError;
+use crate::world::SimError;
+
+/// The converted model, embedded so the binary needs no data files.
+const T1_JSON: &str = include_str!("../../../robots/t1/t1.json");
+const T1_SOURCE: &str = "robots/t1/t1.json";
+
+/// One server cycle, s.
+pub const T1_CYCLE_S: f64 = 0.02;
+/// MuJoCo steps per cycle (`n_substeps`).
+pub const T1_SUBSTEPS: usize = 4;
+/// The server's beam height of the torso body origin (robot.xml's torso `pos`), m.
+pub const T1_BEAM_HEIGHT_M: f64 = 0.6735;
+pub const T1_GRAVITY_M_S2: f64 = 9.81;
+
+/// One body, MuJoCo's compiled values.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct T1Body {
+    pub name: String,
+    /// Index of the parent in `bodies()`; parents come before children. `None`: the torso.
+    pub parent: Option<usize>,
+    /// Body frame in the parent's frame (the torso: at the zero pose in the world).
+    pub pos_m: [f64; 3],
+    pub quat_wxyz: [f64; 4],
+    pub mass_kg: f64,
+    /// Centre of mass in the body frame.
+    pub com_m: [f64; 3],
+    /// Principal moments about the centre of mass.
+    pub inertia_principal_kg_m2: [f64; 3],
+    /// Principal axes in the body frame.
+    pub inertia_quat_wxyz: [f64; 4],
+    /// The full tensor about the centre of mass in the body frame, row-major.
+    pub inertia_kg_m2: [f64; 9],
+}
+
+/// One hinge (MuJoCo joint of the child body `body`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct T1Joint {
+    /// MuJoCo joint name (`Left_Knee_Pitch`).
+    pub name: String,
+    /// The server's effector name (`lle4`).
+    pub effector: String,
+    /// The server's perceptor name (`llj4`, from the jointpos sensor `q_llj4`).
+    pub perceptor: String,
+    /// The child body; the parent is its parent.
+    pub body: usize,
+    /// Joint position in the child body frame.
+    pub pos_m: [f64; 3],
+    /// Unit axis in the child body frame; positive angle = right-handed about it.
+    pub axis: [f64; 3],
+    pub range_rad: [f64; 2],
+    /// `actuatorfrcrange`: the PD torque is clamped to +- this.
+    pub force_limit_nm: f64,
+    pub armature_kg_m2: f64,
+    pub damping_nm_s_rad: f64,
+    pub frictionloss_nm: f64,
+}
+
+/// Collision primitive (MuJoCo sizes: half extents, radius, half length along z).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum T1Shape {
+    Box { half_extents_m: [f64; 3] },
+    Sphere { radius_m: f64 },
+    Capsule { radius_m: f64, half_length_m: f64 },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct T1Collider {
+    pub name: String,
+    pub body: usize,
+    pub shape: T1Shape,
+    /// Pose in the body frame.
+    pub pos_m: [f64; 3],
+    pub quat_wxyz: [f64; 4],
+    /// MuJoCo's (sliding, torsional, rolling); only sliding is used.
+    pub friction: [f64; 3],
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCollider {
+    name: String,
+    body: usize,
+    shape: String,
+    half_extents_m: Option<[f64; 3]>,
+    radius_m: Option<f64>,
+    half_length_m: Option<f64>,
+    pos_m: [f64; 3],
+    quat_wxyz: [f64; 4],
+    friction: [f64; 3],
+    #[allow(dead_code)]
+    solimp: Option<Vec<f64>>,
+    #[allow(dead_code)]
+    solref: Option<Vec<f64>>,
+}
+
+#[derive(Deserialize)]
+struct RawFile {
+    bodies: Vec<T1Body>,
+    joints: Vec<T1Joint>,
+    colliders: Vec<RawCollider>,
+    contact_exclude: Vec<[String; 2]>,
+}
+
+/// The Booster T1 model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct T1Model {
+    bodies: Vec<T1Body>,
+    /// In the server's effector order (he1, he2, lae1-4, rae1-4, te1, lle1-6, rle1-6).
+    joints: Vec<T1Joint>,
+    colliders: Vec<T1Collider>,
+    /// Body pairs that never collide (MuJoCo `<contact><exclude>`).
+    contact_exclude: Vec<[usize; 2]>,
+}
+
+fn qmul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+    let [aw, ax, ay, az] = a;
+    let [bw, bx, by, bz] = b;
+    [
+        aw * bw - ax * bx - ay * by - az * bz,
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+    ]
+}
+
+fn qrot(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
+    let p = qmul(
+        qmul(q, [0.0, v[0], v[1], v[2]]),
+        [q[0], -q[1], -q[2], -q[3]],
+    );
+    [p[1], p[2], p[3]]
+}
+
+fn unit_quat(q: [f64; 4]) -> Option<[f64; 4]> {
+    let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+    (n > 0.5 && n < 2.0 && n.is_finite()).then(|| q.map(|x| x / n))
+}
+
+fn rot(q: [f64; 4]) -> Rotation {
+    Rotation::from_xyzw(q[1] as f32, q[2] as f32, q[3] as f32, q[0] as f32).normalize()
+}
+
+fn v3(a: [f64; 3]) -> Vector {
+    Vector::new(a[0] as f32, a[1] as f32, a[2] as f32)
+}
+
+fn to_f64(v: Vector) -> [f64; 3] {
+    [v.x as f64, v.y as f64, v.z as f64]
+}
+
+impl T1Model {
+    /// The embedded T1 of rcsssmj 0.2.1.
+    pub fn builtin() -> Result<T1Model, ModelError> {
+        Self::from_json_str(T1_JSON, T1_SOURCE)
+    }
+
+    /// Reads a model in the format of `robots/t1/t1.json`; `source_name` names the file in
+    /// error messages (with line and column for malformed JSON).
+    pub fn from_json_str(text: &str, source_name: &str) -> Result<T1Model, ModelError> {
+        let raw: RawFile = serde_json::from_str(text).map_err(|e| ModelError::Parse {
+            source_name: format!("{source_name}:{}:{}", e.line(), e.column()),
+            message: format!("expected the T1 model format of robots/t1/t1.json: {e}"),
+        })?;
+        let invalid = |message: String| ModelError::Invalid {
+            source_name: source_name.to_string(),
+            message,
+        };
+        let nb = raw.bodies.len();
+        if nb == 0 || raw.bodies[0].parent.is_some() {
+            return Err(invalid("expected the root body (parent null) first".into()));
+        }
+        let mut bodies = raw.bodies;
+        for (i, b) in bodies.iter_mut().enumerate() {
+            if i > 0 && !b.parent.is_some_and(|p| p < i) {
+                return Err(invalid(format!(
+                    "body `{}`: expected a parent index below {i} (parents first)",
+                    b.name
+                )));
+            }
+            if !(b.mass_kg > 0.0) || b.inertia_principal_kg_m2.iter().any(|x| !(*x > 0.0)) {
+                return Err(invalid(format!(
+                    "body `{}`: expected a positive mass and principal inertia",
+                    b.name
+                )));
+            }
+            b.quat_wxyz = unit_quat(b.quat_wxyz)
+                .ok_or_else(|| invalid(format!("body `{}`: expected a unit quat_wxyz", b.name)))?;
+            b.inertia_quat_wxyz = unit_quat(b.inertia_quat_wxyz).ok_or_else(|| {
+                invalid(format!(
+                    "body `{}`: expected a unit inertia_quat_wxyz",
+                    b.name
+                ))
+            })?;
+        }
+        let mut jointed = vec![false; nb];
+        let mut joints = raw.joints;
+        for j in joints.iter_mut() {
+            if j.body == 0 || j.body >= nb || std::mem::replace(&mut jointed[j.body], true) {
+                return Err(invalid(format!(
+                    "joint `{}`: expected a non-root body index below {nb} with one joint",
+                    j.name
+                )));
+            }
+            let n = j.axis.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if !(n > 0.0) {
+                return Err(invalid(format!("joint `{}`: zero axis", j.name)));
+            }
+            j.axis = j.axis.map(|x| x / n);
+            if !(j.range_rad[0] < j.range_rad[1])
+                || !(j.force_limit_nm > 0.0)
+                || !(j.armature_kg_m2 >= 0.0)
+                || !(j.damping_nm_s_rad >= 0.0)
+                || !(j.frictionloss_nm >= 0.0)
+            {
+                return Err(invalid(format!(
+                    "joint `{}`: expected range min < max, force limit > 0, armature, damping \
+                     and friction loss >= 0",
+                    j.name
+                )));
+            }
+        }
+        if let Some(b) = (1..nb).find(|b| !jointed[*b]) {
+            return Err(invalid(format!(
+                "body `{}`: expected one hinge to its parent (welded bodies are not supported)",
+                bodies[b].name
+            )));
+        }
+        let mut colliders = Vec::with_capacity(raw.colliders.len());
+        for c in raw.colliders {
+            if c.body >= nb {
+                return Err(invalid(format!(
+                    "collider `{}`: body index {} out of range",
+                    c.name, c.body
+                )));
+            }
+            let missing = |what: &str| invalid(format!("collider `{}`: expected {what}", c.name));
+            let shape = match c.shape.as_str() {
+                "box" => T1Shape::Box {
+                    half_extents_m: c.half_extents_m.ok_or_else(|| missing("half_extents_m"))?,
+                },
+                "sphere" => T1Shape::Sphere {
+                    radius_m: c.radius_m.ok_or_else(|| missing("radius_m"))?,
+                },
+                "capsule" => T1Shape::Capsule {
+                    radius_m: c.radius_m.ok_or_else(|| missing("radius_m"))?,
+                    half_length_m: c.half_length_m.ok_or_else(|| missing("half_length_m"))?,
+                },
+                other => {
+                    return Err(invalid(format!(
+                        "collider `{}`: expected shape box, sphere or capsule, found `{other}`",
+                        c.name
+                    )));
+                }
+            };
+            colliders.push(T1Collider {
+                quat_wxyz: unit_quat(c.quat_wxyz).ok_or_else(|| missing("a unit quat_wxyz"))?,
+                name: c.name,
+                body: c.body,
+                shape,
+                pos_m: c.pos_m,
+                friction: c.friction,
+            });
+        }
+        let index = |n: &str| bodies.iter().position(|b| b.name == n);
+        let mut contact_exclude = Vec::new();
+        for [a, b] in &raw.contact_exclude {
+            match (index(a), index(b)) {
+                (Some(i), Some(k)) => contact_exclude.push([i, k]),
+                _ => {
+                    return Err(invalid(format!("contact_exclude [{a}, {b}]: unknown body")));
+                }
+            }
+        }
+        Ok(T1Model {
+            bodies,
+            joints,
+            colliders,
+            contact_exclude,
+        })
+    }
+
+    pub fn bodies(&self) -> &[T1Body] {
+        &self.bodies
+    }
+    /// In the server's effector order.
+    pub fn joints(&self) -> &[T1Joint] {
+        &self.joints
+    }
+    pub fn colliders(&self) -> &[T1Collider] {
+        &self.colliders
+    }
+    pub fn contact_exclude(&self) -> &[[usize; 2]] {
+        &self.contact_exclude
+    }
+    pub fn total_mass_kg(&self) -> f64 {
+        self.bodies.iter().map(|b| b.mass_kg).sum()
+    }
+    pub fn body_index(&self, name: &str) -> Option<usize> {
+        self.bodies.iter().position(|b| b.name == name)
+    }
+    /// Index of a joint by its MuJoCo name, effector name or perceptor name.
+    pub fn joint_index(&self, name: &str) -> Option<usize> {
+        self.joints
+            .iter()
+            .position(|j| j.name == name || j.effector == name || j.perceptor == name)
+    }
+
+    /// World pose (position, quaternion w x y z) of every body frame with all joints at `q_rad`
+    /// and the torso frame at the origin, upright.
+    pub fn body_frames(&self, q_rad: &[f64]) -> Vec<([f64; 3], [f64; 4])> {
+        let mut angle = vec![0.0; self.bodies.len()];
+        let mut axis = vec![[0.0, 0.0, 1.0]; self.bodies.len()];
+        for (j, spec) in self.joints.iter().enumerate() {
+            angle[spec.body] = q_rad.get(j).copied().unwrap_or(0.0);
+            axis[spec.body] = spec.axis;
+        }
+        let mut out: Vec<([f64; 3], [f64; 4])> = Vec::with_capacity(self.bodies.len());
+        for (i, b) in self.bodies.iter().enumerate() {
+            let Some(parent) = b.parent else {
+                // The root: at the origin, upright (its `pos_m` is where robot.xml puts it).
+                out.push(([0.0; 3], [1.0, 0.0, 0.0, 0.0]));
+                continue;
+            };
+            let (pp, pq) = out[parent];
+            let off = qrot(pq, b.pos_m);
+            let (s, c) = (angle[i] / 2.0).sin_cos();
+            let a = axis[i];
+            let hinge = [c, s * a[0], s * a[1], s * a[2]];
+            let q = qmul(qmul(pq, b.quat_wxyz), hinge);
+            out.push(([pp[0] + off[0], pp[1] + off[1], pp[2] + off[2]], q));
+        }
+        out
+    }
+
+    /// Height of the torso body origin above the lowest collider point at the zero pose (the
+    /// feet's soles): how high the torso stands on rigid ground with all joints at 0.
+    pub fn standing_torso_height_m(&self) -> f64 {
+        let frames = self.body_frames(&[]);
+        let mut low = f64::MAX;
+        for c in &self.colliders {
+            let (bp, bq) = frames[c.body];
+            let q = qmul(bq, c.quat_wxyz);
+            let o = qrot(bq, c.pos_m);
+            let centre = [bp[0] + o[0], bp[1] + o[1], bp[2] + o[2]];
+            let z = match c.shape {
+                T1Shape::Sphere { radius_m } => centre[2] - radius_m,
+                T1Shape::Capsule {
+                    radius_m,
+                    half_length_m,
+                } => centre[2] - qrot(q, [0.0, 0.0, half_length_m])[2].abs() - radius_m,
+                T1Shape::Box { half_extents_m: h } => {
+                    let mut m = f64::MAX;
+                    for sx in [-1.0, 1.0] {
+                        for sy in [-1.0, 1.0] {
+                            for sz in [-1.0, 1.0] {
+                                let p = qrot(q, [sx * h[0], sy * h[1], sz * h[2]]);
+                                m = m.min(centre[2] + p[2]);
+                            }
+                        }
+                    }
+                    m
+                }
+            };
+            low = low.min(z);
+        }
+        -low
+    }
+}
+
+/// One joint's command, the server's `(<effector> q dq kp kd tau)` in SI units. The default
+/// (all zero) is a limp joint.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct MotorCommand {
+    pub q_rad: f64,
+    pub dq_rad_s: f64,
+    /// N m / rad.
+    pub kp: f64,
+    /// N m s / rad.
+    pub kd: f64,
+    pub tau_nm: f64,
+}
+
+impl MotorCommand {
+    pub fn pd(q_rad: f64, kp: f64, kd: f64) -> MotorCommand {
+        MotorCommand {
+            q_rad,
+            kp,
+            kd,
+            ..MotorCommand::default()
+        }
+    }
+    /// Non-finite fields count as 0 rather than poisoning the solver.
+    fn sanitized(self) -> MotorCommand {
+        let f = |x: f64| if x.is_finite() { x } else { 0.0 };
+        MotorCommand {
+            q_rad: f(self.q_rad),
+            dq_rad_s: f(self.dq_rad_s),
+            kp: f(self.kp),
+            kd: f(self.kd),
+            tau_nm: f(self.tau_nm),
+        }
+    }
+}
+
+/// Solver and contact settings of the T1 world.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct T1Physics {
+    /// rapier steps per 20 ms cycle (the server: 4 MuJoCo steps of 5 ms). The PD torque is
+    /// recomputed before each.
+    pub substeps: usize,
+    /// PGS iterations per rapier step.
+    pub pgs_iterations: usize,
+    /// Coulomb friction of the ground (combined with `Max` with the robot's, 1.0).
+    pub ground_friction: f32,
+    /// Gain of the velocity motor that models MuJoCo's friction loss (a zero-velocity motor
+    /// whose torque is capped at the joint's `frictionloss`); 1e6 makes it a hard constraint
+    /// within that cap, i.e. dry friction.
+    pub frictionloss_gain: f32,
+    /// Contacts between the robot's own parts (MuJoCo: on, except parent-child pairs and the
+    /// `<exclude>` pairs).
+    pub self_contacts: bool,
+    /// Natural frequency of rapier's contact softness (both `contact_softness` and
+    /// `static_contact_softness`), Hz. MuJoCo's T1 feet are very soft (`solimp 0.015 1 0.015`:
+    /// the soles sink about 7 mm standing); rapier's defaults (30 / 60 Hz) make them rigid, and
+    /// then agent.py's squat walks forward and falls. 15 Hz sinks the soles 5.7 mm and follows
+    /// the squat reference (crates/sim/README.md, "The Booster T1").
+    pub contact_hz: f32,
+    /// Damping ratio of that softness (rapier's default 10).
+    pub contact_damping_ratio: f32,
+}
+
+impl Default for T1Physics {
+    fn default() -> Self {
+        T1Physics {
+            substeps: T1_SUBSTEPS,
+            pgs_iterations: 8,
+            ground_friction: 1.0,
+            frictionloss_gain: 1e6,
+            self_contacts: true,
+            contact_hz: 15.0,
+            contact_damping_ratio: 10.0,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct T1Config {
+    /// The server's default (parallel) loop: the command given to `step` k acts in step k+1.
+    /// Off: it acts in step k (`--sequential`, and rcsssmj driven in-process).
+    pub action_delay: bool,
+    pub physics: T1Physics,
+}
+
+impl Default for T1Config {
+    fn default() -> Self {
+        T1Config {
+            action_delay: true,
+            physics: T1Physics::default(),
+        }
+    }
+}
+
+/// What the T1 senses after a cycle (the server's perception: values of the start of the
+/// cycle's last 5 ms step), plus ground truth of the same instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct T1Perception {
+    /// Simulation time at the end of the cycle (the server's `(time (now t))`), s.
+    pub time_s: f64,
+    /// Joint angles in effector order, rad (`HJ ax`, which the server sends in deg).
+    pub joint_rad: Vec<f64>,
+    /// Joint velocities, rad/s (`HJ vx`).
+    pub joint_vel_rad_s: Vec<f64>,
+    /// Torso angular velocity in the torso frame, rad/s (`GYR`).
+    pub gyro_rad_s: [f64; 3],
+    /// Torso-origin acceleration minus gravity in the torso frame, m/s^2 (`ACC`; standing:
+    /// about (0, 0, +9.81)). A finite difference over one 5 ms step.
+    pub accel_m_s2: [f64; 3],
+    /// Torso body origin (the `torso` site), world, m.
+    pub torso_pos_m: [f64; 3],
+    /// Torso orientation (torso frame -> world), w x y z (`torso_quat`).
+    pub torso_quat_wxyz: [f64; 4],
+    /// World z of the torso's up axis: 1 upright, 0 lying.
+    pub torso_up_z: f64,
+}
+
+impl T1Perception {
+    fn new(n: usize) -> Self {
+        T1Perception {
+            time_s: 0.0,
+            joint_rad: vec![0.0; n],
+            joint_vel_rad_s: vec![0.0; n],
+            gyro_rad_s: [0.0; 3],
+            accel_m_s2: [0.0, 0.0, T1_GRAVITY_M_S2],
+            torso_pos_m: [0.0; 3],
+            torso_quat_wxyz: [1.0, 0.0, 0.0, 0.0],
+            torso_up_z: 1.0,
+        }
+    }
+}
+
+#[derive(Clone)]
+struct Physics {
+    islands: IslandManager,
+    broad_phase: BroadPhaseBvh,
+    narrow_phase: NarrowPhase,
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    impulse_joints: ImpulseJointSet,
+    multibody_joints: MultibodyJointSet,
+    soft_bodies: SoftBodySet,
+}
+
+/// A saved T1 world state ([`T1World::save_state`]); opaque.
+#[derive(Clone)]
+pub struct T1WorldState {
+    phys: Physics,
+    pending: Vec<MotorCommand>,
+    perception: T1Perception,
+    prev_origin_vel: [f64; 3],
+    time_s: f64,
+    diverged: bool,
+}
+
+/// One T1 on a flat ground, stepped in the server's 20 ms cycle.
+pub struct T1World {
+    cfg: T1Config,
+    model: T1Model,
+    params: IntegrationParameters,
+    pipeline: PhysicsPipeline,
+    ccd: CCDSolver,
+    phys: Physics,
+    /// The world as built (zero pose, at the beam height, at rest).
+    fresh: Physics,
+    bodies: Vec<RigidBodyHandle>,
+    torso: RigidBodyHandle,
+    multibody: MultibodyIndex,
+    /// Multibody link id per joint.
+    links: Vec<usize>,
+    /// Per joint: (parent body handle, child body handle).
+    joint_bodies: Vec<(RigidBodyHandle, RigidBodyHandle)>,
+    pending: Vec<MotorCommand>,
+    perception: T1Perception,
+    prev_origin_vel: [f64; 3],
+    time_s: f64,
+    diverged: bool,
+    /// Scratch (no allocation in `step`).
+    applied: Vec<MotorCommand>,
+    torque: Vec<f64>,
+}
+
+impl T1World {
+    pub fn new(cfg: &T1Config) -> Result<T1World, SimError> {
+        Self::with_model(T1Model::builtin()?, cfg)
+    }
+
+    pub fn with_model(model: T1Model, cfg: &T1Config) -> Result<T1World, SimError> {
+        let ps = cfg.physics;
+        let mut phys = Physics {
+            islands: IslandManager::new(),
+            broad_phase: BroadPhaseBvh::new(),
+            narrow_phase: NarrowPhase::new(),
+            bodies: RigidBodySet::new(),
+            colliders: ColliderSet::new(),
+            impulse_joints: ImpulseJointSet::new(),
+            multibody_joints: MultibodyJointSet::new(),
+            soft_bodies: SoftBodySet::new(),
+        };
+        // The server's field is a plane at z = 0: a thick box here (robust against deep
+        // penetration).
+        let ground = phys
+            .bodies
+            .insert(RigidBodyBuilder::fixed().translation(Vector::new(0.0, 0.0, -0.5)));
+        phys.colliders.insert_with_parent(
+            ColliderBuilder::cuboid(50.0, 50.0, 0.5)
+                .friction(ps.ground_friction)
+                .friction_combine_rule(CoefficientCombineRule::Max),
+            ground,
+            &mut phys.bodies,
+        );
+        let frames = model.body_frames(&[]);
+        // Excluded pairs by collision groups: each excluded body gets its own group bit and
+        // filters out its partners' bits (every other collider is in, and sees, all groups).
+        let mut group_of = vec![None; model.bodies().len()];
+        let mut next_bit = 0u32;
+        for pair in model.contact_exclude() {
+            for b in pair {
+                if group_of[*b].is_none() && next_bit < 32 {
+                    group_of[*b] = Some(1u32 << next_bit);
+                    next_bit += 1;
+                }
+            }
+        }
+        let mut bodies = Vec::with_capacity(model.bodies().len());
+        for (i, b) in model.bodies().iter().enumerate() {
+            let (p, q) = frames[i];
+            let pos = [p[0], p[1], p[2] + T1_BEAM_HEIGHT_M];
+            let mprops = MassProperties::with_principal_inertia_frame(
+                v3(b.com_m),
+                b.mass_kg as f32,
+                v3(b.inertia_principal_kg_m2),
+                rot(b.inertia_quat_wxyz),
+            );
+            let h = phys.bodies.insert(
+                RigidBodyBuilder::dynamic()
+                    .pose(Pose::from_parts(v3(pos), rot(q)))
+                    .additional_mass_properties(mprops)
+                    .can_sleep(false),
+            );
+            bodies.push(h);
+        }
+        for c in model.colliders() {
+            let builder = match c.shape {
+                T1Shape::Box { half_extents_m: h } => {
+                    ColliderBuilder::cuboid(h[0] as f32, h[1] as f32, h[2] as f32)
+                }
+                T1Shape::Sphere { radius_m } => ColliderBuilder::ball(radius_m as f32),
+                T1Shape::Capsule {
+                    radius_m,
+                    half_length_m,
+                } => ColliderBuilder::capsule_z(half_length_m as f32, radius_m as f32),
+            };
+            let mut filter = Group::ALL;
+            let mut member = Group::ALL;
+            if let Some(bit) = group_of[c.body] {
+                member = Group::from_bits_truncate(bit);
+                for [a, b] in model.contact_exclude() {
+                    let other = if *a == c.body {
+                        Some(*b)
+                    } else if *b == c.body {
+                        Some(*a)
+                    } else {
+                        None
+                    };
+                    if let Some(bit) = other.and_then(|o| group_of[o]) {
+                        filter &= !Group::from_bits_truncate(bit);
+                    }
+                }
+            }
+            let col = builder
+                .position(Pose::from_parts(v3(c.pos_m), rot(c.quat_wxyz)))
+                .density(0.0)
+                .friction(c.friction[0] as f32)
+                .friction_combine_rule(CoefficientCombineRule::Max)
+                .collision_groups(InteractionGroups::new(
+                    member,
+                    filter,
+                    InteractionTestMode::And,
+                ));
+            phys.colliders
+                .insert_with_parent(col, bodies[c.body], &mut phys.bodies);
+        }
+        // Joints in body order (parents first).
+        let mut joint_handles = Vec::with_capacity(model.joints().len());
+        let mut joint_bodies = Vec::with_capacity(model.joints().len());
+        let mut order: Vec<usize> = (0..model.joints().len()).collect();
+        order.sort_by_key(|&j| model.joints()[j].body);
+        let mut handle_of = vec![None; model.joints().len()];
+        for j in order {
+            let s = &model.joints()[j];
+            let child = &model.bodies()[s.body];
+            let parent = child
+                .parent
+                .expect("validated: jointed bodies have parents");
+            // rapier's free axis is the joint frame's x: frames that map x to the hinge axis.
+            let f = Rotation::from_rotation_arc(Vector::X, v3(s.axis).normalize());
+            // Parent side: the child's frame at the zero angle, then the joint position.
+            let cq = rot(child.quat_wxyz);
+            let frame1 = Pose::from_parts(v3(child.pos_m) + cq * v3(s.pos_m), cq * f);
+            let frame2 = Pose::from_parts(v3(s.pos_m), f);
+            let joint = GenericJointBuilder::new(JointAxesMask::LOCKED_REVOLUTE_AXES)
+                .local_frame1(frame1)
+                .local_frame2(frame2)
+                .limits(
+                    JointAxis::AngX,
+                    [s.range_rad[0] as f32, s.range_rad[1] as f32],
+                )
+                .motor_model(JointAxis::AngX, MotorModel::AccelerationBased)
+                .motor_velocity(JointAxis::AngX, 0.0, ps.frictionloss_gain)
+                .motor_max_force(JointAxis::AngX, s.frictionloss_nm as f32)
+                .contacts_enabled(false)
+                .build();
+            let h = phys
+                .multibody_joints
+                .insert(bodies[parent], bodies[s.body], joint, true)
+                .ok_or_else(|| ModelError::Invalid {
+                    source_name: T1_SOURCE.into(),
+                    message: format!("joint `{}` would close a loop", s.name),
+                })?;
+            handle_of[j] = Some(h);
+        }
+        for (j, s) in model.joints().iter().enumerate() {
+            let parent = model.bodies()[s.body].parent.expect("validated");
+            joint_bodies.push((bodies[parent], bodies[s.body]));
+            joint_handles.push(handle_of[j].expect("inserted"));
+        }
+        let torso = bodies[0];
+        let multibody = phys
+            .multibody_joints
+            .rigid_body_link(torso)
+            .expect("torso in the multibody")
+            .multibody;
+        let links: Vec<usize> = joint_handles
+            .iter()
+            .map(|h| phys.multibody_joints.get(*h).expect("joint").1)
+            .collect();
+        let mb = phys
+            .multibody_joints
+            .get_multibody_mut(multibody)
+            .expect("multibody");
+        mb.set_self_contacts_enabled(ps.self_contacts);
+        // MuJoCo's per-DoF damping (implicit in rapier as in MuJoCo's Euler integrator) and
+        // armature (added to the mass matrix diagonal, as MuJoCo does). The free root has none
+        // (rapier's default is 0.1 on every angular DoF).
+        mb.damping_mut().fill(0.0);
+        mb.armature_mut().fill(0.0);
+        for (j, s) in model.joints().iter().enumerate() {
+            let dof = mb.link(links[j]).expect("link").assembly_id();
+            mb.damping_mut()[dof] = s.damping_nm_s_rad as f32;
+            mb.armature_mut()[dof] = s.armature_kg_m2 as f32;
+        }
+        mb.forward_kinematics(&phys.bodies, true);
+        mb.update_rigid_bodies(&mut phys.bodies, true);
+
+        let mut params = IntegrationParameters::default();
+        params.dt = (T1_CYCLE_S / ps.substeps.max(1) as f64) as f32;
+        params.num_solver_iterations = 1;
+        params.num_internal_pgs_iterations = ps.pgs_iterations.max(1);
+        for soft in [
+            &mut params.contact_softness,
+            &mut params.static_contact_softness,
+        ] {
+            soft.natural_frequency = ps.contact_hz;
+            soft.damping_ratio = ps.contact_damping_ratio;
+        }
+
+        let n = model.joints().len();
+        let mut w = T1World {
+            cfg: cfg.clone(),
+            params,
+            pipeline: PhysicsPipeline::new(),
+            ccd: CCDSolver::new(),
+            fresh: phys.clone(),
+            phys,
+            bodies,
+            torso,
+            multibody,
+            links,
+            joint_bodies,
+            pending: vec![MotorCommand::default(); n],
+            perception: T1Perception::new(n),
+            prev_origin_vel: [0.0; 3],
+            time_s: 0.0,
+            diverged: false,
+            applied: vec![MotorCommand::default(); n],
+            torque: vec![0.0; n],
+            model,
+        };
+        w.reset();
+        Ok(w)
+    }
+
+    pub fn model(&self) -> &T1Model {
+        &self.model
+    }
+    pub fn config(&self) -> &T1Config {
+        &self.cfg
+    }
+    pub fn num_joints(&self) -> usize {
+        self.model.joints().len()
+    }
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+    pub fn perception(&self) -> &T1Perception {
+        &self.perception
+    }
+
+    /// The start of a trial: the server's beam to (0, 0) facing +x (all joints 0, torso origin
+    /// at 0.6735 m, everything at rest), no command pending (limp joints until the first one
+    /// acts), time 0.
+    pub fn reset(&mut self) {
+        self.phys.clone_from(&self.fresh);
+        self.pipeline = PhysicsPipeline::new();
+        self.pending.fill(MotorCommand::default());
+        self.time_s = 0.0;
+        self.diverged = false;
+        self.prev_origin_vel = [0.0; 3];
+        self.update_perception(true);
+    }
+
+    /// The server's beam: torso origin at (x, y, 0.6735 m), upright, facing `yaw_deg`
+    /// (0 = +x); all joint angles and every velocity zeroed. The pending command is kept.
+    pub fn beam(&mut self, x_m: f64, y_m: f64, yaw_deg: f64) {
+        let pose = Pose::from_parts(
+            Vector::new(x_m as f32, y_m as f32, T1_BEAM_HEIGHT_M as f32),
+            Rotation::from_rotation_z((yaw_deg as f32).to_radians()),
+        );
+        self.phys.bodies[self.torso].set_position(pose, true);
+        let mb = self
+            .phys
+            .multibody_joints
+            .get_multibody_mut(self.multibody)
+            .expect("multibody");
+        let mut disp = vec![0.0f32; mb.ndofs()];
+        for l in &self.links {
+            let link = mb.link(*l).expect("link");
+            disp[link.assembly_id()] = -link.joint.coords()[3];
+        }
+        mb.apply_displacements(&disp);
+        mb.generalized_velocity_mut().fill(0.0);
+        mb.forward_kinematics(&self.phys.bodies, true);
+        mb.update_rigid_bodies(&mut self.phys.bodies, true);
+        for h in &self.bodies {
+            let rb = &mut self.phys.bodies[*h];
+            rb.set_linvel(Vector::ZERO, true);
+            rb.set_angvel(Vector::ZERO, true);
+        }
+        self.prev_origin_vel = [0.0; 3];
+        self.update_perception(true);
+    }
+
+    /// One 20 ms cycle with one command per joint (effector order).
+    pub fn step(&mut self, commands: &[MotorCommand]) -> Result<&T1Perception, SimError> {
+        let n = self.num_joints();
+        if commands.len() != n {
+            return Err(SimError::CommandCount {
+                expected: n,
+                got: commands.len(),
+            });
+        }
+        if self.diverged {
+            return Err(SimError::Diverged {
+                time_s: self.time_s,
+                what: "stepped after an error; reset first".into(),
+            });
+        }
+        if self.cfg.action_delay {
+            self.applied.copy_from_slice(&self.pending);
+            for (p, c) in self.pending.iter_mut().zip(commands) {
+                *p = c.sanitized();
+            }
+        } else {
+            for (a, c) in self.applied.iter_mut().zip(commands) {
+                *a = c.sanitized();
+            }
+        }
+        let substeps = self.cfg.physics.substeps.max(1);
+        for s in 0..substeps {
+            if s + 1 == substeps {
+                // The server's sensors are evaluated at the start of the last step.
+                self.update_perception(false);
+            }
+            self.apply_pd_torques();
+            self.advance()?;
+        }
+        self.perception.time_s = self.time_s;
+        Ok(&self.perception)
+    }
+
+    /// PD torques from the current state, clamped, applied as equal and opposite torques on
+    /// the joint's child and parent bodies (a pure generalized force on the hinge DoF).
+    fn apply_pd_torques(&mut self) {
+        let mb = &self.phys.multibody_joints[self.multibody];
+        for (j, spec) in self.model.joints().iter().enumerate() {
+            let link = mb.link(self.links[j]).expect("link");
+            let q = link.joint.coords()[3] as f64;
+            let dq = mb.joint_velocity(link)[0] as f64;
+            let c = &self.applied[j];
+            let t = c.kp * (c.q_rad - q) + c.kd * (c.dq_rad_s - dq) + c.tau_nm;
+            self.torque[j] = t.clamp(-spec.force_limit_nm, spec.force_limit_nm);
+        }
+        for h in &self.bodies {
+            self.phys.bodies[*h].reset_torques(false);
+        }
+        for (j, spec) in self.model.joints().iter().enumerate() {
+            let (parent, child) = self.joint_bodies[j];
+            let axis = *self.phys.bodies[child].rotation() * v3(spec.axis);
+            let t = axis * self.torque[j] as f32;
+            self.phys.bodies[child].add_torque(t, false);
+            self.phys.bodies[parent].add_torque(-t, false);
+        }
+    }
+
+    /// Mutable rapier integration parameters, for experiments (contact softness, solver).
+    pub fn integration_parameters_mut(&mut self) -> &mut IntegrationParameters {
+        &mut self.params
+    }
+
+    /// The last PD torques applied, N m, effector order.
+    pub fn joint_torques_nm(&self) -> &[f64] {
+        &self.torque
+    }
+
+    fn advance(&mut self) -> Result<(), SimError> {
+        let gravity = Vector::new(0.0, 0.0, -T1_GRAVITY_M_S2 as f32);
+        let Physics {
+            islands,
+            broad_phase,
+            narrow_phase,
+            bodies,
+            colliders,
+            impulse_joints,
+            multibody_joints,
+            soft_bodies,
+        } = &mut self.phys;
+        let pipeline = &mut self.pipeline;
+        let ccd = &mut self.ccd;
+        let params = &self.params;
+        let res = catch_unwind(AssertUnwindSafe(|| {
+            pipeline.step(
+                gravity,
+                params,
+                islands,
+                broad_phase,
+                narrow_phase,
+                bodies,
+                colliders,
+                impulse_joints,
+                multibody_joints,
+                soft_bodies,
+                ccd,
+                &(),
+                &(),
+            )
+        }));
+        self.time_s += T1_CYCLE_S / self.cfg.physics.substeps.max(1) as f64;
+        if let Err(p) = res {
+            self.diverged = true;
+            self.pipeline = PhysicsPipeline::new();
+            let message = p
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| p.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            return Err(SimError::Panic {
+                time_s: self.time_s,
+                message,
+            });
+        }
+        for h in &self.bodies {
+            let rb = &self.phys.bodies[*h];
+            let p = rb.translation();
+            if !(p.is_finite()
+                && rb.linvel().is_finite()
+                && rb.rotation().is_finite()
+                && rb.angvel().is_finite())
+            {
+                self.diverged = true;
+                return Err(SimError::Diverged {
+                    time_s: self.time_s,
+                    what: "non-finite body state".into(),
+                });
+            }
+            if p.length() > 1.0e3 {
+                self.diverged = true;
+                return Err(SimError::Diverged {
+                    time_s: self.time_s,
+                    what: format!("a body flew to {p:?}"),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Velocity of the torso body origin (the `torso` site), world.
+    fn origin_vel(&self) -> [f64; 3] {
+        let rb = &self.phys.bodies[self.torso];
+        let w = rb.angvel();
+        let r = rb.translation() - rb.center_of_mass();
+        to_f64(rb.linvel() + w.cross(r))
+    }
+
+    fn update_perception(&mut self, at_rest: bool) {
+        let rb = &self.phys.bodies[self.torso];
+        let r = *rb.rotation();
+        let inv = r.inverse();
+        let vel = self.origin_vel();
+        let p = &mut self.perception;
+        p.time_s = self.time_s;
+        let mb = &self.phys.multibody_joints[self.multibody];
+        for (j, l) in self.links.iter().enumerate() {
+            let link = mb.link(*l).expect("link");
+            p.joint_rad[j] = link.joint.coords()[3] as f64;
+            p.joint_vel_rad_s[j] = mb.joint_velocity(link)[0] as f64;
+        }
+        p.gyro_rad_s = to_f64(inv * rb.angvel());
+        let dt = self.params.dt as f64;
+        let acc = if at_rest {
+            [0.0, 0.0, T1_GRAVITY_M_S2]
+        } else {
+            let pv = self.prev_origin_vel;
+            [
+                (vel[0] - pv[0]) / dt,
+                (vel[1] - pv[1]) / dt,
+                (vel[2] - pv[2]) / dt + T1_GRAVITY_M_S2,
+            ]
+        };
+        p.accel_m_s2 = to_f64(inv * v3(acc));
+        p.torso_pos_m = to_f64(rb.translation());
+        p.torso_quat_wxyz = [r.w as f64, r.x as f64, r.y as f64, r.z as f64];
+        p.torso_up_z = (r * Vector::Z).z as f64;
+        self.prev_origin_vel = vel;
+    }
+
+    /// Joint angles now (ground truth, not 5 ms old), rad.
+    pub fn true_joint_rad(&self) -> Vec<f64> {
+        let mb = &self.phys.multibody_joints[self.multibody];
+        self.links
+            .iter()
+            .map(|l| mb.link(*l).expect("link").joint.coords()[3] as f64)
+            .collect()
+    }
+
+    /// Torso origin now (ground truth), world, m.
+    pub fn true_torso_pos_m(&self) -> [f64; 3] {
+        to_f64(self.phys.bodies[self.torso].translation())
+    }
+
+    /// World pose of every body frame now: (name, origin, quaternion w x y z).
+    pub fn body_poses(&self) -> impl Iterator<Item = (&str, [f64; 3], [f64; 4])> {
+        self.model
+            .bodies()
+            .iter()
+            .zip(&self.bodies)
+            .map(move |(b, h)| {
+                let rb = &self.phys.bodies[*h];
+                let q = rb.rotation();
+                (
+                    b.name.as_str(),
+                    to_f64(rb.translation()),
+                    [q.w as f64, q.x as f64, q.y as f64, q.z as f64],
+                )
+            })
+    }
+
+    /// Everything that decides how the world goes on; [`T1World::restore_state`] continues
+    /// bit for bit.
+    pub fn save_state(&self) -> T1WorldState {
+        T1WorldState {
+            phys: self.phys.clone(),
+            pending: self.pending.clone(),
+            perception: self.perception.clone(),
+            prev_origin_vel: self.prev_origin_vel,
+            time_s: self.time_s,
+            diverged: self.diverged,
+        }
+    }
+
+    pub fn restore_state(&mut self, s: &T1WorldState) {
+        self.phys.clone_from(&s.phys);
+        self.pending.clone_from(&s.pending);
+        self.perception.clone_from(&s.perception);
+        self.prev_origin_vel = s.prev_origin_vel;
+        self.time_s = s.time_s;
+        self.diverged = s.diverged;
+    }
+
+    /// FNV-1a over the bits of every body's pose and velocity.
+    pub fn state_hash(&self) -> u64 {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        let mut eat = |x: f32| {
+            for b in x.to_bits().to_le_bytes() {
+                h ^= b as u64;
+                h = h.wrapping_mul(0x0000_0100_0000_01b3);
+            }
+        };
+        for (_, rb) in self.phys.bodies.iter() {
+            let p = rb.position();
+            for v in [p.translation, rb.linvel(), rb.angvel()] {
+                eat(v.x);
+                eat(v.y);
+                eat(v.z);
+            }
+            for q in [p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w] {
+                eat(q);
+            }
+        }
+        h
+    }
+}
+
+/// Booster Robotics' "prepare" stand (booster_gym deploy/configs/T1.yaml, as quoted by
+/// shared/rcssservermj/agent.py): target angles (rad), kp (N m/rad), kd (N m s/rad) per joint in
+/// effector order.
+pub const PREPARE_STAND: [(f64, f64, f64); 23] = [
+    (0.0, 5.0, 0.1),
+    (0.0, 5.0, 0.1),
+    (0.25, 40.0, 0.5),
+    (-1.4, 50.0, 1.5),
+    (0.0, 20.0, 0.2),
+    (-0.5, 10.0, 0.2),
+    (0.25, 40.0, 0.5),
+    (1.4, 50.0, 1.5),
+    (0.0, 20.0, 0.2),
+    (0.5, 10.0, 0.2),
+    (0.0, 100.0, 5.0),
+    (-0.1, 350.0, 7.5),
+    (0.0, 350.0, 7.5),
+    (0.0, 180.0, 3.0),
+    (0.2, 350.0, 5.5),
+    (-0.1, 450.0, 0.5),
+    (0.0, 450.0, 0.5),
+    (-0.1, 350.0, 7.5),
+    (0.0, 350.0, 7.5),
+    (0.0, 180.0, 3.0),
+    (0.2, 350.0, 5.5),
+    (-0.1, 450.0, 0.5),
+    (0.0, 450.0, 0.5),
+];
+
+/// The prepare stand as commands.
+pub fn prepare_stand_commands() -> Vec<MotorCommand> {
+    PREPARE_STAND
+        .iter()
+        .map(|&(q, kp, kd)| MotorCommand::pd(q, kp, kd))
+        .collect()
+}

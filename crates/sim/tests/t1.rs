@@ -1,0 +1,445 @@
+//! The Booster T1: the converted model against RCSSServerMJ's own facts
+//! (tests/golden/rcssservermj/t1-facts.json, measured with MuJoCo), and the T1 world's
+//! behaviour on RCSSServerMJ's rules.
+
+use skillopt_sim::t1::{PREPARE_STAND, T1_BEAM_HEIGHT_M, T1Shape, prepare_stand_commands};
+use skillopt_sim::{ModelError, MotorCommand, SimError, T1Config, T1Model, T1World};
+
+const FACTS: &str = include_str!("../../../tests/golden/rcssservermj/t1-facts.json");
+
+fn facts() -> serde_json::Value {
+    serde_json::from_str(FACTS).expect("t1-facts.json")
+}
+
+fn model() -> T1Model {
+    T1Model::builtin().expect("builtin T1")
+}
+
+fn f(v: &serde_json::Value) -> f64 {
+    v.as_f64().expect("number")
+}
+
+#[test]
+fn total_mass_and_body_count_match_mujoco() {
+    let m = model();
+    let fx = facts();
+    let mass = f(&fx["robot_xml"]["total_mass_kg"]);
+    assert!((mass - 31.614357).abs() < 1e-6);
+    assert!(
+        (m.total_mass_kg() - mass).abs() < 1e-6,
+        "{} kg vs MuJoCo's {mass} kg",
+        m.total_mass_kg()
+    );
+    // nbody counts MuJoCo's world body.
+    assert_eq!(
+        m.bodies().len() as u64 + 1,
+        fx["robot_xml"]["nbody_incl_world"].as_u64().unwrap()
+    );
+}
+
+#[test]
+fn the_23_hinges_match_mujocos_ranges_force_limits_and_dof_parameters() {
+    let m = model();
+    let fx = facts();
+    let hinges: Vec<&serde_json::Value> = fx["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|j| j["type"] == "hinge")
+        .collect();
+    assert_eq!(hinges.len(), 23);
+    assert_eq!(m.joints().len(), 23);
+    // Same order: MuJoCo's joint order is the server's effector order.
+    for (j, h) in m.joints().iter().zip(&hinges) {
+        assert_eq!(j.name, h["name"].as_str().unwrap());
+        let r = h["range"].as_array().unwrap();
+        assert_eq!(j.range_rad, [f(&r[0]), f(&r[1])], "{}", j.name);
+        let fr = h["actfrcrange"].as_array().unwrap();
+        assert_eq!(-j.force_limit_nm, f(&fr[0]), "{}", j.name);
+        assert_eq!(j.force_limit_nm, f(&fr[1]), "{}", j.name);
+        assert_eq!(j.armature_kg_m2, f(&h["armature"]), "{}", j.name);
+        assert_eq!(j.damping_nm_s_rad, f(&h["damping"]), "{}", j.name);
+        assert_eq!(j.frictionloss_nm, f(&h["frictionloss"]), "{}", j.name);
+    }
+    // The README's summary: 7 (head) to 60 (knee) N m.
+    let lim = |n: &str| m.joints()[m.joint_index(n).unwrap()].force_limit_nm;
+    assert_eq!(lim("he1"), 7.0);
+    assert_eq!(lim("Left_Knee_Pitch"), 60.0);
+    assert_eq!(lim("rlj4"), 60.0);
+    // Effector and perceptor names as on the wire.
+    let names: Vec<&str> = m.joints().iter().map(|j| j.effector.as_str()).collect();
+    assert_eq!(&names[..3], ["he1", "he2", "lae1"]);
+    assert_eq!(names[10], "te1");
+    assert_eq!(names[22], "rle6");
+    let sensors: Vec<String> = fx["sensors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|s| {
+            s.as_str()
+                .and_then(|s| s.strip_prefix("q_"))
+                .map(String::from)
+        })
+        .collect();
+    let perceptors: Vec<String> = m.joints().iter().map(|j| j.perceptor.clone()).collect();
+    assert_eq!(perceptors, sensors);
+}
+
+#[test]
+fn the_12_collision_primitives_match_mujocos_geoms() {
+    let m = model();
+    let fx = facts();
+    let geoms = fx["collision_geoms"].as_array().unwrap();
+    assert_eq!(geoms.len(), 12);
+    assert_eq!(m.colliders().len(), 12);
+    for (c, g) in m.colliders().iter().zip(geoms) {
+        assert_eq!(c.name, g["name"].as_str().unwrap());
+        assert_eq!(
+            m.bodies()[c.body].name,
+            g["body"].as_str().unwrap(),
+            "{}",
+            c.name
+        );
+        let s: Vec<f64> = g["size"].as_array().unwrap().iter().map(f).collect();
+        // facts.json rounds sizes to 4 decimals.
+        let near = |a: f64, b: f64| (a - b).abs() < 5.1e-5;
+        match (c.shape, g["type"].as_str().unwrap()) {
+            (T1Shape::Box { half_extents_m: h }, "box") => {
+                assert!((0..3).all(|k| near(h[k], s[k])), "{}", c.name)
+            }
+            (T1Shape::Sphere { radius_m }, "sphere") => assert!(near(radius_m, s[0])),
+            (
+                T1Shape::Capsule {
+                    radius_m,
+                    half_length_m,
+                },
+                "capsule",
+            ) => assert!(
+                near(radius_m, s[0]) && near(half_length_m, s[1]),
+                "{}",
+                c.name
+            ),
+            (shape, kind) => panic!("{}: {shape:?} vs MuJoCo's {kind}", c.name),
+        }
+        assert_eq!(c.friction[0], f(&g["friction"][0]));
+    }
+}
+
+#[test]
+fn at_the_zero_pose_the_soles_are_0_6734_m_below_the_torso_origin() {
+    // robot.xml's body offsets down the left leg, typed from the file: waist 0.1155, hip roll
+    // 0.02, hip yaw 0.081854, knee 0.134, ankle 0.28, foot 0.012, foot box centre 0.015 and
+    // half height 0.015.
+    let depth = 0.1155 + 0.02 + 0.081854 + 0.134 + 0.28 + 0.012 + 0.015 + 0.015;
+    let h = model().standing_torso_height_m();
+    assert!((h - depth).abs() < 1e-9, "{h} vs {depth}");
+    // So the server's beam height 0.6735 leaves the soles 0.15 mm above the ground.
+    assert!(T1_BEAM_HEIGHT_M - h > 0.0 && T1_BEAM_HEIGHT_M - h < 0.0002);
+}
+
+#[test]
+fn inertias_are_positive_definite_and_consistent_with_their_principal_form() {
+    for b in model().bodies() {
+        let i = b.inertia_kg_m2;
+        // Symmetric, trace = sum of the principal moments.
+        assert!((i[1] - i[3]).abs() < 1e-12 && (i[2] - i[6]).abs() < 1e-12);
+        let tr: f64 = b.inertia_principal_kg_m2.iter().sum();
+        assert!((i[0] + i[4] + i[8] - tr).abs() < 1e-12, "{}", b.name);
+        let p = b.inertia_principal_kg_m2;
+        // Triangle inequality of a rigid body's principal moments.
+        assert!(
+            p[0] + p[1] >= p[2] - 1e-12 && p[1] + p[2] >= p[0] - 1e-12,
+            "{}",
+            b.name
+        );
+    }
+}
+
+#[test]
+fn a_malformed_model_file_is_reported_with_its_line_and_column() {
+    let err = T1Model::from_json_str("{\n \"bodies\": [\n  {\"name\": 3}\n ]\n}", "bad.json")
+        .unwrap_err();
+    let msg = err.to_string();
+    assert!(matches!(err, ModelError::Parse { .. }), "{msg}");
+    assert!(msg.starts_with("bad.json:3:"), "{msg}");
+    // Well-formed, but a hinge on the root body.
+    let text =
+        include_str!("../../../robots/t1/t1.json").replacen("\"body\": 1,", "\"body\": 0,", 1);
+    let msg = T1Model::from_json_str(&text, "t1.json")
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("joint `AAHead_yaw`"), "{msg}");
+}
+
+// ----- the world -----
+
+fn world() -> T1World {
+    T1World::new(&T1Config::default()).expect("T1 world")
+}
+
+fn hold(w: &mut T1World, cmds: &[MotorCommand], cycles: usize) -> Vec<f64> {
+    (0..cycles)
+        .map(|_| w.step(cmds).expect("step").torso_pos_m[2])
+        .collect()
+}
+
+#[test]
+fn reset_is_the_servers_beam_zero_joints_at_0_6735_m() {
+    let w = world();
+    let p = w.perception();
+    assert!((p.torso_pos_m[2] - T1_BEAM_HEIGHT_M).abs() < 1e-6);
+    assert!(p.joint_rad.iter().all(|q| q.abs() < 1e-6));
+    assert!((p.torso_up_z - 1.0).abs() < 1e-6);
+    // Every body frame where the model's forward kinematics puts it.
+    let frames = w.model().body_frames(&[]);
+    for ((name, pos, _), (fp, _)) in w.body_poses().zip(frames) {
+        let d = (0..3)
+            .map(|k| pos[k] - fp[k] - if k == 2 { T1_BEAM_HEIGHT_M } else { 0.0 })
+            .map(|x| x * x)
+            .sum::<f64>()
+            .sqrt();
+        assert!(d < 1e-5, "{name}: {d} m off");
+    }
+}
+
+#[test]
+fn the_prepare_stand_holds_the_trunk_at_0_664_m_for_10_s() {
+    let mut w = world();
+    let cmds = prepare_stand_commands();
+    let z = hold(&mut w, &cmds, 500);
+    // The server (t1-facts.json, torso_z_prepare_gains_stand_pose): 0.6638 m after 50, 250
+    // and 1000 cycles, never below 0.6627.
+    for (i, z) in z.iter().enumerate().skip(50) {
+        assert!((z - 0.664).abs() <= 0.01, "cycle {i}: trunk at {z:.4} m");
+    }
+    let p = w.perception().clone();
+    assert!(p.torso_up_z > 0.99, "up z {}", p.torso_up_z);
+    // The server's trunk moves 10.5 mm back in the first second, then stays; here it moves
+    // about 3 cm forward (the start transient lifts the feet briefly), then stays.
+    let (x, y) = (p.torso_pos_m[0], p.torso_pos_m[1]);
+    assert!(x.hypot(y) < 0.05, "drifted to ({x:.3}, {y:.3})");
+    let before = p.torso_pos_m;
+    hold(&mut w, &cmds, 100);
+    let after = w.perception().torso_pos_m;
+    let moved = (0..3)
+        .map(|k| (after[k] - before[k]).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    assert!(moved < 0.001, "still moving: {moved} m in 2 s");
+    for (j, (q, _, _)) in PREPARE_STAND.iter().enumerate() {
+        let err = (p.joint_rad[j] - q).abs().to_degrees();
+        assert!(
+            err < 3.0,
+            "{}: {err:.2} deg off",
+            w.model().joints()[j].effector
+        );
+    }
+}
+
+#[test]
+fn with_kp_25_kd_0_6_everywhere_it_falls_within_250_cycles() {
+    // The upstream example client's gains with its nominal pose, and with the zero pose: the
+    // server drops the trunk to 0.015 m and 0.135 m by cycle 250 (t1-facts.json).
+    let example = [
+        0.0, 0.0, 0.0, -1.4, 0.0, -0.4, 0.0, 1.4, 0.0, 0.4, 0.0, -0.4, 0.0, 0.0, 0.8, -0.4, 0.0,
+        -0.4, 0.0, 0.0, 0.8, -0.4, 0.0,
+    ];
+    for pose in [example.to_vec(), vec![0.0; 23]] {
+        let mut w = world();
+        let cmds: Vec<MotorCommand> = pose
+            .iter()
+            .map(|q| MotorCommand::pd(*q, 25.0, 0.6))
+            .collect();
+        let z = hold(&mut w, &cmds, 250);
+        let last = *z.last().unwrap();
+        assert!(last < 0.3, "trunk still at {last:.3} m after 250 cycles");
+        assert!(w.perception().torso_up_z < 0.5);
+    }
+}
+
+#[test]
+fn limp_it_collapses() {
+    let mut w = world();
+    let z = hold(&mut w, &[MotorCommand::default(); 23], 150);
+    assert!(*z.last().unwrap() < 0.3, "{:?}", z.last());
+}
+
+#[test]
+fn pd_torques_are_clamped_to_the_force_limits() {
+    let mut w = world();
+    let mut cmds = prepare_stand_commands();
+    for (j, c) in cmds.iter_mut().enumerate() {
+        // Far targets and huge gains: every joint saturates.
+        let r = w.model().joints()[j].range_rad;
+        c.q_rad = if j % 2 == 0 { r[1] } else { r[0] };
+        c.kp = 1e4;
+    }
+    let n = w.num_joints();
+    for _ in 0..10 {
+        w.step(&cmds).unwrap();
+        for j in 0..n {
+            let lim = w.model().joints()[j].force_limit_nm;
+            let t = w.joint_torques_nm()[j];
+            assert!(t.abs() <= lim + 1e-9, "joint {j}: {t} N m > {lim}");
+        }
+    }
+    let saturated = (0..n)
+        .filter(|&j| {
+            (w.joint_torques_nm()[j].abs() - w.model().joints()[j].force_limit_nm).abs() < 1e-9
+        })
+        .count();
+    assert!(saturated >= n / 2, "only {saturated} joints at their limit");
+}
+
+/// Index of the effector `name`.
+fn idx(w: &T1World, name: &str) -> usize {
+    w.model().joint_index(name).unwrap()
+}
+
+#[test]
+fn a_positive_head_yaw_turns_the_head_left() {
+    let mut w = world();
+    let mut cmds = prepare_stand_commands();
+    let he1 = idx(&w, "he1");
+    cmds[he1] = MotorCommand::pd(0.5, 20.0, 0.5);
+    hold(&mut w, &cmds, 50);
+    let q = w.perception().joint_rad[he1];
+    assert!((q - 0.5).abs() < 0.03, "head yaw {q}");
+    // H1's x axis (forward) now points to the robot's left (+y).
+    let (_, _, hq) = w.body_poses().find(|(n, _, _)| *n == "H1").unwrap();
+    let [qw, qx, qy, qz] = hq;
+    let fwd_y = 2.0 * (qx * qy + qw * qz);
+    assert!(fwd_y > 0.4, "head forward axis y {fwd_y}");
+}
+
+#[test]
+fn a_command_acts_one_cycle_late_by_default_and_at_once_without_the_delay() {
+    for delay in [true, false] {
+        let mut w = T1World::new(&T1Config {
+            action_delay: delay,
+            ..T1Config::default()
+        })
+        .unwrap();
+        let mut cmds = prepare_stand_commands();
+        hold(&mut w, &cmds, 30);
+        let he1 = idx(&w, "he1");
+        let before = w.perception().joint_rad[he1];
+        cmds[he1] = MotorCommand::pd(0.7, 5.0, 0.1);
+        let first = w.step(&cmds).unwrap().joint_rad[he1];
+        let second = w.step(&cmds).unwrap().joint_rad[he1];
+        let moved = |q: f64| (q - before).abs() > 1e-3;
+        if delay {
+            assert!(
+                !moved(first),
+                "delayed command acted at once: {before} -> {first}"
+            );
+            assert!(moved(second), "delayed command never acted: {second}");
+        } else {
+            assert!(
+                moved(first),
+                "undelayed command did not act: {before} -> {first}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_same_commands_give_the_same_bits_and_a_restored_state_continues_bit_for_bit() {
+    let cmds = prepare_stand_commands();
+    let mut a = world();
+    let mut b = world();
+    hold(&mut a, &cmds, 40);
+    hold(&mut b, &cmds, 40);
+    assert_eq!(a.state_hash(), b.state_hash());
+    let saved = a.save_state();
+    hold(&mut a, &cmds, 20);
+    let h = a.state_hash();
+    b.reset();
+    b.restore_state(&saved);
+    hold(&mut b, &cmds, 20);
+    assert_eq!(b.state_hash(), h);
+    a.reset();
+    let fresh = world();
+    assert_eq!(a.state_hash(), fresh.state_hash());
+}
+
+#[test]
+fn a_wrong_command_count_is_an_error() {
+    let mut w = world();
+    match w.step(&[MotorCommand::default(); 22]) {
+        Err(SimError::CommandCount { expected, got }) => assert_eq!((expected, got), (23, 22)),
+        other => panic!("{:?}", other.map(|p| p.time_s)),
+    }
+}
+
+#[test]
+fn standing_the_perceptors_read_gravity_and_no_rotation() {
+    let mut w = world();
+    hold(&mut w, &prepare_stand_commands(), 150);
+    let p = w.perception();
+    assert!(
+        (p.accel_m_s2[2] - 9.81).abs() < 0.3,
+        "acc {:?}",
+        p.accel_m_s2
+    );
+    assert!(
+        p.gyro_rad_s.iter().all(|g| g.abs() < 0.05),
+        "gyro {:?}",
+        p.gyro_rad_s
+    );
+    assert!(p.joint_vel_rad_s.iter().all(|v| v.abs() < 0.05));
+    // Perceived 5 ms before the cycle's end, like the server.
+    assert!((p.time_s - 150.0 * 0.02).abs() < 1e-9);
+}
+
+/// agent.py's squat (knee 0.6 + 0.4 sin(pi t), hip and ankle pitch -knee/2, prepare gains).
+fn squat(cycle: usize, w: &T1World) -> Vec<MotorCommand> {
+    let k = 0.6 + 0.4 * (std::f64::consts::PI * cycle as f64 * 0.02).sin();
+    let mut c = prepare_stand_commands();
+    for side in ["l", "r"] {
+        let j = |n: &str| w.model().joint_index(&format!("{side}le{n}")).unwrap();
+        c[j("1")].q_rad = -k / 2.0;
+        c[j("4")].q_rad = k;
+        c[j("5")].q_rad = -k / 2.0;
+    }
+    c
+}
+
+#[test]
+fn the_squat_follows_rcssservermjs_in_process_trace() {
+    // tests/golden/rcssservermj/squat_inproc.csv (README there): rcsssmj stepped in-process,
+    // a command acts in the next cycle's steps, so no action delay here.
+    let csv = include_str!("../../../tests/golden/rcssservermj/squat_inproc.csv");
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let q0 = header.iter().position(|h| *h == "q_hj1").unwrap();
+    assert_eq!(header.len(), q0 + 23);
+    let mut w = T1World::new(&T1Config {
+        action_delay: false,
+        ..T1Config::default()
+    })
+    .unwrap();
+    let (mut se_z, mut se_q, mut n) = (0.0, 0.0, 0usize);
+    let mut cmds = squat(0, &w);
+    for (i, line) in lines.enumerate() {
+        let v: Vec<f64> = line
+            .split(',')
+            .map(|s| s.parse().unwrap_or(f64::NAN))
+            .collect();
+        let p = w.step(&cmds).unwrap();
+        se_z += (p.torso_pos_m[2] - v[4]).powi(2);
+        se_q += (0..23)
+            .map(|j| (p.joint_rad[j] - v[q0 + j]).to_degrees().powi(2))
+            .sum::<f64>()
+            / 23.0;
+        n += 1;
+        cmds = squat(i + 1, &w);
+    }
+    assert_eq!(n, 500);
+    let rms_z = (se_z / n as f64).sqrt();
+    let rms_q = (se_q / n as f64).sqrt();
+    // Same outcome: upright at the end, as the reference.
+    assert!(w.perception().torso_up_z > 0.95);
+    assert!(rms_z <= 0.02, "trunk height RMS {rms_z:.4} m");
+    assert!(rms_q <= 2.0, "joint RMS {rms_q:.3} deg");
+}
