@@ -29,7 +29,10 @@ pub struct SimArgs {
     /// Simulated seconds to time (after a 1 s warm-up).
     #[arg(long, default_value_t = 20.0)]
     pub seconds: f64,
-    /// Heterogeneous robot type 0-4.
+    /// The Nao (SimSpark's rules) or the Booster T1 (RCSSServerMJ's rules; standing only).
+    #[arg(long, value_enum, default_value = "nao")]
+    pub robot: super::model::RobotArg,
+    /// Heterogeneous robot type 0-4 (the Nao).
     #[arg(long, default_value_t = 0)]
     pub robot_type: u8,
     /// PGS iterations per sub-step (default: the world's, 32).
@@ -49,6 +52,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "--seconds must be positive, got {}",
         a.seconds
     );
+    if a.robot == super::model::RobotArg::T1 {
+        return run_t1(&a);
+    }
     let scenario = match a.scenario {
         ScenarioArg::Standing => Scenario::Standing,
         ScenarioArg::GetupBack => Scenario::GetupBack,
@@ -97,6 +103,53 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             r.realtime_factor,
             reset_s * 1e6,
             rss.unwrap_or(f64::NAN)
+        );
+    }
+    Ok(())
+}
+
+/// `--robot t1`: the prepare stand (the only T1 scenario so far), 4 x 5 ms steps per cycle.
+fn run_t1(a: &SimArgs) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        matches!(a.scenario, ScenarioArg::Standing),
+        "--robot t1 has only --scenario standing so far"
+    );
+    let mut cfg = skillopt_sim::T1Config::default();
+    if let Some(p) = a.pgs_iterations {
+        cfg.physics.pgs_iterations = p;
+    }
+    if let Some(s) = a.substeps {
+        cfg.physics.substeps = s;
+    }
+    let mut world = skillopt_sim::T1World::new(&cfg)?;
+    let r = bench::run_t1_standing(&mut world, 50, a.seconds)?;
+    let torso_z = world.perception().torso_pos_m[2];
+    if a.json {
+        let v = serde_json::json!({
+            "robot": "t1",
+            "scenario": "standing",
+            "seconds": a.seconds,
+            "cycles": r.cycles,
+            "wall_s": r.wall_s,
+            "cpu_s": r.cpu_s,
+            "realtime_factor_per_cpu_s": r.cpu_s.map(|c| r.cycles as f64 * 0.02 / c),
+            "cycles_per_s": r.cycles_per_s,
+            "realtime_factor": r.realtime_factor,
+            "resident_mb": bench::resident_mb(),
+            "substeps": cfg.physics.substeps,
+            "pgs_iterations": cfg.physics.pgs_iterations,
+            "torso_z_m": torso_z,
+        });
+        println!("{v}");
+    } else {
+        println!(
+            "t1 standing: {} cycles in {:.3} s (CPU {:.3} s) = {:.0} cycles/s = {:.1}x real time; trunk at {:.4} m",
+            r.cycles,
+            r.wall_s,
+            r.cpu_s.unwrap_or(f64::NAN),
+            r.cycles_per_s,
+            r.realtime_factor,
+            torso_z
         );
     }
     Ok(())
