@@ -151,6 +151,16 @@ fn qrot(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
     [p[1], p[2], p[3]]
 }
 
+/// `x > 0`, false for NaN.
+fn positive(x: f64) -> bool {
+    x > 0.0
+}
+
+/// `x >= 0`, false for NaN.
+fn non_negative(x: f64) -> bool {
+    x >= 0.0
+}
+
 fn unit_quat(q: [f64; 4]) -> Option<[f64; 4]> {
     let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
     (n > 0.5 && n < 2.0 && n.is_finite()).then(|| q.map(|x| x / n))
@@ -191,13 +201,13 @@ impl T1Model {
         }
         let mut bodies = raw.bodies;
         for (i, b) in bodies.iter_mut().enumerate() {
-            if i > 0 && !b.parent.is_some_and(|p| p < i) {
+            if i > 0 && b.parent.is_none_or(|p| p >= i) {
                 return Err(invalid(format!(
                     "body `{}`: expected a parent index below {i} (parents first)",
                     b.name
                 )));
             }
-            if !(b.mass_kg > 0.0) || b.inertia_principal_kg_m2.iter().any(|x| !(*x > 0.0)) {
+            if !positive(b.mass_kg) || !b.inertia_principal_kg_m2.iter().all(|x| positive(*x)) {
                 return Err(invalid(format!(
                     "body `{}`: expected a positive mass and principal inertia",
                     b.name
@@ -222,15 +232,16 @@ impl T1Model {
                 )));
             }
             let n = j.axis.iter().map(|x| x * x).sum::<f64>().sqrt();
-            if !(n > 0.0) {
+            if !positive(n) {
                 return Err(invalid(format!("joint `{}`: zero axis", j.name)));
             }
             j.axis = j.axis.map(|x| x / n);
-            if !(j.range_rad[0] < j.range_rad[1])
-                || !(j.force_limit_nm > 0.0)
-                || !(j.armature_kg_m2 >= 0.0)
-                || !(j.damping_nm_s_rad >= 0.0)
-                || !(j.frictionloss_nm >= 0.0)
+            // Written so that NaN fails every check.
+            if !positive(j.range_rad[1] - j.range_rad[0])
+                || !positive(j.force_limit_nm)
+                || !non_negative(j.armature_kg_m2)
+                || !non_negative(j.damping_nm_s_rad)
+                || !non_negative(j.frictionloss_nm)
             {
                 return Err(invalid(format!(
                     "joint `{}`: expected range min < max, force limit > 0, armature, damping \
@@ -741,10 +752,12 @@ impl T1World {
         mb.forward_kinematics(&phys.bodies, true);
         mb.update_rigid_bodies(&mut phys.bodies, true);
 
-        let mut params = IntegrationParameters::default();
-        params.dt = (T1_CYCLE_S / ps.substeps.max(1) as f64) as f32;
-        params.num_solver_iterations = 1;
-        params.num_internal_pgs_iterations = ps.pgs_iterations.max(1);
+        let mut params = IntegrationParameters {
+            dt: (T1_CYCLE_S / ps.substeps.max(1) as f64) as f32,
+            num_solver_iterations: 1,
+            num_internal_pgs_iterations: ps.pgs_iterations.max(1),
+            ..IntegrationParameters::default()
+        };
         for soft in [
             &mut params.contact_softness,
             &mut params.static_contact_softness,
