@@ -443,3 +443,27 @@ fn the_squat_follows_rcssservermjs_in_process_trace() {
     assert!(rms_z <= 0.02, "trunk height RMS {rms_z:.4} m");
     assert!(rms_q <= 2.0, "joint RMS {rms_q:.3} deg");
 }
+
+#[test]
+fn beam_zeroes_the_joints_and_stands_the_torso_at_0_6735_m_with_the_heading() {
+    let mut w = world();
+    let z = hold(&mut w, &prepare_stand_commands(), 60);
+    assert!(z.last().unwrap() < &0.67);
+    w.beam(1.0, -2.0, 90.0);
+    let p = w.perception();
+    assert!((p.torso_pos_m[0] - 1.0).abs() < 1e-6 && (p.torso_pos_m[1] + 2.0).abs() < 1e-6);
+    assert!((p.torso_pos_m[2] - T1_BEAM_HEIGHT_M).abs() < 1e-6);
+    assert!(
+        p.joint_rad.iter().all(|q| q.abs() < 1e-6),
+        "{:?}",
+        p.joint_rad
+    );
+    assert!(p.joint_vel_rad_s.iter().all(|v| v.abs() < 1e-9));
+    // Facing +y: the torso's x axis is the world's y (q = rotation of 90 deg about z).
+    let [qw, _, _, qz] = p.torso_quat_wxyz;
+    assert!((qw - 0.5f64.sqrt()).abs() < 1e-5 && (qz - 0.5f64.sqrt()).abs() < 1e-5);
+    // And it stands up again from there.
+    hold(&mut w, &prepare_stand_commands(), 100);
+    let p = w.perception();
+    assert!((p.torso_pos_m[2] - 0.664).abs() < 0.01 && p.torso_up_z > 0.99);
+}
