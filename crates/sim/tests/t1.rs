@@ -467,3 +467,26 @@ fn beam_zeroes_the_joints_and_stands_the_torso_at_0_6735_m_with_the_heading() {
     let p = w.perception();
     assert!((p.torso_pos_m[2] - 0.664).abs() < 0.01 && p.torso_up_z > 0.99);
 }
+
+#[test]
+fn head_yaw_step_response_matches_the_servers() {
+    // `agent.py delay` on rcssservermj (default loop): prepare stand for 50 cycles, then he1's
+    // target 40 deg (kp 5, kd 0.1) in the reply to perception 50; perceptions 51-55 read
+    // 0.0, 2.33, 9.89, 20.59, 32.27 deg (the wire carries 2 decimals). This checks the action
+    // delay, the PD law with armature, damping and friction loss, and the 5 ms old perception.
+    let mut w = world();
+    let mut cmds = prepare_stand_commands();
+    for _ in 0..50 {
+        w.step(&cmds).unwrap();
+    }
+    let he1 = idx(&w, "he1");
+    cmds[he1].q_rad = 40f64.to_radians();
+    let server = [0.0, 2.33, 9.89, 20.59, 32.27];
+    let mut got = Vec::new();
+    for _ in 0..5 {
+        got.push(w.step(&cmds).unwrap().joint_rad[he1].to_degrees());
+    }
+    for (g, s) in got.iter().zip(server) {
+        assert!((g - s).abs() < 0.05, "{got:?} vs the server's {server:?}");
+    }
+}
