@@ -14,7 +14,7 @@ use super::{Plan, RunRecord, Skill};
 pub struct Summary {
     pub plan: Plan,
     pub runs: Vec<RunRecord>,
-    /// ("Skill/original" or "Skill/<run dir>", report).
+    /// ("Skill/original" or "Skill/RUN_DIR", report).
     pub validations: Vec<(String, ValidationReport)>,
 }
 

@@ -1,7 +1,7 @@
 //! The optimization server's side (thesis 5.5): accepts workers, checks that they
 //! hold the token, and hands trials to whoever asks for work.
 //!
-//! One mutex-guarded [`State`] holds the queue, the outstanding trials ("tickets")
+//! One mutex-guarded `State` holds the queue, the outstanding trials ("tickets")
 //! and the connections; it is never held across an `.await`. Each connection has a
 //! reader task (the only place its messages are parsed) and a writer task fed by an
 //! unbounded channel, so dispatching never blocks on a slow socket. A monitor task

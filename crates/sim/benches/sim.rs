@@ -15,7 +15,7 @@ fn cycles(c: &mut Criterion) {
             b.iter(|| {
                 // Restart the scenario every 5 s so a fallen robot does not dominate.
                 cycle += 1;
-                if cycle % 250 == 0 {
+                if cycle.is_multiple_of(250) {
                     w.reset(scenario.start(), 1);
                     d = Driver::new(scenario, &w);
                     angles.copy_from_slice(&w.perception().joint_deg);

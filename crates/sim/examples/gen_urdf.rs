@@ -321,6 +321,8 @@ fn build(t: TypeParams) -> (Vec<Body>, Vec<Joint>) {
             shape: Shape::Sphere(0.01),
             collider: false,
         });
+        // The sheet writes the hip axes with four digits; the committed URDFs carry them so.
+        #[allow(clippy::approx_constant)]
         let lj1_axis = if left {
             [-0.7071, 0.0, -0.7071]
         } else {

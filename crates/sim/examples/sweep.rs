@@ -4,7 +4,10 @@
 use skillopt_sim::bench::{self, Scenario};
 use skillopt_sim::{PhysicsSettings, StartState, World, WorldConfig};
 
-fn stand_quality(cfg: &WorldConfig, tweak: &Option<Box<dyn Fn(&mut World)>>) -> (f64, f64) {
+/// A change made to a fresh world before measuring it.
+type Tweak = Option<Box<dyn Fn(&mut World)>>;
+
+fn stand_quality(cfg: &WorldConfig, tweak: &Tweak) -> (f64, f64) {
     let mut w = World::new(cfg).unwrap();
     if let Some(t) = tweak {
         t(&mut w);
@@ -46,7 +49,7 @@ fn main() {
         .map(|s| s.parse().unwrap())
         .unwrap_or(3);
     let base = PhysicsSettings::default();
-    let mut variants: Vec<(String, PhysicsSettings, Option<Box<dyn Fn(&mut World)>>)> = vec![
+    let mut variants: Vec<(String, PhysicsSettings, Tweak)> = vec![
         (
             "default (1 sub-step, 32 PGS, armature 0.01)".into(),
             base,

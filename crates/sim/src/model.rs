@@ -275,7 +275,7 @@ impl RobotModel {
             let child_body = link_index[j.child.link.as_str()];
             let a = j.axis.xyz.0;
             let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-            if !(n > 0.0) {
+            if n.is_nan() || n <= 0.0 {
                 return Err(invalid(format!("joint `{}`: zero axis", j.name)));
             }
             joints.push(JointSpec {

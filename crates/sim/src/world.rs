@@ -368,10 +368,12 @@ impl World {
             h
         });
 
-        let mut params = IntegrationParameters::default();
-        params.dt = CYCLE_S as f32;
-        params.num_solver_iterations = ps.substeps.max(1);
-        params.num_internal_pgs_iterations = ps.pgs_iterations.max(1);
+        let params = IntegrationParameters {
+            dt: CYCLE_S as f32,
+            num_solver_iterations: ps.substeps.max(1),
+            num_internal_pgs_iterations: ps.pgs_iterations.max(1),
+            ..Default::default()
+        };
 
         let control: Vec<RobotControl> = (0..handles.len())
             .map(|_| RobotControl {
@@ -986,10 +988,8 @@ impl World {
         let (settle_cycles, tilt) = match start {
             StartState::StandingZero => (50, None),
             StartState::StandingZeroWalk => {
-                for (l, r) in [(6, 7)] {
-                    set(&mut target, l, 28.44);
-                    set(&mut target, r, 28.44);
-                }
+                set(&mut target, 6, 28.44);
+                set(&mut target, 7, 28.44);
                 set(&mut target, 8, -46.33);
                 set(&mut target, 9, -46.33);
                 set(&mut target, 10, 31.0);

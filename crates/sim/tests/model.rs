@@ -155,8 +155,9 @@ fn joint_limits_torques_and_axes_match_the_sheet() {
         }
         let ax = |n: &str| joint(&m, n).axis;
         let near = |a: [f64; 3], b: [f64; 3]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-3);
-        assert!(near(ax("rlj1"), [-0.7071, 0.0, 0.7071]));
-        assert!(near(ax("llj1"), [-0.7071, 0.0, -0.7071]));
+        let r = std::f64::consts::FRAC_1_SQRT_2;
+        assert!(near(ax("rlj1"), [-r, 0.0, r]));
+        assert!(near(ax("llj1"), [-r, 0.0, -r]));
         assert!(near(ax("hj1"), [0.0, 0.0, 1.0]));
         assert!(near(ax("laj3"), [0.0, 1.0, 0.0]));
         assert!(near(ax("rlj6"), [0.0, 1.0, 0.0]));

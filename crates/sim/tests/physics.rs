@@ -236,13 +236,12 @@ fn a_joint_at_its_stop_ignores_new_commands() {
     assert!(still > 119.9, "left the stop: {still}");
 }
 
+/// A link's position and orientation quaternion.
+type LinkPose = ([f64; 3], [f64; 4]);
+
 /// Moves one joint of a pinned robot by `sign` for 4 cycles; returns the link poses before and
 /// after in the torso frame.
-fn move_joint(
-    name: &str,
-    robot_type: u8,
-    sign: f64,
-) -> (World, Vec<([f64; 3], [f64; 4])>, Vec<([f64; 3], [f64; 4])>) {
+fn move_joint(name: &str, robot_type: u8, sign: f64) -> (World, Vec<LinkPose>, Vec<LinkPose>) {
     let cfg = WorldConfig {
         robot_type,
         action_delay: false,

@@ -39,7 +39,7 @@ pub const UP_MIN_TORSO_HEIGHT_M: f64 = 0.3;
 pub const UP_MIN_TORSO_UP_Z: f64 = 0.707;
 /// The player's P gain in trials, fraction of the error per cycle (the player's default is
 /// 0.8). The simulator applies a command one cycle after it is sent (SimSpark's action
-/// delay), so the loop is q[k+1] = q[k] + g (target - q[k-1]): its poles are the roots of
+/// delay), so the loop is `q[k+1] = q[k] + g (target - q[k-1])`: its poles are the roots of
 /// z^2 - z + g, real (critically damped, double pole 0.5) for g = 0.25 and complex with
 /// |z| = sqrt(g) above; 0.8 rings at |z| = 0.89, about 6 cycles per swing, which threw the
 /// original get-ups (measured over 20 noisy seeds: GetUpBack up 35 % at 0.8, 80 % at 0.25;

@@ -18,11 +18,11 @@ pub struct Args {
     /// Only these SKILL/ALGO pairs (repeatable; `*` matches all), e.g. GetUpBack/hc.
     #[arg(long, value_name = "SKILL/ALGO")]
     only: Vec<String>,
-    /// Continue a campaign whose OUT/<plan> already exists (skips complete runs, resumes
-    /// interrupted ones). Without it, an existing OUT/<plan> is an error.
+    /// Continue a campaign whose OUT/PLAN already exists (skips complete runs, resumes
+    /// interrupted ones). Without it, an existing OUT/PLAN is an error.
     #[arg(long)]
     resume: bool,
-    /// Where the plan's directory goes (OUT/<plan>/).
+    /// Where the plan's directory goes (OUT/PLAN/).
     #[arg(long, default_value = "experiments")]
     out: PathBuf,
     /// Repository root (where configs/experiments/ is).

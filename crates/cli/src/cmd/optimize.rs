@@ -50,7 +50,7 @@ pub struct Args {
     /// written to RUN_DIR/token (mode 0600); workers are told that file's path.
     #[arg(long, env = "SKILLOPT_TOKEN_FILE", value_name = "FILE")]
     token_file: Option<PathBuf>,
-    /// Run directory [default: runs/<config name>-<UTC time>].
+    /// Run directory [default: runs/CONFIG_NAME-UTC_TIME].
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Continue an interrupted run from its directory's checkpoint (same result as if it

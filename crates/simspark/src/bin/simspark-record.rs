@@ -52,7 +52,7 @@ enum Kind {
     },
     Squat,
     ArmSwing,
-    /// FC Portugal's get-up procedure with FCPCodebase's behaviors/slot/rN/<file>, after
+    /// FC Portugal's get-up procedure with FCPCodebase's `behaviors/slot/rN/FILE`, after
     /// `fall` played with skillopt's 2010 player.
     Fcp {
         fall: &'static str,
