@@ -140,14 +140,7 @@ impl SkillCodec for Decision {
     }
 
     fn behavior(&self, x: &[f64]) -> Result<Behavior, String> {
-        if x.len() != self.space.len() {
-            return Err(format!(
-                "candidate has {} values, the decision space {}",
-                x.len(),
-                self.space.len()
-            ));
-        }
-        Ok(self.space.apply(&self.base, x))
+        self.space.try_apply(&self.base, x)
     }
 }
 

@@ -32,6 +32,7 @@ use std::time::{Duration, Instant};
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 use skillopt_optimizer::config::{Config, ConfigError};
+use skillopt_optimizer::decision::round_score;
 use skillopt_optimizer::{Algorithm, AlgorithmName, AlgorithmState, Objective};
 use skillopt_skills::{Behavior, ExperimentData};
 use skillopt_trial::Scenario;
@@ -937,11 +938,13 @@ impl Run {
     ) -> Result<IterationRecord, DriverError> {
         let best = self.best.clone().expect("at least one candidate scored");
         let n = scored.scores.len() as f64;
+        // Records are for people and plots (journal, results.json, trials.mcap): scores
+        // rounded to 10 significant digits; the algorithm and checkpoint keep exact ones.
         let record = IterationRecord {
             iteration: iteration as u32,
-            best_score: best.score,
-            mean_score: scored.scores.iter().map(|s| s / n).sum(),
-            measure: best.measure,
+            best_score: round_score(best.score),
+            mean_score: round_score(scored.scores.iter().map(|s| s / n).sum()),
+            measure: best.measure.map(round_score),
             improved,
         };
         let entry = JournalEntry {

@@ -7,7 +7,7 @@
 
 use super::{PreparedCache, Scenario, ScenarioSpec, TrialInput, TrialRunner};
 use skillopt_net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
-use skillopt_skills::{Behavior, ExperimentData, wire};
+use skillopt_skills::{Behavior, ExperimentData, LoadOptions, wire};
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
@@ -41,8 +41,18 @@ impl SimExecutor {
         if let Some(b) = bases.get(&key) {
             return Ok(b.clone());
         }
-        let b = Behavior::from_str(&job.behavior_xml, &format!("job {} behaviour", job.job_id))
-            .map_err(|e| e.to_string())?;
+        // XML from the network: a ParamBehavior's `directory` must not make this worker
+        // read its own local files.
+        let from_network = LoadOptions {
+            param_directories: false,
+            ..LoadOptions::default()
+        };
+        let b = Behavior::from_str_with(
+            &job.behavior_xml,
+            &format!("job {} behaviour", job.job_id),
+            &from_network,
+        )
+        .map_err(|e| e.to_string())?;
         let b = Arc::new(b);
         if bases.len() >= 16 {
             // A long-lived worker sees few jobs; forget old ones rather than grow forever.

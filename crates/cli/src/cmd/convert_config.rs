@@ -23,7 +23,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let name = a.file.display().to_string();
     let text = std::fs::read_to_string(&a.file).with_context(|| format!("cannot read {name}"))?;
     let toml =
-        convert_config(&text).map_err(|e| anyhow::anyhow!("{name}:{}: {}", e.line, e.message))?;
+        convert_config(&text).map_err(|e| anyhow::anyhow!("{name}:{}:{}: {}", e.line, e.column, e.message))?;
     if !a.no_validate {
         Config::parse(&toml, &format!("{name} (converted to TOML)"))
             .map_err(|e| anyhow::anyhow!("{e}"))?;
