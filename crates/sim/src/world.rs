@@ -75,6 +75,11 @@ pub struct PhysicsSettings {
     pub root_damping: f32,
     /// Rotor inertia added to each hinge DoF, kg m^2 (SimSpark has none; see the README).
     pub joint_armature: f32,
+    /// Robot-ground contact softness (rapier's `static_contact_softness`): natural
+    /// frequency, Hz, and damping ratio. SimSpark's foot contact is ERP 0.4 / CFM 1e-4 at
+    /// 20 ms, i.e. k = 2e5 N/m and c = 6e3 N s/m per contact point.
+    pub contact_hz: f32,
+    pub contact_damping_ratio: f32,
 }
 
 impl Default for PhysicsSettings {
@@ -87,6 +92,9 @@ impl Default for PhysicsSettings {
             joint_damping: 0.01,
             root_damping: 0.23,
             joint_armature: 0.01,
+            // rapier's defaults for contacts with a fixed body.
+            contact_hz: 60.0,
+            contact_damping_ratio: 10.0,
         }
     }
 }
@@ -372,6 +380,8 @@ impl World {
         params.dt = CYCLE_S as f32;
         params.num_solver_iterations = ps.substeps.max(1);
         params.num_internal_pgs_iterations = ps.pgs_iterations.max(1);
+        params.static_contact_softness =
+            SpringCoefficients::new(ps.contact_hz, ps.contact_damping_ratio);
 
         let control: Vec<RobotControl> = (0..handles.len())
             .map(|_| RobotControl {
@@ -526,12 +536,21 @@ impl World {
             let q = link.joint.coords()[3] as f64;
             let lo = spec.min_deg.to_radians();
             let hi = spec.max_deg.to_radians();
-            // "Strictly inside (min, max)"; rapier's motor stops a joint exactly at its limit,
-            // so a joint within STOP_EPS_RAD of it counts as at the stop.
-            if q > lo + STOP_EPS_RAD && q < hi - STOP_EPS_RAD {
-                let c = self.applied[id];
-                // NaN commands are treated as 0 rather than poisoning the solver.
-                let c = if c.is_finite() { c } else { 0.0 };
+            // SimSpark applies a command only while the angle is strictly inside (min, max).
+            // rapier's motor stops a joint exactly at its limit (a joint within STOP_EPS_RAD
+            // counts as at it) and holds it there; ODE's soft stop (ERP 0.2) instead kicks
+            // the joint back inside within a cycle or two, where the next command is taken
+            // (golden trace arm_swing_t1 rows 44-75: shoulder pitch reaches -120.72, bounces
+            // to -116.8, and follows the reversed command off the stop). So a joint at a stop
+            // takes a command that does not push it further in; one that does keeps the old
+            // velocity (into the stop either way).
+            let c = self.applied[id];
+            // NaN commands are treated as 0 rather than poisoning the solver.
+            let c = if c.is_finite() { c } else { 0.0 };
+            let inside = q > lo + STOP_EPS_RAD && q < hi - STOP_EPS_RAD;
+            let off_low = q <= lo + STOP_EPS_RAD && c >= 0.0;
+            let off_high = q >= hi - STOP_EPS_RAD && c <= 0.0;
+            if inside || off_low || off_high {
                 ctl.motor_vel[id] = c.clamp(-spec.max_speed_rad_s, spec.max_speed_rad_s);
             }
             link.joint

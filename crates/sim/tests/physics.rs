@@ -215,7 +215,7 @@ fn without_action_delay_a_command_acts_in_the_same_cycle() {
 }
 
 #[test]
-fn a_joint_at_its_stop_ignores_new_commands() {
+fn a_joint_at_its_stop_ignores_commands_into_it_and_follows_one_off_it() {
     let mut w = world();
     w.reset(StartState::StandingZero, 0);
     w.float_weightless(1.0);
@@ -227,13 +227,22 @@ fn a_joint_at_its_stop_ignores_new_commands() {
     }
     let at = w.perception().joint_deg[id];
     assert!((at - 120.0).abs() < 0.1, "at the stop: {at}");
-    // SimSpark keeps the old velocity (into the stop) and ignores the reversal.
-    cmd[id] = -6.0;
+    // Pushing further in keeps it there.
+    cmd[id] = 1.0;
     for _ in 0..5 {
         w.step(&cmd).unwrap();
     }
     let still = w.perception().joint_deg[id];
     assert!(still > 119.9, "left the stop: {still}");
+    // A reversed command takes it off the stop, as on SimSpark, whose soft stop returns the
+    // joint inside the range where the next command is taken (golden trace arm_swing_t1,
+    // rows 44-75).
+    cmd[id] = -6.0;
+    for _ in 0..5 {
+        w.step(&cmd).unwrap();
+    }
+    let off = w.perception().joint_deg[id];
+    assert!(off < 100.0, "stuck at the stop: {off}");
 }
 
 /// Moves one joint of a pinned robot by `sign` for 4 cycles; returns the link poses before and
