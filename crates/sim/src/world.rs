@@ -91,7 +91,7 @@ impl Default for PhysicsSettings {
             motor_gain: 1e6,
             joint_damping: 0.01,
             root_damping: 0.23,
-            joint_armature: 0.01,
+            joint_armature: 0.005,
             // rapier's defaults for contacts with a fixed body.
             contact_hz: 60.0,
             contact_damping_ratio: 10.0,
