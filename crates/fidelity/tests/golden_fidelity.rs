@@ -1,0 +1,286 @@
+//! skillopt's physics held to the real SimSpark's golden traces (issue 10 item 4).
+//!
+//! Open loop: every trace's commands replayed on skillopt (`skillopt_fidelity::replay`).
+//! A trace either meets the issue's thresholds (torso z RMS <= 0.02 m, joints RMS <= 2 deg,
+//! same outcome) and is asserted to, or is in [`STATUS`] with the figures measured on the
+//! current physics plus a margin, so that it cannot get worse unnoticed, and the reason it does
+//! not meet them yet. Closed loop: FC Portugal's front get-ups (its procedure, skillopt's sim
+//! with the action delay) up in >= 95 % of noisy seeds with up_time within 0.06 s of
+//! SimSpark's; the back get-ups do not get up yet (listed, and checked to still be listed
+//! correctly). The FCP files are GPL-3.0 and not in the repository: those tests skip with a
+//! message without them.
+
+use skillopt_fidelity::*;
+use skillopt_sim::{NoiseConfig, PhysicsSettings};
+use skillopt_skills::Behavior;
+
+/// What a trace is held to.
+#[derive(Debug, Clone, Copy)]
+enum Status {
+    /// The issue's thresholds.
+    Meets,
+    /// Not yet: the current figures + margin (z m, joints deg, up-z), whether the outcome is
+    /// the same, and why.
+    Bounded {
+        z_m: f64,
+        joints_deg: f64,
+        up_z: f64,
+        same_outcome: bool,
+        why: &'static str,
+    },
+}
+use Status::*;
+
+const GETUP_OPEN_LOOP: &str = "a get-up replayed open loop diverges chaotically (a few degrees \
+     after the first skill cycles, then a different contact sequence): judged closed loop below";
+
+/// Every committed trace. Figures measured 2026-12-15 on the current physics (armature 0.005),
+/// margins about 15 %.
+const STATUS: &[(&str, Status)] = &[
+    ("arm_swing_t1", Meets),
+    ("fall_back_t0", Meets),
+    ("fall_back_t4", Meets),
+    ("squat_t0", Meets),
+    ("squat_t3", Meets),
+    ("stand_t0", Meets),
+    ("stand_t4", Meets),
+    (
+        "fall_front_t0",
+        Bounded {
+            z_m: 0.033,
+            joints_deg: 6.2,
+            up_z: 0.165,
+            same_outcome: true,
+            why: "lands on the front 2 cm lower with the hip pitch 20 deg off (the arms/knees \
+                  contact the ground differently)",
+        },
+    ),
+    (
+        "limp_t0",
+        Bounded {
+            z_m: 0.095,
+            joints_deg: 58.0,
+            up_z: 0.51,
+            same_outcome: true,
+            why: "0.1 N m motors do not hold the stops on SimSpark (knee to +88 deg); rapier's \
+                  stops are hard, so the robot folds differently and ends 8 cm higher",
+        },
+    ),
+    (
+        "thesis_side_left_t0",
+        Bounded {
+            z_m: 0.09,
+            joints_deg: 14.2,
+            up_z: 0.39,
+            same_outcome: true,
+            why: "a CPG that falls on both: the fall's timing differs",
+        },
+    ),
+    (
+        "thesis_side_right_t0",
+        Bounded {
+            z_m: 0.09,
+            joints_deg: 14.7,
+            up_z: 0.39,
+            same_outcome: true,
+            why: "a CPG that falls on both: the fall's timing differs",
+        },
+    ),
+    (
+        "thesis_rot_left_t0",
+        Bounded {
+            z_m: 0.098,
+            joints_deg: 7.5,
+            up_z: 0.34,
+            same_outcome: true,
+            why: "a CPG that falls on both: the fall's timing differs",
+        },
+    ),
+    (
+        "thesis_rot_right_t0",
+        Bounded {
+            z_m: 0.105,
+            joints_deg: 7.8,
+            up_z: 0.33,
+            same_outcome: true,
+            why: "a CPG that falls on both: the fall's timing differs",
+        },
+    ),
+    ("thesis_getup_back_t0", getup(0.123, 12.5, 0.60)),
+    ("thesis_getup_front_t0", getup(0.162, 11.6, 0.75)),
+    ("fcp_getup_back_t1", getup(0.223, 9.2, 0.80)),
+    ("fcp_getup_back_t2", getup(0.214, 6.7, 0.75)),
+    ("fcp_getup_back_t3", getup(0.227, 8.0, 0.87)),
+    ("fcp_getup_front_t1", getup(0.215, 8.2, 0.76)),
+    ("fcp_getup_front_t2", getup(0.211, 9.4, 0.73)),
+    ("fcp_getup_front_t3", getup(0.135, 7.5, 0.47)),
+];
+
+const fn getup(z_m: f64, joints_deg: f64, up_z: f64) -> Status {
+    Bounded {
+        z_m,
+        joints_deg,
+        up_z,
+        same_outcome: false,
+        why: GETUP_OPEN_LOOP,
+    }
+}
+
+fn traces() -> Vec<NamedTrace> {
+    load_dir(&golden_dir()).expect("golden traces read")
+}
+
+#[test]
+fn every_trace_has_a_status_and_every_status_a_trace() {
+    let ts = traces();
+    let names: Vec<&str> = ts.iter().map(|t| t.name.as_str()).collect();
+    for n in &names {
+        assert!(
+            STATUS.iter().any(|(s, _)| s == n),
+            "{n}: a new trace; measure it and give it a status"
+        );
+    }
+    for (s, _) in STATUS {
+        assert!(names.contains(s), "{s}: listed but no such trace");
+    }
+}
+
+#[test]
+fn open_loop_replay_holds_each_trace_to_its_status() {
+    let mut failures = Vec::new();
+    let mut ms = Vec::new();
+    for t in traces() {
+        let m = metrics(&replay(&t, PhysicsSettings::default()).expect("replay"));
+        let status = STATUS
+            .iter()
+            .find(|(n, _)| *n == t.name)
+            .map(|(_, s)| *s)
+            .expect("listed (checked by the other test)");
+        match status {
+            Meets => {
+                if !m.meets_issue() {
+                    failures.push(format!(
+                        "{}: should meet z <= 0.02 m, joints <= 2 deg, same outcome; got {m:?}",
+                        t.name
+                    ));
+                }
+            }
+            Bounded {
+                z_m,
+                joints_deg,
+                up_z,
+                same_outcome,
+                why,
+            } => {
+                if m.meets_issue() {
+                    failures.push(format!(
+                        "{}: now meets the issue's thresholds ({m:?}): make it `Meets`",
+                        t.name
+                    ));
+                }
+                let worse = m.torso_z_rms_m > z_m
+                    || m.joint_rms_deg > joints_deg
+                    || m.up_z_rms > up_z
+                    || (same_outcome && !m.same_outcome());
+                if worse {
+                    failures.push(format!(
+                        "{}: worse than its bound (z {z_m} m, joints {joints_deg} deg, up-z {up_z}, same outcome {same_outcome}; {why}): got {m:?}",
+                        t.name
+                    ));
+                }
+            }
+        }
+        ms.push(m);
+    }
+    assert!(
+        failures.is_empty(),
+        "{}\n\n{}",
+        failures.join("\n"),
+        markdown_table(&ms)
+    );
+}
+
+/// An FCP get-up's file, or None (with a message) when FCPCodebase's files are absent.
+fn fcp_file(name: &str) -> Option<(NamedTrace, u8, bool, Behavior)> {
+    let (ty, back, path) = fcp_getup_of(name).expect("an fcp trace name");
+    let Ok(b) = Behavior::load(&path) else {
+        eprintln!(
+            "skipping {name}: {} absent (FCPCodebase's GPL-3.0 slot files are not in this \
+             repository; tests/golden/simspark/README.md says how to extract them, or set \
+             FCP_SLOT_DIR)",
+            path.display()
+        );
+        return None;
+    };
+    let t = load_trace(&golden_dir().join(format!("{name}.csv"))).expect("trace");
+    Some((t, ty, back, b))
+}
+
+/// FCP get-ups that get up closed loop on skillopt as on SimSpark.
+const FCP_UP: &[&str] = &[
+    "fcp_getup_front_t1",
+    "fcp_getup_front_t2",
+    "fcp_getup_front_t3",
+];
+/// Not yet: on skillopt the back get-ups end on the back / sitting (SimSpark: up in
+/// 0.86-1.00 s). Open loop, the hip roll and hip yaw-pitch already differ by 5-6 deg after
+/// the first two skill cycles: on SimSpark the legs resting on the ground barely move in
+/// their first commanded cycle (infinite friction with force-dependent slip, which rapier
+/// lacks; mu up to 100 did not reproduce it).
+const FCP_NOT_YET: &[&str] = &[
+    "fcp_getup_back_t1",
+    "fcp_getup_back_t2",
+    "fcp_getup_back_t3",
+];
+const SEEDS: u64 = 20;
+
+#[test]
+fn fcp_front_getups_get_up_closed_loop_in_95_percent_of_noisy_seeds_with_simsparks_up_time() {
+    for name in FCP_UP {
+        let Some((t, ty, back, b)) = fcp_file(name) else {
+            continue;
+        };
+        let ss = simspark_up_time_s(&t.trace).expect("the trace records up_time");
+        let c0 = closed_loop_fcp(ty, back, &b, PhysicsSettings::default(), None, 0).unwrap();
+        let t0 = c0.up_time_s.unwrap_or(f64::NAN);
+        assert!(
+            c0.up && (t0 - ss).abs() <= 0.06 + 1e-9,
+            "{name} without noise: up {} up_time {t0} s, SimSpark {ss} s",
+            c0.up
+        );
+        let mut good = 0;
+        for seed in 1..=SEEDS {
+            let c = closed_loop_fcp(
+                ty,
+                back,
+                &b,
+                PhysicsSettings::default(),
+                Some(NoiseConfig::default()),
+                seed,
+            )
+            .unwrap();
+            if c.up && c.up_time_s.is_some_and(|u| (u - ss).abs() <= 0.06 + 1e-9) {
+                good += 1;
+            }
+        }
+        assert!(
+            good as f64 >= 0.95 * SEEDS as f64,
+            "{name}: {good}/{SEEDS} noisy seeds up within 0.06 s of SimSpark's {ss} s"
+        );
+    }
+}
+
+#[test]
+fn fcp_back_getups_are_still_correctly_listed_as_not_yet() {
+    for name in FCP_NOT_YET {
+        let Some((_, ty, back, b)) = fcp_file(name) else {
+            continue;
+        };
+        let c = closed_loop_fcp(ty, back, &b, PhysicsSettings::default(), None, 0).unwrap();
+        assert!(
+            !c.up,
+            "{name} now gets up closed loop (up_time {:?}): move it to FCP_UP",
+            c.up_time_s
+        );
+    }
+}
