@@ -19,6 +19,8 @@ use skillopt_skills::fcp::{FcpGetUp, GetUpObservation};
 use skillopt_skills::{Behavior, JointLimits, Player, PlayerOptions};
 use std::path::{Path, PathBuf};
 
+pub mod plot;
+
 /// The repository root (for `tests/golden/simspark` and `behaviors/`).
 pub fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")

@@ -284,3 +284,21 @@ fn fcp_back_getups_are_still_correctly_listed_as_not_yet() {
         );
     }
 }
+
+#[test]
+fn plots_are_written_as_png_and_svg() {
+    let t = load_trace(&golden_dir().join("stand_t0.csv")).unwrap();
+    let r = replay(&t, PhysicsSettings::default()).unwrap();
+    let dir = std::env::temp_dir().join(format!("skillopt-fidelity-plot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    skillopt_fidelity::plot::write_plots(&dir, &r).unwrap();
+    let png = std::fs::read(dir.join("stand_t0.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "not a PNG");
+    let svg = std::fs::read_to_string(dir.join("stand_t0.svg")).unwrap();
+    assert!(
+        svg.starts_with("<svg") && svg.contains("torso height"),
+        "{}",
+        &svg[..svg.len().min(200)]
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -1,7 +1,9 @@
 //! `fidelity [--dir DIR] [--only a,b] [--armature X] [--gain X] [--friction X] [--substeps N]
 //! [--pgs N] [--contact-hz X] [--contact-zeta X] [--joint-damping X] [--root-damping X]
-//! [--closed-loop SEEDS] [--json]`: the error table of skillopt against the golden traces
-//! for one choice of physics knobs (defaults: skillopt's current physics).
+//! [--closed-loop SEEDS] [--json] [--per-joint] [--dump DIR] [--out DIR]`: the error table of skillopt against the golden traces
+//! for one choice of physics knobs (defaults: skillopt's current physics). `--out DIR` also
+//! writes table.md, table.json and per trace a PNG + SVG plot (SimSpark vs skillopt);
+//! `--dump DIR` the replays as JSON.
 
 use skillopt_fidelity::*;
 use skillopt_sim::{NoiseConfig, PhysicsSettings};
@@ -22,6 +24,7 @@ fn run() -> Result<(), String> {
     let mut json = false;
     let mut per_joint = false;
     let mut dump: Option<String> = None;
+    let mut out: Option<std::path::PathBuf> = None;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         if a == "--per-joint" {
@@ -50,6 +53,7 @@ fn run() -> Result<(), String> {
             "--joint-damping" => ps.joint_damping = f()?,
             "--root-damping" => ps.root_damping = f()?,
             "--dump" => dump = Some(v.clone()),
+            "--out" => out = Some(v.clone().into()),
             "--closed-loop" => seeds = u()? as u64,
             _ => return Err(format!("unknown option {a}")),
         }
@@ -71,6 +75,10 @@ fn run() -> Result<(), String> {
             std::fs::write(&path, serde_json::to_string(&r).map_err(|e| e.to_string())?)
                 .map_err(|e| format!("{path}: {e}"))?;
         }
+        if let Some(o) = &out {
+            std::fs::create_dir_all(o).map_err(|e| format!("{}: {e}", o.display()))?;
+            plot::write_plots(o, &r)?;
+        }
         if per_joint {
             let pj = joint_rms_deg(&r);
             let names = &skillopt_sim::JOINT_NAMES_BY_ID[..pj.len()];
@@ -82,6 +90,16 @@ fn run() -> Result<(), String> {
             eprintln!("{}: {}", t.name, txt.join(", "));
         }
         ms.push(metrics(&r));
+    }
+    if let Some(o) = &out {
+        let md = o.join("table.md");
+        std::fs::write(&md, markdown_table(&ms)).map_err(|e| format!("{}: {e}", md.display()))?;
+        let js = o.join("table.json");
+        std::fs::write(
+            &js,
+            serde_json::to_string_pretty(&ms).map_err(|e| e.to_string())?,
+        )
+        .map_err(|e| format!("{}: {e}", js.display()))?;
     }
     if json {
         println!("{}", serde_json::to_string(&ms).map_err(|e| e.to_string())?);
@@ -102,6 +120,24 @@ fn run() -> Result<(), String> {
             };
             let ss = simspark_up_time_s(&t.trace);
             let c0 = closed_loop_fcp(ty, back, &b, ps, None, 0).map_err(|e| e.to_string())?;
+            if let Some(o) = &out {
+                let base = replay(t, ps).map_err(|e| e.to_string())?;
+                let r = Replay {
+                    name: format!("{}_closed_loop", t.name),
+                    skillopt: c0.states.clone(),
+                    diverged_at: None,
+                    ..base
+                };
+                plot::write_plots(o, &r)?;
+            }
+            if let Some(d) = &dump {
+                let path = format!("{d}/{}_closed.json", t.name);
+                std::fs::write(
+                    &path,
+                    serde_json::to_string(&c0).map_err(|e| e.to_string())?,
+                )
+                .map_err(|e| format!("{path}: {e}"))?;
+            }
             let (mut up, mut near) = (0, 0);
             for s in 1..=seeds {
                 let c = closed_loop_fcp(ty, back, &b, ps, Some(NoiseConfig::default()), s)
