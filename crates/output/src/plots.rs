@@ -19,9 +19,12 @@ pub const PLOT_SIZE_PX: (u32, u32) = (1024, 640);
 
 static FONT_BYTES: &[u8] = include_bytes!("fonts/DejaVuSans-subset.ttf");
 static FONT_ONCE: Once = Once::new();
-const FONT: &str = "sans-serif";
+/// The family name plots use for text once [`register_font`] has run.
+pub const FONT: &str = "sans-serif";
 
-fn register_font() {
+/// Registers the embedded DejaVu Sans subset (licence next to it) as [`FONT`] with plotters;
+/// every crate that draws with plotters calls this instead of embedding its own copy.
+pub fn register_font() {
     FONT_ONCE.call_once(|| {
         // The embedded font is a fixed, valid TrueType file; failing here is a build bug.
         if plotters::style::register_font(FONT, FontStyle::Normal, FONT_BYTES).is_err() {
