@@ -49,6 +49,16 @@ pub const TRIAL_GAIN_PER_CYCLE: f64 = 0.25;
 const FALL_BACK_XML: &str = include_str!("../../../behaviors/common/FallBack.xml");
 const FALL_FRONT_XML: &str = include_str!("../../../behaviors/common/FallFront.xml");
 
+/// The preparation skill a scenario plays by default, as (file text, repository path): the
+/// same files [`TrialRunner`] plays, for other simulators (`skillopt run --server`).
+pub fn preparation_source(p: Preparation) -> Option<(&'static str, &'static str)> {
+    match p {
+        Preparation::None => None,
+        Preparation::FallBack => Some((FALL_BACK_XML, "behaviors/common/FallBack.xml")),
+        Preparation::FallFront => Some((FALL_FRONT_XML, "behaviors/common/FallFront.xml")),
+    }
+}
+
 /// What to run.
 #[derive(Debug, Clone)]
 pub struct TrialInput<'a> {
@@ -233,8 +243,8 @@ pub enum TrialError {
 }
 
 /// The player options every trial uses: the thesis-free defaults of `skillopt_skills` with
-/// the scenario's CPG duration.
-fn player_options(spec: &ScenarioSpec, b: &Behavior) -> PlayerOptions {
+/// the scenario's CPG duration (also what `skillopt run --server` plays with on SimSpark).
+pub fn player_options(spec: &ScenarioSpec, b: &Behavior) -> PlayerOptions {
     let mut opts = PlayerOptions {
         gain_per_cycle: TRIAL_GAIN_PER_CYCLE,
         ..PlayerOptions::default()

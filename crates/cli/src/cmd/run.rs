@@ -54,6 +54,13 @@ pub struct Args {
     /// gyro magnitude, largest joint tracking error.
     #[arg(long)]
     pub trace: bool,
+    /// Play the trial on a running SimSpark (rcssserver3d) at this agent address instead
+    /// of skillopt's sim (needs --monitor); same output.
+    #[arg(long, value_name = "HOST:PORT")]
+    pub server: Option<String>,
+    /// SimSpark's monitor address (ground truth and trainer commands), with --server.
+    #[arg(long, value_name = "HOST:PORT", requires = "server")]
+    pub monitor: Option<String>,
 }
 
 fn parse_scenario(s: &str) -> Result<Scenario, String> {
@@ -93,6 +100,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
         _ => behavior,
     };
+    if args.server.is_some() {
+        return super::run_server::run(&args, &behavior, prepare);
+    }
     let noise = args.noise == OnOff::On;
     let mut runner = TrialRunner::new(args.robot_type, noise)?;
     let model = skillopt_sim::RobotModel::nao(args.robot_type)?;

@@ -1,0 +1,232 @@
+//! `skillopt run ... --server HOST:PORT --monitor HOST:PORT`: the same trial as on
+//! skillopt's sim, played on a running SimSpark (rcssserver3d) through
+//! `skillopt_simspark::trial`, printed with the same JSON keys.
+//!
+//! [`server_trial_for`] is the one place a scenario becomes a [`ServerTrial`]: it reads
+//! everything from the scenario's spec (`skillopt_trial::Scenario::spec`), the preparation
+//! files from `skillopt_trial::preparation_source` and the player options from
+//! `skillopt_trial::player_options`, so the two simulators cannot drift apart in numbers.
+//! The start state is the one thing SimSpark cannot be given directly: the crouch is
+//! reached by playing behaviors/common/ZeroWalk.xml, the zero pose is the reset pose, a
+//! lying start is refused. The seed varies what SimSpark lets us vary (it is deterministic
+//! in sync mode): the fall's timing (`skillopt_simspark::trial`).
+
+use anyhow::{Context, bail};
+use skillopt_sim::StartState;
+use skillopt_simspark::SessionConfig;
+use skillopt_simspark::trial::{ServerTrial, ServerTrialReport, run_trial_fresh_agent};
+use skillopt_skills::{Behavior, ExperimentData};
+use skillopt_trial::{ScenarioSpec, StopRule};
+
+use super::run::Args;
+
+const ZERO_WALK_XML: &str = include_str!("../../../../behaviors/common/ZeroWalk.xml");
+const ZERO_WALK_PATH: &str = "behaviors/common/ZeroWalk.xml";
+
+/// The behaviours a server trial plays besides the skill (parsed once per run).
+pub struct ServerSetup {
+    start: Option<Behavior>,
+    prepare: Option<Behavior>,
+}
+
+impl ServerSetup {
+    /// `prepare`: `--prepare`, replacing the scenario's own preparation.
+    pub fn new(spec: &ScenarioSpec, prepare: Option<Behavior>) -> anyhow::Result<ServerSetup> {
+        let start = match spec.start {
+            StartState::StandingZero => None,
+            StartState::StandingZeroWalk => {
+                Some(Behavior::from_str(ZERO_WALK_XML, ZERO_WALK_PATH)?)
+            }
+            s @ (StartState::LyingBack | StartState::LyingFront) => {
+                bail!("start state {s:?} cannot be set up on SimSpark (only standing starts)")
+            }
+        };
+        let prepare = match prepare {
+            Some(p) => Some(p),
+            None => match skillopt_trial::preparation_source(spec.preparation) {
+                Some((xml, path)) => Some(Behavior::from_str(xml, path)?),
+                None => None,
+            },
+        };
+        Ok(ServerSetup { start, prepare })
+    }
+}
+
+/// The scenario's trial on SimSpark: every number from `spec`.
+pub fn server_trial_for<'a>(
+    spec: &ScenarioSpec,
+    skill: &'a Behavior,
+    setup: &'a ServerSetup,
+    seed: u64,
+) -> ServerTrial<'a> {
+    ServerTrial {
+        skill,
+        start: setup.start.as_ref(),
+        prepare: setup.prepare.as_ref(),
+        seed,
+        still_gyro_deg_s: spec.still_gyro_deg_s,
+        still_cycles: spec.still_cycles,
+        settle_timeout_s: spec.settle_timeout_s,
+        run_timeout_s: spec.run_timeout_s,
+        wait_after_s: spec.wait_after_s,
+        cpg_duration_s: spec.cpg_duration_s,
+        ball_rel_m: spec.ball_rel_m,
+        stop_heading_deg: match spec.stop {
+            StopRule::Finished => None,
+            StopRule::HeadingReached { deg } => Some(deg),
+        },
+        // cpg_periods: run_trial derives them from cpg_duration_s itself
+        player: skillopt_trial::player_options(spec, skill),
+    }
+}
+
+/// `skillopt run --server`: one fresh agent per seed; a server that is absent, stalls or
+/// dies is an error (bounded by the session's deadlines), never a hang.
+pub fn run(args: &Args, behavior: &Behavior, prepare: Option<Behavior>) -> anyhow::Result<()> {
+    let server = args.server.as_deref().unwrap_or_default();
+    let Some(monitor) = args.monitor.as_deref() else {
+        bail!(
+            "--server {server} needs --monitor HOST:PORT too (the trial measures the torso from the monitor's ground truth)"
+        );
+    };
+    if args.mcap.is_some() || args.trace {
+        bail!("--mcap and --trace record skillopt's sim; they do not work with --server");
+    }
+    if args.noise == super::run::OnOff::Off {
+        eprintln!(
+            "skillopt run: --noise off has no effect with --server (the server's own configuration decides)"
+        );
+    }
+    // The session's connect retries a refused connection for its start-up deadline (10 s:
+    // a server that is still starting); here the server should be running, so an address
+    // nobody listens on fails at once, by name.
+    for (what, addr) in [("--server", server), ("--monitor", monitor)] {
+        probe(what, addr)?;
+    }
+    let spec = args.scenario.spec();
+    let setup = ServerSetup::new(&spec, prepare)?;
+    let mut reports = Vec::new();
+    for k in 0..args.repeat.max(1) {
+        let seed = args.seed + k;
+        let t = server_trial_for(&spec, behavior, &setup, seed);
+        let mut cfg = SessionConfig::new(server, Some(monitor), args.robot_type);
+        // A server that accepts but never builds the robot: an error well within 10 s
+        // (a running rcssserver3d answers in well under a second).
+        cfg.startup_timeout = std::time::Duration::from_secs(6);
+        // `{e}` only: the client's error already includes its source's text.
+        let r = run_trial_fresh_agent(cfg, &t).map_err(|e| {
+            anyhow::anyhow!(
+                "SimSpark trial on --server {server} --monitor {monitor} (seed {seed}) failed: {e}"
+            )
+        })?;
+        print_report(args, seed, &r);
+        reports.push(r);
+    }
+    if args.repeat > 1 {
+        print_summary(args, &reports);
+    }
+    Ok(())
+}
+
+/// Fails unless something accepts a TCP connection at `addr` within 2 s.
+fn probe(what: &str, addr: &str) -> anyhow::Result<()> {
+    use std::net::{TcpStream, ToSocketAddrs};
+    let timeout = std::time::Duration::from_secs(2);
+    let sockaddrs: Vec<_> = addr
+        .to_socket_addrs()
+        .with_context(|| format!("{what} {addr}: not a HOST:PORT address"))?
+        .collect();
+    let mut last = None;
+    for a in &sockaddrs {
+        match TcpStream::connect_timeout(a, timeout) {
+            Ok(_) => return Ok(()),
+            Err(e) => last = Some(e),
+        }
+    }
+    match last {
+        Some(e) => bail!("{what} {addr}: no SimSpark there (cannot connect: {e})"),
+        None => bail!("{what} {addr}: the address resolves to nothing"),
+    }
+}
+
+fn print_report(args: &Args, seed: u64, r: &ServerTrialReport) {
+    let d = &r.data;
+    if args.json {
+        // The sim path's keys (crates/cli/src/cmd/run.rs); `fcp_getup` (the sim's side
+        // read and cycle counts) has no server counterpart and is null.
+        let v = serde_json::json!({
+            "time": d.time_s,
+            "fall": d.fall,
+            "xdist": d.xdist_m,
+            "ydist": d.ydist_m,
+            "direction": d.direction_deg,
+            "bdistx": d.bdistx_m,
+            "bdisty": d.bdisty_m,
+            "torso_height": r.torso_height_m,
+            "torso_up_z": r.torso_up_z,
+            "upright": r.upright,
+            "seed": seed,
+            "scenario": args.scenario.name(),
+            "settled": r.settled,
+            "failed": serde_json::Value::Null,
+            "up_time": r.up_time_s,
+            "fcp_getup": serde_json::Value::Null,
+        });
+        println!("{v}");
+    } else {
+        println!("{}", d.to_line());
+        eprintln!(
+            "SimSpark seed {seed}: time {} s, fall {}, xdist {:.4} m, ydist {:.4} m, direction {:.2} deg; torso {:.3} m, {}{}",
+            d.time_s,
+            u8::from(d.fall),
+            d.xdist_m,
+            d.ydist_m,
+            d.direction_deg,
+            r.torso_height_m,
+            if r.upright { "upright" } else { "not upright" },
+            match r.up_time_s {
+                Some(t) => format!(", up after {t:.2} s"),
+                None => String::new(),
+            }
+        );
+    }
+}
+
+fn mean(v: impl Iterator<Item = f64>) -> f64 {
+    let (s, n) = v.fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
+    if n == 0 { f64::NAN } else { s / n as f64 }
+}
+
+fn print_summary(args: &Args, reports: &[ServerTrialReport]) {
+    let n = reports.len();
+    let up = reports.iter().filter(|r| !r.data.fall).count();
+    let ok: Vec<&ExperimentData> = reports
+        .iter()
+        .filter(|r| r.data.time_s < ExperimentData::TIMEOUT_S)
+        .map(|r| &r.data)
+        .collect();
+    let up_times: Vec<f64> = reports.iter().filter_map(|r| r.up_time_s).collect();
+    let line = serde_json::json!({
+        "summary": true,
+        "scenario": args.scenario.name(),
+        "experiments": n,
+        "up": up,
+        "up_rate": up as f64 / n as f64,
+        "timeouts": n - ok.len(),
+        "mean_time": mean(ok.iter().map(|d| d.time_s)),
+        "mean_xdist": mean(ok.iter().map(|d| d.xdist_m)),
+        "mean_ydist": mean(ok.iter().map(|d| d.ydist_m)),
+        "mean_direction": mean(ok.iter().map(|d| d.direction_deg)),
+        "mean_bdistx": mean(ok.iter().map(|d| d.bdistx_m)),
+        "mean_up_time": (!up_times.is_empty()).then(|| mean(up_times.into_iter())),
+    });
+    if args.json {
+        println!("{line}");
+    } else {
+        println!(
+            "{n} experiments on SimSpark: {up} up, {} timed out; mean time {:.2} s",
+            n - ok.len(),
+            mean(ok.iter().map(|d| d.time_s)),
+        );
+    }
+}

@@ -1,0 +1,147 @@
+//! `skillopt run --server`: the trial on a real SimSpark through the command line. A
+//! server that is not there, or never answers, is a clear error in bounded time; with
+//! rcssserver3d on PATH (`. ../shared/simspark/env.sh`) a live get-up prints the sim path's
+//! JSON keys (skipped with a message otherwise).
+
+use std::collections::BTreeSet;
+use std::net::TcpListener;
+use std::process::Command;
+use std::sync::atomic::Ordering;
+use std::time::{Duration, Instant};
+
+use skillopt_simspark::server::find_rcssserver3d;
+use skillopt_simspark::{LocalServer, ServerOptions};
+use skillopt_testkit::behavior_path;
+
+fn skillopt() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_skillopt"))
+}
+
+fn getup_back(server: &str, monitor: &str) -> Command {
+    let mut c = skillopt();
+    c.arg("run")
+        .arg(behavior_path("thesis/original/GetUpBack.xml"))
+        .args(["--scenario", "getup-back", "--seed", "0", "--json"])
+        .args(["--server", server, "--monitor", monitor]);
+    c
+}
+
+/// A loopback port nobody listens on (bound, then released).
+fn unused_port() -> u16 {
+    TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+#[test]
+fn a_server_that_is_not_there_fails_fast_naming_the_address() {
+    let addr = format!("127.0.0.1:{}", unused_port());
+    let mon = format!("127.0.0.1:{}", unused_port());
+    let t0 = Instant::now();
+    let out = getup_back(&addr, &mon).output().unwrap();
+    let took = t0.elapsed();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{stderr}");
+    assert!(stderr.contains(&addr), "does not name {addr}: {stderr}");
+    assert!(took < Duration::from_secs(10), "took {took:?}: {stderr}");
+    assert!(
+        out.stdout.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+}
+
+#[test]
+fn a_server_that_accepts_but_never_answers_is_an_error_within_10_s() {
+    // Accepts agent and monitor connections, reads nothing, sends nothing.
+    let agent = TcpListener::bind("127.0.0.1:0").unwrap();
+    let monitor = TcpListener::bind("127.0.0.1:0").unwrap();
+    let (a, m) = (
+        agent.local_addr().unwrap().to_string(),
+        monitor.local_addr().unwrap().to_string(),
+    );
+    let done = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let stop = done.clone();
+    let hold = std::thread::spawn(move || {
+        let mut kept = Vec::new();
+        agent.set_nonblocking(true).unwrap();
+        monitor.set_nonblocking(true).unwrap();
+        let t0 = Instant::now();
+        while t0.elapsed() < Duration::from_secs(15) && !stop.load(Ordering::Relaxed) {
+            for l in [&agent, &monitor] {
+                if let Ok((s, _)) = l.accept() {
+                    kept.push(s);
+                }
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        kept.len()
+    });
+    let t0 = Instant::now();
+    let out = getup_back(&a, &m).output().unwrap();
+    let took = t0.elapsed();
+    done.store(true, Ordering::Relaxed);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    eprintln!("{stderr}");
+    assert!(!out.status.success(), "{stderr}");
+    assert!(took < Duration::from_secs(10), "took {took:?}: {stderr}");
+    assert!(
+        stderr.contains(&a) || stderr.contains(&m),
+        "names neither address: {stderr}"
+    );
+    assert!(stderr.contains("within"), "not a deadline error: {stderr}");
+    // the probe and the session connected: the stall was on a real connection
+    assert!(hold.join().unwrap() >= 2);
+}
+
+fn json_keys(stdout: &[u8]) -> (BTreeSet<String>, serde_json::Value) {
+    let text = String::from_utf8_lossy(stdout);
+    let line = text.lines().next().unwrap_or_default();
+    let v: serde_json::Value =
+        serde_json::from_str(line).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"));
+    let keys = v.as_object().unwrap().keys().cloned().collect();
+    (keys, v)
+}
+
+#[test]
+fn live_thesis_getup_back_on_simspark_prints_the_sim_paths_json() {
+    if find_rcssserver3d().is_none() {
+        eprintln!(
+            "SKIPPED: rcssserver3d is not on PATH (build ../shared/simspark, then `. ../shared/simspark/env.sh`)"
+        );
+        return;
+    }
+    let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
+    let out = getup_back(&srv.agent_addr(), &srv.monitor_addr())
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let (server_keys, v) = json_keys(&out.stdout);
+
+    let sim = skillopt()
+        .arg("run")
+        .arg(behavior_path("thesis/original/GetUpBack.xml"))
+        .args(["--scenario", "getup-back", "--seed", "0", "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        sim.status.success(),
+        "{}",
+        String::from_utf8_lossy(&sim.stderr)
+    );
+    let (sim_keys, _) = json_keys(&sim.stdout);
+    assert_eq!(server_keys, sim_keys);
+
+    // tests/golden/simspark/thesis_getup_back_t0.csv: up, torso 0.359 m at the end
+    assert_eq!(v["fall"], false, "{v}");
+    assert_eq!(v["upright"], true, "{v}");
+    assert_eq!(v["scenario"], "getup-back", "{v}");
+    let h = v["torso_height"].as_f64().unwrap();
+    assert!((h - 0.359).abs() < 0.01, "{v}");
+    let t = v["time"].as_f64().unwrap();
+    assert!(t > 0.5 && t < 10.0, "{v}");
+    assert!(v["up_time"].is_null(), "a 2010 skill has no up_time: {v}");
+}
