@@ -44,7 +44,7 @@ fn a_server_that_is_not_there_fails_fast_naming_the_address() {
     let took = t0.elapsed();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "{stderr}");
-    assert!(stderr.contains(&addr), "does not name {addr}: {stderr}");
+    assert!(stderr.contains(&mon), "does not name {mon}: {stderr}");
     assert!(took < Duration::from_secs(10), "took {took:?}: {stderr}");
     assert!(
         out.stdout.is_empty(),
@@ -92,7 +92,7 @@ fn a_server_that_accepts_but_never_answers_is_an_error_within_10_s() {
         "names neither address: {stderr}"
     );
     assert!(stderr.contains("within"), "not a deadline error: {stderr}");
-    // the probe and the session connected: the stall was on a real connection
+    // the session connected both: the stall was on real connections
     assert!(hold.join().unwrap() >= 2);
 }
 
@@ -144,4 +144,20 @@ fn live_thesis_getup_back_on_simspark_prints_the_sim_paths_json() {
     let t = v["time"].as_f64().unwrap();
     assert!(t > 0.5 && t < 10.0, "{v}");
     assert!(v["up_time"].is_null(), "a 2010 skill has no up_time: {v}");
+}
+
+#[test]
+fn a_missing_agent_port_is_an_error_within_10_s_naming_it() {
+    // The monitor port answers (accepts), the agent port is closed.
+    let monitor = TcpListener::bind("127.0.0.1:0").unwrap();
+    let m = monitor.local_addr().unwrap().to_string();
+    let a = format!("127.0.0.1:{}", unused_port());
+    let t0 = Instant::now();
+    let out = getup_back(&a, &m).output().unwrap();
+    let took = t0.elapsed();
+    drop(monitor);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{stderr}");
+    assert!(took < Duration::from_secs(10), "took {took:?}: {stderr}");
+    assert!(stderr.contains(&a), "does not name {a}: {stderr}");
 }

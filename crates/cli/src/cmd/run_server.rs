@@ -97,12 +97,13 @@ pub fn run(args: &Args, behavior: &Behavior, prepare: Option<Behavior>) -> anyho
             "skillopt run: --noise off has no effect with --server (the server's own configuration decides)"
         );
     }
-    // The session's connect retries a refused connection for its start-up deadline (10 s:
-    // a server that is still starting); here the server should be running, so an address
-    // nobody listens on fails at once, by name.
-    for (what, addr) in [("--server", server), ("--monitor", monitor)] {
-        probe(what, addr)?;
-    }
+    // The session's connect retries a refused connection for its start-up deadline (a
+    // server that is still starting); here the server should be running, so a monitor
+    // address nobody listens on fails at once, by name. Only the monitor port is probed:
+    // an agent connection that closes at once can leave sync-mode SimSpark waiting for
+    // that agent's (syn) (seen as stalls while measuring); a missing agent port is the
+    // session's start-up deadline (6 s).
+    probe("--monitor", monitor)?;
     let spec = args.scenario.spec();
     let setup = ServerSetup::new(&spec, prepare)?;
     let mut reports = Vec::new();
