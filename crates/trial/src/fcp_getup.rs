@@ -11,7 +11,7 @@
 
 use super::{
     CYCLE_S, CycleView, Phase, Preparation, TrialError, TrialInput, TrialReport, TrialRunner,
-    cycles, player_options, prepare_and_settle, wrap_deg,
+    cycles, measure, player_options, prepare_and_settle,
 };
 use skillopt_sim::{SimError, World};
 use skillopt_skills::fcp::{FcpGetUp, GetUpObservation, GetUpPhase};
@@ -139,50 +139,25 @@ impl TrialRunner {
         let start = start.unwrap_or_else(|| end.clone());
         let up = outcome.is_some_and(|o| o.up);
         let played = outcome.is_some_and(|o| o.played);
-        let yaw0 = start.torso_yaw_deg.to_radians();
-        let (s, c) = yaw0.sin_cos();
-        let (dx, dy) = (
-            end.torso_pos_m[0] - start.torso_pos_m[0],
-            end.torso_pos_m[1] - start.torso_pos_m[1],
-        );
-        let data = ExperimentData {
-            // A file never played (the robot lay on the other side) or cut off is the
-            // thesis's timeout, not a fast get-up.
-            time_s: if timed_out || !played {
-                ExperimentData::TIMEOUT_S
-            } else {
-                skill_cycles as f64 * CYCLE_S
-            },
-            fall: !up,
-            xdist_m: c * dx + s * dy,
-            ydist_m: -s * dx + c * dy,
-            direction_deg: wrap_deg(end.torso_yaw_deg - start.torso_yaw_deg),
-            bdistx_m: 0.0,
-            bdisty_m: 0.0,
+        // A file never played (the robot lay on the other side) or cut off is the thesis's
+        // timeout, not a fast get-up.
+        let time_s = if timed_out || !played {
+            ExperimentData::TIMEOUT_S
+        } else {
+            skill_cycles as f64 * CYCLE_S
         };
-        if ![
-            data.xdist_m,
-            data.ydist_m,
-            data.direction_deg,
-            end.torso_pos_m[2],
-        ]
-        .iter()
-        .all(|v| v.is_finite())
-        {
-            return Err(TrialError::Sim(SimError::Diverged {
-                time_s: end.time_s,
-                what: "non-finite measurement".into(),
-            }));
-        }
-        Ok(TrialReport {
-            data,
-            torso_height_m: end.torso_pos_m[2],
-            torso_up_z: end.torso_up_z,
-            upright: up,
-            prepare_s: start.time_s.max(prepare_end_s),
-            settled: outcome.is_some_and(|o| o.still),
-            failed: None,
-            fcp_getup: outcome,
-        })
+        let mut report = measure(
+            end,
+            &start,
+            None,
+            time_s,
+            start.time_s.max(prepare_end_s),
+            outcome.is_some_and(|o| o.still),
+        )?;
+        // Upright by FCP's rule (held through the 2 s hold), not the thesis's end-state test.
+        report.upright = up;
+        report.data.fall = !up;
+        report.fcp_getup = outcome;
+        Ok(report)
     }
 }
