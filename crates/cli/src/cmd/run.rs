@@ -195,27 +195,39 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// One experiment as the JSON line `--json` prints, for the sim and the `--server` path alike
+/// (`up_time`: s from the first skill cycle to upright, FCP get-ups only).
+pub(super) fn report_json(
+    args: &Args,
+    seed: u64,
+    r: &TrialReport,
+    up_time_s: Option<f64>,
+) -> serde_json::Value {
+    let d = &r.data;
+    serde_json::json!({
+        "time": d.time_s,
+        "fall": d.fall,
+        "xdist": d.xdist_m,
+        "ydist": d.ydist_m,
+        "direction": d.direction_deg,
+        "bdistx": d.bdistx_m,
+        "bdisty": d.bdisty_m,
+        "torso_height": r.torso_height_m,
+        "torso_up_z": r.torso_up_z,
+        "upright": r.upright,
+        "seed": seed,
+        "scenario": args.scenario.name(),
+        "settled": r.settled,
+        "failed": r.failed,
+        "up_time": up_time_s,
+        "fcp_getup": r.fcp_getup,
+    })
+}
+
 fn print_report(args: &Args, seed: u64, r: &TrialReport) {
     let d = &r.data;
     if args.json {
-        let v = serde_json::json!({
-            "time": d.time_s,
-            "fall": d.fall,
-            "xdist": d.xdist_m,
-            "ydist": d.ydist_m,
-            "direction": d.direction_deg,
-            "bdistx": d.bdistx_m,
-            "bdisty": d.bdisty_m,
-            "torso_height": r.torso_height_m,
-            "torso_up_z": r.torso_up_z,
-            "upright": r.upright,
-            "seed": seed,
-            "scenario": args.scenario.name(),
-            "settled": r.settled,
-            "failed": r.failed,
-            "up_time": r.fcp_getup.and_then(|o| o.up_time_s),
-            "fcp_getup": r.fcp_getup,
-        });
+        let v = report_json(args, seed, r, r.fcp_getup.and_then(|o| o.up_time_s));
         println!("{v}");
     } else if args.repeat > 1 {
         println!(

@@ -16,7 +16,7 @@ use skillopt_sim::StartState;
 use skillopt_simspark::SessionConfig;
 use skillopt_simspark::trial::{ServerTrial, ServerTrialReport, run_trial_fresh_agent};
 use skillopt_skills::{Behavior, ExperimentData};
-use skillopt_trial::{ScenarioSpec, StopRule};
+use skillopt_trial::{ScenarioSpec, StopRule, TrialReport};
 
 use super::run::Args;
 
@@ -153,26 +153,19 @@ fn probe(what: &str, addr: &str) -> anyhow::Result<()> {
 fn print_report(args: &Args, seed: u64, r: &ServerTrialReport) {
     let d = &r.data;
     if args.json {
-        // The sim path's keys (crates/cli/src/cmd/run.rs); `fcp_getup` (the sim's side
-        // read and cycle counts) has no server counterpart and is null.
-        let v = serde_json::json!({
-            "time": d.time_s,
-            "fall": d.fall,
-            "xdist": d.xdist_m,
-            "ydist": d.ydist_m,
-            "direction": d.direction_deg,
-            "bdistx": d.bdistx_m,
-            "bdisty": d.bdisty_m,
-            "torso_height": r.torso_height_m,
-            "torso_up_z": r.torso_up_z,
-            "upright": r.upright,
-            "seed": seed,
-            "scenario": args.scenario.name(),
-            "settled": r.settled,
-            "failed": serde_json::Value::Null,
-            "up_time": r.up_time_s,
-            "fcp_getup": serde_json::Value::Null,
-        });
+        // The sim path's keys; `fcp_getup` (the sim's side read and cycle counts) has no
+        // server counterpart and is null.
+        let as_sim = TrialReport {
+            data: r.data,
+            torso_height_m: r.torso_height_m,
+            torso_up_z: r.torso_up_z,
+            upright: r.upright,
+            prepare_s: r.prepare_s,
+            settled: r.settled,
+            failed: None,
+            fcp_getup: None,
+        };
+        let v = super::run::report_json(args, seed, &as_sim, r.up_time_s);
         println!("{v}");
     } else {
         println!("{}", d.to_line());
