@@ -20,6 +20,7 @@ use skillopt_skills::{Behavior, JointLimits, Player, PlayerOptions};
 use std::path::{Path, PathBuf};
 
 pub mod plot;
+pub mod report;
 
 /// The repository root (for `tests/golden/simspark` and `behaviors/`).
 pub fn repo_root() -> PathBuf {

@@ -1,0 +1,105 @@
+//! `skillopt fidelity [--out DIR] [--closed-loop N] [--only a,b] [--json] [physics knobs]`:
+//! skillopt's Nao against the SimSpark golden traces (docs/fidelity.md). Every trace's
+//! recorded commands are replayed open loop; the FC Portugal get-ups are also played closed
+//! loop on N noisy seeds. Prints the tables; writes table.md, table.json and per trace a
+//! PNG + SVG plot (torso height, up-z and a few joints, SimSpark vs skillopt) to `--out`.
+
+use skillopt_fidelity::report::{self, Options};
+use skillopt_sim::PhysicsSettings;
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Writes table.md, table.json and the plots here.
+    #[arg(long, default_value = "fidelity-report")]
+    pub out: PathBuf,
+    /// The golden traces (default: the repository's tests/golden/simspark).
+    #[arg(long)]
+    pub dir: Option<PathBuf>,
+    /// Only traces whose name starts with one of these (comma-separated).
+    #[arg(long, value_delimiter = ',')]
+    pub only: Option<Vec<String>>,
+    /// Noisy seeds per FC Portugal get-up played closed loop (0: none). Needs FCPCodebase's
+    /// slot files in $FCP_SLOT_DIR or /tmp/fcp-slots; without them those rows say skipped.
+    #[arg(long, default_value_t = 20)]
+    pub closed_loop: u64,
+    /// Prints the report as JSON instead of Markdown.
+    #[arg(long)]
+    pub json: bool,
+    /// Logs the per-joint RMS error of every trace to stderr.
+    #[arg(long)]
+    pub per_joint: bool,
+    /// Writes each replay as JSON into this directory.
+    #[arg(long)]
+    pub dump: Option<PathBuf>,
+    #[command(flatten)]
+    pub physics: PhysicsArgs,
+}
+
+/// Physics knobs to measure other choices against the traces (default: skillopt's physics).
+#[derive(clap::Args)]
+pub struct PhysicsArgs {
+    /// Rotor inertia added to every hinge, kg m^2.
+    #[arg(long)]
+    pub armature: Option<f32>,
+    /// Velocity-motor gain.
+    #[arg(long)]
+    pub gain: Option<f32>,
+    /// Coulomb friction coefficient.
+    #[arg(long)]
+    pub friction: Option<f32>,
+    /// rapier sub-steps per 20 ms cycle.
+    #[arg(long)]
+    pub substeps: Option<usize>,
+    /// PGS iterations per sub-step.
+    #[arg(long)]
+    pub pgs: Option<usize>,
+    /// Contact natural frequency, Hz.
+    #[arg(long)]
+    pub contact_hz: Option<f32>,
+    /// Contact damping ratio.
+    #[arg(long)]
+    pub contact_zeta: Option<f32>,
+    /// Damping per hinge, N m s.
+    #[arg(long)]
+    pub joint_damping: Option<f32>,
+    /// Damping of the floating root.
+    #[arg(long)]
+    pub root_damping: Option<f32>,
+}
+
+impl PhysicsArgs {
+    fn settings(&self) -> PhysicsSettings {
+        let mut ps = PhysicsSettings::default();
+        macro_rules! set {
+            ($($arg:ident => $field:ident),*) => {
+                $(if let Some(v) = self.$arg { ps.$field = v; })*
+            };
+        }
+        set!(armature => joint_armature, gain => motor_gain, friction => friction,
+             substeps => substeps, pgs => pgs_iterations, contact_hz => contact_hz,
+             contact_zeta => contact_damping_ratio, joint_damping => joint_damping,
+             root_damping => root_damping);
+        ps
+    }
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let opts = Options {
+        dir: args.dir.unwrap_or_else(skillopt_fidelity::golden_dir),
+        only: args.only,
+        physics: args.physics.settings(),
+        closed_loop_seeds: args.closed_loop,
+        out: Some(args.out.clone()),
+        dump: args.dump,
+        per_joint: args.per_joint,
+    };
+    let r = report::run(&opts, &mut std::io::stderr())?;
+    if args.json {
+        println!("{}", serde_json::to_string(&r)?);
+    } else {
+        print!("{}", r.markdown());
+        eprintln!("wrote {}", args.out.display());
+    }
+    Ok(())
+}

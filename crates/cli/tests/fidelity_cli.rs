@@ -1,0 +1,70 @@
+//! `skillopt fidelity` as a user types it: the table and plots of the golden traces it was
+//! asked for, and a clear error for a directory without traces.
+
+use std::process::Command;
+
+use skillopt_testkit::TempDir;
+
+fn skillopt() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_skillopt"))
+}
+
+#[test]
+fn fidelity_writes_the_table_and_plots_of_the_chosen_traces() {
+    let out_dir = TempDir::new("fidelity-cli");
+    let out = skillopt()
+        .args([
+            "fidelity",
+            "--only",
+            "stand_t0,squat_t0",
+            "--closed-loop",
+            "0",
+            "--json",
+        ])
+        .arg("--out")
+        .arg(out_dir.path())
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = report["open_loop"].as_array().unwrap();
+    let names: Vec<&str> = rows.iter().map(|r| r["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["squat_t0", "stand_t0"]);
+    for r in rows {
+        // Standing and the squat are the traces skillopt matches (docs/fidelity.md).
+        assert!(r["torso_z_rms_m"].as_f64().unwrap() <= 0.02, "{r}");
+        assert!(r["joint_rms_deg"].as_f64().unwrap() <= 2.0, "{r}");
+        assert_eq!(r["simspark_up"], r["skillopt_up"], "{r}");
+    }
+    let table = std::fs::read_to_string(out_dir.path().join("table.md")).unwrap();
+    assert!(table.contains("| stand_t0 |"), "{table}");
+    for ext in ["png", "svg"] {
+        let plot = out_dir.path().join(format!("stand_t0.{ext}"));
+        assert!(
+            std::fs::metadata(&plot).unwrap().len() > 1000,
+            "{}",
+            plot.display()
+        );
+    }
+}
+
+#[test]
+fn fidelity_names_a_directory_without_traces() {
+    let empty = TempDir::new("fidelity-empty");
+    let out_dir = TempDir::new("fidelity-out");
+    let out = skillopt()
+        .arg("fidelity")
+        .arg("--dir")
+        .arg(empty.path())
+        .arg("--out")
+        .arg(out_dir.path())
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains(&empty.path().display().to_string()) && stderr.contains("no golden trace"),
+        "{stderr}"
+    );
+}

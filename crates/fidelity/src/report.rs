@@ -1,0 +1,221 @@
+//! The whole fidelity report behind `skillopt fidelity`: every golden trace replayed open
+//! loop, the FCP get-ups closed loop on noisy seeds, the tables, and (with an output
+//! directory) table.md / table.json and per trace a PNG + SVG plot, SimSpark vs skillopt.
+
+use crate::{
+    ClosedLoop, FidelityError, Metrics, NamedTrace, Replay, closed_loop_fcp, fcp_getup_of,
+    joint_rms_deg, load_dir, markdown_table, metrics, plot, replay, simspark_up_time_s,
+};
+use serde::Serialize;
+use skillopt_sim::{NoiseConfig, PhysicsSettings};
+use skillopt_skills::Behavior;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// What to replay and where to write it.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// The golden traces (`tests/golden/simspark`).
+    pub dir: PathBuf,
+    /// Only traces whose name starts with one of these.
+    pub only: Option<Vec<String>>,
+    /// The physics knobs (default: skillopt's physics).
+    pub physics: PhysicsSettings,
+    /// Noisy seeds per FCP get-up, closed loop (0: no closed-loop part).
+    pub closed_loop_seeds: u64,
+    /// Writes table.md, table.json and the plots here.
+    pub out: Option<PathBuf>,
+    /// Writes each replay as JSON here.
+    pub dump: Option<PathBuf>,
+    /// Logs the per-joint RMS of every trace.
+    pub per_joint: bool,
+}
+
+/// One FCP get-up played closed loop on skillopt (noiseless run + noisy seeds).
+#[derive(Debug, Clone, Serialize)]
+pub struct ClosedLoopRow {
+    pub trace: String,
+    pub simspark_up_time_s: Option<f64>,
+    /// `None`: the FCP slot file is absent (GPL-3.0, not in this repository).
+    pub missing_file: Option<String>,
+    pub noiseless_up: bool,
+    pub noiseless_up_time_s: Option<f64>,
+    pub seeds: u64,
+    pub seeds_up: u64,
+    /// Seeds whose up_time is within [`UP_TIME_TOLERANCE_S`] of SimSpark's.
+    pub seeds_within_tolerance: u64,
+}
+
+/// The up-time tolerance against SimSpark's, s.
+pub const UP_TIME_TOLERANCE_S: f64 = 0.06;
+
+/// The open-loop metrics of every trace and the closed-loop rows.
+#[derive(Debug, Clone, Serialize)]
+pub struct Report {
+    pub open_loop: Vec<Metrics>,
+    pub closed_loop: Vec<ClosedLoopRow>,
+}
+
+impl Report {
+    /// Both tables as Markdown (the open-loop one with its summary line).
+    pub fn markdown(&self) -> String {
+        let mut s = markdown_table(&self.open_loop);
+        if !self.closed_loop.is_empty() {
+            s.push_str(
+                "\n| FCP trace | SimSpark up_time (s) | skillopt noiseless: up, up_time | noisy seeds up | up_time within 0.06 s |\n|---|---|---|---|---|\n",
+            );
+            for r in &self.closed_loop {
+                let ss = r
+                    .simspark_up_time_s
+                    .map_or("-".into(), |v| format!("{v:.2}"));
+                if let Some(m) = &r.missing_file {
+                    s.push_str(&format!(
+                        "| {} | {ss} | skipped: {m} absent | | |\n",
+                        r.trace
+                    ));
+                    continue;
+                }
+                s.push_str(&format!(
+                    "| {} | {ss} | {} {} | {}/{} | {}/{} |\n",
+                    r.trace,
+                    if r.noiseless_up { "up" } else { "fallen" },
+                    r.noiseless_up_time_s
+                        .map_or("-".into(), |v| format!("{v:.2}")),
+                    r.seeds_up,
+                    r.seeds,
+                    r.seeds_within_tolerance,
+                    r.seeds
+                ));
+            }
+        }
+        s
+    }
+}
+
+fn write_file(path: &Path, text: &str) -> Result<(), FidelityError> {
+    std::fs::write(path, text).map_err(|e| FidelityError::Io(format!("{}: {e}", path.display())))
+}
+
+fn json<T: Serialize>(v: &T) -> Result<String, FidelityError> {
+    serde_json::to_string_pretty(v).map_err(|e| FidelityError::Io(e.to_string()))
+}
+
+/// Runs the report; progress and per-joint figures go to `log`.
+pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError> {
+    let traces: Vec<NamedTrace> = load_dir(&opts.dir)?
+        .into_iter()
+        .filter(|t| {
+            opts.only
+                .as_ref()
+                .is_none_or(|o| o.iter().any(|n| t.name.starts_with(n.as_str())))
+        })
+        .collect();
+    if traces.is_empty() {
+        return Err(FidelityError::Io(format!(
+            "{}: no golden trace (*.csv){}",
+            opts.dir.display(),
+            if opts.only.is_some() {
+                " matches --only"
+            } else {
+                ""
+            }
+        )));
+    }
+    for d in [&opts.out, &opts.dump].into_iter().flatten() {
+        std::fs::create_dir_all(d)
+            .map_err(|e| FidelityError::Io(format!("{}: {e}", d.display())))?;
+    }
+    let _ = writeln!(log, "physics: {:?}", opts.physics);
+    let mut open_loop = Vec::new();
+    let mut replays = Vec::new();
+    for t in &traces {
+        let r = replay(t, opts.physics)?;
+        if let Some(d) = &opts.dump {
+            write_file(&d.join(format!("{}.json", t.name)), &json(&r)?)?;
+        }
+        if let Some(o) = &opts.out {
+            plot::write_plots(o, &r).map_err(FidelityError::Io)?;
+        }
+        if opts.per_joint {
+            let pj = joint_rms_deg(&r);
+            let names = &skillopt_sim::JOINT_NAMES_BY_ID[..pj.len()];
+            let txt: Vec<String> = names
+                .iter()
+                .zip(&pj)
+                .map(|(n, v)| format!("{n} {v:.1}"))
+                .collect();
+            let _ = writeln!(log, "{}: {}", t.name, txt.join(", "));
+        }
+        open_loop.push(metrics(&r));
+        replays.push(r);
+    }
+    let mut closed_loop = Vec::new();
+    if opts.closed_loop_seeds > 0 {
+        for (t, base) in traces.iter().zip(replays) {
+            let Some((ty, back, path)) = fcp_getup_of(&t.name) else {
+                continue;
+            };
+            let simspark_up_time_s = simspark_up_time_s(&t.trace);
+            let Ok(b) = Behavior::load(&path) else {
+                let _ = writeln!(log, "{}: skipped, {} is absent", t.name, path.display());
+                closed_loop.push(ClosedLoopRow {
+                    trace: t.name.clone(),
+                    simspark_up_time_s,
+                    missing_file: Some(path.display().to_string()),
+                    noiseless_up: false,
+                    noiseless_up_time_s: None,
+                    seeds: 0,
+                    seeds_up: 0,
+                    seeds_within_tolerance: 0,
+                });
+                continue;
+            };
+            let c0 = closed_loop_fcp(ty, back, &b, opts.physics, None, 0)?;
+            if let Some(o) = &opts.out {
+                let r = Replay {
+                    name: format!("{}_closed_loop", t.name),
+                    skillopt: c0.states.clone(),
+                    diverged_at: None,
+                    ..base
+                };
+                plot::write_plots(o, &r).map_err(FidelityError::Io)?;
+            }
+            if let Some(d) = &opts.dump {
+                write_file(&d.join(format!("{}_closed.json", t.name)), &json(&c0)?)?;
+            }
+            let (mut up, mut near) = (0, 0);
+            for s in 1..=opts.closed_loop_seeds {
+                let c: ClosedLoop =
+                    closed_loop_fcp(ty, back, &b, opts.physics, Some(NoiseConfig::default()), s)?;
+                up += c.up as u64;
+                if let (Some(a), Some(b)) = (c.up_time_s, simspark_up_time_s) {
+                    near += ((a - b).abs() <= UP_TIME_TOLERANCE_S) as u64;
+                }
+            }
+            let _ = writeln!(
+                log,
+                "{}: closed loop {up}/{} up",
+                t.name, opts.closed_loop_seeds
+            );
+            closed_loop.push(ClosedLoopRow {
+                trace: t.name.clone(),
+                simspark_up_time_s,
+                missing_file: None,
+                noiseless_up: c0.up,
+                noiseless_up_time_s: c0.up_time_s,
+                seeds: opts.closed_loop_seeds,
+                seeds_up: up,
+                seeds_within_tolerance: near,
+            });
+        }
+    }
+    let report = Report {
+        open_loop,
+        closed_loop,
+    };
+    if let Some(o) = &opts.out {
+        write_file(&o.join("table.md"), &report.markdown())?;
+        write_file(&o.join("table.json"), &json(&report)?)?;
+    }
+    Ok(report)
+}
