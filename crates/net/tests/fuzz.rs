@@ -398,114 +398,77 @@ where
     })
 }
 
-macro_rules! fuzz_targets {
-    ($cases:expr, [$(#[$attr:meta])*], $frames:ident, $frames_rt:ident, $json:ident, $msg_rt:ident, $hex:ident) => {
-        proptest! {
-            #![proptest_config(ProptestConfig { cases: $cases, ..ProptestConfig::default() })]
+skillopt_testkit::fuzz_targets! {
+    short = SHORT, long = LONG;
 
-            #[test]
-            $(#[$attr])*
-            fn $frames(
-                data in byte_stream(),
-                max in prop_oneof![Just(HANDSHAKE_MAX_FRAME_BYTES), Just(DEFAULT_MAX_FRAME_BYTES), 1u32..64],
-                chunk in 1usize..9,
-            ) {
-                prop_assert_eq!(observe(&data, max, chunk)?, model(&data, max));
-            }
+    fn frame_streams(
+        data in byte_stream(),
+        max in prop_oneof![Just(HANDSHAKE_MAX_FRAME_BYTES), Just(DEFAULT_MAX_FRAME_BYTES), 1u32..64],
+        chunk in 1usize..9,
+    ) {
+        prop_assert_eq!(observe(&data, max, chunk)?, model(&data, max));
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $frames_rt(
-                payloads in prop::collection::vec(prop::collection::vec(any::<u8>(), 1..300), 0..6),
-                chunk in 1usize..600,
-            ) {
-                let buf = block_on(async {
-                    let mut buf = Vec::new();
-                    for p in &payloads {
-                        frame::write_frame(&mut buf, p, 300).await.expect("under the cap");
-                    }
-                    buf
-                });
-                let mut want: Vec<Expected> = payloads.iter().cloned().map(Expected::Payload).collect();
-                want.push(Expected::Closed);
-                prop_assert_eq!(observe(&buf, 300, chunk)?, want);
+    fn frame_round_trip(
+        payloads in prop::collection::vec(prop::collection::vec(any::<u8>(), 1..300), 0..6),
+        chunk in 1usize..600,
+    ) {
+        let buf = block_on(async {
+            let mut buf = Vec::new();
+            for p in &payloads {
+                frame::write_frame(&mut buf, p, 300).await.expect("under the cap");
             }
+            buf
+        });
+        let mut want: Vec<Expected> = payloads.iter().cloned().map(Expected::Payload).collect();
+        want.push(Expected::Closed);
+        prop_assert_eq!(observe(&buf, 300, chunk)?, want);
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $json(
-                w in to_worker(),
-                c in to_coordinator(),
-                e in edits(),
-                raw in prop::collection::vec(any::<u8>(), 0..64),
-            ) {
-                let ws = serde_json::to_string(&w).expect("serializable");
-                let cs = serde_json::to_string(&c).expect("serializable");
-                for payload in [mutate(&ws, &e), mutate(&cs, &e), raw.clone()] {
-                    decode_framed::<ToWorker>(&payload)?;
-                    decode_framed::<ToCoordinator>(&payload)?;
-                }
-            }
-
-            #[test]
-            $(#[$attr])*
-            fn $msg_rt(w in to_worker(), c in to_coordinator(), chunk in 1usize..64) {
-                round_trip(&w, chunk)?;
-                round_trip(&c, chunk)?;
-            }
-
-            #[test]
-            $(#[$attr])*
-            fn $hex(
-                s in prop_oneof![".{0,70}", "[0-9a-fA-F]{0,70}", "[0-9a-fA-Fg ]{64}"],
-                bytes in prop::collection::vec(any::<u8>(), 0..40),
-                secret in "[ -~]{1,20}",
-            ) {
-                // hex_decode: Some exactly for an even run of hex digits, and the inverse of
-                // hex_encode.
-                let valid = s.len() % 2 == 0 && s.bytes().all(|b| b.is_ascii_hexdigit());
-                match auth::hex_decode(&s) {
-                    Some(b) => {
-                        prop_assert!(valid, "{:?} decoded", s);
-                        prop_assert_eq!(auth::hex_encode(&b), s.to_ascii_lowercase());
-                    }
-                    None => prop_assert!(!valid, "{:?} refused", s),
-                }
-                prop_assert_eq!(auth::hex_decode(&auth::hex_encode(&bytes)), Some(bytes.clone()));
-                // A proof from the wire: any string is checked without panic, and only the
-                // real one (in either case) verifies.
-                let Ok(t) = Token::new(secret) else { return Ok(()) };
-                let (cn, wn) = (&bytes[..bytes.len() / 2], &bytes[bytes.len() / 2..]);
-                let real = t.worker_proof(cn, wn);
-                prop_assert_eq!(t.verify_worker(cn, wn, &s), s.eq_ignore_ascii_case(&real));
-                prop_assert!(t.verify_worker(cn, wn, &real.to_ascii_uppercase()));
-                prop_assert!(!t.verify_coordinator(cn, wn, &real));
-            }
+    fn message_mutations(
+        w in to_worker(),
+        c in to_coordinator(),
+        e in edits(),
+        raw in prop::collection::vec(any::<u8>(), 0..64),
+    ) {
+        let ws = serde_json::to_string(&w).expect("serializable");
+        let cs = serde_json::to_string(&c).expect("serializable");
+        for payload in [mutate(&ws, &e), mutate(&cs, &e), raw.clone()] {
+            decode_framed::<ToWorker>(&payload)?;
+            decode_framed::<ToCoordinator>(&payload)?;
         }
-    };
-}
+    }
 
-fuzz_targets!(
-    SHORT,
-    [],
-    frame_streams,
-    frame_round_trip,
-    message_mutations,
-    message_round_trip,
-    hex_and_proofs
-);
+    fn message_round_trip(w in to_worker(), c in to_coordinator(), chunk in 1usize..64) {
+        round_trip(&w, chunk)?;
+        round_trip(&c, chunk)?;
+    }
 
-mod long {
-    use super::*;
-    fuzz_targets!(
-        LONG,
-        [#[ignore = "long fuzz run: cargo test --test fuzz -- --ignored"]],
-        frame_streams_long,
-        frame_round_trip_long,
-        message_mutations_long,
-        message_round_trip_long,
-        hex_and_proofs_long
-    );
+    fn hex_and_proofs(
+        s in prop_oneof![".{0,70}", "[0-9a-fA-F]{0,70}", "[0-9a-fA-Fg ]{64}"],
+        bytes in prop::collection::vec(any::<u8>(), 0..40),
+        secret in "[ -~]{1,20}",
+    ) {
+        // hex_decode: Some exactly for an even run of hex digits, and the inverse of
+        // hex_encode.
+        let valid = s.len() % 2 == 0 && s.bytes().all(|b| b.is_ascii_hexdigit());
+        match auth::hex_decode(&s) {
+            Some(b) => {
+                prop_assert!(valid, "{:?} decoded", s);
+                prop_assert_eq!(auth::hex_encode(&b), s.to_ascii_lowercase());
+            }
+            None => prop_assert!(!valid, "{:?} refused", s),
+        }
+        prop_assert_eq!(auth::hex_decode(&auth::hex_encode(&bytes)), Some(bytes.clone()));
+        // A proof from the wire: any string is checked without panic, and only the
+        // real one (in either case) verifies.
+        let Ok(t) = Token::new(secret) else { return Ok(()) };
+        let (cn, wn) = (&bytes[..bytes.len() / 2], &bytes[bytes.len() / 2..]);
+        let real = t.worker_proof(cn, wn);
+        prop_assert_eq!(t.verify_worker(cn, wn, &s), s.eq_ignore_ascii_case(&real));
+        prop_assert!(t.verify_worker(cn, wn, &real.to_ascii_uppercase()));
+        prop_assert!(!t.verify_coordinator(cn, wn, &real));
+    }
 }
 
 /// Deep JSON nesting inside a frame under the cap: serde_json's recursion limit refuses it

@@ -324,50 +324,21 @@ fn check_conf_values(w: &Written) -> Result<(), TestCaseError> {
     Ok(())
 }
 
-macro_rules! fuzz_targets {
-    ($cases:expr, [$(#[$attr:meta])*], $toml:ident, $conf:ident, $written:ident) => {
-        proptest! {
-            #![proptest_config(ProptestConfig { cases: $cases, ..ProptestConfig::default() })]
+skillopt_testkit::fuzz_targets! {
+    short = SHORT, long = LONG;
 
-            #[test]
-            $(#[$attr])*
-            fn $toml(seed in 0..3usize, e in edits()) {
-                check_toml(&mutate(&toml_seeds()[seed], &e))?;
-            }
+    fn toml_config_mutations(seed in 0..3usize, e in edits()) {
+        check_toml(&mutate(&toml_seeds()[seed], &e))?;
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $conf(seed in 0..2usize, e in edits()) {
-                check_conf(&mutate(&conf_seeds()[seed], &e))?;
-            }
+    fn thesis_conf_mutations(seed in 0..2usize, e in edits()) {
+        check_conf(&mutate(&conf_seeds()[seed], &e))?;
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $written(w in written()) {
-                check_written(&w)?;
-                check_conf_values(&w)?;
-            }
-        }
-    };
-}
-
-fuzz_targets!(
-    SHORT,
-    [],
-    toml_config_mutations,
-    thesis_conf_mutations,
-    written_configs_read_back
-);
-
-mod long {
-    use super::*;
-    fuzz_targets!(
-        LONG,
-        [#[ignore = "long fuzz run: cargo test --test fuzz -- --ignored"]],
-        toml_config_mutations_long,
-        thesis_conf_mutations_long,
-        written_configs_read_back_long
-    );
+    fn written_configs_read_back(w in written()) {
+        check_written(&w)?;
+        check_conf_values(&w)?;
+    }
 }
 
 /// Every bug found (by the targets, or named in issue 15), as a regression test

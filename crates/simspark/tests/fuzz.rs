@@ -413,119 +413,70 @@ fn check_trace(text: &str) -> Result<(), TestCaseError> {
     Ok(())
 }
 
-macro_rules! fuzz_targets {
-    ($cases:expr, [$(#[$attr:meta])*], $sx:ident, $sx_rt:ident, $pc:ident, $pc_rt:ident, $mon:ident, $mon_rt:ident, $tr:ident, $tr_rt:ident) => {
-        proptest! {
-            #![proptest_config(ProptestConfig { cases: $cases, ..ProptestConfig::default() })]
+skillopt_testkit::fuzz_targets! {
+    short = SHORT, long = LONG;
 
-            #[test]
-            $(#[$attr])*
-            fn $sx(
-                text in prop_oneof![random_text(), edits().prop_map(|e| mutate(PERCEPT, &e))],
-                small in any::<bool>(),
-            ) {
-                let limits = if small { Limits { max_depth: 3, max_nodes: 40 } } else { Limits::AGENT };
-                check_sexp(&text, limits)?;
-            }
+    fn sexp_inputs(
+        text in prop_oneof![random_text(), edits().prop_map(|e| mutate(PERCEPT, &e))],
+        small in any::<bool>(),
+    ) {
+        let limits = if small { Limits { max_depth: 3, max_nodes: 40 } } else { Limits::AGENT };
+        check_sexp(&text, limits)?;
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $sx_rt(items in sexp_tree()) {
-                let text = print(&items);
-                let back = sexp::parse(&text, Limits::MONITOR).map_err(|e| TestCaseError::fail(e.to_string()))?;
-                prop_assert_eq!(back, items);
-            }
+    fn sexp_round_trip(items in sexp_tree()) {
+        let text = print(&items);
+        let back = sexp::parse(&text, Limits::MONITOR).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert_eq!(back, items);
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $pc(text in prop_oneof![random_text(), edits().prop_map(|e| mutate(PERCEPT, &e))]) {
-                check_percept(&text)?;
-            }
+    fn percept_inputs(text in prop_oneof![random_text(), edits().prop_map(|e| mutate(PERCEPT, &e))]) {
+        check_percept(&text)?;
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $pc_rt(p in percept()) {
-                let (want, text) = p;
-                let got = Percept::parse(&text).map_err(|e| TestCaseError::fail(e.to_string()))?;
-                prop_assert_eq!(format!("{got:?}"), format!("{want:?}"));
-            }
+    fn percept_round_trip(p in percept()) {
+        let (want, text) = p;
+        let got = Percept::parse(&text).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert_eq!(format!("{got:?}"), format!("{want:?}"));
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $mon(e1 in edits(), e2 in edits(), text in random_text()) {
-                let (f, d) = (mutate(FULL, &e1), mutate(DELTA, &e2));
-                check_monitor(&[&f, &d, &text])?;
-                check_monitor(&[FULL, &d, &f])?;
-            }
+    fn monitor_inputs(e1 in edits(), e2 in edits(), text in random_text()) {
+        let (f, d) = (mutate(FULL, &e1), mutate(DELTA, &e2));
+        check_monitor(&[&f, &d, &text])?;
+        check_monitor(&[FULL, &d, &f])?;
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $mon_rt(
-                before in 0usize..6,
-                m in prop::array::uniform16(-10.0f64..10.0),
-                dm in prop::array::uniform16(-10.0f64..10.0),
-            ) {
-                let (full, delta) = scene(before, &m, &dm);
-                let mut tr = SceneTracker::new();
-                let u = tr.handle(&full).map_err(|e| TestCaseError::fail(e.to_string()))?;
-                prop_assert_eq!(format!("{:?}", u.torso), format!("{:?}", Some(BodyPose::from_column_major(&m, true))));
-                let u = tr.handle(&delta).map_err(|e| TestCaseError::fail(e.to_string()))?;
-                prop_assert_eq!(format!("{:?}", u.torso), format!("{:?}", Some(BodyPose::from_column_major(&dm, true))));
-            }
+    fn monitor_round_trip(
+        before in 0usize..6,
+        m in prop::array::uniform16(-10.0f64..10.0),
+        dm in prop::array::uniform16(-10.0f64..10.0),
+    ) {
+        let (full, delta) = scene(before, &m, &dm);
+        let mut tr = SceneTracker::new();
+        let u = tr.handle(&full).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert_eq!(format!("{:?}", u.torso), format!("{:?}", Some(BodyPose::from_column_major(&m, true))));
+        let u = tr.handle(&delta).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert_eq!(format!("{:?}", u.torso), format!("{:?}", Some(BodyPose::from_column_major(&dm, true))));
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $tr(t in trace(), e in edits(), text in random_text()) {
-                check_trace(&mutate(&t.to_csv(), &e))?;
-                check_trace(&text)?;
-                check_trace(&format!("# robot_type: 1\n{}\n{text}", header(22).join(",")))?;
-            }
+    fn trace_inputs(t in trace(), e in edits(), text in random_text()) {
+        check_trace(&mutate(&t.to_csv(), &e))?;
+        check_trace(&text)?;
+        check_trace(&format!("# robot_type: 1\n{}\n{text}", header(22).join(",")))?;
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $tr_rt(t in trace()) {
-                let text = t.to_csv();
-                let back = Trace::parse_csv(&text, "t.csv").map_err(|e| TestCaseError::fail(e.to_string()))?;
-                prop_assert_eq!(back.to_csv(), text);
-                prop_assert_eq!(back.rows.len(), t.rows.len());
-                prop_assert_eq!(&back.meta, &t.meta);
-                for (a, b) in back.rows.iter().zip(&t.rows) {
-                    prop_assert_eq!((a.cycle, &a.phase, a.torso_exact), (b.cycle, &b.phase, b.torso_exact));
-                    // Values to their written precision (4 decimals for commands, 2 or 5 else).
-                    for (x, y) in a.cmd_rad_s.iter().zip(&b.cmd_rad_s) {
-                        prop_assert!((x - y).abs() <= 0.5e-4 * (1.0 + 1e-9) + y.abs() * 1e-15, "{} vs {}", x, y);
-                    }
-                }
+    fn trace_round_trip(t in trace()) {
+        let text = t.to_csv();
+        let back = Trace::parse_csv(&text, "t.csv").map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert_eq!(back.to_csv(), text);
+        prop_assert_eq!(back.rows.len(), t.rows.len());
+        prop_assert_eq!(&back.meta, &t.meta);
+        for (a, b) in back.rows.iter().zip(&t.rows) {
+            prop_assert_eq!((a.cycle, &a.phase, a.torso_exact), (b.cycle, &b.phase, b.torso_exact));
+            // Values to their written precision (4 decimals for commands, 2 or 5 else).
+            for (x, y) in a.cmd_rad_s.iter().zip(&b.cmd_rad_s) {
+                prop_assert!((x - y).abs() <= 0.5e-4 * (1.0 + 1e-9) + y.abs() * 1e-15, "{} vs {}", x, y);
             }
         }
-    };
-}
-
-fuzz_targets!(
-    SHORT,
-    [],
-    sexp_inputs,
-    sexp_round_trip,
-    percept_inputs,
-    percept_round_trip,
-    monitor_inputs,
-    monitor_round_trip,
-    trace_inputs,
-    trace_round_trip
-);
-
-mod long {
-    use super::*;
-    fuzz_targets!(
-        LONG,
-        [#[ignore = "long fuzz run: cargo test --test fuzz -- --ignored"]],
-        sexp_inputs_long,
-        sexp_round_trip_long,
-        percept_inputs_long,
-        percept_round_trip_long,
-        monitor_inputs_long,
-        monitor_round_trip_long,
-        trace_inputs_long,
-        trace_round_trip_long
-    );
+    }
 }

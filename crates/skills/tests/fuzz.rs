@@ -285,93 +285,56 @@ fn experiment_data() -> impl Strategy<Value = ExperimentData> {
         })
 }
 
-macro_rules! fuzz_targets {
-    ($cases:expr, [$(#[$attr:meta])*], $xml:ident, $entities:ident, $wire:ident, $wire_rt:ident, $exp:ident) => {
-        proptest! {
-            #![proptest_config(ProptestConfig { cases: $cases, ..ProptestConfig::default() })]
+skillopt_testkit::fuzz_targets! {
+    short = SHORT, long = LONG;
 
-            #[test]
-            $(#[$attr])*
-            fn $xml(seed in 0..SEEDS.len(), e in edits()) {
-                check_xml(&mutate(SEEDS[seed], &e))?;
-            }
+    fn xml_reader_mutations(seed in 0..SEEDS.len(), e in edits()) {
+        check_xml(&mutate(SEEDS[seed], &e))?;
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $entities(doc in entity_document()) {
-                check_xml(&doc)?;
-            }
+    fn entity_expansion(doc in entity_document()) {
+        check_xml(&doc)?;
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $wire(
-                base in 0..SEEDS.len(),
-                pieces in prop::collection::vec(0..WIRE_ALPHABET.len(), 0..40),
-                from_valid in any::<bool>(),
-                e in edits(),
-            ) {
-                let b = &wire_bases()[base];
-                let text = if from_valid {
-                    mutate(&wire::encode(b), &e)
-                } else {
-                    pieces.iter().map(|k| WIRE_ALPHABET[*k]).collect()
-                };
-                check_wire(b, &text)?;
-            }
+    fn wire_strings(
+        base in 0..SEEDS.len(),
+        pieces in prop::collection::vec(0..WIRE_ALPHABET.len(), 0..40),
+        from_valid in any::<bool>(),
+        e in edits(),
+    ) {
+        let b = &wire_bases()[base];
+        let text = if from_valid {
+            mutate(&wire::encode(b), &e)
+        } else {
+            pieces.iter().map(|k| WIRE_ALPHABET[*k]).collect()
+        };
+        check_wire(b, &text)?;
+    }
 
-            #[test]
-            $(#[$attr])*
-            fn $wire_rt(base in 0..SEEDS.len(), values in prop::collection::vec(finite(), 64)) {
-                // Any finite numbers in any layout: decode(encode(b)) == b bit for bit.
-                let mut b = wire_bases()[base].clone();
-                for (v, x) in wire::lines_mut(&mut b).into_iter().flatten().zip(values.iter().cycle()) {
-                    v.value = *x;
-                }
-                let text = wire::encode(&b);
-                let back = wire::decode(&b, &text).map_err(|e| TestCaseError::fail(e.to_string()))?;
-                prop_assert_eq!(format!("{back:?}"), format!("{b:?}"));
-                prop_assert_eq!(wire::encode(&back), text);
-            }
-
-            #[test]
-            $(#[$attr])*
-            fn $exp(d in experiment_data(), line in "[-0-9. eEnaNif\t]{0,60}") {
-                // Valid: to_line -> from_line gives the data bit for bit.
-                let text = d.to_line();
-                let back = ExperimentData::from_line(&text).map_err(|e| TestCaseError::fail(e.to_string()))?;
-                prop_assert_eq!(format!("{back:?}"), format!("{d:?}"));
-                prop_assert_eq!(back.to_line(), text);
-                // Anything: no panic, a message that says what was expected.
-                if let Err(e) = ExperimentData::from_line(&line) {
-                    let msg = e.to_string();
-                    prop_assert!(msg.starts_with("experiment data: "), "{msg}");
-                }
-            }
+    fn wire_round_trip(base in 0..SEEDS.len(), values in prop::collection::vec(finite(), 64)) {
+        // Any finite numbers in any layout: decode(encode(b)) == b bit for bit.
+        let mut b = wire_bases()[base].clone();
+        for (v, x) in wire::lines_mut(&mut b).into_iter().flatten().zip(values.iter().cycle()) {
+            v.value = *x;
         }
-    };
-}
+        let text = wire::encode(&b);
+        let back = wire::decode(&b, &text).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert_eq!(format!("{back:?}"), format!("{b:?}"));
+        prop_assert_eq!(wire::encode(&back), text);
+    }
 
-fuzz_targets!(
-    SHORT,
-    [],
-    xml_reader_mutations,
-    entity_expansion,
-    wire_strings,
-    wire_round_trip,
-    experiment_lines
-);
-
-mod long {
-    use super::*;
-    fuzz_targets!(
-        LONG,
-        [#[ignore = "long fuzz run: cargo test --test fuzz -- --ignored"]],
-        xml_reader_mutations_long,
-        entity_expansion_long,
-        wire_strings_long,
-        wire_round_trip_long,
-        experiment_lines_long
-    );
+    fn experiment_lines(d in experiment_data(), line in "[-0-9. eEnaNif\t]{0,60}") {
+        // Valid: to_line -> from_line gives the data bit for bit.
+        let text = d.to_line();
+        let back = ExperimentData::from_line(&text).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert_eq!(format!("{back:?}"), format!("{d:?}"));
+        prop_assert_eq!(back.to_line(), text);
+        // Anything: no panic, a message that says what was expected.
+        if let Err(e) = ExperimentData::from_line(&line) {
+            let msg = e.to_string();
+            prop_assert!(msg.starts_with("experiment data: "), "{msg}");
+        }
+    }
 }
 
 /// Every bug the targets found, as a regression test (docs/hardening.md lists them).

@@ -1,10 +1,12 @@
 //! Test-only helpers shared by the crates' tests: the deterministic stand-in executor
 //! ([`MathExecutor`]) and the set-up every test file used to copy (the repository root,
-//! fresh temporary directories, a job for executors that ignore it).
+//! fresh temporary directories, a job for executors that ignore it) and the fuzz targets' short and
+//! long variants ([`fuzz_targets!`]).
 //!
 //! A dev-dependency only: no production crate or binary depends on it, so a test executor
 //! cannot be reached from the `skillopt` or `skillopt-worker` binaries.
 
+pub mod fuzz;
 pub mod math;
 pub mod stall;
 
