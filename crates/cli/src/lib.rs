@@ -50,6 +50,8 @@ pub enum Command {
     Validate(cmd::validate::Args),
     /// The chapter-6 campaign: every algorithm x skill, validation, tables (resumable).
     Experiments(cmd::experiments::Args),
+    /// Serve skillopt's simulator behind SimSpark's protocol (agents train on it unchanged).
+    Serve(cmd::serve::Args),
 }
 
 /// Runs one parsed command line.
@@ -63,6 +65,7 @@ pub fn run(cli: Cli, hooks: &Hooks) -> anyhow::Result<()> {
         Command::Optimize(a) => cmd::optimize::run(a, hooks),
         Command::Validate(a) => cmd::validate::run(a),
         Command::Experiments(a) => cmd::experiments::run(a, hooks),
+        Command::Serve(a) => cmd::serve::run(a),
     }
 }
 

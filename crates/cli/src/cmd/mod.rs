@@ -6,4 +6,5 @@ pub mod model;
 pub mod optimize;
 pub mod run;
 pub mod run_server;
+pub mod serve;
 pub mod validate;

@@ -1,0 +1,82 @@
+//! `skillopt serve --protocol simspark [--agent-port 3100] [--monitor-port 3200] ...`:
+//! skillopt's world behind a real server's protocol, for agents that train on SimSpark.
+
+use skillopt_serve::Protocol;
+use skillopt_serve::simspark::{Options, Server};
+use std::net::IpAddr;
+use std::time::Duration;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// simspark (rcssserver3d's agent and monitor ports); rcssservermj is not in this build.
+    #[arg(long, default_value = "simspark")]
+    pub protocol: Protocol,
+    /// Agent port (default: the real server's, 3100 for simspark).
+    #[arg(long)]
+    pub agent_port: Option<u16>,
+    /// Monitor/trainer port (default 3200 for simspark).
+    #[arg(long)]
+    pub monitor_port: Option<u16>,
+    /// Robot type (0-4) of the world before the first agent asks for one.
+    #[arg(long, default_value_t = 0)]
+    pub robot_type: u8,
+    /// Robots in the world: how many agents (a team) this server takes.
+    #[arg(long, default_value_t = 1)]
+    pub robots: usize,
+    /// Address to listen on (loopback unless told otherwise).
+    #[arg(long, default_value = "127.0.0.1")]
+    pub bind: IpAddr,
+    /// Step every 20 ms of wall time instead of when every agent sent (syn).
+    #[arg(long)]
+    pub real_time: bool,
+    /// Send `(See (mypos x y z) (myorien a))` every 3rd cycle (head pose; SimSpark's
+    /// setSenseMyPos).
+    #[arg(long)]
+    pub see_mypos: bool,
+    /// Drop an agent that has a robot and sends no (syn) for this long, s.
+    #[arg(long, default_value_t = 10.0)]
+    pub agent_timeout_s: f64,
+}
+
+pub fn run(a: Args) -> anyhow::Result<()> {
+    if a.protocol != Protocol::Simspark {
+        anyhow::bail!(
+            "--protocol {}: not in this build yet (only simspark is implemented)",
+            a.protocol
+        );
+    }
+    if !(a.agent_timeout_s.is_finite() && a.agent_timeout_s > 0.0) {
+        anyhow::bail!("--agent-timeout-s must be a positive number of seconds");
+    }
+    let (ap, mp) = a.protocol.default_ports();
+    let opts = Options {
+        bind: a.bind,
+        agent_port: a.agent_port.unwrap_or(ap),
+        monitor_port: a.monitor_port.unwrap_or(mp),
+        robot_type: a.robot_type,
+        robots: a.robots,
+        real_time: a.real_time,
+        see_mypos: a.see_mypos,
+        agent_timeout: Duration::from_secs_f64(a.agent_timeout_s),
+        ..Options::default()
+    };
+    let mut server = Server::bind(opts)?;
+    eprintln!(
+        "skillopt serve: SimSpark protocol, agents on {}, monitor on {}, {} robot(s) of type {}, {}",
+        server.agent_addr(),
+        server.monitor_addr(),
+        a.robots,
+        a.robot_type,
+        if a.real_time {
+            "real-time (20 ms cycles)"
+        } else {
+            "sync mode (a step once every agent sent (syn))"
+        }
+    );
+    let stats = server.run()?;
+    eprintln!(
+        "skillopt serve: stopped after {} cycles ({} connections, {} dropped)",
+        stats.cycles, stats.accepted, stats.dropped
+    );
+    Ok(())
+}

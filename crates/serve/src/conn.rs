@@ -1,0 +1,216 @@
+//! A non-blocking, length-prefixed connection with bounded buffers, and the `poll(2)` wait
+//! over many of them. Shared by every protocol the server speaks: SimSpark's agent and
+//! monitor ports (and RCSSServerMJ's) frame each message as a u32 big-endian byte count
+//! followed by the text.
+//!
+//! Bounds: a frame longer than `max_frame` is refused as soon as its prefix is read (nothing
+//! is allocated for it); at most `max_frame + 4` bytes are buffered for input, and output
+//! beyond `max_out` means the peer does not read: the caller drops it.
+
+use std::io::{ErrorKind, Read, Write};
+use std::net::{SocketAddr, TcpStream};
+use std::os::fd::AsRawFd;
+use std::time::Duration;
+
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ConnError {
+    #[error("closed the connection")]
+    Closed,
+    #[error("closed the connection in the middle of a message")]
+    ClosedInFrame,
+    #[error("sent a message of {len} bytes, more than the {max} allowed (not SimSpark's framing?)")]
+    Oversized { len: u32, max: u32 },
+    #[error("sent a message that is not text (invalid UTF-8 at byte {at})")]
+    NotText { at: usize },
+    #[error("does not read its messages ({pending} bytes pending, cap {max})")]
+    SlowReader { pending: usize, max: usize },
+    #[error("i/o error: {0}")]
+    Io(String),
+}
+
+/// One framed connection.
+pub struct Conn {
+    stream: TcpStream,
+    pub peer: SocketAddr,
+    max_frame: u32,
+    max_out: usize,
+    inbuf: Vec<u8>,
+    /// Start of unread input.
+    start: usize,
+    out: Vec<u8>,
+    /// Bytes of `out` already written.
+    sent: usize,
+}
+
+impl Conn {
+    pub fn new(
+        stream: TcpStream,
+        peer: SocketAddr,
+        max_frame: u32,
+        max_out: usize,
+    ) -> std::io::Result<Conn> {
+        stream.set_nonblocking(true)?;
+        // Lock-step peers: one small message each way per cycle; Nagle would add 40 ms.
+        stream.set_nodelay(true)?;
+        Ok(Conn {
+            stream,
+            peer,
+            max_frame,
+            max_out,
+            inbuf: Vec::new(),
+            start: 0,
+            out: Vec::new(),
+            sent: 0,
+        })
+    }
+
+    pub fn fd(&self) -> i32 {
+        self.stream.as_raw_fd()
+    }
+
+    /// Reads what the socket has (at most one capped frame's worth beyond what is
+    /// buffered). Ok(false): nothing more to read now.
+    pub fn fill(&mut self) -> Result<bool, ConnError> {
+        if self.start == self.inbuf.len() {
+            self.inbuf.clear();
+            self.start = 0;
+        } else if self.start > 0 {
+            self.inbuf.drain(..self.start);
+            self.start = 0;
+        }
+        let cap = self.max_frame as usize + 4;
+        if self.inbuf.len() >= cap {
+            return Ok(false);
+        }
+        let room = (cap - self.inbuf.len()).min(64 * 1024);
+        let old = self.inbuf.len();
+        self.inbuf.resize(old + room, 0);
+        let r = self.stream.read(&mut self.inbuf[old..]);
+        match r {
+            Ok(0) => {
+                self.inbuf.truncate(old);
+                Err(if old > 0 {
+                    ConnError::ClosedInFrame
+                } else {
+                    ConnError::Closed
+                })
+            }
+            Ok(n) => {
+                self.inbuf.truncate(old + n);
+                Ok(true)
+            }
+            Err(e) => {
+                self.inbuf.truncate(old);
+                match e.kind() {
+                    ErrorKind::WouldBlock | ErrorKind::Interrupted => Ok(false),
+                    ErrorKind::ConnectionReset | ErrorKind::BrokenPipe => Err(ConnError::Closed),
+                    _ => Err(ConnError::Io(e.to_string())),
+                }
+            }
+        }
+    }
+
+    /// The next whole message buffered, if any. The text is copied out so the caller may
+    /// keep it while answering on this connection.
+    pub fn next_frame(&mut self) -> Result<Option<String>, ConnError> {
+        let avail = &self.inbuf[self.start..];
+        if avail.len() < 4 {
+            return Ok(None);
+        }
+        let len = u32::from_be_bytes([avail[0], avail[1], avail[2], avail[3]]);
+        if len > self.max_frame {
+            return Err(ConnError::Oversized {
+                len,
+                max: self.max_frame,
+            });
+        }
+        if avail.len() < 4 + len as usize {
+            return Ok(None);
+        }
+        let body = &avail[4..4 + len as usize];
+        let text = std::str::from_utf8(body)
+            .map_err(|e| ConnError::NotText {
+                at: e.valid_up_to(),
+            })?
+            .to_string();
+        self.start += 4 + len as usize;
+        Ok(Some(text))
+    }
+
+    /// Queues one message (prefix + text) and writes what the socket takes.
+    pub fn send(&mut self, text: &str) -> Result<(), ConnError> {
+        let pending = self.out.len() - self.sent;
+        if pending + text.len() + 4 > self.max_out {
+            return Err(ConnError::SlowReader {
+                pending: pending + text.len() + 4,
+                max: self.max_out,
+            });
+        }
+        if self.sent > 0 && self.sent == self.out.len() {
+            self.out.clear();
+            self.sent = 0;
+        }
+        self.out
+            .extend_from_slice(&(text.len() as u32).to_be_bytes());
+        self.out.extend_from_slice(text.as_bytes());
+        self.flush()
+    }
+
+    /// Writes queued output until the socket would block.
+    pub fn flush(&mut self) -> Result<(), ConnError> {
+        while self.sent < self.out.len() {
+            match self.stream.write(&self.out[self.sent..]) {
+                Ok(0) => return Err(ConnError::Closed),
+                Ok(n) => self.sent += n,
+                Err(e) => match e.kind() {
+                    ErrorKind::WouldBlock => break,
+                    ErrorKind::Interrupted => {}
+                    ErrorKind::ConnectionReset | ErrorKind::BrokenPipe => {
+                        return Err(ConnError::Closed);
+                    }
+                    _ => return Err(ConnError::Io(e.to_string())),
+                },
+            }
+        }
+        if self.sent == self.out.len() {
+            self.out.clear();
+            self.sent = 0;
+        } else if self.sent > (1 << 20) {
+            self.out.drain(..self.sent);
+            self.sent = 0;
+        }
+        Ok(())
+    }
+
+    pub fn has_output(&self) -> bool {
+        self.sent < self.out.len()
+    }
+
+    /// Bytes held for this connection (input and output buffers).
+    pub fn buffered_bytes(&self) -> usize {
+        self.inbuf.capacity() + self.out.capacity()
+    }
+}
+
+/// Waits until one of `fds` is ready or `timeout` passes; fills `revents` per fd.
+pub fn poll(fds: &mut [libc::pollfd], timeout: Duration) -> std::io::Result<usize> {
+    let ms = timeout.as_millis().min(i32::MAX as u128) as i32;
+    // SAFETY: `fds` is a valid, exclusively borrowed slice of pollfd for the whole call.
+    let n = unsafe { libc::poll(fds.as_mut_ptr(), fds.len() as libc::nfds_t, ms) };
+    if n < 0 {
+        let e = std::io::Error::last_os_error();
+        if e.kind() == ErrorKind::Interrupted {
+            return Ok(0);
+        }
+        return Err(e);
+    }
+    Ok(n as usize)
+}
+
+pub fn pollfd(fd: i32, want_write: bool) -> libc::pollfd {
+    libc::pollfd {
+        fd,
+        events: libc::POLLIN | if want_write { libc::POLLOUT } else { 0 },
+        revents: 0,
+    }
+}
