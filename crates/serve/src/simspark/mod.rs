@@ -33,6 +33,8 @@ use std::time::{Duration, Instant};
 
 /// Cap on one agent or trainer message (a Nao's effector message is ~500 bytes).
 pub const MAX_AGENT_FRAME_BYTES: u32 = 64 * 1024;
+/// Trainer commands held for the next cycle at most (all monitors together).
+pub const MAX_QUEUED_TRAINER_COMMANDS: usize = 1024;
 
 #[derive(Debug, Clone)]
 pub struct Options {
@@ -162,6 +164,8 @@ pub struct Server {
     /// Steps run; the server time is `cycles * 0.02 s`.
     cycles: u64,
     stop: Arc<AtomicBool>,
+    trainer_queue: Vec<TrainerCommand>,
+    rebuild_next_cycle: bool,
     stats: Stats,
     next_tick: Instant,
     text: String,
@@ -249,6 +253,8 @@ impl Server {
             game_time_s: 0.0,
             cycles: 0,
             stop: Arc::new(AtomicBool::new(false)),
+            trainer_queue: Vec::new(),
+            rebuild_next_cycle: false,
             stats: Stats::default(),
             next_tick: Instant::now(),
             text: String::with_capacity(64 * 1024),
@@ -566,6 +572,18 @@ impl Server {
             self.world_type = robot_type;
             self.cmds = vec![vec![0.0; self.world.num_joints()]; self.opts.robots];
         }
+        // Robots of agents already marked for dropping are free now.
+        for j in 0..self.clients.len() {
+            if self.clients[j].drop_reason.is_some()
+                && let Role::Agent(a) = &self.clients[j].role
+                && let Some(r) = a.robot
+                && self.claimed.contains(&r)
+            {
+                self.claimed.retain(|x| *x != r);
+                park(&mut self.world, r);
+                self.cmds[r].iter_mut().for_each(|v| *v = 0.0);
+            }
+        }
         let Some(r) = (0..self.opts.robots).find(|r| !self.claimed.contains(r)) else {
             return Err(format!(
                 "no free robot: this server simulates {} (start it with --robots N for a team)",
@@ -595,6 +613,25 @@ impl Server {
         };
         for c in cmds {
             match c {
+                // The rest take effect in the next cycle, after its percepts (the real
+                // server: a play mode sent before cycle k shows in percept k+1).
+                TrainerCommand::ReqFullState | TrainerCommand::KillSim => self.trainer_now(k, c),
+                c => {
+                    if self.trainer_queue.len() >= MAX_QUEUED_TRAINER_COMMANDS {
+                        return self.mark(
+                            k,
+                            format!("sent more than {MAX_QUEUED_TRAINER_COMMANDS} trainer commands in one cycle"),
+                        );
+                    }
+                    self.trainer_queue.push(c);
+                }
+            }
+        }
+    }
+
+    fn trainer_now(&mut self, k: usize, c: TrainerCommand) {
+        {
+            match c {
                 TrainerCommand::ReqFullState => {
                     if let Role::Monitor(m) = &mut self.clients[k].role {
                         m.want_full = true;
@@ -623,10 +660,10 @@ impl Server {
                 } => {
                     let Some(j) = self.find_agent(unum, &team) else {
                         log(format_args!("trainer: no agent {unum} of team {team}"));
-                        continue;
+                        return;
                     };
                     let Role::Agent(a) = &self.clients[j].role else {
-                        continue;
+                        return;
                     };
                     let r = a.robot.expect("found agents have robots");
                     if let Some(p) = pos_m {
@@ -722,13 +759,19 @@ impl Server {
     }
 
     fn cycle(&mut self) {
+        if std::mem::take(&mut self.rebuild_next_cycle) {
+            self.rebuild_scene();
+        }
         // (1) percepts of the current state
         for k in 0..self.clients.len() {
             if self.clients[k].drop_reason.is_none() {
                 self.send_percept(k);
             }
         }
-        // (2) realise the effectors
+        // (2) the trainer's commands, then the agents' effectors
+        for c in std::mem::take(&mut self.trainer_queue) {
+            self.trainer_now(usize::MAX, c);
+        }
         for c in self.cmds.iter_mut() {
             c.iter_mut().for_each(|v| *v = 0.0);
         }
@@ -843,7 +886,9 @@ impl Server {
         a.unum = unum;
         a.side = Some(side);
         a.announce = true;
-        self.rebuild_scene();
+        // The robot's team colours change in the next cycle's scene (the real server's full
+        // state follows the percept that announces the team, one cycle after the init).
+        self.rebuild_next_cycle = true;
         Ok(())
     }
 

@@ -1,0 +1,168 @@
+//! skillopt's own SimSpark client (crates/simspark) against `skillopt serve` over loopback:
+//! the percepts and the monitor stream parse, the action delay and the monitor pairing are
+//! SimSpark's, sessions are deterministic, and a team shares one world.
+
+mod common;
+
+use common::{Raw, Running, options};
+use skillopt_serve::simspark::Options;
+use skillopt_simspark::{Session, SessionConfig};
+
+fn session(srv: &Running, robot_type: u8, unum: u8) -> Session {
+    let mut cfg = SessionConfig::new(&srv.agent, Some(&srv.monitor), robot_type);
+    cfg.unum = unum;
+    Session::connect(cfg).expect("session with skillopt serve")
+}
+
+#[test]
+fn client_session_beam_stand_and_ground_truth() {
+    let srv = Running::start(Options {
+        see_mypos: true,
+        ..options()
+    });
+    let mut s = session(&srv, 0, 1);
+    assert_eq!(s.num_joints(), 22);
+    s.step(&[], "(beam -5 0 0)", false).unwrap();
+    let mut mypos = 0;
+    for k in 0..100 {
+        let p = s.step(&[0.0; 22], "", k >= 97).unwrap();
+        mypos += p.mypos_m.is_some() as usize;
+    }
+    assert_eq!(s.monitor_slip(), 0, "one monitor message per cycle");
+    let t = s.torso().expect("torso from the monitor");
+    assert!(t.exact, "a full state was asked for");
+    assert!((t.pos_m[0] + 5.0).abs() < 0.02 && t.pos_m[1].abs() < 0.02, "{t:?}");
+    assert!(t.pos_m[2] > 0.33 && t.pos_m[2] < 0.40, "standing torso height {t:?}");
+    assert!(t.up_z > 0.99, "{t:?}");
+    let p = s.percept();
+    let acc = p.accel_m_s2.unwrap();
+    assert!((acc[2] - 9.81).abs() < 0.2, "standing still: {acc:?}");
+    assert!(p.foot[0].is_some() && p.foot[1].is_some(), "both feet on the ground");
+    // See every 3rd cycle, the head (above the torso) at the beam spot.
+    assert!((33..=34).contains(&mypos), "{mypos}");
+    let head = s.head().unwrap();
+    assert!(head.pos_m[2] > t.pos_m[2] + 0.1);
+    drop(s);
+    srv.stop();
+}
+
+#[test]
+fn a_command_shows_one_cycle_later_and_speeds_persist() {
+    let srv = Running::start(options());
+    let mut s = session(&srv, 2, 1);
+    s.step(&[], "(beam -5 0 0)", false).unwrap();
+    for _ in 0..20 {
+        s.step(&[0.0; 22], "", false).unwrap();
+    }
+    let before = s.percept().joint_deg[0].unwrap();
+    // he1 at 1 rad/s, sent once: the percept answering it is the state before it.
+    let mut cmd = [0.0; 22];
+    cmd[0] = 1.0;
+    let p1 = s.step(&cmd, "", false).unwrap().joint_deg[0].unwrap();
+    assert!((p1 - before).abs() < 0.02, "not yet applied: {before} -> {p1}");
+    let p2 = s.step(&[], "", false).unwrap().joint_deg[0].unwrap();
+    let step_deg = 0.02f64.to_degrees();
+    assert!((p2 - p1 - step_deg).abs() < 0.1, "one cycle at 1 rad/s: {p1} -> {p2}");
+    // Nothing sent for he1: the speed persists (ODE's motor velocity).
+    let p3 = s.step(&[], "", false).unwrap().joint_deg[0].unwrap();
+    assert!((p3 - p2 - step_deg).abs() < 0.1, "still moving: {p2} -> {p3}");
+    drop(s);
+    srv.stop();
+}
+
+#[test]
+fn consecutive_sessions_are_bit_identical() {
+    let srv = Running::start(options());
+    let run = || {
+        let mut s = session(&srv, 1, 1);
+        s.step(&[], "(beam -4 1 30)", false).unwrap();
+        let mut out = Vec::new();
+        for k in 0..60 {
+            let mut cmd = [0.0; 22];
+            cmd[14] = if (k / 10) % 2 == 0 { 2.0 } else { -2.0 };
+            cmd[6] = 0.5;
+            let p = s.step(&cmd, "", false).unwrap().clone();
+            out.push((p.joint_deg, p.gyro_deg_s, p.accel_m_s2, s.torso().map(|t| t.pos_m)));
+        }
+        out
+    };
+    let a = run();
+    let b = run();
+    assert_eq!(a.len(), 60);
+    assert_eq!(a, b, "the second session starts from the same world as the first");
+    srv.stop();
+}
+
+#[test]
+fn a_team_shares_one_world_and_the_extra_agent_is_refused() {
+    let srv = Running::start(Options {
+        robots: 3,
+        ..options()
+    });
+    let agent = srv.agent.clone();
+    let monitor = srv.monitor.clone();
+    let handles: Vec<_> = (1..=3u8)
+        .map(|unum| {
+            let (agent, monitor) = (agent.clone(), monitor.clone());
+            std::thread::spawn(move || {
+                // Only the first has a monitor (ground truth of the first robot).
+                let mon = (unum == 1).then_some(monitor.as_str());
+                let mut cfg = SessionConfig::new(&agent, mon, 0);
+                cfg.unum = unum;
+                let mut s = Session::connect(cfg).expect("team member connects");
+                let beam = format!("(beam {} {} 0)", -2.0 * unum as f64, unum as f64);
+                s.step(&[], &beam, false).unwrap();
+                let mut t = 0.0;
+                for _ in 0..50 {
+                    t = s.step(&[0.0; 22], "", false).unwrap().time_s;
+                }
+                (unum, t, s.torso().map(|p| p.pos_m))
+            })
+        })
+        .collect();
+    let results: Vec<_> = handles.into_iter().map(|h| h.join().unwrap()).collect();
+    // All stepped in lock-step: the same server time at the end.
+    let t0 = results[0].1;
+    assert!(results.iter().all(|r| (r.1 - t0).abs() < 1e-9), "{results:?}");
+    // The monitor tracks the first robot in the scene; it stands where unum 1 beamed.
+    let torso = results[0].2.unwrap();
+    assert!((torso[0] + 2.0).abs() < 0.05 && (torso[1] - 1.0).abs() < 0.05, "{torso:?}");
+    drop(results);
+    // A fourth agent: refused with the connection closed (the three left, robots free again).
+    let mut a = Raw::connect(&srv.agent);
+    let mut b: Vec<Raw> = (0..3).map(|_| Raw::connect(&srv.agent)).collect();
+    for r in b.iter_mut() {
+        r.send("(scene rsg/agent/nao/nao_hetero.rsg 0)").unwrap();
+        r.recv().unwrap();
+    }
+    a.send("(scene rsg/agent/nao/nao_hetero.rsg 0)").unwrap();
+    assert!(a.closed_by_server(), "the fourth robot is refused");
+    drop(b);
+    srv.stop();
+}
+
+#[test]
+fn a_type_4_robot_has_toes_and_a_world_of_another_type_is_built_on_demand() {
+    let srv = Running::start(options());
+    let mut s = session(&srv, 4, 1);
+    assert_eq!(s.num_joints(), 24);
+    s.step(&[], "(beam -5 0 0)", false).unwrap();
+    for _ in 0..40 {
+        s.step(&[0.0; 24], "", false).unwrap();
+    }
+    let p = s.percept();
+    assert!(p.foot[2].is_some() || p.foot[3].is_some(), "toe force perceptors: {:?}", p.foot);
+    drop(s);
+    srv.stop();
+}
+
+#[test]
+fn killsim_ends_the_server() {
+    let srv = Running::start(options());
+    let mut m = Raw::connect(&srv.monitor);
+    let full = m.recv().unwrap();
+    assert!(full.contains("(RSG 0 1)"), "a monitor gets a full state at once");
+    m.send("(killsim)").unwrap();
+    let stats = srv.join();
+    assert_eq!(stats.cycles, 0);
+}
