@@ -14,7 +14,8 @@ use skillopt_simspark::sexp::{self, Limits, Sexp};
 fn load(name: &str) -> Vec<(String, String)> {
     let path = format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    let v: Vec<(String, String)> = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let v: Vec<(String, String)> =
+        serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"));
     v
 }
 
@@ -36,7 +37,10 @@ fn layout(text: &str) -> (Vec<String>, Vec<String>) {
             "See" => {}
             "FRP" => frp_after.push(format!("{name} after {last}")),
             "GS" => {
-                let keys: Vec<&str> = it.list().unwrap()[1..].iter().filter_map(Sexp::head).collect();
+                let keys: Vec<&str> = it.list().unwrap()[1..]
+                    .iter()
+                    .filter_map(Sexp::head)
+                    .collect();
                 order.push(format!("GS {}", keys.join(" ")));
             }
             _ => {
@@ -72,12 +76,20 @@ fn two_decimals(text: &str) -> bool {
 fn pm_of(text: &str) -> String {
     let items = sexp::parse(text, Limits::AGENT).unwrap();
     let gs = items.iter().find(|i| i.head() == Some("GS")).unwrap();
-    gs.find("pm").unwrap().list().unwrap()[1].atom().unwrap().to_string()
+    gs.find("pm").unwrap().list().unwrap()[1]
+        .atom()
+        .unwrap()
+        .to_string()
 }
 
 fn header_keys(text: &str) -> Vec<String> {
     let items = sexp::parse(text, Limits::MONITOR).unwrap();
-    items[0].list().unwrap().iter().filter_map(|s| s.head().map(String::from)).collect()
+    items[0]
+        .list()
+        .unwrap()
+        .iter()
+        .filter_map(|s| s.head().map(String::from))
+        .collect()
 }
 
 fn replay(file: &str, robot_type: u8) {
@@ -103,7 +115,9 @@ fn replay(file: &str, robot_type: u8) {
         let (who, text) = (&log[i].0, &log[i].1);
         match who.as_str() {
             "monitor<" => {
-                real_tracker.handle(text).expect("real monitor message parses");
+                real_tracker
+                    .handle(text)
+                    .expect("real monitor message parses");
                 if handshake {
                     if i == 0 {
                         let ours = mon.recv().unwrap();
@@ -113,18 +127,39 @@ fn replay(file: &str, robot_type: u8) {
                     }
                 } else {
                     let ours = mon.recv().unwrap();
-                    let u = our_tracker.handle(&ours).expect("our monitor message parses");
+                    let u = our_tracker
+                        .handle(&ours)
+                        .expect("our monitor message parses");
                     let real_full = text.contains("(RSG 0 1)");
-                    assert_eq!(u.full, real_full, "message {i}: full/delta as the real server's\n{}", &ours[..200.min(ours.len())]);
+                    assert_eq!(
+                        u.full,
+                        real_full,
+                        "message {i}: full/delta as the real server's\n{}",
+                        &ours[..200.min(ours.len())]
+                    );
                     if real_full {
-                        assert_eq!(header_keys(&ours), header_keys(text), "message {i}: full-state header");
+                        assert_eq!(
+                            header_keys(&ours),
+                            header_keys(text),
+                            "message {i}: full-state header"
+                        );
                     } else {
-                        assert_eq!(header_keys(&ours), header_keys(text), "message {i}: delta header (play_mode only when it changed)");
+                        assert_eq!(
+                            header_keys(&ours),
+                            header_keys(text),
+                            "message {i}: delta header (play_mode only when it changed)"
+                        );
                     }
                     let (rt, ot) = (real_tracker.torso().unwrap(), our_tracker.torso().unwrap());
-                    assert!((rt.pos_m[0] - ot.pos_m[0]).abs() < 0.05 && (rt.pos_m[1] - ot.pos_m[1]).abs() < 0.05,
-                        "message {i}: torso real {rt:?} ours {ot:?}");
-                    assert!((rt.up_z - ot.up_z).abs() < 0.05, "message {i}: torso up real {rt:?} ours {ot:?}");
+                    assert!(
+                        (rt.pos_m[0] - ot.pos_m[0]).abs() < 0.05
+                            && (rt.pos_m[1] - ot.pos_m[1]).abs() < 0.05,
+                        "message {i}: torso real {rt:?} ours {ot:?}"
+                    );
+                    assert!(
+                        (rt.up_z - ot.up_z).abs() < 0.05,
+                        "message {i}: torso up real {rt:?} ours {ot:?}"
+                    );
                     compared.1 += 1;
                 }
             }
@@ -146,27 +181,51 @@ fn replay(file: &str, robot_type: u8) {
                 let ours = agent.as_mut().unwrap().recv().unwrap();
                 let (lr, fr) = layout(text);
                 let (lo, fo) = layout(&ours);
-                assert_eq!(lo, lr, "message {i}: percept layout\nreal: {text}\nours: {ours}");
+                assert_eq!(
+                    lo, lr,
+                    "message {i}: percept layout\nreal: {text}\nours: {ours}"
+                );
                 for f in &fo {
-                    let allowed = ["rf after rlj5", "lf after llj5", "rf1 after rlj6", "lf1 after llj6"];
-                    assert!(allowed.contains(&f.as_str()), "FRP placed as the real server does: {f}");
+                    let allowed = [
+                        "rf after rlj5",
+                        "lf after llj5",
+                        "rf1 after rlj6",
+                        "lf1 after llj6",
+                    ];
+                    assert!(
+                        allowed.contains(&f.as_str()),
+                        "FRP placed as the real server does: {f}"
+                    );
                 }
                 for f in &fr {
                     assert!(
-                        ["rf after rlj5", "lf after llj5", "rf1 after rlj6", "lf1 after llj6"].contains(&f.as_str()),
+                        [
+                            "rf after rlj5",
+                            "lf after llj5",
+                            "rf1 after rlj6",
+                            "lf1 after llj6"
+                        ]
+                        .contains(&f.as_str()),
                         "the recording's FRP: {f}"
                     );
                 }
                 assert!(two_decimals(&ours), "message {i}: 2 decimals: {ours}");
                 assert!(two_decimals(text));
-                assert_eq!(pm_of(&ours), pm_of(text), "message {i}: play mode in the percept");
+                assert_eq!(
+                    pm_of(&ours),
+                    pm_of(text),
+                    "message {i}: play mode in the percept"
+                );
                 let t = |m: &str| {
                     let items = sexp::parse(m, Limits::AGENT).unwrap();
                     items[0].find("now").unwrap().numbers::<1>().unwrap()[0]
                 };
                 if !handshake {
                     if let Some((pr, po)) = prev_time {
-                        assert!(((t(text) - pr) - (t(&ours) - po)).abs() < 1e-6, "message {i}: 20 ms per cycle");
+                        assert!(
+                            ((t(text) - pr) - (t(&ours) - po)).abs() < 1e-6,
+                            "message {i}: 20 ms per cycle"
+                        );
                     }
                     prev_time = Some((t(text), t(&ours)));
                 }

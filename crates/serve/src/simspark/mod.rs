@@ -784,6 +784,9 @@ impl Server {
             };
             let Some(r) = a.robot else { continue };
             a.synced = false;
+            // Its silence counts from the percept it just got, not from its last (syn)
+            // (it may have waited for the others since).
+            a.waiting_since = Instant::now();
             if let Some((unum, team)) = a.init.take() {
                 if let Err(e) = self.realise_init(k, unum, &team) {
                     self.mark(k, e);
