@@ -728,7 +728,7 @@ impl Server {
             return;
         };
         let Some(r) = a.robot else { return };
-        let see = (self.opts.see_mypos && self.cycles % 3 == 0)
+        let see = (self.opts.see_mypos && self.cycles.is_multiple_of(3))
             .then(|| {
                 self.world
                     .link_poses_of(r)
@@ -787,11 +787,11 @@ impl Server {
             // Its silence counts from the percept it just got, not from its last (syn)
             // (it may have waited for the others since).
             a.waiting_since = Instant::now();
-            if let Some((unum, team)) = a.init.take() {
-                if let Err(e) = self.realise_init(k, unum, &team) {
-                    self.mark(k, e);
-                    continue;
-                }
+            if let Some((unum, team)) = a.init.take()
+                && let Err(e) = self.realise_init(k, unum, &team)
+            {
+                self.mark(k, e);
+                continue;
             }
             let Role::Agent(a) = &mut self.clients[k].role else {
                 continue;
