@@ -210,3 +210,29 @@ fn killsim_ends_the_server() {
     let stats = srv.join();
     assert_eq!(stats.cycles, 0);
 }
+
+#[test]
+fn real_time_mode_steps_on_the_clock() {
+    let srv = Running::start(Options {
+        real_time: true,
+        ..options()
+    });
+    // No monitor: in real time it never goes quiet, which the client's handshake waits for.
+    let mut s = Session::connect(SessionConfig::new(&srv.agent, None, 0)).expect("session");
+    let t0 = std::time::Instant::now();
+    let first = s.step(&[], "(beam -5 0 0)", false).unwrap().time_s;
+    let mut last = first;
+    for _ in 0..10 {
+        let t = s.step(&[0.0; 22], "", false).unwrap().time_s;
+        assert!(t > last, "server time advances: {last} -> {t}");
+        last = t;
+    }
+    // Ten 20 ms ticks cannot pass in less than 200 ms of wall time.
+    assert!(
+        t0.elapsed() >= std::time::Duration::from_millis(190),
+        "{:?}",
+        t0.elapsed()
+    );
+    drop(s);
+    srv.stop();
+}
