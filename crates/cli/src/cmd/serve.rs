@@ -61,6 +61,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         ..Options::default()
     };
     let mut server = Server::bind(opts)?;
+    stop_on_signals();
     eprintln!(
         "skillopt serve: SimSpark protocol, agents on {}, monitor on {}, {} robot(s) of type {}, {}",
         server.agent_addr(),
@@ -79,4 +80,21 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         stats.cycles, stats.accepted, stats.dropped
     );
     Ok(())
+}
+
+/// SIGINT and SIGTERM end the server at once (it holds nothing to save). Installed
+/// explicitly: a process started in the background of a non-interactive shell inherits
+/// SIGINT ignored, and harnesses stop their server with SIGINT (then wait 5 s and kill).
+fn stop_on_signals() {
+    extern "C" fn on_signal(_: libc::c_int) {
+        // SAFETY: _exit is async-signal-safe.
+        unsafe { libc::_exit(0) }
+    }
+    let handler: extern "C" fn(libc::c_int) = on_signal;
+    for sig in [libc::SIGINT, libc::SIGTERM] {
+        // SAFETY: installs a handler that only calls an async-signal-safe function.
+        unsafe {
+            libc::signal(sig, handler as libc::sighandler_t);
+        }
+    }
 }
