@@ -52,6 +52,8 @@ pub enum Command {
     Experiments(cmd::experiments::Args),
     /// skillopt's Nao against SimSpark's golden traces: tables and side-by-side plots.
     Fidelity(cmd::fidelity::Args),
+    /// Serve skillopt's simulator behind SimSpark's protocol (agents train on it unchanged).
+    Serve(cmd::serve::Args),
 }
 
 /// Runs one parsed command line.
@@ -66,6 +68,7 @@ pub fn run(cli: Cli, hooks: &Hooks) -> anyhow::Result<()> {
         Command::Validate(a) => cmd::validate::run(a),
         Command::Experiments(a) => cmd::experiments::run(a, hooks),
         Command::Fidelity(a) => cmd::fidelity::run(a),
+        Command::Serve(a) => cmd::serve::run(a),
     }
 }
 
