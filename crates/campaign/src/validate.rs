@@ -33,6 +33,11 @@ pub enum MeasureKind {
     /// Rotate-around: final position error (m) and heading error (deg) against the
     /// quarter circle's end.
     RotateError { left: bool },
+    /// The forward walk: forward speed (m/s) and |dy|, the lateral drift (m).
+    WalkSpeed,
+    /// The kick: how far the ball went (m) and its direction from the robot's heading
+    /// (deg, left positive).
+    BallTravel,
     /// Anything else: the skill's time.
     Other,
 }
@@ -45,7 +50,9 @@ impl MeasureKind {
             Scenario::SideRight => MeasureKind::SideSpeed { left: false },
             Scenario::RotateLeft40 => MeasureKind::RotateError { left: true },
             Scenario::RotateRight40 => MeasureKind::RotateError { left: false },
-            _ => MeasureKind::Other,
+            Scenario::Walk => MeasureKind::WalkSpeed,
+            Scenario::Kick => MeasureKind::BallTravel,
+            Scenario::Stand => MeasureKind::Other,
         }
     }
 
@@ -70,6 +77,8 @@ impl MeasureKind {
                 let dir = skillopt_trial::wrap_deg(e.direction_deg - td).abs();
                 (pos, Some(dir))
             }
+            MeasureKind::WalkSpeed => (e.forward_speed_m_s(), Some(e.ydist_m.abs())),
+            MeasureKind::BallTravel => (e.ball_travel_m(), Some(e.ball_direction_deg())),
         }
     }
 
@@ -78,6 +87,8 @@ impl MeasureKind {
             MeasureKind::Time | MeasureKind::Other => ("time_s", None),
             MeasureKind::SideSpeed { .. } => ("side_speed_m_s", Some("abs_dx_m")),
             MeasureKind::RotateError { .. } => ("position_error_m", Some("heading_error_deg")),
+            MeasureKind::WalkSpeed => ("forward_speed_m_s", Some("abs_dy_m")),
+            MeasureKind::BallTravel => ("ball_travel_m", Some("ball_direction_deg")),
         }
     }
 }

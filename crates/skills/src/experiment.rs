@@ -46,6 +46,31 @@ impl ExperimentData {
         }
     }
 
+    /// Forward speed, m/s: `xdist / time` (the walk's measure; 0 for a zero or failed time,
+    /// which is never a speed). Derived, not a field: the data line stays the thesis's seven.
+    pub fn forward_speed_m_s(&self) -> f64 {
+        if self.time_s > 0.0 && self.time_s < Self::TIMEOUT_S {
+            self.xdist_m / self.time_s
+        } else {
+            0.0
+        }
+    }
+
+    /// How far the ball went, m: the length of (bdistx, bdisty).
+    pub fn ball_travel_m(&self) -> f64 {
+        self.bdistx_m.hypot(self.bdisty_m)
+    }
+
+    /// Where the ball went, degrees from the robot's start heading, counter-clockwise (left)
+    /// positive, in (-180, 180]; 0 when it did not move.
+    pub fn ball_direction_deg(&self) -> f64 {
+        if self.bdistx_m == 0.0 && self.bdisty_m == 0.0 {
+            0.0
+        } else {
+            self.bdisty_m.atan2(self.bdistx_m).to_degrees()
+        }
+    }
+
     /// `time fall xdist ydist direction bdistx bdisty`; floats in Rust's shortest
     /// round-trip form so that decode(encode(d)) == d bit for bit.
     pub fn to_line(&self) -> String {
@@ -137,6 +162,42 @@ mod tests {
             bdisty_m: 0.0,
         };
         assert_eq!(ExperimentData::from_line(&d.to_line()).unwrap(), d);
+    }
+
+    #[test]
+    fn derived_measures_have_their_units() {
+        let d = ExperimentData {
+            time_s: 4.0,
+            fall: false,
+            xdist_m: 2.0,
+            ydist_m: -0.1,
+            direction_deg: 3.0,
+            bdistx_m: 3.0,
+            bdisty_m: -3.0,
+        };
+        assert_eq!(d.forward_speed_m_s(), 0.5);
+        assert!((d.ball_travel_m() - 18f64.sqrt()).abs() < 1e-12);
+        assert!(
+            (d.ball_direction_deg() + 45.0).abs() < 1e-12,
+            "to the right is negative"
+        );
+        let back = ExperimentData {
+            bdistx_m: -1.0,
+            bdisty_m: 0.0,
+            ..d
+        };
+        assert_eq!(back.ball_direction_deg(), 180.0);
+        let still = ExperimentData {
+            bdistx_m: 0.0,
+            bdisty_m: 0.0,
+            ..d
+        };
+        assert_eq!(
+            (still.ball_travel_m(), still.ball_direction_deg()),
+            (0.0, 0.0)
+        );
+        assert_eq!(ExperimentData::failed().forward_speed_m_s(), 0.0);
+        assert_eq!(ExperimentData { time_s: 0.0, ..d }.forward_speed_m_s(), 0.0);
     }
 
     #[test]

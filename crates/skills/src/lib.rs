@@ -29,6 +29,6 @@ pub use model::{
     ParamBehavior, Pattern, Slot, SlotBehavior, SlotMove, Step, StepBehavior, StepController,
     StepMove, Value,
 };
-pub use player::{Command, Player, PlayerError, PlayerOptions};
+pub use player::{Command, Player, PlayerError, PlayerOptions, cpg_envelope};
 pub use reader::LoadOptions;
 pub use wire::WireError;

@@ -51,6 +51,12 @@ pub struct PlayerOptions {
     pub gain_per_cycle: f64,
     /// ExpediteSlotBehavior's assumed joint speed, deg per cycle (thesis eq. 5.2).
     pub expedite_deg_per_cycle: f64,
+    /// A CPG's amplitudes rise linearly from 0 over its first `cpg_ramp_s` and fall back to 0
+    /// over its last (ours; 0, the default: the thesis's CPG, full amplitude from the first
+    /// cycle). A walk started at full amplitude from a standing pose, or stopped mid-stride
+    /// holding its last targets, topples; with the ramp it ends on its offsets (standing).
+    #[serde(default)]
+    pub cpg_ramp_s: f64,
 }
 
 impl Default for PlayerOptions {
@@ -59,6 +65,7 @@ impl Default for PlayerOptions {
             cpg_periods: 8.0,
             gain_per_cycle: DEFAULT_GAIN_PER_CYCLE,
             expedite_deg_per_cycle: EXPEDITE_DEG_PER_CYCLE,
+            cpg_ramp_s: 0.0,
         }
     }
 }
@@ -500,8 +507,17 @@ impl Player {
             return;
         }
         let t = (self.cycle + 1) as f64 * self.cycle_s;
+        let envelope = cpg_envelope(
+            t,
+            self.cpg_cycles as f64 * self.cycle_s,
+            self.opts.cpg_ramp_s,
+        );
         for p in &c.patterns {
-            self.cmd.targets_deg[p.joint] = cpg_value(p, t);
+            self.cmd.targets_deg[p.joint] = if envelope < 1.0 {
+                p.offset_deg.value + envelope * (cpg_value(p, t) - p.offset_deg.value)
+            } else {
+                cpg_value(p, t)
+            };
             self.cmd.active[p.joint] = true;
         }
         if self.cycle + 1 >= self.cpg_cycles {
@@ -538,6 +554,16 @@ impl Player {
             self.cmd.velocities_rad_s[j] = v.clamp(-cap, cap);
         }
     }
+}
+
+/// The CPG amplitude factor at `t_s` of a run of `total_s` with ramps of `ramp_s` at both
+/// ends ([`PlayerOptions::cpg_ramp_s`]): linear from 0 to 1 and back, 1 without a ramp. Ramps
+/// longer than half the run meet in the middle (the factor then peaks below 1).
+pub fn cpg_envelope(t_s: f64, total_s: f64, ramp_s: f64) -> f64 {
+    if !(ramp_s > 0.0 && ramp_s.is_finite()) {
+        return 1.0;
+    }
+    (t_s / ramp_s).min((total_s - t_s) / ramp_s).clamp(0.0, 1.0)
 }
 
 /// Cycles a unit of `duration_s` takes: ceil(duration / cycle), with a tolerance so that

@@ -257,6 +257,50 @@ fn cpg_follows_offset_plus_amplitude_sine_for_its_periods() {
 }
 
 #[test]
+fn a_cpg_ramp_fades_the_amplitudes_in_and_out_around_the_offsets() {
+    let b = Behavior::from_str(
+        "<behavior name=\"C\" type=\"CPGBehavior\"><patterns>6: 12 0.25 0.5 28.44;</patterns><delta>0.25</delta></behavior>",
+        "C.xml",
+    )
+    .unwrap();
+    // 4 periods = 1 s = 50 cycles, ramps of 0.2 s (10 cycles) at both ends.
+    let opts = PlayerOptions {
+        cpg_periods: 4.0,
+        cpg_ramp_s: 0.2,
+        ..Default::default()
+    };
+    let mut p = Player::try_new(&b, &nao_limits(), CYCLE_S, opts).unwrap();
+    let s = vec![0.0; 22];
+    let mut n = 0;
+    let mut last = 0.0;
+    while !p.finished() {
+        let c = p.step(&s).clone();
+        let t = (n + 1) as f64 * CYCLE_S;
+        let full = 12.0 * (2.0 * PI * t / 0.25 + 0.5).sin();
+        let e = if t < 0.2 {
+            t / 0.2
+        } else if t > 0.8 {
+            (1.0 - t) / 0.2
+        } else {
+            1.0
+        };
+        assert!(close(c.targets_deg[6], 28.44 + e * full), "cycle {n}");
+        last = c.targets_deg[6];
+        n += 1;
+    }
+    assert_eq!(n, 50);
+    assert!(close(last, 28.44), "it ends on the offset: {last}");
+    // Without the option, the thesis's CPG: full amplitude from the first cycle.
+    assert_eq!(PlayerOptions::default().cpg_ramp_s, 0.0);
+    assert_eq!(cpg_envelope(0.01, 1.0, 0.0), 1.0);
+    assert_eq!(
+        cpg_envelope(0.5, 1.0, 0.8),
+        0.625,
+        "ramps that meet peak below 1"
+    );
+}
+
+#[test]
 fn steps_hold_constant_targets_with_their_controller() {
     let b = Behavior::from_str(
         "<behavior name=\"S\" type=\"StepBehavior\">\

@@ -22,7 +22,7 @@ pub mod scenario;
 pub use executor::SimExecutor;
 pub use fcp_getup::applies as plays_fcp_getup;
 pub use scenario::{
-    Preparation, ROTATE_RADIUS_M, Scenario, ScenarioSpec, StopRule, UnknownScenario,
+    Preparation, ROTATE_RADIUS_M, Scenario, ScenarioSpec, StopRule, UnknownScenario, WALK_RAMP_S,
 };
 
 use serde::{Deserialize, Serialize};
@@ -247,6 +247,7 @@ pub enum TrialError {
 pub fn player_options(spec: &ScenarioSpec, b: &Behavior) -> PlayerOptions {
     let mut opts = PlayerOptions {
         gain_per_cycle: TRIAL_GAIN_PER_CYCLE,
+        cpg_ramp_s: spec.cpg_ramp_s,
         ..PlayerOptions::default()
     };
     if let (Some(d), skillopt_skills::BehaviorKind::Cpg(c)) = (spec.cpg_duration_s, &b.kind)

@@ -38,6 +38,9 @@ pub enum Scenario {
 /// Radius of the RotateAround40 experiments, m (thesis 6.5.1).
 pub const ROTATE_RADIUS_M: f64 = 0.4;
 
+/// The walk scenario's CPG ramp at start and stop, s ([`ScenarioSpec::cpg_ramp_s`]).
+pub const WALK_RAMP_S: f64 = 0.5;
+
 /// Which preparation skill a scenario runs before the experiment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Preparation {
@@ -79,6 +82,9 @@ pub struct ScenarioSpec {
     pub wait_after_s: f64,
     /// A CPG skill runs for this long, s (None: the player's default number of periods).
     pub cpg_duration_s: Option<f64>,
+    /// A CPG's amplitudes ramp up over its first and down over its last this many seconds
+    /// (`PlayerOptions::cpg_ramp_s`; 0: the thesis's CPG, full amplitude throughout).
+    pub cpg_ramp_s: f64,
     pub stop: StopRule,
 }
 
@@ -121,6 +127,7 @@ impl Scenario {
             run_timeout_s: 20.0,
             wait_after_s: 1.0,
             cpg_duration_s: None,
+            cpg_ramp_s: 0.0,
             stop: StopRule::Finished,
         };
         match self {
@@ -141,8 +148,18 @@ impl Scenario {
             // The thesis gives no duration for the side walk; speed = distance / time over
             // a fixed 4 s (16 periods of the original 0.25 s) measures the skill, not a
             // chosen number of steps.
-            Scenario::SideLeft | Scenario::SideRight | Scenario::Walk => ScenarioSpec {
+            Scenario::SideLeft | Scenario::SideRight => ScenarioSpec {
                 cpg_duration_s: Some(4.0),
+                ..base
+            },
+            // The forward walk (ours): 4 s like the side walk, started and stopped by a 0.5 s
+            // amplitude ramp. Without it a fast walk cut off mid-stride topples in the wait
+            // after (measured: an optimized 0.61 m/s walk fell in 35 of 100 fresh seeds, every
+            // fall in the wait), and a walk that cannot stop is no walk; speed is still
+            // xdist / 4 s, ramps included.
+            Scenario::Walk => ScenarioSpec {
+                cpg_duration_s: Some(4.0),
+                cpg_ramp_s: WALK_RAMP_S,
                 ..base
             },
             // The centre is a point 0.4 m in front (the robot faces it), not a ball: with

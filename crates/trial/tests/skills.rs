@@ -186,3 +186,119 @@ fn table_of_the_thesis_skills_over_20_seeds() {
         }
     }
 }
+
+/// World torso (x, y) and ball (x, y) where the skill started and at the end of the trial,
+/// read from the world itself, next to the report (to check the measurements' units and frame).
+type Ends = ([f64; 2], [f64; 2], Option<[f64; 2]>, Option<[f64; 2]>);
+
+fn run_watching(b: &Behavior, scenario: Scenario, seed: u64) -> (TrialReport, Ends) {
+    let mut runner = TrialRunner::new(0, true).unwrap();
+    let (mut start, mut end) = ([0.0; 2], [0.0; 2]);
+    let (mut ball0, mut ball1) = (None, None);
+    let mut in_skill = false;
+    let r = runner.run_observed(&TrialInput::new(b, scenario, seed), &mut |v| {
+        let p = v.world.perception();
+        let xy = [p.torso_pos_m[0], p.torso_pos_m[1]];
+        let ball = p.ball_pos_m.map(|b| [b[0], b[1]]);
+        if matches!(v.phase, Phase::Skill) && !in_skill {
+            in_skill = true;
+        }
+        if !in_skill {
+            start = xy;
+            // The ball is placed after settling, so the start is read at the first skill cycle
+            // (it has not been touched yet then; it settles by nanometres on the grass).
+        } else if ball0.is_none() {
+            ball0 = ball;
+        }
+        end = xy;
+        ball1 = ball;
+    });
+    assert!(r.failed.is_none(), "seed {seed}: {:?}", r.failed);
+    (r, (start, end, ball0, ball1))
+}
+
+/// The forward walk (behaviors/walk/Walk.xml, hand-designed; configs/walk.toml optimizes it):
+/// from the ZeroWalk crouch it walks forward for the scenario's 4 s without falling, on every
+/// one of a few noisy seeds. Measured in docs/experiments.md ("Forward walk").
+#[test]
+fn walk_moves_the_robot_forward_without_falling() {
+    for rel in ["walk/Walk.xml", "optimized/Walk.xml"] {
+        if rel.starts_with("optimized") && !std::path::Path::new(&behavior_path(rel)).exists() {
+            continue;
+        }
+        let b = load(rel);
+        for seed in 0..4 {
+            let (r, (start, end, _, _)) = run_watching(&b, Scenario::Walk, seed);
+            let d = &r.data;
+            assert!(
+                !d.fall && r.upright,
+                "{rel} seed {seed} fell: {}",
+                d.to_line()
+            );
+            assert_eq!(d.time_s, 4.0, "the walk scenario runs the CPG for 4 s");
+            // 0.25 m/s at least: a walk, not a shuffle in place.
+            assert!(
+                d.forward_speed_m_s() > 0.25,
+                "{rel} seed {seed}: {} m/s ({})",
+                d.forward_speed_m_s(),
+                d.to_line()
+            );
+            assert!(
+                d.ydist_m.abs() < 0.5 && d.direction_deg.abs() < 30.0,
+                "{rel} seed {seed}: {}",
+                d.to_line()
+            );
+            // Units and frame: (xdist, ydist) is the torso's world displacement turned into
+            // the start frame, so its length is the world distance in metres.
+            let world_m = (end[0] - start[0]).hypot(end[1] - start[1]);
+            assert!(
+                (d.xdist_m.hypot(d.ydist_m) - world_m).abs() < 1e-9,
+                "{rel} seed {seed}: measured {} vs world {world_m}",
+                d.xdist_m.hypot(d.ydist_m)
+            );
+        }
+    }
+}
+
+/// The kick (behaviors/kick/Kick.xml): the ball placed in front of the right foot goes
+/// forward by more than a metre and the robot stays up. And a skill that does not kick (the
+/// ZeroWalk pose) leaves the ball where it was put: the travel is the kick's, in metres.
+#[test]
+fn kick_sends_the_ball_forward_and_a_pose_leaves_it() {
+    for rel in ["kick/Kick.xml", "optimized/Kick.xml"] {
+        if rel.starts_with("optimized") && !std::path::Path::new(&behavior_path(rel)).exists() {
+            continue;
+        }
+        let b = load(rel);
+        for seed in 0..4 {
+            let (r, (_, _, b0, b1)) = run_watching(&b, Scenario::Kick, seed);
+            let d = &r.data;
+            assert!(
+                !d.fall && r.upright,
+                "{rel} seed {seed} fell: {}",
+                d.to_line()
+            );
+            assert!(
+                d.bdistx_m > 1.0 && d.ball_direction_deg().abs() < 30.0,
+                "{rel} seed {seed}: ball {} m at {} deg ({})",
+                d.ball_travel_m(),
+                d.ball_direction_deg(),
+                d.to_line()
+            );
+            let (b0, b1) = (b0.expect("a ball"), b1.expect("a ball"));
+            let world_m = (b1[0] - b0[0]).hypot(b1[1] - b0[1]);
+            assert!(
+                (d.ball_travel_m() - world_m).abs() < 1e-6,
+                "{rel} seed {seed}: measured {} vs world {world_m}",
+                d.ball_travel_m()
+            );
+        }
+    }
+    let pose = load("common/ZeroWalk.xml");
+    let (r, _) = run_watching(&pose, Scenario::Kick, 0);
+    assert!(
+        r.data.ball_travel_m() < 0.01,
+        "the placed ball should rest: {}",
+        r.data.to_line()
+    );
+}

@@ -212,6 +212,10 @@ pub(super) fn report_json(
         "direction": d.direction_deg,
         "bdistx": d.bdistx_m,
         "bdisty": d.bdisty_m,
+        // Derived (skills::ExperimentData): the walk's and the kick's measures, in m/s, m, deg.
+        "forward_speed": d.forward_speed_m_s(),
+        "ball_travel": d.ball_travel_m(),
+        "ball_direction": d.ball_direction_deg(),
         "torso_height": r.torso_height_m,
         "torso_up_z": r.torso_up_z,
         "upright": r.upright,
@@ -308,13 +312,16 @@ fn print_summary(args: &Args, reports: &[TrialReport]) {
         "mean_ydist": mean(ok.iter().map(|d| d.ydist_m)),
         "mean_direction": mean(ok.iter().map(|d| d.direction_deg)),
         "mean_bdistx": mean(ok.iter().map(|d| d.bdistx_m)),
+        "mean_forward_speed": mean(ok.iter().map(|d| d.forward_speed_m_s())),
+        "mean_ball_travel": mean(ok.iter().map(|d| d.ball_travel_m())),
+        "mean_ball_direction": mean(ok.iter().map(|d| d.ball_direction_deg())),
         "mean_up_time": fcp_mean_up_time(reports),
     });
     if args.json {
         println!("{line}");
     } else {
         println!(
-            "{} experiments: {} up ({:.0} %), {} timed out; mean time {:.2} s, xdist {:.3} m, ydist {:.3} m, direction {:.1} deg",
+            "{} experiments: {} up ({:.0} %), {} timed out; mean time {:.2} s, xdist {:.3} m, ydist {:.3} m, direction {:.1} deg, forward speed {:.3} m/s, ball travel {:.3} m",
             n,
             up,
             100.0 * up as f64 / n as f64,
@@ -323,6 +330,8 @@ fn print_summary(args: &Args, reports: &[TrialReport]) {
             mean(ok.iter().map(|d| d.xdist_m)),
             mean(ok.iter().map(|d| d.ydist_m)),
             mean(ok.iter().map(|d| d.direction_deg)),
+            mean(ok.iter().map(|d| d.forward_speed_m_s())),
+            mean(ok.iter().map(|d| d.ball_travel_m())),
         );
     }
 }
