@@ -9,12 +9,13 @@
     same sign on both legs is a lean to one side in the simulator's raw roll convention).
   Slot 1 (0.2 s): lift and cock the right leg: knee -86.33 (40 more flexed), hip pitch 23.44
     (5 back), ankle pitch 41.
-  Slot 2 (0.12 s): the swing: hip pitch 78.44 (50 forward of the crouch), knee -26.33, ankle 11.
+  Slot 2 (0.2 s): the swing: hip pitch 78.44 (50 forward of the crouch), knee -26.33, ankle 11.
     Shorter swings miss the ball: the joints cap at 7 deg per cycle and the trial's P gain
-    trails the target, so in 0.08 s the foot never gets there.
+    trails the target, so in 0.08 s the foot never gets there on skillopt, and in 0.16 s not
+    on the real SimSpark (its legs follow more slowly; 0.12 s kicks 2.3 m on skillopt, 0 there).
   Slot 3 (0.4 s): back to the crouch on both legs.
-  skillopt, kick scenario, 20 noisy seeds: ball 2.08 m forward on average, no fall
-  (docs/experiments.md).
+  Kick scenario, no fall: ball 1.78 m forward on skillopt (mean of 20 noisy seeds), 1.13 m on
+  the real SimSpark (docs/experiments.md).
 -->
 <behavior name="Kick" type="SlotBehavior">
   <slot name="0" delta="0.3">
@@ -29,7 +30,7 @@
     <move id="&rleg4;" angle="-86.33" />
     <move id="&rleg5;" angle="41" />
   </slot>
-  <slot name="2" delta="0.12">
+  <slot name="2" delta="0.2">
     <move id="&rleg3;" angle="78.44" />
     <move id="&rleg4;" angle="-26.33" />
     <move id="&rleg5;" angle="11" />

@@ -370,6 +370,32 @@ mod tests {
     }
 
     #[test]
+    fn walk_and_kick_measure_speed_drift_and_the_ball() {
+        assert_eq!(
+            MeasureKind::for_scenario(Scenario::Walk),
+            MeasureKind::WalkSpeed
+        );
+        assert_eq!(
+            MeasureKind::for_scenario(Scenario::Kick),
+            MeasureKind::BallTravel
+        );
+        let mut d = ExperimentData::failed();
+        d.time_s = 4.0;
+        d.xdist_m = 2.8;
+        d.ydist_m = -0.3;
+        let (v, dy) = MeasureKind::WalkSpeed.of(&d);
+        assert!((v - 0.7).abs() < 1e-12 && (dy.unwrap() - 0.3).abs() < 1e-12);
+        d.bdistx_m = 2.0;
+        d.bdisty_m = 2.0;
+        let (travel, dir) = MeasureKind::BallTravel.of(&d);
+        assert!((travel - 8f64.sqrt()).abs() < 1e-12 && (dir.unwrap() - 45.0).abs() < 1e-12);
+        assert_eq!(
+            MeasureKind::WalkSpeed.names(),
+            ("forward_speed_m_s", Some("abs_dy_m"))
+        );
+    }
+
+    #[test]
     fn derived_training_seeds_miss_the_validation_range() {
         // A thesis-scale run's seeds (500 iterations x 14 experiments) against the default range.
         assert!(!training_seeds_overlap(

@@ -161,3 +161,54 @@ fn a_missing_agent_port_is_an_error_within_10_s_naming_it() {
     assert!(took < Duration::from_secs(10), "took {took:?}: {stderr}");
     assert!(stderr.contains(&a), "does not name {a}: {stderr}");
 }
+
+/// The forward walk and the kick (issue 14) on the real SimSpark through `run --server`: the
+/// walk goes forward standing, the kick's ball (put by the trainer's `ball pos`, read from the
+/// monitor) goes forward, the robot standing. Figures: docs/experiments.md.
+#[test]
+fn live_walk_and_kick_on_simspark_move_the_robot_and_the_ball() {
+    if find_rcssserver3d().is_none() {
+        eprintln!(
+            "SKIPPED: rcssserver3d is not on PATH (build ../shared/simspark, then `. ../shared/simspark/env.sh`)"
+        );
+        return;
+    }
+    let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
+    let run = |file: &str, scenario: &str| {
+        let out = skillopt()
+            .arg("run")
+            .arg(behavior_path(file))
+            .args(["--scenario", scenario, "--seed", "0", "--json"])
+            .args([
+                "--server",
+                &srv.agent_addr(),
+                "--monitor",
+                &srv.monitor_addr(),
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        json_keys(&out.stdout).1
+    };
+    let w = run("walk/Walk.xml", "walk");
+    assert_eq!(w["fall"], false, "{w}");
+    assert_eq!(w["time"], 4.0, "{w}");
+    let v = w["forward_speed"].as_f64().unwrap();
+    assert!(v > 0.15, "forward {v} m/s: {w}");
+    assert!(
+        (v - w["xdist"].as_f64().unwrap() / 4.0).abs() < 1e-12,
+        "{w}"
+    );
+    let k = run("kick/Kick.xml", "kick");
+    assert_eq!(k["fall"], false, "{k}");
+    let (bx, travel) = (
+        k["bdistx"].as_f64().unwrap(),
+        k["ball_travel"].as_f64().unwrap(),
+    );
+    assert!(bx > 0.5 && travel >= bx, "ball {bx} m forward: {k}");
+    assert!(k["ball_direction"].as_f64().unwrap().abs() < 30.0, "{k}");
+}
