@@ -1,0 +1,26 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+Optimized by skillopt: cmaes on configs/walk.toml (seed 1), iteration 36 candidate 4, score -1068.7665174203112 (lower is better), walk speed (m/s) 0.7071519832883917
+-->
+<!DOCTYPE behavior [
+  <!ENTITY period "0.2982">
+]>
+<behavior name="Walk" type="CPGBehavior">
+  <patterns>
+    &lleg1;: 0 &period; 0 0;
+    &rleg1;: 0 &period; 0 0;
+    &lleg2;: -2.22 &period; -0.8 2.28;
+    &rleg2;: -2.22 &period; -0.8 -0.33;
+    &lleg3;: 32.2 &period; -0.6747 32.87;
+    &rleg3;: -32.2 &period; -0.6747 30.79;
+    &lleg4;: -32.22 &period; 0 -53.74;
+    &rleg4;: 32.22 &period; 0 -45.64;
+    &lleg5;: 18.13 &period; 0.6747 33.71;
+    &rleg5;: -18.13 &period; 0.6747 27.13;
+    &lleg6;: 1.37 &period; -0.8 0.91;
+    &rleg6;: 1.37 &period; -0.8 1.71;
+    &larm1;: -0.9 &period; 0 -90;
+    &rarm1;: 0.9 &period; 0 -90;
+  </patterns>
+  <delta>&period;</delta>
+</behavior>
