@@ -522,3 +522,60 @@ fn try_apply_reports_a_candidate_that_does_not_fit() {
     let e = d.try_apply(&other, &d.to_vector(&b)).unwrap_err();
     assert!(e.contains("does not fit behaviour"), "{e}");
 }
+
+/// configs/walk.toml and configs/kick.toml (issue 14): the walk's 17 variables keep the rolls
+/// of both legs equal and the pitches opposite in every candidate; the kick's 18 keep the
+/// paired rolls equal; both round-trip their original.
+#[test]
+fn walk_and_kick_configs_keep_their_pairs() {
+    let (_, b, d) = load("walk");
+    // The period, 6 amplitude groups (hip roll, hip pitch, knee, ankle pitch, ankle roll,
+    // arms), 10 leg offsets; phases are not varied.
+    assert_eq!(
+        d.len(),
+        17,
+        "{:?}",
+        d.variables.iter().map(|v| &v.name).collect::<Vec<_>>()
+    );
+    assert_eq!(d.apply(&b, &d.to_vector(&b)), b);
+    for x in random_candidates(&d, 100, 3) {
+        let y = d.apply(&b, &x);
+        let BehaviorKind::Cpg(cpg) = &y.kind else {
+            panic!()
+        };
+        let pat = |j: usize| cpg.patterns.iter().find(|p| p.joint == j).unwrap();
+        for (l, r, same) in [
+            (4, 5, true),
+            (12, 13, true),
+            (6, 7, false),
+            (8, 9, false),
+            (10, 11, false),
+        ] {
+            let (a, c) = (pat(l).amplitude_deg.value, pat(r).amplitude_deg.value);
+            assert_eq!(a, if same { c } else { -c }, "ids {l}/{r}");
+            assert_eq!(pat(l).phase_rad, pat(r).phase_rad, "phases are fixed");
+        }
+    }
+    let (_, b, d) = load("kick");
+    assert_eq!(d.len(), 18);
+    assert_eq!(d.apply(&b, &d.to_vector(&b)), b);
+    for x in random_candidates(&d, 100, 4) {
+        let y = d.apply(&b, &x);
+        let BehaviorKind::Slot(s) = &y.kind else {
+            panic!()
+        };
+        for slot in [0, 3] {
+            let angle = |j: usize| {
+                s.slots[slot]
+                    .moves
+                    .iter()
+                    .find(|m| m.joint == j)
+                    .unwrap()
+                    .angle_deg
+                    .value
+            };
+            assert_eq!(angle(4), angle(5), "slot {slot} hip rolls");
+            assert_eq!(angle(12), angle(13), "slot {slot} ankle rolls");
+        }
+    }
+}
