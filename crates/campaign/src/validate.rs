@@ -33,6 +33,11 @@ pub enum MeasureKind {
     /// Rotate-around: final position error (m) and heading error (deg) against the
     /// quarter circle's end.
     RotateError { left: bool },
+    /// The forward walk: forward speed (m/s) and |dy|, the lateral drift (m).
+    WalkSpeed,
+    /// The kick: how far the ball went (m) and its direction from the robot's heading
+    /// (deg, left positive).
+    BallTravel,
     /// Anything else: the skill's time.
     Other,
 }
@@ -45,7 +50,9 @@ impl MeasureKind {
             Scenario::SideRight => MeasureKind::SideSpeed { left: false },
             Scenario::RotateLeft40 => MeasureKind::RotateError { left: true },
             Scenario::RotateRight40 => MeasureKind::RotateError { left: false },
-            _ => MeasureKind::Other,
+            Scenario::Walk => MeasureKind::WalkSpeed,
+            Scenario::Kick => MeasureKind::BallTravel,
+            Scenario::Stand => MeasureKind::Other,
         }
     }
 
@@ -70,6 +77,8 @@ impl MeasureKind {
                 let dir = skillopt_trial::wrap_deg(e.direction_deg - td).abs();
                 (pos, Some(dir))
             }
+            MeasureKind::WalkSpeed => (e.forward_speed_m_s(), Some(e.ydist_m.abs())),
+            MeasureKind::BallTravel => (e.ball_travel_m(), Some(e.ball_direction_deg())),
         }
     }
 
@@ -78,6 +87,8 @@ impl MeasureKind {
             MeasureKind::Time | MeasureKind::Other => ("time_s", None),
             MeasureKind::SideSpeed { .. } => ("side_speed_m_s", Some("abs_dx_m")),
             MeasureKind::RotateError { .. } => ("position_error_m", Some("heading_error_deg")),
+            MeasureKind::WalkSpeed => ("forward_speed_m_s", Some("abs_dy_m")),
+            MeasureKind::BallTravel => ("ball_travel_m", Some("ball_direction_deg")),
         }
     }
 }
@@ -356,6 +367,32 @@ mod tests {
         d.ydist_m = 0.8;
         let (v, dx) = MeasureKind::SideSpeed { left: true }.of(&d);
         assert!((v - 0.16).abs() < 1e-12 && (dx.unwrap() - 0.4).abs() < 1e-12);
+    }
+
+    #[test]
+    fn walk_and_kick_measure_speed_drift_and_the_ball() {
+        assert_eq!(
+            MeasureKind::for_scenario(Scenario::Walk),
+            MeasureKind::WalkSpeed
+        );
+        assert_eq!(
+            MeasureKind::for_scenario(Scenario::Kick),
+            MeasureKind::BallTravel
+        );
+        let mut d = ExperimentData::failed();
+        d.time_s = 4.0;
+        d.xdist_m = 2.8;
+        d.ydist_m = -0.3;
+        let (v, dy) = MeasureKind::WalkSpeed.of(&d);
+        assert!((v - 0.7).abs() < 1e-12 && (dy.unwrap() - 0.3).abs() < 1e-12);
+        d.bdistx_m = 2.0;
+        d.bdisty_m = 2.0;
+        let (travel, dir) = MeasureKind::BallTravel.of(&d);
+        assert!((travel - 8f64.sqrt()).abs() < 1e-12 && (dir.unwrap() - 45.0).abs() < 1e-12);
+        assert_eq!(
+            MeasureKind::WalkSpeed.names(),
+            ("forward_speed_m_s", Some("abs_dy_m"))
+        );
     }
 
     #[test]
