@@ -1,0 +1,43 @@
+//! Runs a fixed number of 20 ms cycles of a bench scenario and prints the final state hash: the
+//! fixed workload for instruction counts (`scripts/bench-instructions.sh` runs it under
+//! callgrind at two cycle counts and divides the difference) and for checking that a change
+//! keeps trajectories bit for bit (same hash).
+//!
+//! `cargo run --release -p skillopt-sim --example cycles -- standing|getup-back|random|t1 CYCLES`
+use skillopt_sim::bench::{Driver, Scenario, bench_world};
+use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let scenario = args.next().unwrap_or_else(|| "standing".into());
+    let cycles: usize = args
+        .next()
+        .map(|s| s.parse().expect("CYCLES: a whole number"))
+        .unwrap_or(100);
+    let hash = if scenario == "t1" {
+        let mut w = T1World::new(&T1Config::default()).expect("T1 world");
+        w.reset();
+        let cmds = prepare_stand_commands();
+        for _ in 0..cycles {
+            w.step(&cmds).expect("T1 step");
+        }
+        w.state_hash()
+    } else {
+        let scenario = match scenario.as_str() {
+            "standing" => Scenario::Standing,
+            "getup-back" => Scenario::GetupBack,
+            "random" => Scenario::Random,
+            other => panic!("unknown scenario `{other}` (standing, getup-back, random, t1)"),
+        };
+        let mut w = bench_world().expect("world");
+        w.reset(scenario.start(), 1);
+        let mut d = Driver::new(scenario, &w);
+        let mut angles = w.perception().joint_deg.clone();
+        for _ in 0..cycles {
+            let cmd = d.next(&angles);
+            angles.copy_from_slice(&w.step(cmd).expect("step").joint_deg);
+        }
+        w.state_hash()
+    };
+    println!("{scenario} {cycles} cycles: state hash {hash:016x}");
+}
