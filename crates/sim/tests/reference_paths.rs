@@ -1,0 +1,66 @@
+//! The vendored rapier's patches 5 and later against rapier's own computations, in one build:
+//! `rapier3d::dynamics::set_skillopt_reference_paths(true)` selects the unpatched code paths
+//! (vendor/rapier3d/VENDORED.md). Global to the process, so this file holds a single test.
+
+use rapier3d::dynamics::set_skillopt_reference_paths;
+use skillopt_sim::bench::{Driver, Scenario, bench_world};
+use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};
+
+/// State hash after every cycle of `cycles` cycles of a Nao scenario.
+fn nao_hashes(scenario: Scenario, cycles: usize) -> Vec<u64> {
+    let mut w = bench_world().unwrap();
+    w.reset(scenario.start(), 7);
+    let mut d = Driver::new(scenario, &w);
+    let mut angles = w.perception().joint_deg.clone();
+    (0..cycles)
+        .map(|_| {
+            let cmd = d.next(&angles);
+            angles.copy_from_slice(&w.step(cmd).unwrap().joint_deg);
+            w.state_hash()
+        })
+        .collect()
+}
+
+fn t1_hashes(cycles: usize) -> Vec<u64> {
+    let mut w = T1World::new(&T1Config::default()).unwrap();
+    w.reset();
+    let cmds = prepare_stand_commands();
+    (0..cycles)
+        .map(|_| {
+            w.step(&cmds).unwrap();
+            w.state_hash()
+        })
+        .collect()
+}
+
+/// Patch 5 (unit-Jacobian joint rows read one velocity instead of a dense dot; inactive limit
+/// rows are skipped) adds or multiplies nothing differently, so trajectories must agree bit for
+/// bit with rapier's dense rows, cycle by cycle: standing, the get-up-like motion (limits hit
+/// and left, contacts changing), random commands, and the T1 (friction-loss rows).
+#[test]
+fn patched_joint_rows_give_the_same_trajectories_bit_for_bit() {
+    let runs: [(&str, fn() -> Vec<u64>); 4] = [
+        ("standing", || nao_hashes(Scenario::Standing, 100)),
+        ("getup-back", || nao_hashes(Scenario::GetupBack, 150)),
+        ("random", || nao_hashes(Scenario::Random, 150)),
+        ("t1", || t1_hashes(60)),
+    ];
+    for (name, run) in runs {
+        set_skillopt_reference_paths(false);
+        let patched = run();
+        set_skillopt_reference_paths(true);
+        let reference = run();
+        set_skillopt_reference_paths(false);
+        let first_diff = patched.iter().zip(&reference).position(|(a, b)| a != b);
+        assert_eq!(
+            first_diff, None,
+            "{name}: the patched and reference trajectories first differ after cycle {first_diff:?}"
+        );
+        // The hash must move (a frozen world would agree trivially).
+        assert_ne!(
+            patched.first(),
+            patched.last(),
+            "{name}: the state did not change"
+        );
+    }
+}
