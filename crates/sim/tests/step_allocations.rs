@@ -47,7 +47,7 @@ fn allocations_per_cycle(scenario: Scenario, cycles: usize) -> f64 {
 }
 
 /// Not yet zero: measured 1.0 per cycle standing and 6.9 in getup-back (session 4, after
-/// vendored rapier patch 8 made the multibody's per-step buffers reused; session 3 measured 6.0
+/// vendored rapier patch 7 made the multibody's per-step buffers reused; session 3 measured 6.0
 /// and 22.1). What remains is outside the multibody code: rapier's solver contact graph
 /// (`maintain_solver_contact_graph`, about one per cycle), parry's box-box manifolds while
 /// boxes touch, and the CCD pass. The bounds catch a regression.

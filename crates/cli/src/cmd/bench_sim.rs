@@ -90,7 +90,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "cycles": r.cycles,
             "wall_s": r.wall_s,
             "cpu_s": r.cpu_s,
-            "realtime_factor_per_cpu_s": r.cpu_s.map(|c| r.cycles as f64 * 0.02 / c),
+            // Per world, like `realtime_factor` (with --worlds N the thread runs N worlds).
+            "realtime_factor_per_cpu_s": r
+                .cpu_s
+                .map(|c| r.cycles as f64 / a.worlds as f64 * 0.02 / c),
+            // All worlds together per CPU second of the thread: the figure per core.
+            "cycles_per_cpu_s": r.cpu_s.map(|c| r.cycles as f64 / c),
             "cycles_per_s": r.cycles_per_s,
             "realtime_factor": r.realtime_factor,
             "reset_us": reset_s * 1e6,
