@@ -4,6 +4,8 @@
 //! keeps trajectories bit for bit (same hash).
 //!
 //! `cargo run --release -p skillopt-sim --example cycles -- standing|getup-back|random|t1 CYCLES`
+//! With `SKILLOPT_REFERENCE_PATHS=1` the vendored rapier runs its own (unpatched) code paths of
+//! patches 5 and later (vendor/rapier3d/VENDORED.md): same hash, more instructions.
 use skillopt_sim::bench::{Driver, Scenario, bench_world};
 use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};
 
@@ -14,6 +16,9 @@ fn main() {
         .next()
         .map(|s| s.parse().expect("CYCLES: a whole number"))
         .unwrap_or(100);
+    if std::env::var_os("SKILLOPT_REFERENCE_PATHS").is_some_and(|v| v == "1") {
+        rapier3d::dynamics::set_skillopt_reference_paths(true);
+    }
     let hash = if scenario == "t1" {
         let mut w = T1World::new(&T1Config::default()).expect("T1 world");
         w.reset();
