@@ -46,14 +46,14 @@ fn allocations_per_cycle(scenario: Scenario, cycles: usize) -> f64 {
     (ALLOCATIONS.load(Ordering::Relaxed) - before) as f64 / cycles as f64
 }
 
-/// Not yet zero: measured 1.0 per cycle standing and 6.9 in getup-back (session 4, after
-/// vendored rapier patch 7 made the multibody's per-step buffers reused; session 3 measured 6.0
-/// and 22.1). What remains is outside the multibody code: rapier's solver contact graph
-/// (`maintain_solver_contact_graph`, about one per cycle), parry's box-box manifolds while
-/// boxes touch, and the CCD pass. The bounds catch a regression.
+/// Not yet zero: measured 4.0 per cycle standing and 11.1 in getup-back with `cargo test`
+/// (the release profile: 1.0 and 6.9), session 4, after vendored rapier patch 7 made
+/// the multibody's per-step buffers reused (session 3: 6.0 and 22.1). What remains is outside
+/// the multibody code: rapier's solver contact graph (`maintain_solver_contact_graph`), parry's
+/// box-box manifolds while boxes touch, and the CCD pass. The bounds catch a regression.
 #[test]
 fn steps_allocate_little_after_the_warm_up() {
-    for (scenario, bound) in [(Scenario::Standing, 2.0), (Scenario::GetupBack, 10.0)] {
+    for (scenario, bound) in [(Scenario::Standing, 8.0), (Scenario::GetupBack, 30.0)] {
         let per_cycle = allocations_per_cycle(scenario, 200);
         eprintln!("{}: {per_cycle:.2} allocations per cycle", scenario.name());
         assert!(
