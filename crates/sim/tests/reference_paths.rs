@@ -21,6 +21,9 @@ fn nao_hashes(scenario: Scenario, cycles: usize) -> Vec<u64> {
         .collect()
 }
 
+/// A named run producing per-cycle state hashes.
+type Run = (&'static str, fn() -> Vec<u64>);
+
 fn t1_hashes(cycles: usize) -> Vec<u64> {
     let mut w = T1World::new(&T1Config::default()).unwrap();
     w.reset();
@@ -39,7 +42,7 @@ fn t1_hashes(cycles: usize) -> Vec<u64> {
 /// and left, contacts changing), random commands, and the T1 (friction-loss rows).
 #[test]
 fn patched_joint_rows_give_the_same_trajectories_bit_for_bit() {
-    let runs: [(&str, fn() -> Vec<u64>); 4] = [
+    let runs: [Run; 4] = [
         ("standing", || nao_hashes(Scenario::Standing, 100)),
         ("getup-back", || nao_hashes(Scenario::GetupBack, 150)),
         ("random", || nao_hashes(Scenario::Random, 150)),
