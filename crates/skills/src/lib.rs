@@ -13,6 +13,7 @@ pub mod model;
 pub mod numbering;
 pub mod player;
 pub mod reader;
+pub mod t1;
 pub mod wire;
 mod writer;
 
@@ -31,4 +32,5 @@ pub use model::{
 };
 pub use player::{Command, Player, PlayerError, PlayerOptions};
 pub use reader::LoadOptions;
+pub use t1::{T1Command, T1Player};
 pub use wire::WireError;

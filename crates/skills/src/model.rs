@@ -23,6 +23,10 @@ pub enum Dialect {
     Fcp2010,
     /// FCPCodebase's dialect (2023): `<behavior description= auto_head=>` with linear slots.
     Fcp2023,
+    /// The Booster T1's keyframes (`<behavior robot="T1">`, docs/skills.md): linear slots
+    /// naming the T1's joints, with PD gains per slot or move; joint ids are the T1's
+    /// effector order (`t1::T1_JOINTS`), not the Nao's skill ids.
+    T1,
 }
 
 /// An entity reference a value was written as: `&name;` or, with `negated`, `-&name;`.

@@ -75,6 +75,12 @@ pub enum PlayerError {
     Param(String),
     #[error("cycle time must be positive, got {0} s")]
     BadCycle(f64),
+    #[error(
+        "behaviour `{0}` is not a T1 slot behaviour (robot=\"T1\"); the T1 player plays only those"
+    )]
+    NotT1(String),
+    #[error("behaviour `{0}` is a T1 behaviour: play it with skills::t1::T1Player")]
+    T1(String),
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -167,6 +173,9 @@ impl Player {
                 Ok(())
             }
         };
+        if behavior.dialect == Dialect::T1 {
+            return Err(PlayerError::T1(behavior.name.clone()));
+        }
         match &behavior.kind {
             BehaviorKind::Param(_) => return Err(PlayerError::Param(behavior.name.clone())),
             BehaviorKind::Slot(s) => s

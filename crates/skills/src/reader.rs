@@ -643,6 +643,9 @@ fn behavior(cx: &Ctx<'_>, root: &Elem) -> R<Behavior> {
             format!("expected root element <behavior>, found <{}>", root.name),
         ));
     }
+    if root.attr("robot").is_some() {
+        return behavior_t1(cx, root);
+    }
     let Some(ty) = root.attr("type") else {
         return behavior_2023(cx, root);
     };
@@ -1123,6 +1126,155 @@ fn behavior_2023(cx: &Ctx<'_>, root: &Elem) -> R<Behavior> {
         entities: Vec::new(),
         description,
         auto_head,
+        param_index: None,
+    })
+}
+
+/// Refuses attributes outside `allowed` (a typo such as `kP` must not be ignored silently).
+fn only_attrs(cx: &Ctx<'_>, el: &Elem, allowed: &[&str]) -> R<()> {
+    if let Some(a) = el.attrs.iter().find(|a| !allowed.contains(&a.key.as_str())) {
+        return Err(cx.err(
+            SkillErrorKind::Structure,
+            a.offset,
+            format!(
+                "unexpected attribute `{}` on <{}> (T1 dialect): expected {}",
+                a.key,
+                el.name,
+                allowed.join(", ")
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// A PD gain attribute: a number >= 0, or None when absent.
+fn gain(cx: &Ctx<'_>, el: &Elem, key: &str) -> R<Option<Value>> {
+    let v = cx.opt_number(el, key)?;
+    if let (Some(v), Some(a)) = (&v, el.attr(key))
+        && v.value < 0.0
+    {
+        return Err(cx.err(
+            SkillErrorKind::NotANumber,
+            a.offset,
+            format!(
+                "<{}> attribute `{key}`: expected a gain >= 0, found {}",
+                el.name, v.value
+            ),
+        ));
+    }
+    Ok(v.map(|v| Value::lit(v.value)))
+}
+
+/// The T1 dialect (docs/skills.md): `<behavior robot="T1" name=..>` with linear slots whose
+/// moves name the T1's joints; `kp`/`kd` on a slot are the default of its moves.
+fn behavior_t1(cx: &Ctx<'_>, root: &Elem) -> R<Behavior> {
+    use crate::t1::{t1_joint_index, t1_joint_list};
+    only_attrs(cx, root, &["robot", "name", "type", "description"])?;
+    let robot = root.attr("robot").expect("dispatched on it");
+    if cx.text_attr(robot)?.trim() != "T1" {
+        return Err(cx.err(
+            SkillErrorKind::Structure,
+            robot.offset,
+            format!(
+                "<behavior> attribute `robot`: expected robot=\"T1\" (the only robot with its own dialect), found `{}`",
+                robot.raw
+            ),
+        ));
+    }
+    if let Some(ty) = root.attr("type")
+        && cx.text_attr(ty)?.trim() != "SlotBehavior"
+    {
+        return Err(cx.err(
+            SkillErrorKind::UnknownType,
+            ty.offset,
+            format!(
+                "T1 behaviour type `{}`: expected SlotBehavior (or no `type`): T1 behaviours are slots",
+                ty.raw
+            ),
+        ));
+    }
+    let name = match root.attr("name") {
+        Some(a) => cx.text_attr(a)?,
+        None => stem(cx.file),
+    };
+    let description = root
+        .attr("description")
+        .map(|a| cx.text_attr(a))
+        .transpose()?;
+    cx.expect_children(root, &["slot"])?;
+    cx.count(root, "slots", cx.opts.limits.max_slots)?;
+    let mut slots = Vec::new();
+    for s in &root.children {
+        only_attrs(cx, s, &["name", "delta", "kp", "kd"])?;
+        let d = cx.req(s, "delta")?;
+        let delta_s = Value::lit(
+            cx.number(&d.raw, d.offset, "<slot> attribute `delta`")?
+                .value,
+        );
+        let name = s.attr("name").map(|a| cx.text_attr(a)).transpose()?;
+        let (slot_kp, slot_kd) = (gain(cx, s, "kp")?, gain(cx, s, "kd")?);
+        cx.expect_children(s, &["move"])?;
+        let mut seen = Vec::new();
+        let mut moves = Vec::new();
+        for m in &s.children {
+            only_attrs(cx, m, &["joint", "angle", "kp", "kd"])?;
+            let ja = cx.req(m, "joint")?;
+            let jname = cx.text_attr(ja)?;
+            let joint = t1_joint_index(jname.trim()).ok_or_else(|| {
+                cx.err(
+                    SkillErrorKind::BadJoint,
+                    ja.offset,
+                    format!(
+                        "unknown T1 joint `{}`: expected one of {}",
+                        jname.trim(),
+                        t1_joint_list()
+                    ),
+                )
+            })?;
+            if seen.contains(&joint) {
+                return Err(cx.err(
+                    SkillErrorKind::Structure,
+                    ja.offset,
+                    format!(
+                        "joint `{}` appears twice in this slot; expected each joint at most once",
+                        jname.trim()
+                    ),
+                ));
+            }
+            seen.push(joint);
+            let a = cx.req(m, "angle")?;
+            let angle_deg = Value::lit(
+                cx.number(&a.raw, a.offset, "<move> attribute `angle`")?
+                    .value,
+            );
+            moves.push(SlotMove {
+                joint,
+                joint_entity: None,
+                angle_deg,
+                kp: gain(cx, m, "kp")?.or_else(|| slot_kp.clone()),
+                ki: None,
+                kd: gain(cx, m, "kd")?.or_else(|| slot_kd.clone()),
+                phase_i_rad: None,
+                phase_f_rad: None,
+            });
+        }
+        slots.push(Slot {
+            name,
+            delta_s,
+            moves,
+        });
+    }
+    Ok(Behavior {
+        name,
+        dialect: Dialect::T1,
+        kind: BehaviorKind::Slot(SlotBehavior {
+            slots,
+            expedite: false,
+            interpolation: Interpolation::Linear,
+        }),
+        entities: Vec::new(),
+        description,
+        auto_head: None,
         param_index: None,
     })
 }

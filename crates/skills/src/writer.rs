@@ -24,6 +24,7 @@ impl Behavior {
         match self.dialect {
             Dialect::Fcp2010 => write_2010(self),
             Dialect::Fcp2023 => write_2023(self),
+            Dialect::T1 => write_t1(self),
         }
     }
 
@@ -367,6 +368,69 @@ fn write_2023(b: &Behavior) -> String {
                 let _ = writeln!(o, "        <move id=\"{}\" angle=\"{a}\"/>", m.joint);
             }
             o.push_str("    </slot>\n");
+        }
+    }
+    o.push_str("</behavior>\n");
+    o
+}
+
+/// The T1 dialect: gains shared by every move of a slot are written once, on the slot.
+fn write_t1(b: &Behavior) -> String {
+    use crate::t1::T1_JOINTS;
+    let mut o = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = write!(
+        o,
+        "<behavior robot=\"T1\" name=\"{}\"",
+        escape_attr(&b.name)
+    );
+    if let Some(d) = &b.description {
+        let _ = write!(o, " description=\"{}\"", escape_attr(d));
+    }
+    o.push_str(">\n");
+    let bits = |v: &Option<Value>| v.as_ref().map(|v| v.value.to_bits());
+    if let BehaviorKind::Slot(s) = &b.kind {
+        for sl in &s.slots {
+            o.push_str("  <slot");
+            if let Some(n) = &sl.name {
+                let _ = write!(o, " name=\"{}\"", escape_attr(n));
+            }
+            let _ = write!(o, " delta=\"{}\"", sl.delta_s.value);
+            let first = sl.moves.first();
+            let shared = first.filter(|f| {
+                f.kp.is_some()
+                    && f.kd.is_some()
+                    && sl
+                        .moves
+                        .iter()
+                        .all(|m| bits(&m.kp) == bits(&f.kp) && bits(&m.kd) == bits(&f.kd))
+            });
+            if let Some(f) = shared {
+                let (kp, kd) = (f.kp.as_ref().expect("some"), f.kd.as_ref().expect("some"));
+                let _ = write!(o, " kp=\"{}\" kd=\"{}\"", kp.value, kd.value);
+            }
+            if sl.moves.is_empty() {
+                o.push_str("/>\n");
+                continue;
+            }
+            o.push_str(">\n");
+            for m in &sl.moves {
+                let name = T1_JOINTS.get(m.joint).map_or("?", |j| j.name);
+                let _ = write!(
+                    o,
+                    "    <move joint=\"{name}\" angle=\"{}\"",
+                    m.angle_deg.value
+                );
+                if shared.is_none() {
+                    if let Some(kp) = &m.kp {
+                        let _ = write!(o, " kp=\"{}\"", kp.value);
+                    }
+                    if let Some(kd) = &m.kd {
+                        let _ = write!(o, " kd=\"{}\"", kd.value);
+                    }
+                }
+                o.push_str("/>\n");
+            }
+            o.push_str("  </slot>\n");
         }
     }
     o.push_str("</behavior>\n");
