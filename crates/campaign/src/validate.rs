@@ -179,7 +179,11 @@ pub fn validate(
         robot_type: 0,
         scenario: scenario.name().to_string(),
         options: Default::default(),
-        extension: serde_json::json!({ skillopt_trial::executor::EXT_NOISE: noise }),
+        extension: serde_json::json!({
+            skillopt_trial::executor::EXT_NOISE: noise,
+            // The robot the behaviour is written for (a T1-dialect file: the T1).
+            skillopt_trial::executor::EXT_ROBOT: skillopt_trial::Robot::of(behavior).name(),
+        }),
     };
     let skill_wire = wire::encode(behavior);
     let started = std::time::Instant::now();

@@ -118,8 +118,16 @@ pub struct RunSetup {
     /// What every trial runs (from the objective and the skill file's name).
     pub scenario: Scenario,
     pub robot_type: u8,
+    /// The robot: the T1 for a T1-dialect behaviour, else the Nao (of `robot_type`). Not
+    /// written for the Nao, so a Nao run's checkpoint is as before.
+    #[serde(default, skip_serializing_if = "is_nao")]
+    pub robot: skillopt_trial::Robot,
     /// SimSpark-like noise in the trials (seeded per trial).
     pub noise: bool,
+}
+
+fn is_nao(r: &skillopt_trial::Robot) -> bool {
+    *r == skillopt_trial::Robot::Nao
 }
 
 impl RunSetup {
@@ -185,6 +193,7 @@ impl RunSetup {
             behavior_file,
             behavior_xml,
             robot_type: 0,
+            robot: skillopt_trial::Robot::of(&loaded),
             noise: true,
         };
         // Prove now that the stored form reproduces the run (also checks the writer).
@@ -242,6 +251,12 @@ impl RunSetup {
             extension: {
                 let mut ext = serde_json::Map::new();
                 ext.insert(EXT_NOISE.into(), self.noise.into());
+                if self.robot != skillopt_trial::Robot::Nao {
+                    ext.insert(
+                        skillopt_trial::executor::EXT_ROBOT.into(),
+                        self.robot.name().into(),
+                    );
+                }
                 serde_json::Value::Object(ext)
             },
         }
@@ -281,7 +296,12 @@ pub fn default_codec(
     config: &Config,
     base: &Behavior,
 ) -> Result<Box<dyn SkillCodec>, DriverError> {
-    let limits = codec::joint_limits(setup.robot_type).map_err(DriverError::Invalid)?;
+    let limits = match setup.robot {
+        skillopt_trial::Robot::T1 => skillopt_skills::t1::t1_joint_limits(),
+        skillopt_trial::Robot::Nao => {
+            codec::joint_limits(setup.robot_type).map_err(DriverError::Invalid)?
+        }
+    };
     let space = skillopt_optimizer::DecisionSpace::new(base, config, &limits)?;
     for note in &space.notes {
         tracing::info!("decision space: {note}");

@@ -39,6 +39,9 @@ impl MotionRecorder for SimMotionRecorder {
     ) -> Result<RecordedMotion, String> {
         use skillopt_trial::{TrialInput, TrialRunner, executor::job_noise, executor::job_spec};
 
+        if skillopt_trial::executor::job_robot(job)? == skillopt_trial::Robot::T1 {
+            return Err("motion recording is not available for the T1 yet".into());
+        }
         // The scenario as the executor sets it up for this job (`job_spec`).
         let spec = job_spec(job)?;
         let mut runner =

@@ -5,7 +5,8 @@
 //! and every process caches the parsed base behaviour per job, so a trial costs one world
 //! reset, not a model or XML parse.
 
-use super::{PreparedCache, Scenario, ScenarioSpec, TrialInput, TrialRunner};
+use super::t1::{T1PreparedCache, T1TrialRunner};
+use super::{PreparedCache, Robot, Scenario, ScenarioSpec, TrialInput, TrialRunner};
 use skillopt_net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
 use skillopt_skills::{Behavior, ExperimentData, LoadOptions, wire};
 use std::cell::RefCell;
@@ -14,6 +15,8 @@ use std::sync::{Arc, Mutex};
 
 /// Job extension keys understood by [`SimExecutor`] (inside `JobSpec::extension`).
 pub const EXT_NOISE: &str = "noise";
+/// The robot (`"nao"` or `"t1"`; absent: the Nao, of `JobSpec::robot_type`).
+pub const EXT_ROBOT: &str = "robot";
 
 /// Runs trials on the simulator.
 #[derive(Default)]
@@ -22,10 +25,24 @@ pub struct SimExecutor {
     /// One prepared-state cache per (robot type, noise), shared by this executor's
     /// thread-local runners: the threads play each seed's fall once between them.
     prepared: Mutex<HashMap<(u8, bool), PreparedCache>>,
+    /// The T1's, per noise setting.
+    t1_prepared: Mutex<HashMap<bool, T1PreparedCache>>,
 }
 
 thread_local! {
     static RUNNERS: RefCell<HashMap<(u8, bool), TrialRunner>> = RefCell::new(HashMap::new());
+    static T1_RUNNERS: RefCell<HashMap<bool, T1TrialRunner>> = RefCell::new(HashMap::new());
+}
+
+/// The robot a job asks for ([`EXT_ROBOT`]; the Nao when absent).
+pub fn job_robot(job: &JobSpec) -> Result<Robot, String> {
+    match job.extension.get(EXT_ROBOT) {
+        None => Ok(Robot::Nao),
+        Some(v) => v
+            .as_str()
+            .ok_or_else(|| format!("job extension `{EXT_ROBOT}`: expected a string, found {v}"))?
+            .parse(),
+    }
 }
 
 impl SimExecutor {
@@ -107,6 +124,49 @@ impl TrialExecutor for SimExecutor {
             Err(e) => return fail(format!("wire string: {e}")),
         };
         let noise = job_noise(job);
+        let robot = match job_robot(job) {
+            Ok(r) => r,
+            Err(e) => return fail(e),
+        };
+        if Robot::of(&behavior) != robot {
+            return fail(format!(
+                "the job's robot is the {robot}, but its behaviour `{}` is written for the {}",
+                behavior.name,
+                Robot::of(&behavior)
+            ));
+        }
+        if robot == Robot::T1 {
+            return T1_RUNNERS.with(|cell| {
+                let mut runners = cell.borrow_mut();
+                let runner = match runners.entry(noise) {
+                    std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
+                    std::collections::hash_map::Entry::Vacant(e) => {
+                        let cache = self
+                            .t1_prepared
+                            .lock()
+                            .unwrap_or_else(|p| p.into_inner())
+                            .entry(noise)
+                            .or_default()
+                            .clone();
+                        match T1TrialRunner::with_prepared_cache(noise, cache) {
+                            Ok(r) => e.insert(r),
+                            Err(err) => return fail(err.to_string()),
+                        }
+                    }
+                };
+                let report = runner.run(&TrialInput {
+                    behavior: &behavior,
+                    spec,
+                    seed: trial.seed,
+                    prepare: None,
+                });
+                TrialOutcome {
+                    trial_id: trial.trial_id,
+                    data_line: report.data.to_line(),
+                    failed: report.failed,
+                }
+            });
+        }
         RUNNERS.with(|cell| {
             let mut runners = cell.borrow_mut();
             let key = (job.robot_type, noise);

@@ -18,12 +18,14 @@
 pub mod executor;
 mod fcp_getup;
 pub mod scenario;
+pub mod t1;
 
 pub use executor::SimExecutor;
 pub use fcp_getup::applies as plays_fcp_getup;
 pub use scenario::{
     Preparation, ROTATE_RADIUS_M, Scenario, ScenarioSpec, StopRule, UnknownScenario,
 };
+pub use t1::{T1TrialRunner, t1_is_up};
 
 use serde::{Deserialize, Serialize};
 use skillopt_output::{LinkPose, LinkShape};
@@ -56,6 +58,52 @@ pub fn preparation_source(p: Preparation) -> Option<(&'static str, &'static str)
         Preparation::None => None,
         Preparation::FallBack => Some((FALL_BACK_XML, "behaviors/common/FallBack.xml")),
         Preparation::FallFront => Some((FALL_FRONT_XML, "behaviors/common/FallFront.xml")),
+    }
+}
+
+/// Which robot a trial runs: SimSpark's Nao (its types by `robot_type`) or RCSSServerMJ's
+/// Booster T1 ([`t1`]). Named as on the command line (`--robot nao|t1`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Robot {
+    #[default]
+    Nao,
+    T1,
+}
+
+impl Robot {
+    pub fn name(self) -> &'static str {
+        match self {
+            Robot::Nao => "nao",
+            Robot::T1 => "t1",
+        }
+    }
+
+    /// The robot a behaviour is written for: a T1-dialect file is the T1's, every other
+    /// dialect the Nao's.
+    pub fn of(b: &Behavior) -> Robot {
+        if b.dialect == skillopt_skills::Dialect::T1 {
+            Robot::T1
+        } else {
+            Robot::Nao
+        }
+    }
+}
+
+impl std::fmt::Display for Robot {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Robot {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "nao" => Ok(Robot::Nao),
+            "t1" => Ok(Robot::T1),
+            other => Err(format!("unknown robot `{other}`; expected nao or t1")),
+        }
     }
 }
 

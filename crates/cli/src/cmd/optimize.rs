@@ -31,6 +31,10 @@ pub struct Args {
     /// Run seed (replaces the config's `seed`); trials' seeds derive from it.
     #[arg(long, value_name = "S")]
     seed: Option<u64>,
+    /// The robot the skill is for (nao or t1). The behaviour's dialect decides (a
+    /// robot="T1" file is the T1's); given, it must agree.
+    #[arg(long, value_enum)]
+    robot: Option<super::model::RobotArg>,
     /// Algorithm (replaces the config's): hc, hcr, sa, tabu, ga, pso, cmaes.
     #[arg(long, value_name = "A")]
     algorithm: Option<String>,
@@ -190,6 +194,19 @@ fn open_run(args: &Args) -> anyhow::Result<Run> {
         args.algorithm.as_deref(),
         args.iterations,
     )?;
+    if let Some(r) = args.robot {
+        let want = match r {
+            super::model::RobotArg::Nao => skillopt_trial::Robot::Nao,
+            super::model::RobotArg::T1 => skillopt_trial::Robot::T1,
+        };
+        if want != setup.robot {
+            bail!(
+                "--robot {want}: the behaviour {} is written for the {} (a T1 behaviour has robot=\"T1\")",
+                setup.behavior_file,
+                setup.robot
+            );
+        }
+    }
     let dir = match &args.out {
         Some(d) => d.clone(),
         None => driver::new_run_dir(Path::new("runs"), &setup.name)?,

@@ -35,6 +35,10 @@ pub struct Args {
     /// Heterogeneous robot type 0-4.
     #[arg(long, default_value_t = 0)]
     pub robot_type: u8,
+    /// Which robot: SimSpark's Nao or RCSSServerMJ's Booster T1 (a T1-dialect behaviour,
+    /// docs/skills.md; scenarios stand, getup-back, getup-front).
+    #[arg(long, value_enum, default_value = "nao")]
+    pub robot: super::model::RobotArg,
     /// Preparation skill instead of the scenario's own (FallBack for getup-back ...).
     #[arg(long)]
     pub prepare: Option<PathBuf>,
@@ -102,6 +106,22 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     if args.server.is_some() {
         return super::run_server::run(&args, &behavior, prepare);
+    }
+    let is_t1 = behavior.dialect == skillopt_skills::Dialect::T1;
+    if is_t1 != (args.robot == super::model::RobotArg::T1) {
+        bail!(
+            "{}: a {} behaviour, but --robot {}: a T1 behaviour (robot=\"T1\") needs --robot t1, a Nao one --robot nao",
+            args.behavior.display(),
+            if is_t1 { "T1" } else { "Nao" },
+            if args.robot == super::model::RobotArg::T1 {
+                "t1"
+            } else {
+                "nao"
+            }
+        );
+    }
+    if is_t1 {
+        return run_t1(&args, &behavior, prepare.as_ref());
     }
     let noise = args.noise == OnOff::On;
     let mut runner = TrialRunner::new(args.robot_type, noise)?;
@@ -185,6 +205,51 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     if args.repeat > 1 {
         print_summary(&args, &reports);
+    }
+    if let Some(r) = reports.iter().find(|r| r.failed.is_some()) {
+        bail!(
+            "trial failed: {}",
+            r.failed.as_deref().unwrap_or("unknown reason")
+        );
+    }
+    Ok(())
+}
+
+/// `skillopt run --robot t1`: the T1's trials on skillopt's T1 world (`trial::t1`).
+fn run_t1(args: &Args, behavior: &Behavior, prepare: Option<&Behavior>) -> anyhow::Result<()> {
+    if args.mcap.is_some() {
+        bail!("--mcap is not available for the T1 yet");
+    }
+    let mut runner = skillopt_trial::T1TrialRunner::new(args.noise == OnOff::On)?;
+    let mut reports = Vec::new();
+    for k in 0..args.repeat.max(1) {
+        let seed = args.seed + k;
+        let input = TrialInput {
+            behavior,
+            spec: args.scenario.spec(),
+            seed,
+            prepare,
+        };
+        let report = if args.trace {
+            runner.run_observed(&input, &mut |v| {
+                let p = v.world.perception();
+                eprintln!(
+                    "trace seed={seed} phase={} t={:.2} torso_z={:.3} up_z={:.3} gyro={:.1}",
+                    v.phase.name(),
+                    p.time_s,
+                    p.torso_pos_m[2],
+                    p.torso_up_z,
+                    skillopt_trial::t1::t1_gyro_norm_deg_s(p),
+                );
+            })
+        } else {
+            runner.run(&input)
+        };
+        print_report(args, seed, &report);
+        reports.push(report);
+    }
+    if args.repeat > 1 {
+        print_summary(args, &reports);
     }
     if let Some(r) = reports.iter().find(|r| r.failed.is_some()) {
         bail!(

@@ -1,0 +1,23 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<behavior robot="T1" name="FallBack" description="Falls on the back from the prepare stand: ankles toes-down and hips back tip the stiff body backwards, then it lies with straight legs and the arms at its sides (the start of getup-back; with noise every angle moves by up to 3 deg).">
+  <slot name="lean" delta="0.4" kp="300" kd="6">
+    <move joint="Left_Hip_Pitch" angle="25"/>
+    <move joint="Right_Hip_Pitch" angle="25"/>
+    <move joint="Left_Knee_Pitch" angle="0"/>
+    <move joint="Right_Knee_Pitch" angle="0"/>
+    <move joint="Left_Ankle_Pitch" angle="20"/>
+    <move joint="Right_Ankle_Pitch" angle="20"/>
+  </slot>
+  <slot name="fall" delta="0.8" kp="300" kd="6">
+    <move joint="Left_Hip_Pitch" angle="25"/>
+    <move joint="Right_Hip_Pitch" angle="25"/>
+  </slot>
+  <slot name="lie" delta="0.5" kp="100" kd="3">
+    <move joint="Left_Hip_Pitch" angle="0"/>
+    <move joint="Right_Hip_Pitch" angle="0"/>
+    <move joint="Left_Ankle_Pitch" angle="0"/>
+    <move joint="Right_Ankle_Pitch" angle="0"/>
+    <move joint="Left_Shoulder_Pitch" angle="0" kp="40" kd="1"/>
+    <move joint="Right_Shoulder_Pitch" angle="0" kp="40" kd="1"/>
+  </slot>
+</behavior>

@@ -1,0 +1,503 @@
+//! A trial of the Booster T1 on skillopt's `T1World` (RCSSServerMJ's rules): the Nao's
+//! experiment (thesis 5.7) with the T1's own start, falls and up rule.
+//!
+//! 1. Reset and beam (the server's: all joints 0, torso origin at 0.6735 m); with noise the
+//!    beam is shifted by up to +-5 cm and turned by up to +-10 deg.
+//! 2. The stand (`behaviors/t1/stand.xml`, Booster's prepare pose) for 1 s, plus up to 0.3 s
+//!    with noise (so the fall starts from a different instant of the settling sway).
+//! 3. The scenario's preparation: `behaviors/t1/fall_back.xml` or `fall_front.xml`, with
+//!    noise every target angle moved by up to +-3 deg; then wait until still (gyro below
+//!    the scenario's threshold for its cycles, at most its settle timeout), holding the
+//!    preparation's last commands.
+//! 4. The skill (a T1-dialect behaviour, played by `skills::t1::T1Player`) to its end or the
+//!    run timeout, then `wait_after_s` holding its last commands, then the measurement:
+//!    the same [`ExperimentData`] keys as the Nao's, in the robot's start frame.
+//!
+//! **Up rule.** The T1 stands with its torso origin at 0.664 m (the prepare stand, measured
+//! on rcssservermj: `t1-facts.json`). It counts as up when the torso origin is at least
+//! [`T1_UP_MIN_TORSO_HEIGHT_M`] = 0.5 m (3/4 of the stand's height; the Nao's 0.3 m is about
+//! 3/4 of its 0.385 m crouch too) and the torso's up axis has a world z of at least
+//! [`crate::UP_MIN_TORSO_UP_Z`] (cos 45 deg, as the Nao). Sitting (torso about 0.3-0.35 m)
+//! and kneeling upright (about 0.45 m) are below the height; a deep squat with the trunk
+//! bent over is caught by the up axis.
+//!
+//! Every random draw comes from a ChaCha8 generator seeded with the trial's seed; the
+//! physics has no randomness of its own, so a trial is a pure function of (skill, scenario,
+//! seed, noise). A trial whose physics diverges comes back `failed` with
+//! [`ExperimentData::failed`] (scored as the thesis's timeout).
+
+use super::{
+    Phase, PrepKey, Preparation, ScenarioSpec, StopRule, TrialError, TrialInput, TrialReport,
+    UP_MIN_TORSO_UP_Z, cycles, failed_report, wrap_deg,
+};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use skillopt_sim::{MotorCommand, SimError, T1Config, T1Perception, T1World, T1WorldState};
+use skillopt_skills::t1::{T1_CYCLE_S, T1Command, T1Player};
+use skillopt_skills::{Behavior, BehaviorKind, Dialect, ExperimentData};
+
+/// The prepare stand's torso origin height on rcssservermj, m (`t1-facts.json`).
+pub const T1_PREPARE_TORSO_HEIGHT_M: f64 = 0.664;
+/// Up: the torso origin at least this high, m (3/4 of the prepare stand's 0.664 m).
+pub const T1_UP_MIN_TORSO_HEIGHT_M: f64 = 0.5;
+/// How long the stand is held after the beam before anything else, s.
+pub const T1_STAND_S: f64 = 1.0;
+
+const STAND_XML: &str = include_str!("../../../behaviors/t1/stand.xml");
+const FALL_BACK_XML: &str = include_str!("../../../behaviors/t1/fall_back.xml");
+const FALL_FRONT_XML: &str = include_str!("../../../behaviors/t1/fall_front.xml");
+
+/// The T1's preparation behaviours as (file text, repository path), for other simulators
+/// (the rcssservermj client).
+pub fn t1_preparation_source(p: Preparation) -> Option<(&'static str, &'static str)> {
+    match p {
+        Preparation::None => None,
+        Preparation::FallBack => Some((FALL_BACK_XML, "behaviors/t1/fall_back.xml")),
+        Preparation::FallFront => Some((FALL_FRONT_XML, "behaviors/t1/fall_front.xml")),
+    }
+}
+
+/// The T1's stand (the prepare pose) as (file text, repository path).
+pub fn t1_stand_source() -> (&'static str, &'static str) {
+    (STAND_XML, "behaviors/t1/stand.xml")
+}
+
+/// The noise of a T1 trial (see the module doc).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct T1Noise {
+    pub beam_xy_m: f64,
+    pub beam_yaw_deg: f64,
+    /// Added to the stand time, uniform in [0, this], s (whole cycles).
+    pub extra_stand_s: f64,
+    /// Added to every target angle of the preparation behaviour, uniform +-, deg.
+    pub prepare_angle_deg: f64,
+}
+
+impl Default for T1Noise {
+    fn default() -> Self {
+        T1Noise {
+            beam_xy_m: 0.05,
+            beam_yaw_deg: 10.0,
+            extra_stand_s: 0.3,
+            prepare_angle_deg: 3.0,
+        }
+    }
+}
+
+/// What an observer of a T1 trial sees after each cycle (and once after the beam).
+pub struct T1CycleView<'w> {
+    pub phase: Phase,
+    pub world: &'w T1World,
+    /// The commands sent this cycle (None after the beam).
+    pub commands: Option<&'w [T1Command]>,
+}
+
+/// Prepared states shared by the T1 runners of one process (see [`super::PreparedCache`]).
+#[derive(Clone, Default)]
+pub struct T1PreparedCache {
+    entries: std::sync::Arc<std::sync::Mutex<std::collections::VecDeque<(PrepKey, T1Prepared)>>>,
+}
+
+#[derive(Clone)]
+struct T1Prepared {
+    state: T1WorldState,
+    settled: bool,
+}
+
+const PREPARED_CAPACITY: usize = 32;
+
+/// Runs T1 trials, reusing one world.
+pub struct T1TrialRunner {
+    noise: Option<T1Noise>,
+    world: Option<T1World>,
+    stand: Behavior,
+    fall_back: Behavior,
+    fall_front: Behavior,
+    motor: Vec<MotorCommand>,
+    prepared: T1PreparedCache,
+    prepared_hits: u64,
+}
+
+fn parse_t1(xml: &str, name: &str) -> Result<Behavior, TrialError> {
+    let b = Behavior::from_str(xml, name).map_err(|e| TrialError::Skill(e.to_string()))?;
+    if b.dialect != Dialect::T1 {
+        return Err(TrialError::Skill(format!("{name}: not a T1 behaviour")));
+    }
+    Ok(b)
+}
+
+/// Torso yaw from the torso quaternion (w x y z), deg, counter-clockwise from world +x.
+pub fn t1_yaw_deg(q: [f64; 4]) -> f64 {
+    let [w, x, y, z] = q;
+    (2.0 * (w * z + x * y))
+        .atan2(1.0 - 2.0 * (y * y + z * z))
+        .to_degrees()
+}
+
+/// The T1's up rule (module doc).
+pub fn t1_is_up(p: &T1Perception) -> bool {
+    p.torso_up_z >= UP_MIN_TORSO_UP_Z && p.torso_pos_m[2] >= T1_UP_MIN_TORSO_HEIGHT_M
+}
+
+/// Magnitude of the torso's angular velocity, deg/s.
+pub fn t1_gyro_norm_deg_s(p: &T1Perception) -> f64 {
+    p.gyro_rad_s
+        .iter()
+        .map(|g| g * g)
+        .sum::<f64>()
+        .sqrt()
+        .to_degrees()
+}
+
+impl T1TrialRunner {
+    /// `noise`: [`T1Noise::default`] seeded per trial.
+    pub fn new(noise: bool) -> Result<T1TrialRunner, TrialError> {
+        Ok(T1TrialRunner {
+            noise: noise.then(T1Noise::default),
+            world: Some(T1World::new(&T1Config::default())?),
+            stand: parse_t1(STAND_XML, "behaviors/t1/stand.xml")?,
+            fall_back: parse_t1(FALL_BACK_XML, "behaviors/t1/fall_back.xml")?,
+            fall_front: parse_t1(FALL_FRONT_XML, "behaviors/t1/fall_front.xml")?,
+            motor: vec![MotorCommand::default(); skillopt_skills::t1::T1_JOINT_COUNT],
+            prepared: T1PreparedCache::default(),
+            prepared_hits: 0,
+        })
+    }
+
+    /// [`T1TrialRunner::new`] sharing `cache` with other runners of the same noise setting.
+    pub fn with_prepared_cache(
+        noise: bool,
+        cache: T1PreparedCache,
+    ) -> Result<T1TrialRunner, TrialError> {
+        let mut r = Self::new(noise)?;
+        r.prepared = cache;
+        Ok(r)
+    }
+
+    pub fn noise(&self) -> bool {
+        self.noise.is_some()
+    }
+
+    pub fn prepared_hits(&self) -> u64 {
+        self.prepared_hits
+    }
+
+    /// The preparation behaviour a scenario uses by default.
+    pub fn default_preparation(&self, p: Preparation) -> Option<&Behavior> {
+        match p {
+            Preparation::None => None,
+            Preparation::FallBack => Some(&self.fall_back),
+            Preparation::FallFront => Some(&self.fall_front),
+        }
+    }
+
+    /// Runs one trial; a diverging simulation or a bad skill comes back `failed`.
+    pub fn run(&mut self, input: &TrialInput) -> TrialReport {
+        self.run_guarded(input, &mut |_| {}, true)
+    }
+
+    /// [`T1TrialRunner::run`] with an observer after the beam and after every cycle (the
+    /// preparation is then played, not restored).
+    pub fn run_observed(
+        &mut self,
+        input: &TrialInput,
+        observer: &mut dyn FnMut(&T1CycleView),
+    ) -> TrialReport {
+        self.run_guarded(input, observer, false)
+    }
+
+    fn run_guarded(
+        &mut self,
+        input: &TrialInput,
+        observer: &mut dyn FnMut(&T1CycleView),
+        use_prepared: bool,
+    ) -> TrialReport {
+        let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            self.run_inner(input, observer, use_prepared)
+        }));
+        match caught {
+            Ok(Ok(r)) => r,
+            Ok(Err(e)) => {
+                self.world = None;
+                failed_report(e.to_string())
+            }
+            Err(payload) => {
+                self.world = None;
+                failed_report(format!(
+                    "trial panicked: {}",
+                    skillopt_net::panic_message(&*payload)
+                ))
+            }
+        }
+    }
+
+    fn run_inner(
+        &mut self,
+        input: &TrialInput,
+        observer: &mut dyn FnMut(&T1CycleView),
+        use_prepared: bool,
+    ) -> Result<TrialReport, TrialError> {
+        let spec = &input.spec;
+        if spec.ball_rel_m.is_some() {
+            return Err(TrialError::Skill(
+                "the T1 world has no ball yet: the T1 kick scenario is not available".into(),
+            ));
+        }
+        if !matches!(spec.stop, StopRule::Finished) {
+            return Err(TrialError::Skill(
+                "the T1 plays only scenarios that end when the skill ends (stand, getup-back, getup-front)".into(),
+            ));
+        }
+        let player = |b: &Behavior| {
+            if matches!(b.kind, BehaviorKind::Param(_)) {
+                return Err(TrialError::Skill(format!(
+                    "behaviour `{}` is a ParamBehavior; the T1 plays slot behaviours",
+                    b.name
+                )));
+            }
+            T1Player::new(b).map_err(|e| TrialError::Skill(e.to_string()))
+        };
+        let mut skill = player(input.behavior)?;
+        if self.world.is_none() {
+            self.world = Some(T1World::new(&T1Config::default())?);
+        }
+        let key = (use_prepared && input.prepare.is_none()).then(|| PrepKey::of(input));
+        let cached = key.and_then(|k| {
+            let entries = self
+                .prepared
+                .entries
+                .lock()
+                .unwrap_or_else(|p| p.into_inner());
+            entries
+                .iter()
+                .find(|(pk, _)| *pk == k)
+                .map(|(_, p)| p.clone())
+        });
+        let world = self.world.as_mut().expect("just built");
+        let motor = &mut self.motor;
+        let settled = if let Some(p) = cached {
+            world.restore_state(&p.state);
+            self.prepared_hits += 1;
+            p.settled
+        } else {
+            let mut rng = ChaCha8Rng::seed_from_u64(input.seed);
+            let prep_b = input.prepare.or(match spec.preparation {
+                Preparation::None => None,
+                Preparation::FallBack => Some(&self.fall_back),
+                Preparation::FallFront => Some(&self.fall_front),
+            });
+            let prep_b = match (prep_b, self.noise) {
+                (Some(b), Some(n)) => Some(jittered(b, n.prepare_angle_deg, &mut rng)),
+                (Some(b), None) => Some(b.clone()),
+                (None, _) => None,
+            };
+            let mut prep = prep_b.as_ref().map(player).transpose()?;
+            let mut stand = player(&self.stand)?;
+            let settled = prepare_and_settle(
+                world,
+                spec,
+                self.noise,
+                &mut rng,
+                &mut stand,
+                prep.as_mut(),
+                motor,
+                observer,
+            )?;
+            if let Some(k) = key {
+                let mut entries = self
+                    .prepared
+                    .entries
+                    .lock()
+                    .unwrap_or_else(|p| p.into_inner());
+                if !entries.iter().any(|(pk, _)| *pk == k) {
+                    if entries.len() >= PREPARED_CAPACITY {
+                        entries.pop_front();
+                    }
+                    entries.push_back((
+                        k,
+                        T1Prepared {
+                            state: world.save_state(),
+                            settled,
+                        },
+                    ));
+                }
+            }
+            settled
+        };
+        let prepare_s = world.perception().time_s;
+        let start = world.perception().clone();
+        let mut timed_out = true;
+        for _ in 0..cycles(spec.run_timeout_s) {
+            drive(world, &mut skill, motor, Phase::Skill, observer)?;
+            if skill.finished() {
+                timed_out = false;
+                break;
+            }
+        }
+        let skill_time_s = skill.cycles() as f64 * T1_CYCLE_S;
+        for _ in 0..cycles(spec.wait_after_s) {
+            drive(world, &mut skill, motor, Phase::WaitAfter, observer)?;
+        }
+        let time_s = if timed_out {
+            ExperimentData::TIMEOUT_S
+        } else {
+            skill_time_s
+        };
+        t1_measure(world.perception(), &start, time_s, prepare_s, settled)
+    }
+}
+
+/// A copy of `b` with every move's angle moved by a uniform draw in +-`deg`.
+fn jittered(b: &Behavior, deg: f64, rng: &mut ChaCha8Rng) -> Behavior {
+    let mut b = b.clone();
+    if let BehaviorKind::Slot(s) = &mut b.kind {
+        for m in s.slots.iter_mut().flat_map(|s| s.moves.iter_mut()) {
+            m.angle_deg.value += rng.random_range(-1.0..=1.0) * deg;
+        }
+    }
+    b
+}
+
+/// Steps 1-3 (module doc). Returns whether the robot became still.
+#[allow(clippy::too_many_arguments)]
+fn prepare_and_settle(
+    world: &mut T1World,
+    spec: &ScenarioSpec,
+    noise: Option<T1Noise>,
+    rng: &mut ChaCha8Rng,
+    stand: &mut T1Player,
+    mut prep: Option<&mut T1Player>,
+    motor: &mut [MotorCommand],
+    observer: &mut dyn FnMut(&T1CycleView),
+) -> Result<bool, TrialError> {
+    world.reset();
+    let (mut x, mut y, mut yaw, mut extra_s) = (0.0, 0.0, 0.0, 0.0);
+    if let Some(n) = noise {
+        x = rng.random_range(-1.0..=1.0) * n.beam_xy_m;
+        y = rng.random_range(-1.0..=1.0) * n.beam_xy_m;
+        yaw = rng.random_range(-1.0..=1.0) * n.beam_yaw_deg;
+        extra_s = rng.random_range(0.0..=1.0) * n.extra_stand_s;
+    }
+    world.beam(x, y, yaw);
+    observer(&T1CycleView {
+        phase: Phase::Start,
+        world,
+        commands: None,
+    });
+    for _ in 0..cycles(T1_STAND_S + extra_s) {
+        drive(world, stand, motor, Phase::Prepare, observer)?;
+    }
+    if let Some(p) = prep.as_deref_mut() {
+        for _ in 0..cycles(spec.run_timeout_s) {
+            if p.finished() {
+                break;
+            }
+            drive(world, p, motor, Phase::Prepare, observer)?;
+        }
+    }
+    let mut settled = false;
+    let mut still = 0usize;
+    for _ in 0..cycles(spec.settle_timeout_s) {
+        if t1_gyro_norm_deg_s(world.perception()) < spec.still_gyro_deg_s {
+            still += 1;
+            if still >= spec.still_cycles.max(1) {
+                settled = true;
+                break;
+            }
+        } else {
+            still = 0;
+        }
+        let p = match prep.as_deref_mut() {
+            Some(p) => p,
+            None => &mut *stand,
+        };
+        drive(world, p, motor, Phase::Settle, observer)?;
+    }
+    Ok(settled)
+}
+
+/// One cycle: the player's commands for the current perception, sent to the world.
+fn drive(
+    world: &mut T1World,
+    player: &mut T1Player,
+    motor: &mut [MotorCommand],
+    phase: Phase,
+    observer: &mut dyn FnMut(&T1CycleView),
+) -> Result<(), TrialError> {
+    let cmds = player.step(&world.perception().joint_rad);
+    for (j, (m, c)) in motor.iter_mut().zip(cmds).enumerate() {
+        if ![c.q_rad, c.dq_rad_s, c.kp, c.kd, c.tau_nm]
+            .iter()
+            .all(|v| v.is_finite())
+        {
+            return Err(TrialError::Skill(format!(
+                "non-finite command for joint {j} at t = {:.2} s: {c:?}",
+                world.perception().time_s
+            )));
+        }
+        *m = MotorCommand {
+            q_rad: c.q_rad,
+            dq_rad_s: c.dq_rad_s,
+            kp: c.kp,
+            kd: c.kd,
+            tau_nm: c.tau_nm,
+        };
+    }
+    world.step(motor)?;
+    observer(&T1CycleView {
+        phase,
+        world,
+        commands: Some(player.commands()),
+    });
+    Ok(())
+}
+
+/// The experiment data of a T1 trial in the robot's start frame (same keys and frames as
+/// the Nao's, `crate` docs), or an error if a measurement is not finite.
+pub fn t1_measure(
+    end: &T1Perception,
+    start: &T1Perception,
+    time_s: f64,
+    prepare_s: f64,
+    settled: bool,
+) -> Result<TrialReport, TrialError> {
+    let upright = t1_is_up(end);
+    let yaw0 = t1_yaw_deg(start.torso_quat_wxyz);
+    let (s, c) = yaw0.to_radians().sin_cos();
+    let dx = end.torso_pos_m[0] - start.torso_pos_m[0];
+    let dy = end.torso_pos_m[1] - start.torso_pos_m[1];
+    let data = ExperimentData {
+        time_s,
+        fall: !upright,
+        xdist_m: c * dx + s * dy,
+        ydist_m: -s * dx + c * dy,
+        direction_deg: wrap_deg(t1_yaw_deg(end.torso_quat_wxyz) - yaw0),
+        bdistx_m: 0.0,
+        bdisty_m: 0.0,
+    };
+    if ![
+        data.xdist_m,
+        data.ydist_m,
+        data.direction_deg,
+        end.torso_pos_m[2],
+        end.torso_up_z,
+    ]
+    .iter()
+    .all(|v| v.is_finite())
+    {
+        return Err(TrialError::Sim(SimError::Diverged {
+            time_s: end.time_s,
+            what: "non-finite measurement".into(),
+        }));
+    }
+    Ok(TrialReport {
+        data,
+        torso_height_m: end.torso_pos_m[2],
+        torso_up_z: end.torso_up_z,
+        upright,
+        prepare_s,
+        settled,
+        failed: None,
+        fcp_getup: None,
+    })
+}

@@ -1,0 +1,201 @@
+//! The T1's trials on skillopt's T1 world: the skills crate's joint table against the sim's
+//! model, the stand and the falls as physics facts, determinism, the prepared-state cache,
+//! bad skills scored as failures, and the executor's robot dispatch.
+
+use skillopt_net::{JobSpec, TrialExecutor, TrialSpec};
+use skillopt_sim::T1Model;
+use skillopt_sim::t1::PREPARE_STAND;
+use skillopt_skills::t1::{T1_JOINTS, t1_joint_index};
+use skillopt_skills::{Behavior, ExperimentData, wire};
+use skillopt_trial::t1::{T1_PREPARE_TORSO_HEIGHT_M, t1_is_up, t1_yaw_deg};
+use skillopt_trial::{Scenario, SimExecutor, T1TrialRunner, TrialInput};
+
+const NOOP: &str = r#"<behavior robot="T1" name="Noop"><slot delta="0.2"/></behavior>"#;
+
+fn repo_file(path: &str) -> String {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    std::fs::read_to_string(root.join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+fn t1(xml: &str) -> Behavior {
+    Behavior::from_str(xml, "test.xml").expect("a T1 behaviour")
+}
+
+#[test]
+fn the_skills_joint_table_is_the_sim_models() {
+    let m = T1Model::builtin().unwrap();
+    assert_eq!(m.joints().len(), T1_JOINTS.len());
+    for (i, (mj, sj)) in m.joints().iter().zip(T1_JOINTS.iter()).enumerate() {
+        assert_eq!(mj.name, sj.name, "joint {i}");
+        assert_eq!(mj.effector, sj.effector, "joint {i}");
+        assert_eq!(mj.range_rad, [sj.min_rad, sj.max_rad], "joint {i}");
+        assert_eq!(
+            PREPARE_STAND[i],
+            (sj.prepare_rad, sj.prepare_kp, sj.prepare_kd),
+            "joint {i}"
+        );
+        assert_eq!(t1_joint_index(&mj.name), Some(i));
+    }
+}
+
+/// (torso forward axis world z, up axis world z) at the end of a trial.
+fn end_pose(runner: &mut T1TrialRunner, b: &Behavior, s: Scenario, seed: u64) -> (f64, f64, f64) {
+    let mut last = None;
+    let r = runner.run_observed(&TrialInput::new(b, s, seed), &mut |v| {
+        last = Some(v.world.perception().clone());
+    });
+    assert!(r.failed.is_none(), "{:?}", r.failed);
+    let p = last.unwrap();
+    let [w, x, y, z] = p.torso_quat_wxyz;
+    let forward_z = 2.0 * (x * z - w * y);
+    (forward_z, p.torso_up_z, p.torso_pos_m[2])
+}
+
+#[test]
+fn the_stand_holds_the_prepare_height_and_the_falls_land_on_back_and_front() {
+    let mut runner = T1TrialRunner::new(true).unwrap();
+    let stand = t1(&repo_file("behaviors/t1/stand.xml"));
+    for seed in 0..3 {
+        let r = runner.run(&TrialInput::new(&stand, Scenario::Stand, seed));
+        assert!(r.failed.is_none(), "{:?}", r.failed);
+        assert!(r.upright && !r.data.fall);
+        assert!(
+            (r.torso_height_m - T1_PREPARE_TORSO_HEIGHT_M).abs() < 0.01,
+            "seed {seed}: torso at {} m",
+            r.torso_height_m
+        );
+        assert!(r.data.xdist_m.abs() < 0.02 && r.data.ydist_m.abs() < 0.02);
+    }
+    let noop = t1(NOOP);
+    for seed in 0..3 {
+        // On the back the torso's forward axis points up; on the front, down.
+        let (fwd, up, h) = end_pose(&mut runner, &noop, Scenario::GetUpBack, seed);
+        assert!(
+            fwd > 0.9 && up.abs() < 0.3 && h < 0.15,
+            "back {seed}: {fwd} {up} {h}"
+        );
+        let (fwd, up, h) = end_pose(&mut runner, &noop, Scenario::GetUpFront, seed);
+        assert!(
+            fwd < -0.9 && up.abs() < 0.3 && h < 0.25,
+            "front {seed}: {fwd} {up} {h}"
+        );
+        let r = runner.run(&TrialInput::new(&noop, Scenario::GetUpBack, seed));
+        assert!(r.data.fall && !r.upright);
+    }
+}
+
+#[test]
+fn trials_are_deterministic_seeded_and_the_cache_changes_nothing() {
+    let noop = t1(NOOP);
+    let mut a = T1TrialRunner::new(true).unwrap();
+    let mut b = T1TrialRunner::new(true).unwrap();
+    let mut lines = Vec::new();
+    for seed in [3, 4] {
+        let first = a.run(&TrialInput::new(&noop, Scenario::GetUpFront, seed));
+        let cached = a.run(&TrialInput::new(&noop, Scenario::GetUpFront, seed));
+        let played = b.run_observed(
+            &TrialInput::new(&noop, Scenario::GetUpFront, seed),
+            &mut |_| {},
+        );
+        assert_eq!(first, cached);
+        assert_eq!(first, played);
+        lines.push(first.data.to_line());
+    }
+    assert_eq!(a.prepared_hits(), 2);
+    assert_ne!(lines[0], lines[1], "different seeds, different falls");
+    // Without noise every seed is the same trial.
+    let mut quiet = T1TrialRunner::new(false).unwrap();
+    let r3 = quiet.run(&TrialInput::new(&noop, Scenario::GetUpBack, 3));
+    let r4 = quiet.run(&TrialInput::new(&noop, Scenario::GetUpBack, 4));
+    assert_eq!(r3, r4);
+}
+
+#[test]
+fn a_skill_the_t1_cannot_play_fails_and_scores_as_a_timeout() {
+    let nao = Behavior::from_str(
+        r#"<behavior name="N" type="SlotBehavior"><slot delta="0.1"><move id="3" angle="2"/></slot></behavior>"#,
+        "n.xml",
+    )
+    .unwrap();
+    let mut runner = T1TrialRunner::new(true).unwrap();
+    let r = runner.run(&TrialInput::new(&nao, Scenario::Stand, 1));
+    assert!(
+        r.failed.as_deref().unwrap().contains("not a T1"),
+        "{:?}",
+        r.failed
+    );
+    assert_eq!(r.data, ExperimentData::failed());
+    let r = runner.run(&TrialInput::new(&t1(NOOP), Scenario::Kick, 1));
+    assert!(
+        r.failed.as_deref().unwrap().contains("ball"),
+        "{:?}",
+        r.failed
+    );
+    // The runner still works afterwards.
+    let stand = t1(&repo_file("behaviors/t1/stand.xml"));
+    assert!(
+        runner
+            .run(&TrialInput::new(&stand, Scenario::Stand, 1))
+            .upright
+    );
+}
+
+#[test]
+fn the_up_rule_and_the_yaw() {
+    assert!((t1_yaw_deg([0.0f64.cos(), 0.0, 0.0, 0.0]) - 0.0).abs() < 1e-12);
+    let h = 30f64.to_radians() / 2.0;
+    assert!((t1_yaw_deg([h.cos(), 0.0, 0.0, h.sin()]) - 30.0).abs() < 1e-9);
+    let mut w = skillopt_sim::T1World::new(&Default::default()).unwrap();
+    w.beam(0.0, 0.0, 0.0);
+    assert!(t1_is_up(w.perception()), "beamed upright at 0.6735 m");
+}
+
+fn job(robot: Option<&str>, xml: &str, scenario: Scenario) -> JobSpec {
+    let mut ext = serde_json::Map::new();
+    if let Some(r) = robot {
+        ext.insert("robot".into(), r.into());
+    }
+    JobSpec {
+        job_id: "t1-test".into(),
+        behavior_xml: xml.into(),
+        robot_type: 0,
+        scenario: scenario.to_string(),
+        options: Default::default(),
+        extension: serde_json::Value::Object(ext),
+    }
+}
+
+#[test]
+fn the_executor_runs_t1_jobs_and_refuses_a_mismatched_robot() {
+    let ex = SimExecutor::new();
+    let stand_xml = repo_file("behaviors/t1/stand.xml");
+    let stand = t1(&stand_xml);
+    let trial = TrialSpec {
+        trial_id: 1,
+        candidate: 0,
+        experiment: 0,
+        skill_wire: wire::encode(&stand),
+        seed: 5,
+    };
+    let out = ex.run(&job(Some("t1"), &stand_xml, Scenario::Stand), &trial);
+    assert!(out.failed.is_none(), "{:?}", out.failed);
+    let mut runner = T1TrialRunner::new(true).unwrap();
+    let direct = runner.run(&TrialInput::new(&stand, Scenario::Stand, 5));
+    assert_eq!(out.data_line, direct.data.to_line());
+    // A T1 behaviour in a Nao job, and an unknown robot.
+    let out = ex.run(&job(None, &stand_xml, Scenario::Stand), &trial);
+    assert!(
+        out.failed
+            .as_deref()
+            .unwrap()
+            .contains("written for the t1"),
+        "{:?}",
+        out.failed
+    );
+    let out = ex.run(&job(Some("k1"), &stand_xml, Scenario::Stand), &trial);
+    assert!(
+        out.failed.as_deref().unwrap().contains("unknown robot"),
+        "{:?}",
+        out.failed
+    );
+}
