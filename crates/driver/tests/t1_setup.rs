@@ -84,3 +84,32 @@ fn a_nao_run_is_stored_as_before() {
     let back: RunSetup = serde_json::from_str(&json).unwrap();
     assert_eq!(back, s);
 }
+
+#[test]
+fn the_t1_configs_load_with_both_algorithms() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    for name in ["getupback", "getupfront"] {
+        let path = root.join(format!("configs/t1/{name}.toml"));
+        let text = std::fs::read_to_string(&path).unwrap();
+        for algorithm in [None, Some("hc")] {
+            let s = RunSetup::new(
+                &text,
+                &path.display().to_string(),
+                BehaviorSource::FromConfig,
+                None,
+                algorithm,
+                None,
+            )
+            .unwrap_or_else(|e| panic!("{name} {algorithm:?}: {e}"));
+            assert_eq!(s.robot, Robot::T1, "{name}");
+            let config = s.config().unwrap();
+            let base = skillopt_skills::Behavior::from_str(&s.behavior_xml, "b").unwrap();
+            let codec = default_codec(&s, &config, &base).unwrap();
+            assert!(
+                codec.search_space().lower.len() > 10,
+                "{name}: {}",
+                codec.describe()
+            );
+        }
+    }
+}
