@@ -1,0 +1,76 @@
+//! `skillopt run --robot t1` as a user types it: the T1's stand holds, the optimized back
+//! get-up's trial is the same on every run of the same seed, and a behaviour for the other
+//! robot is refused with what to do.
+
+use std::process::Command;
+
+use skillopt_testkit::behavior_path;
+
+fn run(args: &[&str]) -> (Option<i32>, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_skillopt"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn the_t1_stands_and_its_trials_repeat_bit_for_bit() {
+    let stand = behavior_path("t1/stand.xml");
+    let stand = stand.to_str().unwrap();
+    let (code, out, err) = run(&[
+        "run",
+        stand,
+        "--robot",
+        "t1",
+        "--scenario",
+        "stand",
+        "--json",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(v["upright"], true, "{out}");
+    let h = v["torso_height"].as_f64().unwrap();
+    assert!((h - 0.664).abs() < 0.01, "{out}");
+
+    let getup = behavior_path("t1/getup_back_optimized.xml");
+    let getup = getup.to_str().unwrap();
+    let args = [
+        "run",
+        getup,
+        "--robot",
+        "t1",
+        "--scenario",
+        "getup-back",
+        "--seed",
+        "7",
+        "--json",
+    ];
+    let (code, a, err) = run(&args);
+    assert_eq!(code, Some(0), "{err}");
+    let (_, b, _) = run(&args);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn a_behaviour_for_the_other_robot_is_refused() {
+    let stand = behavior_path("t1/stand.xml");
+    let (code, _, err) = run(&["run", stand.to_str().unwrap(), "--scenario", "stand"]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("needs --robot t1"), "{err}");
+    let nao = behavior_path("thesis/original/GetUpBack.xml");
+    let (code, _, err) = run(&[
+        "run",
+        nao.to_str().unwrap(),
+        "--robot",
+        "t1",
+        "--scenario",
+        "getup-back",
+    ]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("a Nao behaviour"), "{err}");
+}
