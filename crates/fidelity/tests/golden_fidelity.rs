@@ -285,6 +285,41 @@ fn fcp_back_getups_are_still_correctly_listed_as_not_yet() {
     }
 }
 
+/// The finding behind `PhysicsSettings::with_simspark_slip` (docs/fidelity.md): on SimSpark,
+/// lying on the front with the hips at 60 deg, the hip pitch does not move for 5 cycles under
+/// a full-speed command (fall_front_t0 rows 47-51) because a body part pressed on the ground
+/// cannot slide (ODE's mu = infinity with force-dependent slip). skillopt's Coulomb friction
+/// lets it move at once; the slip emulation holds it as SimSpark does.
+#[test]
+fn simspark_slip_holds_the_hip_pitch_of_the_fall_to_the_front_as_simspark_does() {
+    let t = load_trace(&golden_dir().join("fall_front_t0.csv")).unwrap();
+    const HIP_PITCH: usize = 6;
+    let coulomb = replay(&t, PhysicsSettings::default()).unwrap();
+    let slip = replay(&t, PhysicsSettings::default().with_simspark_slip()).unwrap();
+    for k in 47..=51 {
+        let ss = coulomb.simspark[k].joint_deg[HIP_PITCH];
+        let s = slip.skillopt[k].joint_deg[HIP_PITCH];
+        assert!(
+            (s - ss).abs() <= 1.0,
+            "row {k}: hip pitch {s:.2} deg with slip, SimSpark {ss:.2}"
+        );
+    }
+    let (c50, ss50) = (
+        coulomb.skillopt[50].joint_deg[HIP_PITCH],
+        coulomb.simspark[50].joint_deg[HIP_PITCH],
+    );
+    assert!(
+        (c50 - ss50).abs() >= 10.0,
+        "row 50: with mu 1 the hip pitch should move at once ({c50:.2} vs SimSpark {ss50:.2}); \
+         if it no longer does, the default friction changed: re-measure docs/fidelity.md"
+    );
+    let m = metrics(&slip);
+    assert!(
+        m.torso_z_rms_m <= 0.013 && m.same_outcome(),
+        "fall_front_t0 with slip: {m:?}"
+    );
+}
+
 #[test]
 fn plots_are_written_as_png_and_svg() {
     let t = load_trace(&golden_dir().join("stand_t0.csv")).unwrap();

@@ -63,7 +63,8 @@ pub struct PhysicsSettings {
     pub substeps: usize,
     /// PGS iterations per sub-step.
     pub pgs_iterations: usize,
-    /// Coulomb friction of every robot and ground collider, combined with `Max`.
+    /// Coulomb friction of every robot collider (and of the ground and the ball while finite:
+    /// [`PhysicsSettings::finite_friction`]), combined with `Max`; may be infinite.
     pub friction: f32,
     /// Velocity-motor gain (AccelerationBased "damping"): the motor row's softness is
     /// 1 / (dt * gain), so 1e6 is a hard velocity constraint like ODE's (1e4 let a held joint
@@ -80,6 +81,17 @@ pub struct PhysicsSettings {
     /// 20 ms, i.e. k = 2e5 N/m and c = 6e3 N s/m per contact point.
     pub contact_hz: f32,
     pub contact_damping_ratio: f32,
+    /// Solve contact friction in every PGS iteration (rapier's `friction_in_bias_pass`), not
+    /// only in the one unbiased iteration per sub-step that rapier's default gives it.
+    pub friction_every_iteration: bool,
+    /// rapier's unbiased PGS iterations per sub-step (`num_internal_stabilization_iterations`,
+    /// rapier's default 1): the only iterations that solve friction unless
+    /// `friction_every_iteration`.
+    pub stabilization_iterations: usize,
+    /// ODE's force-dependent slip on every contact of a robot part (vendored rapier's
+    /// `contact_slip`, VENDORED.md change 5), m/s of sliding per N of friction force; 0 = off.
+    /// SimSpark's Nao: 5e-3 with friction mu = infinity (contactjointhandler.rsg).
+    pub contact_slip_m_s_per_n: f32,
 }
 
 impl Default for PhysicsSettings {
@@ -95,6 +107,39 @@ impl Default for PhysicsSettings {
             // rapier's defaults for contacts with a fixed body.
             contact_hz: 60.0,
             contact_damping_ratio: 10.0,
+            friction_every_iteration: false,
+            stabilization_iterations: 1,
+            contact_slip_m_s_per_n: 0.0,
+        }
+    }
+}
+
+impl PhysicsSettings {
+    /// SimSpark's contact friction emulated (VENDORED.md change 5, docs/fidelity.md): ODE's
+    /// force-dependent slip 5e-3 m/s per N with mu = infinity (rcssserver3d's
+    /// `contactjointhandler.rsg`; the field's own handler asks for 0.1 but passes two values
+    /// to a one-value setter, so the default 5e-3 stays), friction solved in every PGS
+    /// iteration so that it converges. Not the default: it reproduces SimSpark's fall to the
+    /// front, but the FCP front get-ups then fall (docs/fidelity.md).
+    pub fn with_simspark_slip(self) -> Self {
+        PhysicsSettings {
+            friction: f32::INFINITY,
+            contact_slip_m_s_per_n: 5e-3,
+            friction_every_iteration: true,
+            ..self
+        }
+    }
+
+    /// The friction of the ground and the ball: `friction`, or 1 when that is infinite. A
+    /// robot part's contact takes the larger of the two (`Max`), so an infinite `friction`
+    /// (ODE's mu = dInfinity) reaches every robot contact, which rapier solves as multibody
+    /// contacts (safe with an infinite coefficient), and never the ball-ground contact, whose
+    /// rigid-body solver would turn `inf * 0` into NaN.
+    pub fn finite_friction(&self) -> f32 {
+        if self.friction.is_finite() {
+            self.friction
+        } else {
+            1.0
         }
     }
 }
@@ -341,7 +386,7 @@ impl World {
             .bodies
             .insert(RigidBodyBuilder::fixed().translation(Vector::new(0.0, 0.0, -0.5)));
         let ground_col = ColliderBuilder::cuboid(50.0, 50.0, 0.5)
-            .friction(ps.friction)
+            .friction(ps.finite_friction())
             .friction_combine_rule(CoefficientCombineRule::Max);
         phys.colliders
             .insert_with_parent(ground_col, ground, &mut phys.bodies);
@@ -368,7 +413,7 @@ impl World {
             );
             let c = ColliderBuilder::ball(BALL_RADIUS_M as f32)
                 .mass(BALL_MASS_KG as f32)
-                .friction(ps.friction)
+                .friction(ps.finite_friction())
                 .friction_combine_rule(CoefficientCombineRule::Max)
                 .restitution(0.8)
                 .restitution_combine_rule(CoefficientCombineRule::Max);
@@ -384,6 +429,9 @@ impl World {
                 ps.contact_hz,
                 ps.contact_damping_ratio,
             ),
+            friction_in_bias_pass: ps.friction_every_iteration,
+            num_internal_stabilization_iterations: ps.stabilization_iterations,
+            contact_slip: ps.contact_slip_m_s_per_n.max(0.0),
             ..Default::default()
         };
 

@@ -1,5 +1,6 @@
 //! `fidelity [--dir DIR] [--only a,b] [--armature X] [--gain X] [--friction X] [--substeps N]
 //! [--pgs N] [--contact-hz X] [--contact-zeta X] [--joint-damping X] [--root-damping X]
+//! [--slip M_S_PER_N] [--stab-iters N] [--friction-every-iteration BOOL] [--simspark-slip]
 //! [--closed-loop SEEDS] [--json] [--per-joint] [--dump DIR] [--out DIR]`: the error table of skillopt against the golden traces
 //! for one choice of physics knobs (defaults: skillopt's current physics). `--out DIR` also
 //! writes table.md, table.json and per trace a PNG + SVG plot (SimSpark vs skillopt);
@@ -31,6 +32,10 @@ fn run() -> Result<(), String> {
             per_joint = true;
             continue;
         }
+        if a == "--simspark-slip" {
+            ps = ps.with_simspark_slip();
+            continue;
+        }
         if a == "--json" {
             json = true;
             continue;
@@ -52,6 +57,11 @@ fn run() -> Result<(), String> {
             "--contact-zeta" => ps.contact_damping_ratio = f()?,
             "--joint-damping" => ps.joint_damping = f()?,
             "--root-damping" => ps.root_damping = f()?,
+            "--stab-iters" => ps.stabilization_iterations = u()?,
+            "--slip" => ps.contact_slip_m_s_per_n = f()?,
+            "--friction-every-iteration" => {
+                ps.friction_every_iteration = v.parse().map_err(|e| format!("{a} {v}: {e}"))?
+            }
             "--dump" => dump = Some(v.clone()),
             "--out" => out = Some(v.clone().into()),
             "--closed-loop" => seeds = u()? as u64,
