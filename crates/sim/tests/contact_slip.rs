@@ -32,6 +32,7 @@ fn sweep_legs_deg(physics: PhysicsSettings) -> [f64; 2] {
 fn slip_holds_a_leg_lying_on_the_ground_where_coulomb_friction_lets_it_slide() {
     let coulomb = sweep_legs_deg(PhysicsSettings::default());
     let slip = sweep_legs_deg(PhysicsSettings::default().with_simspark_slip());
+    eprintln!("hip roll moved in one cycle (of 7.0 deg): mu 1 {coulomb:?}, slip {slip:?}");
     for side in 0..2 {
         assert!(
             coulomb[side] > 3.5,
