@@ -45,9 +45,22 @@ pub struct PhysicsArgs {
     /// Velocity-motor gain.
     #[arg(long)]
     pub gain: Option<f32>,
-    /// Coulomb friction coefficient.
+    /// Coulomb friction coefficient (`inf`: no Coulomb limit).
     #[arg(long)]
     pub friction: Option<f32>,
+    /// Force-dependent slip of multibody contacts, m/s per N (ODE's; SimSpark's is 5e-3).
+    #[arg(long)]
+    pub slip: Option<f32>,
+    /// rapier stabilization iterations per sub-step (where its contact friction is solved).
+    #[arg(long)]
+    pub stab_iters: Option<usize>,
+    /// Contact friction solved in every PGS iteration, not only the stabilization ones.
+    #[arg(long)]
+    pub friction_every_iteration: Option<bool>,
+    /// SimSpark's contacts emulated: slip 5e-3 m/s per N, infinite friction, friction in
+    /// every iteration (applied before the other knobs).
+    #[arg(long)]
+    pub simspark_slip: bool,
     /// rapier sub-steps per 20 ms cycle.
     #[arg(long)]
     pub substeps: Option<usize>,
@@ -71,6 +84,9 @@ pub struct PhysicsArgs {
 impl PhysicsArgs {
     fn settings(&self) -> PhysicsSettings {
         let mut ps = PhysicsSettings::default();
+        if self.simspark_slip {
+            ps = ps.with_simspark_slip();
+        }
         macro_rules! set {
             ($($arg:ident => $field:ident),*) => {
                 $(if let Some(v) = self.$arg { ps.$field = v; })*
@@ -79,7 +95,9 @@ impl PhysicsArgs {
         set!(armature => joint_armature, gain => motor_gain, friction => friction,
              substeps => substeps, pgs => pgs_iterations, contact_hz => contact_hz,
              contact_zeta => contact_damping_ratio, joint_damping => joint_damping,
-             root_damping => root_damping);
+             root_damping => root_damping, slip => contact_slip_m_s_per_n,
+             stab_iters => stabilization_iterations,
+             friction_every_iteration => friction_every_iteration);
         ps
     }
 }
