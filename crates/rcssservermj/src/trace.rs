@@ -1,0 +1,372 @@
+//! Golden traces of the T1 on RCSSServerMJ: what the server did, cycle by cycle, as CSV.
+//!
+//! A file starts with `# key: value` lines (what was played, the server, its version, the
+//! command that recorded it, the beam), then a header row, then one row per 20 ms cycle:
+//!
+//! * `cycle` (0-based), `time_s` (time of the state, s, from the beam: row k is 0.02 (k+1)),
+//!   `phase` (what the script was doing);
+//! * per joint in effector order `cmd_<eff>_{q_deg,dq_deg_s,kp,kd,tau_nm}`: the command of
+//!   this row, exactly as the server parsed it (4 decimals on the wire);
+//! * the state that command produced: `torso_{x,y,z}_m`, `torso_q{w,x,y,z}` (torso frame ->
+//!   world, 3 decimals as sent), `<perceptor>_deg` and `<perceptor>_deg_s` per joint (`HJ ax`,
+//!   `vx`, 2 decimals), `gyro_{x,y,z}_deg_s`, `acc_{x,y,z}_m_s2` (torso frame).
+//!
+//! Rows are aligned to the physics: row k's command is the one applied in the physics step
+//! that produced row k's state (the first row's includes the beam, applied just before it).
+//! On the wire that command was sent two perceptions earlier (the server acts one cycle
+//! late, `client.rs`), so replaying a file open loop on another simulator needs no latency
+//! model: apply row k's command in step k with no action delay and compare.
+
+use crate::effector::{WireCommand, write_wire_value};
+use crate::joints::{T1_EFFECTORS, T1_JOINTS, T1_PERCEPTORS};
+use crate::percept::Perception;
+use std::fmt::Write;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct TraceRow {
+    pub cycle: u32,
+    pub time_s: f64,
+    pub phase: String,
+    /// 23 commands, effector order.
+    pub cmd: Vec<WireCommand>,
+    pub torso_pos_m: [f64; 3],
+    pub torso_quat_wxyz: [f64; 4],
+    pub joint_deg: Vec<f64>,
+    pub joint_vel_deg_s: Vec<f64>,
+    pub gyro_deg_s: [f64; 3],
+    pub acc_m_s2: [f64; 3],
+}
+
+impl TraceRow {
+    /// The row of `cmd` and the state it produced (`p`); missing fields become NaN.
+    pub fn new(
+        cycle: u32,
+        time_s: f64,
+        phase: &str,
+        cmd: &[WireCommand],
+        p: &Perception,
+    ) -> TraceRow {
+        let nan = f64::NAN;
+        TraceRow {
+            cycle,
+            time_s,
+            phase: phase.to_string(),
+            cmd: cmd.to_vec(),
+            torso_pos_m: p.torso_pos_m.unwrap_or([nan; 3]),
+            torso_quat_wxyz: p.torso_quat_wxyz.unwrap_or([nan; 4]),
+            joint_deg: p.joint_deg.iter().map(|a| a.unwrap_or(nan)).collect(),
+            joint_vel_deg_s: p.joint_vel_deg_s.iter().map(|a| a.unwrap_or(nan)).collect(),
+            gyro_deg_s: p.gyro_deg_s.unwrap_or([nan; 3]),
+            acc_m_s2: p.accel_m_s2.unwrap_or([nan; 3]),
+        }
+    }
+
+    /// World z of the torso's up axis.
+    pub fn torso_up_z(&self) -> f64 {
+        let [_, x, y, _] = self.torso_quat_wxyz;
+        1.0 - 2.0 * (x * x + y * y)
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trace {
+    /// `# key: value` lines, in order.
+    pub meta: Vec<(String, String)>,
+    pub rows: Vec<TraceRow>,
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{file}:{line}: {what}")]
+pub struct TraceError {
+    pub file: String,
+    pub line: usize,
+    pub what: String,
+}
+
+/// Fixed decimals, trailing zeros dropped (`0.5000` -> `0.5`, `-0.00` -> `0`), `nan`.
+fn num(out: &mut String, v: f64, decimals: usize) {
+    if v.is_nan() {
+        out.push_str("nan");
+        return;
+    }
+    let start = out.len();
+    let _ = write!(out, "{v:.decimals$}");
+    if out[start..].contains('.') {
+        while out.ends_with('0') {
+            out.pop();
+        }
+        if out.ends_with('.') {
+            out.pop();
+        }
+    }
+    if &out[start..] == "-0" {
+        out.truncate(start);
+        out.push('0');
+    }
+}
+
+/// The 5 command fields per joint.
+pub const CMD_FIELDS: [&str; 5] = ["q_deg", "dq_deg_s", "kp", "kd", "tau_nm"];
+
+pub fn header() -> Vec<String> {
+    let mut h: Vec<String> = ["cycle", "time_s", "phase"].map(String::from).to_vec();
+    for e in T1_EFFECTORS {
+        for f in CMD_FIELDS {
+            h.push(format!("cmd_{e}_{f}"));
+        }
+    }
+    for c in [
+        "torso_x_m",
+        "torso_y_m",
+        "torso_z_m",
+        "torso_qw",
+        "torso_qx",
+        "torso_qy",
+        "torso_qz",
+    ] {
+        h.push(c.into());
+    }
+    h.extend(T1_PERCEPTORS.iter().map(|p| format!("{p}_deg")));
+    h.extend(T1_PERCEPTORS.iter().map(|p| format!("{p}_deg_s")));
+    for c in [
+        "gyro_x_deg_s",
+        "gyro_y_deg_s",
+        "gyro_z_deg_s",
+        "acc_x_m_s2",
+        "acc_y_m_s2",
+        "acc_z_m_s2",
+    ] {
+        h.push(c.into());
+    }
+    h
+}
+
+impl Trace {
+    pub fn meta(&self, key: &str) -> Option<&str> {
+        self.meta
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.as_str())
+    }
+
+    /// `# beam: x y yaw_deg` (where the server put the robot before row 0).
+    pub fn beam(&self) -> Option<(f64, f64, f64)> {
+        let v: Vec<f64> = self
+            .meta("beam")?
+            .split_whitespace()
+            .map(|s| s.parse().ok())
+            .collect::<Option<_>>()?;
+        match v[..] {
+            [x, y, yaw] => Some((x, y, yaw)),
+            _ => None,
+        }
+    }
+
+    pub fn to_csv(&self) -> String {
+        let mut out = String::with_capacity(self.rows.len() * 1600);
+        for (k, v) in &self.meta {
+            let _ = writeln!(out, "# {k}: {}", v.replace('\n', " "));
+        }
+        out.push_str(&header().join(","));
+        out.push('\n');
+        for r in &self.rows {
+            let _ = write!(out, "{},", r.cycle);
+            num(&mut out, r.time_s, 2);
+            let _ = write!(out, ",{}", r.phase);
+            for c in &r.cmd {
+                for v in c.fields() {
+                    out.push(',');
+                    write_wire_value(&mut out, v);
+                }
+            }
+            for &v in r.torso_pos_m.iter().chain(&r.torso_quat_wxyz) {
+                out.push(',');
+                num(&mut out, v, 3);
+            }
+            for &v in r
+                .joint_deg
+                .iter()
+                .chain(&r.joint_vel_deg_s)
+                .chain(&r.gyro_deg_s)
+                .chain(&r.acc_m_s2)
+            {
+                out.push(',');
+                num(&mut out, v, 2);
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// Reads a trace written by [`Trace::to_csv`]; errors name the file and line.
+    pub fn parse_csv(text: &str, file: &str) -> Result<Trace, TraceError> {
+        let err = |line: usize, what: String| TraceError {
+            file: file.to_string(),
+            line,
+            what,
+        };
+        let mut meta = Vec::new();
+        let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l));
+        let (hline, hdr) = loop {
+            match lines.next() {
+                Some((n, l)) if l.starts_with('#') => {
+                    let (k, v) = l[1..]
+                        .trim()
+                        .split_once(':')
+                        .ok_or_else(|| err(n, format!("expected `# key: value`, got `{l}`")))?;
+                    meta.push((k.trim().to_string(), v.trim().to_string()));
+                }
+                Some((n, l)) => break (n, l),
+                None => return Err(err(0, "no header row".into())),
+            }
+        };
+        let want = header();
+        let got: Vec<&str> = hdr.split(',').collect();
+        if got != want {
+            let first_bad = want
+                .iter()
+                .zip(&got)
+                .position(|(a, b)| a != b)
+                .unwrap_or(want.len().min(got.len()));
+            return Err(err(
+                hline,
+                format!(
+                    "header: expected the T1 trace's {} columns, got {}; first difference at column {} (expected `{}`)",
+                    want.len(),
+                    got.len(),
+                    first_bad + 1,
+                    want.get(first_bad).map_or("", |s| s.as_str())
+                ),
+            ));
+        }
+        let mut rows = Vec::new();
+        for (n, l) in lines {
+            if l.trim().is_empty() {
+                continue;
+            }
+            let f: Vec<&str> = l.split(',').collect();
+            if f.len() != want.len() {
+                return Err(err(
+                    n,
+                    format!("expected {} fields, got {}", want.len(), f.len()),
+                ));
+            }
+            let x = |i: usize| -> Result<f64, TraceError> {
+                f[i].parse::<f64>().map_err(|_| {
+                    err(
+                        n,
+                        format!("column `{}`: expected a number, got `{}`", want[i], f[i]),
+                    )
+                })
+            };
+            let cycle = f[0].parse().map_err(|_| {
+                err(
+                    n,
+                    format!("column `cycle`: expected an integer, got `{}`", f[0]),
+                )
+            })?;
+            let mut i = 3;
+            let mut take = |k: usize| -> Result<Vec<f64>, TraceError> {
+                let v = (i..i + k).map(&x).collect::<Result<Vec<_>, _>>()?;
+                i += k;
+                Ok(v)
+            };
+            let c = take(5 * T1_JOINTS)?;
+            let cmd = c
+                .chunks(5)
+                .map(|c| WireCommand {
+                    q_deg: c[0],
+                    dq_deg_s: c[1],
+                    kp: c[2],
+                    kd: c[3],
+                    tau_nm: c[4],
+                })
+                .collect();
+            let t = take(7)?;
+            let joint_deg = take(T1_JOINTS)?;
+            let joint_vel_deg_s = take(T1_JOINTS)?;
+            let ga = take(6)?;
+            rows.push(TraceRow {
+                cycle,
+                time_s: x(1)?,
+                phase: f[2].to_string(),
+                cmd,
+                torso_pos_m: [t[0], t[1], t[2]],
+                torso_quat_wxyz: [t[3], t[4], t[5], t[6]],
+                joint_deg,
+                joint_vel_deg_s,
+                gyro_deg_s: [ga[0], ga[1], ga[2]],
+                acc_m_s2: [ga[3], ga[4], ga[5]],
+            });
+        }
+        if rows.is_empty() {
+            return Err(err(hline, "no rows after the header".into()));
+        }
+        Ok(Trace { meta, rows })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::effector::wire_commands;
+
+    fn row(k: u32) -> TraceRow {
+        let cmd = wire_commands(&skillopt_sim::t1::prepare_stand_commands()).unwrap();
+        TraceRow {
+            cycle: k,
+            time_s: 0.02 * (k + 1) as f64,
+            phase: "stand".into(),
+            cmd,
+            torso_pos_m: [-5.002, 0.0, 0.673],
+            torso_quat_wxyz: [0.999, -0.0, 0.006, -0.0],
+            joint_deg: (0..T1_JOINTS).map(|i| i as f64 * 1.25 - 3.01).collect(),
+            joint_vel_deg_s: (0..T1_JOINTS).map(|i| -(i as f64) * 10.5).collect(),
+            gyro_deg_s: [0.0, 7.31, -0.16],
+            acc_m_s2: [8.0, -0.0, 0.31],
+        }
+    }
+
+    #[test]
+    fn csv_round_trip_is_exact_at_the_recorded_precision() {
+        let t = Trace {
+            meta: vec![
+                ("trace".into(), "test".into()),
+                ("beam".into(), "-5 0 0".into()),
+            ],
+            rows: vec![row(0), row(1)],
+        };
+        let csv = t.to_csv();
+        let back = Trace::parse_csv(&csv, "t.csv").unwrap();
+        // -0.0 is written as 0: equal as numbers.
+        assert_eq!(back, t);
+        assert_eq!(back.beam(), Some((-5.0, 0.0, 0.0)));
+        assert!(csv.contains(",14.3239,0,40,0.5,0,"), "compact numbers");
+        assert_eq!(header().len(), 3 + 115 + 7 + 46 + 6);
+    }
+
+    #[test]
+    fn bad_files_name_the_line_and_what_was_expected() {
+        let t = Trace {
+            meta: vec![("trace".into(), "x".into())],
+            rows: vec![row(0)],
+        };
+        let csv = t.to_csv();
+        let e = Trace::parse_csv(&csv.replace(",stand,0,", ",stand,x0,"), "b.csv").unwrap_err();
+        assert_eq!((e.file.as_str(), e.line), ("b.csv", 3));
+        assert!(
+            e.what.contains("cmd_he1_q_deg") && e.what.contains("`x0`"),
+            "{e}"
+        );
+        let e = Trace::parse_csv(&(csv.clone() + "1,2,3\n"), "c.csv").unwrap_err();
+        assert!(e.what.contains("fields"), "{e}");
+        assert_eq!(e.line, 4);
+        let e = Trace::parse_csv(&csv.replace("cmd_he2_kp", "cmd_he2_kP"), "d.csv").unwrap_err();
+        assert_eq!(e.line, 2);
+        assert!(e.what.contains("`cmd_he2_kp`"), "{e}");
+        let e = Trace::parse_csv("# a: b\n", "e.csv").unwrap_err();
+        assert!(e.what.contains("no header"), "{e}");
+        let e = Trace::parse_csv("# oops\n", "f.csv").unwrap_err();
+        assert!(e.what.contains("# key: value"), "{e}");
+    }
+}
