@@ -1,4 +1,5 @@
-//! skillopt's Nao physics measured against the real SimSpark (issue 10 items 4-5).
+//! skillopt's Nao physics measured against the real SimSpark (issue 10 items 4-5), and its
+//! Booster T1 against RCSSServerMJ ([`t1`], issue 11 item 5).
 //!
 //! * [`replay`]: a golden trace's commands played open loop on skillopt's [`World`] from the
 //!   trace's start (standing in the zero pose, or the limp trace's beam), row by row: row k's
@@ -20,6 +21,7 @@ use skillopt_skills::{Behavior, JointLimits, Player, PlayerOptions};
 use std::path::{Path, PathBuf};
 
 pub mod plot;
+pub mod t1;
 
 /// The repository root (for `tests/golden/simspark` and `behaviors/`).
 pub fn repo_root() -> PathBuf {

@@ -145,6 +145,37 @@ impl Player for ScriptPlayer {
     }
 }
 
+/// How a recorded trial starts.
+#[derive(Debug, Clone)]
+pub enum Start {
+    /// The beam to [`BEAM`], sent with cycle 0's commands in the first reply.
+    Beam,
+    /// The beam with `hold` in the first reply, then the monitor places the torso at
+    /// `pos_m` / `quat_wxyz` (every joint reset to 0; `Session::place` waits to see it), then
+    /// `settle_cycles` more cycles of `hold`; the player's cycle 0 follows.
+    Placed {
+        pos_m: [f64; 3],
+        quat_wxyz: [f64; 4],
+        hold: Vec<MotorCommand>,
+        settle_cycles: u32,
+    },
+}
+
+impl Start {
+    /// Lying on the back (`back`) or the front, facing +x, dropped from 0.2 m with every
+    /// joint limp-damped (kp 0, kd 0.5) for 1 s: the get-up scenarios' start.
+    pub fn lying(back: bool) -> Start {
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        Start::Placed {
+            pos_m: [BEAM.0, BEAM.1, 0.2],
+            // -90 deg about y puts the torso's up axis to -x (on the back), +90 to +x.
+            quat_wxyz: [h, 0.0, if back { -h } else { h }, 0.0],
+            hold: vec![MotorCommand::pd(0.0, 0.0, 0.5); crate::joints::T1_JOINTS],
+            settle_cycles: 50,
+        }
+    }
+}
+
 /// Plays `player` on a session just joined: the first reply beams to [`BEAM`] with cycle 0's
 /// commands; each later perception is answered with the next cycle's. Rows are aligned to
 /// the physics (`trace.rs`): the perception received after sending cycle k+1's reply shows
@@ -155,6 +186,35 @@ pub fn record_closed_loop(
     max_cycles: u32,
     meta: Vec<(String, String)>,
 ) -> Result<Trace, ClientError> {
+    play(session, player, max_cycles, &Start::Beam, meta)
+}
+
+/// [`record_closed_loop`] from any [`Start`]: row 0 is checked to be within 0.1 m of where
+/// the robot was put.
+pub fn play(
+    session: &mut Session,
+    player: &mut dyn Player,
+    max_cycles: u32,
+    start: &Start,
+    meta: Vec<(String, String)>,
+) -> Result<Trace, ClientError> {
+    let put_xy = match start {
+        Start::Beam => [BEAM.0, BEAM.1],
+        Start::Placed {
+            pos_m,
+            quat_wxyz,
+            hold,
+            settle_cycles,
+        } => {
+            session.step(Some(hold), Some(BEAM))?;
+            session.place(*pos_m, *quat_wxyz, 20)?;
+            for _ in 0..*settle_cycles {
+                session.step(None, None)?;
+            }
+            [pos_m[0], pos_m[1]]
+        }
+    };
+    let beam_first = matches!(start, Start::Beam);
     let mut t_prev = session.perception().time_s;
     let mut sent: Vec<(String, Vec<WireCommand>)> = Vec::new();
     let mut rows = Vec::new();
@@ -168,7 +228,7 @@ pub fn record_closed_loop(
         };
         let p = match &next {
             Some((phase, cmds)) => {
-                let beam = (k == 0).then_some(BEAM);
+                let beam = (k == 0 && beam_first).then_some(BEAM);
                 let w = wire_commands(cmds)?;
                 let p = session.step(Some(cmds), beam)?.clone();
                 sent.push((phase.clone(), w));
@@ -202,15 +262,37 @@ pub fn record_closed_loop(
         k += 1;
     }
     let r0 = &rows[0];
-    let d = ((r0.torso_pos_m[0] - BEAM.0).powi(2) + (r0.torso_pos_m[1] - BEAM.1).powi(2)).sqrt();
+    let d =
+        ((r0.torso_pos_m[0] - put_xy[0]).powi(2) + (r0.torso_pos_m[1] - put_xy[1]).powi(2)).sqrt();
     if d.is_nan() || d > 0.1 {
         return Err(ClientError::Protocol(format!(
-            "row 0's torso is at {:?}, {d:.2} m from the beam {BEAM:?}: the server did not act one cycle late (`--sequential`?)",
+            "row 0's torso is at {:?}, {d:.2} m from where it was put {put_xy:?}: the server did not act one cycle late (`--sequential`?)",
             r0.torso_pos_m
         )));
     }
     let mut meta = meta;
     meta.push(("beam".into(), format!("{} {} {}", BEAM.0, BEAM.1, BEAM.2)));
+    if let Start::Placed {
+        pos_m,
+        quat_wxyz,
+        settle_cycles,
+        ..
+    } = start
+    {
+        meta.push((
+            "placed".into(),
+            format!(
+                "{} {} {} {} {} {} {} then {settle_cycles} cycles limp (kp 0, kd 0.5)",
+                pos_m[0],
+                pos_m[1],
+                pos_m[2],
+                quat_wxyz[0],
+                quat_wxyz[1],
+                quat_wxyz[2],
+                quat_wxyz[3]
+            ),
+        ));
+    }
     Ok(Trace { meta, rows })
 }
 

@@ -22,6 +22,54 @@ use crate::joints::{T1_EFFECTORS, T1_JOINTS, T1_PERCEPTORS};
 use crate::percept::Perception;
 use std::fmt::Write;
 
+/// What a T1 is doing at the end of a trace.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Torso origin above 0.45 m, up axis within 30 deg of vertical.
+    Up,
+    /// Lying, the torso's up axis pointing backwards (it fell on its back).
+    Back,
+    /// Lying, the up axis pointing forwards.
+    Front,
+    /// Neither (kneeling, sitting, on a side).
+    Other,
+}
+
+impl Outcome {
+    /// From the torso origin height and orientation (w x y z), for a robot beamed facing
+    /// `yaw_deg`.
+    pub fn of(z_m: f64, q: [f64; 4], yaw_deg: f64) -> Outcome {
+        let [w, x, y, zq] = q;
+        // The torso's z axis in the world.
+        let up = [
+            2.0 * (x * zq + w * y),
+            2.0 * (y * zq - w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ];
+        let (s, c) = yaw_deg.to_radians().sin_cos();
+        let forward = up[0] * c + up[1] * s;
+        if z_m > 0.45 && up[2] > 0.866 {
+            Outcome::Up
+        } else if up[2] < 0.5 && forward < -0.7 {
+            Outcome::Back
+        } else if up[2] < 0.5 && forward > 0.7 {
+            Outcome::Front
+        } else {
+            Outcome::Other
+        }
+    }
+
+    /// Lower-case name (`up`, `back`, `front`, `other`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::Up => "up",
+            Outcome::Back => "back",
+            Outcome::Front => "front",
+            Outcome::Other => "other",
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct TraceRow {
     pub cycle: u32,
@@ -320,7 +368,10 @@ mod tests {
             cmd,
             torso_pos_m: [-5.002, 0.0, 0.673],
             torso_quat_wxyz: [0.999, -0.0, 0.006, -0.0],
-            joint_deg: (0..T1_JOINTS).map(|i| i as f64 * 1.25 - 3.01).collect(),
+            // Values as the wire has them (2 decimals; k / 100 is the nearest f64 to the decimal).
+            joint_deg: (0..T1_JOINTS)
+                .map(|i| (i as f64 * 125.0 - 301.0) / 100.0)
+                .collect(),
             joint_vel_deg_s: (0..T1_JOINTS).map(|i| -(i as f64) * 10.5).collect(),
             gyro_deg_s: [0.0, 7.31, -0.16],
             acc_m_s2: [8.0, -0.0, 0.31],
@@ -368,5 +419,21 @@ mod tests {
         assert!(e.what.contains("no header"), "{e}");
         let e = Trace::parse_csv("# oops\n", "f.csv").unwrap_err();
         assert!(e.what.contains("# key: value"), "{e}");
+    }
+
+    #[test]
+    fn outcomes_from_poses() {
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert_eq!(Outcome::of(0.66, [1.0, 0.0, 0.0, 0.0], 0.0), Outcome::Up);
+        // Pitched back 90 deg about y (-90: the up axis to -x).
+        assert_eq!(Outcome::of(0.02, [h, 0.0, -h, 0.0], 0.0), Outcome::Back);
+        assert_eq!(Outcome::of(0.13, [h, 0.0, h, 0.0], 0.0), Outcome::Front);
+        // Facing -x (yaw 180), the same pitch is a front fall.
+        assert_eq!(Outcome::of(0.02, [h, 0.0, -h, 0.0], 180.0), Outcome::Front);
+        // On a side.
+        assert_eq!(Outcome::of(0.1, [h, h, 0.0, 0.0], 0.0), Outcome::Other);
+        // Upright but low (kneeling).
+        assert_eq!(Outcome::of(0.3, [1.0, 0.0, 0.0, 0.0], 0.0), Outcome::Other);
+        assert_eq!(Outcome::Back.name(), "back");
     }
 }
