@@ -25,7 +25,8 @@ use std::fmt::Write;
 /// What a T1 is doing at the end of a trace.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Outcome {
-    /// Torso origin above 0.45 m, up axis within 30 deg of vertical.
+    /// Torso origin at or above 0.5 m, up axis within 45 deg of vertical (docs/t1.md's up
+    /// rule for the T1: 3/4 of the prepare stand's 0.664 m, at most a half squat).
     Up,
     /// Lying, the torso's up axis pointing backwards (it fell on its back).
     Back,
@@ -48,7 +49,7 @@ impl Outcome {
         ];
         let (s, c) = yaw_deg.to_radians().sin_cos();
         let forward = up[0] * c + up[1] * s;
-        if z_m > 0.45 && up[2] > 0.866 {
+        if z_m >= 0.5 && up[2] >= std::f64::consts::FRAC_1_SQRT_2 {
             Outcome::Up
         } else if up[2] < 0.5 && forward < -0.7 {
             Outcome::Back

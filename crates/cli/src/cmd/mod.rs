@@ -5,5 +5,6 @@ pub mod experiments;
 pub mod model;
 pub mod optimize;
 pub mod run;
+pub mod run_mj;
 pub mod run_server;
 pub mod validate;

@@ -35,6 +35,10 @@ pub struct Args {
     /// Heterogeneous robot type 0-4.
     #[arg(long, default_value_t = 0)]
     pub robot_type: u8,
+    /// Which robot: SimSpark's Nao or RCSSServerMJ's Booster T1 (a T1-dialect behaviour,
+    /// docs/skills.md; scenarios stand, getup-back, getup-front).
+    #[arg(long, value_enum, default_value = "nao")]
+    pub robot: super::model::RobotArg,
     /// Preparation skill instead of the scenario's own (FallBack for getup-back ...).
     #[arg(long)]
     pub prepare: Option<PathBuf>,
@@ -58,9 +62,20 @@ pub struct Args {
     /// of skillopt's sim (needs --monitor); same output.
     #[arg(long, value_name = "HOST:PORT")]
     pub server: Option<String>,
-    /// SimSpark's monitor address (ground truth and trainer commands), with --server.
+    /// SimSpark's monitor address (ground truth and trainer commands), with --server;
+    /// with --protocol rcssservermj its monitor (placement; default: the agent port + 1).
     #[arg(long, value_name = "HOST:PORT", requires = "server")]
     pub monitor: Option<String>,
+    /// The server's protocol with --server: SimSpark (rcssserver3d, the Nao) or
+    /// RCSSServerMJ (rcsssmj, the T1; FILE is then a T1 command trace CSV, see run_mj.rs).
+    #[arg(long, value_enum, default_value = "simspark")]
+    pub protocol: Protocol,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Protocol {
+    Simspark,
+    Rcssservermj,
 }
 
 fn parse_scenario(s: &str) -> Result<Scenario, String> {
@@ -69,6 +84,12 @@ fn parse_scenario(s: &str) -> Result<Scenario, String> {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
+    if args.protocol == Protocol::Rcssservermj {
+        if args.robot != super::model::RobotArg::T1 {
+            bail!("--protocol rcssservermj plays the Booster T1: add --robot t1");
+        }
+        return super::run_mj::run(&args);
+    }
     let behavior = Behavior::load(&args.behavior)?;
     let prepare = match &args.prepare {
         Some(p) => Some(Behavior::load(p)?),

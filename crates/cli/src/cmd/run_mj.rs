@@ -1,0 +1,187 @@
+//! `skillopt run FILE --robot t1 --scenario S --server HOST:PORT --protocol rcssservermj
+//! [--monitor HOST:PORT] [--json] [--repeat K]`: a T1 trial played on a running RCSSServerMJ
+//! through `skillopt_rcssservermj` (torso pose from its perceptions, placement with its
+//! monitor commands).
+//!
+//! The command source is, for now, a T1 command trace: FILE is a CSV in the golden-trace
+//! format (`tests/golden/rcssservermj/*.csv`, `skillopt_rcssservermj::trace`) whose rows'
+//! commands are played open loop, one per cycle. T1 keyframe skills (issue 11 item 3) are
+//! not played by this path yet. Scenarios: `stand` (beamed standing, the way the golden
+//! traces start: the run is then also compared with the file's recorded states), and
+//! `getup-back` / `getup-front` (beamed, then placed lying by the monitor and left 1 s limp
+//! before row 0).
+
+use anyhow::{Context, bail};
+use skillopt_rcssservermj::record::{BEAM, Player, Start, play};
+use skillopt_rcssservermj::trace::{Outcome, Trace};
+use skillopt_rcssservermj::{Perception, Session, SessionConfig};
+use skillopt_sim::MotorCommand;
+use skillopt_trial::Scenario;
+
+use super::run::Args;
+
+/// Plays a trace's commands, row by row.
+struct TracePlayer<'a>(&'a Trace);
+
+impl Player for TracePlayer<'_> {
+    fn command(&mut self, k: u32, _seen: &Perception) -> Option<(String, Vec<MotorCommand>)> {
+        let row = self.0.rows.get(k as usize)?;
+        Some((
+            row.phase.clone(),
+            row.cmd.iter().map(|c| c.to_motor()).collect(),
+        ))
+    }
+}
+
+/// The monitor port next to an agent address (the server's defaults are 60000 / 60001).
+fn monitor_next_to(server: &str) -> anyhow::Result<String> {
+    let (host, port) = server
+        .rsplit_once(':')
+        .with_context(|| format!("--server {server}: expected HOST:PORT"))?;
+    let port: u16 = port
+        .parse()
+        .with_context(|| format!("--server {server}: expected a port number after `:`"))?;
+    let m = port
+        .checked_add(1)
+        .with_context(|| format!("--server {server}: no port after {port} for the monitor"))?;
+    Ok(format!("{host}:{m}"))
+}
+
+/// RMS of (run - recorded) over the rows both have: trunk z (m), joints (deg).
+fn compare(run: &Trace, recorded: &Trace) -> (f64, f64) {
+    let n = run.rows.len().min(recorded.rows.len());
+    let (mut z2, mut j2, mut jn) = (0.0, 0.0, 0usize);
+    for (a, b) in run.rows[..n].iter().zip(&recorded.rows[..n]) {
+        z2 += (a.torso_pos_m[2] - b.torso_pos_m[2]).powi(2);
+        for (x, y) in a.joint_deg.iter().zip(&b.joint_deg) {
+            j2 += (x - y).powi(2);
+            jn += 1;
+        }
+    }
+    (
+        (z2 / n.max(1) as f64).sqrt(),
+        (j2 / jn.max(1) as f64).sqrt(),
+    )
+}
+
+pub fn run(args: &Args) -> anyhow::Result<()> {
+    let Some(server) = args.server.as_deref() else {
+        bail!(
+            "--protocol rcssservermj plays on a server: give --server HOST:PORT (its agent port)"
+        );
+    };
+    let monitor = match &args.monitor {
+        Some(m) => m.clone(),
+        None => monitor_next_to(server)?,
+    };
+    let file = &args.behavior;
+    if file.extension().is_none_or(|e| e != "csv") {
+        bail!(
+            "{}: --protocol rcssservermj plays T1 command traces (a .csv in the format of tests/golden/rcssservermj/); T1 keyframe skills are not supported by this path yet",
+            file.display()
+        );
+    }
+    if args.mcap.is_some() || args.trace || args.prepare.is_some() {
+        bail!("--mcap, --trace and --prepare do not work with --protocol rcssservermj");
+    }
+    let text = std::fs::read_to_string(file).with_context(|| file.display().to_string())?;
+    let recorded = Trace::parse_csv(&text, &file.display().to_string())?;
+    let start = match args.scenario {
+        Scenario::Stand => Start::Beam,
+        Scenario::GetUpBack => Start::lying(true),
+        Scenario::GetUpFront => Start::lying(false),
+        s => bail!("--scenario {s}: the T1 on rcssservermj plays stand, getup-back or getup-front"),
+    };
+    if args.repeat > 1 {
+        eprintln!(
+            "skillopt run: rcssservermj in sync mode is deterministic and the command trace is open loop: every seed gives the same run"
+        );
+    }
+    for k in 0..args.repeat.max(1) {
+        let seed = args.seed + k;
+        let mut cfg = SessionConfig::new(server, Some(&monitor));
+        cfg.unum = 1;
+        let what =
+            || format!("rcssservermj trial on --server {server} (monitor {monitor}, seed {seed})");
+        // `{e}` only: the client's errors already carry their sources' text.
+        let mut session = Session::connect(cfg).map_err(|e| anyhow::anyhow!("{}: {e}", what()))?;
+        let rows = recorded.rows.len() as u32;
+        let run = play(
+            &mut session,
+            &mut TracePlayer(&recorded),
+            rows,
+            &start,
+            vec![("trace".into(), file.display().to_string())],
+        )
+        .map_err(|e| anyhow::anyhow!("{}: {e}", what()))?;
+        let first = run.rows.first().context("no rows played")?;
+        let last = run.rows.last().context("no rows played")?;
+        let outcome = Outcome::of(last.torso_pos_m[2], last.torso_quat_wxyz, BEAM.2);
+        // Displacement from row 0 in the start heading's frame (beamed facing +x).
+        let (xdist, ydist) = (
+            last.torso_pos_m[0] - first.torso_pos_m[0],
+            last.torso_pos_m[1] - first.torso_pos_m[1],
+        );
+        let (z_rms, j_rms) = match start {
+            Start::Beam => {
+                let (z, j) = compare(&run, &recorded);
+                (Some(z), Some(j))
+            }
+            Start::Placed { .. } => (None, None),
+        };
+        if args.json {
+            println!(
+                "{}",
+                serde_json::json!({
+                    "robot": "t1",
+                    "protocol": "rcssservermj",
+                    "scenario": args.scenario.name(),
+                    "seed": seed,
+                    "rows": run.rows.len(),
+                    "time": last.time_s,
+                    "outcome": outcome.name(),
+                    "upright": outcome == Outcome::Up,
+                    "torso_height": last.torso_pos_m[2],
+                    "torso_up_z": last.torso_up_z(),
+                    "xdist": xdist,
+                    "ydist": ydist,
+                    "recorded_torso_z_rms_m": z_rms,
+                    "recorded_joint_rms_deg": j_rms,
+                })
+            );
+        } else {
+            println!(
+                "t1 on rcssservermj, {} seed {seed}: {} rows, {}, torso {:.3} m, up-z {:.3}, moved {:.3} {:.3} m{}",
+                args.scenario.name(),
+                run.rows.len(),
+                outcome.name(),
+                last.torso_pos_m[2],
+                last.torso_up_z(),
+                xdist,
+                ydist,
+                match (z_rms, j_rms) {
+                    (Some(z), Some(j)) => format!(
+                        "; against the file's recorded states: trunk z RMS {z:.4} m, joints RMS {j:.2} deg"
+                    ),
+                    _ => String::new(),
+                }
+            );
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_monitor_defaults_to_the_next_port() {
+        assert_eq!(
+            monitor_next_to("127.0.0.1:60000").unwrap(),
+            "127.0.0.1:60001"
+        );
+        assert!(monitor_next_to("localhost").is_err());
+        assert!(monitor_next_to("h:65535").is_err());
+    }
+}
