@@ -6,6 +6,7 @@ pub mod fidelity;
 pub mod model;
 pub mod optimize;
 pub mod run;
+pub mod run_mj;
 pub mod run_server;
 pub mod serve;
 pub mod validate;
