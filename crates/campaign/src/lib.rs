@@ -252,7 +252,15 @@ pub struct RunRecord {
     pub best_iteration: Option<u64>,
     pub best_skill: Option<PathBuf>,
     pub num_exp: usize,
+    /// Robust scoring's confirmation experiments per confirmed candidate (experiment numbers
+    /// `num_exp..num_exp + confirm_experiments`, seeds the validation range must miss too).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub confirm_experiments: usize,
     pub candidates_per_iteration: f64,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 pub const COMPLETE_FILE: &str = "complete.json";
@@ -480,6 +488,7 @@ impl Runner {
             )
         };
         let num_exp = run.config().num_exp;
+        let confirm_experiments = run.config().robust.confirm_experiments;
         let options = SessionOptions {
             listen: "127.0.0.1:0".into(),
             token: Token::generate(),
@@ -519,6 +528,7 @@ impl Runner {
             best_iteration: end.best.as_ref().map(|b| b.iteration),
             best_skill: end.best_skill.clone(),
             num_exp,
+            confirm_experiments,
             candidates_per_iteration: r.trials_run as f64
                 / (iterations.max(1) as f64 * num_exp.max(1) as f64),
         };
@@ -715,7 +725,7 @@ impl Runner {
                 r.key.skill.scenario(),
                 &r.dir.join(VALIDATION_FILE),
                 plan,
-                Some((r.key.seed, r.iterations, r.num_exp)),
+                Some((r.key.seed, r.iterations, r.num_exp + r.confirm_experiments)),
             )?;
             validations.push((format!("{}/{}", r.key.skill.name(), r.key.dir_name()), v));
         }

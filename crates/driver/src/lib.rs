@@ -109,6 +109,15 @@ pub struct RunSetup {
     /// climbing to its trial budget); ignored by the other algorithms.
     #[serde(default)]
     pub ga_final_hc_iterations: Option<u64>,
+    /// `--confirm-experiments`, replacing the config's `[robust] confirm_experiments`
+    /// (0 turns robust scoring off).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub confirm_experiments: Option<usize>,
+    /// `--max-trials`: the run ends (finished, as at `n_max`) after the first iteration that
+    /// brings its trials, confirmation trials included, to at least this many. Runs with
+    /// and without robust scoring are compared at equal trial budgets this way.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_trials: Option<u64>,
     /// The run seed (`--seed`, else the config's `seed`).
     pub seed: u64,
     pub behavior_file: String,
@@ -180,6 +189,8 @@ impl RunSetup {
             algorithm,
             iterations,
             ga_final_hc_iterations: None,
+            confirm_experiments: None,
+            max_trials: None,
             seed: seed.unwrap_or(config.run.seed),
             scenario: problem::scenario_for(&config.objective, &behavior_file),
             behavior_file,
@@ -203,6 +214,9 @@ impl RunSetup {
         config.run.seed = self.seed;
         if let Some(n) = self.iterations {
             config.run.n_max = Some(n);
+        }
+        if let Some(k) = self.confirm_experiments {
+            config.robust.confirm_experiments = k;
         }
         if let (Some(k), skillopt_optimizer::AlgorithmSpec::Ga(p)) =
             (self.ga_final_hc_iterations, &mut config.algorithm)
@@ -598,7 +612,7 @@ impl Run {
 
     /// The config part of results.json.
     fn config_json(&self) -> serde_json::Value {
-        json!({
+        let mut v = json!({
             "file": self.setup.config_file,
             "text": self.setup.config_text,
             "behavior": self.setup.behavior_file,
@@ -610,7 +624,15 @@ impl Run {
             "run": self.config.run,
             "objective": self.config.objective,
             "codec": self.codec.describe(),
-        })
+        });
+        // Only when on: the thesis's runs keep their results.json as it was.
+        if self.config.robust.enabled() {
+            v["robust"] = json!(self.config.robust);
+        }
+        if let Some(m) = self.setup.max_trials {
+            v["max_trials"] = json!(m);
+        }
+        v
     }
 
     fn results(&self, wall_time_s: f64) -> RunResults {
@@ -717,6 +739,9 @@ impl Run {
             if self.algorithm.should_stop() {
                 break EndReason::Finished;
             }
+            if self.setup.max_trials.is_some_and(|m| self.trials_run >= m) {
+                break EndReason::Finished;
+            }
             if *stop.borrow() || stop_at_iteration.is_some_and(|k| self.next_iteration >= k) {
                 break EndReason::Stopped;
             }
@@ -737,7 +762,17 @@ impl Run {
                     break EndReason::Stopped;
                 }
             };
-            let scored = self.score_candidates(iteration, &wires, outcomes)?;
+            let mut scored = self.score_candidates(iteration, &wires, outcomes)?;
+            let Some(confirm_trials) = self
+                .confirm_contenders(coordinator, iteration, &wires, &mut scored, &mut stop)
+                .await?
+            else {
+                observer.message(&format!(
+                    "stopping: iteration {iteration} abandoned in its confirmation trials; the checkpoint after iteration {} is kept",
+                    iteration.saturating_sub(1)
+                ));
+                break EndReason::Stopped;
+            };
             self.algorithm.tell(&scored.scores);
             let (improved, new_best) = self.update_best(iteration, &xs, &scored);
             let record = self.log_iteration(iteration, scored, improved)?;
@@ -761,9 +796,9 @@ impl Run {
             }
             self.records.push(record.clone());
             self.next_iteration += 1;
-            self.trials_run += (xs.len() * self.config.num_exp) as u64;
+            self.trials_run += (xs.len() * self.config.num_exp) as u64 + confirm_trials;
             self.candidates_evaluated += xs.len() as u64;
-            session_trials += n_specs;
+            session_trials += n_specs + confirm_trials;
             self.write_checkpoint(wall(self.wall_time_before_s))?;
             self.flush_motions(&mut motions, false).await?;
             if last_report.elapsed() >= report_interval {
@@ -854,6 +889,7 @@ impl Run {
             candidates: Vec::with_capacity(wires.len()),
             scores: Vec::with_capacity(wires.len()),
             measures: Vec::with_capacity(wires.len()),
+            data: Vec::with_capacity(wires.len()),
         };
         for (c, w) in wires.iter().enumerate() {
             let mut trials = Vec::with_capacity(num_exp);
@@ -892,9 +928,112 @@ impl Run {
                 wire: w.clone().unwrap_or_default(),
                 score,
                 trials,
+                training_score: None,
+                confirm: Vec::new(),
             });
+            scored.data.push(data);
         }
         Ok(scored)
+    }
+
+    /// Robust scoring ([`skillopt_optimizer::config::Robust`]): every candidate whose score
+    /// would beat the best so far (the run's, or one confirmed earlier in this iteration) is
+    /// re-evaluated on `confirm_experiments` fresh experiments before the algorithm hears of
+    /// it, and its score becomes the mean cost over all its experiments, training and
+    /// confirmation, none dropped ([`Objective::mean_cost`]). In rounds of
+    /// `per_round` candidates, best training score first (ties: lower index), until no
+    /// unconfirmed candidate beats the best confirmed one; so a new best is always a
+    /// confirmed candidate, and a candidate that was only lucky on the iteration's training
+    /// seeds is told its corrected score instead. The fresh experiments are numbers
+    /// `num_exp..num_exp + K` of the iteration ([`seeds::confirm_experiment`]): seeds and
+    /// trial ids that training never uses, shared by the iteration's contenders (common random
+    /// numbers), pure functions of (run seed, iteration), so a resumed run confirms exactly
+    /// what the uninterrupted one did. Returns the confirmation trials run, or `None` when
+    /// stopped (the iteration is abandoned as a stop during training is).
+    async fn confirm_contenders(
+        &self,
+        coordinator: &Coordinator,
+        iteration: u64,
+        wires: &[Result<String, String>],
+        scored: &mut Scored,
+        stop: &mut watch::Receiver<bool>,
+    ) -> Result<Option<u64>, DriverError> {
+        let robust = self.config.robust;
+        if !robust.enabled() {
+            return Ok(Some(0));
+        }
+        let num_exp = self.config.num_exp;
+        let mut best = self.best.as_ref().map(|b| b.score);
+        let mut confirmed = vec![false; wires.len()];
+        let mut trials = 0u64;
+        loop {
+            // Unencodable candidates have nothing to re-run (they score as failed).
+            let mut round: Vec<usize> = (0..wires.len())
+                .filter(|&c| {
+                    !confirmed[c] && wires[c].is_ok() && best.is_none_or(|b| scored.scores[c] < b)
+                })
+                .collect();
+            round.sort_by(|&a, &b| {
+                scored.scores[a]
+                    .total_cmp(&scored.scores[b])
+                    .then(a.cmp(&b))
+            });
+            round.truncate(robust.per_round);
+            if round.is_empty() {
+                return Ok(Some(trials));
+            }
+            let mut specs = Vec::with_capacity(round.len() * robust.confirm_experiments);
+            for &c in &round {
+                let wire = wires[c].as_ref().expect("filtered to encodable");
+                for k in 0..robust.confirm_experiments {
+                    let e = seeds::confirm_experiment(num_exp, k).map_err(DriverError::Invalid)?;
+                    specs.push(TrialSpec {
+                        trial_id: seeds::trial_id(iteration, c, e).map_err(DriverError::Invalid)?,
+                        candidate: c as u64,
+                        experiment: e,
+                        seed: seeds::experiment_seed(self.setup.seed, iteration, e),
+                        skill_wire: wire.clone(),
+                    });
+                }
+            }
+            trials += specs.len() as u64;
+            let outcomes = tokio::select! {
+                o = coordinator.evaluate(specs) => o,
+                _ = wait_stop(stop) => return Ok(None),
+            };
+            let mut by_id: std::collections::HashMap<u64, TrialOutcome> =
+                outcomes.into_iter().map(|o| (o.trial_id, o)).collect();
+            for &c in &round {
+                let mut data = scored.data[c].clone();
+                let mut journal = Vec::with_capacity(robust.confirm_experiments);
+                for k in 0..robust.confirm_experiments {
+                    let e = seeds::confirm_experiment(num_exp, k).map_err(DriverError::Invalid)?;
+                    let id = seeds::trial_id(iteration, c, e).map_err(DriverError::Invalid)?;
+                    let o = by_id
+                        .remove(&id)
+                        .unwrap_or_else(|| TrialOutcome::failure(id, "no outcome returned"));
+                    let (d, t) =
+                        parse_outcome(o, seeds::experiment_seed(self.setup.seed, iteration, e));
+                    data.push(d);
+                    journal.push(t);
+                }
+                // The plain mean: the thesis's "without the worst" is what lets a skill that
+                // falls once in 10 pass 14 experiments; a would-be best must hold on all.
+                let mut score = self.objective.mean_cost(&data);
+                if !score.is_finite() {
+                    score = f64::MAX;
+                }
+                let cand = &mut scored.candidates[c];
+                cand.training_score = Some(cand.score);
+                cand.score = score;
+                cand.confirm = journal;
+                scored.scores[c] = score;
+                scored.measures[c] = problem::measure(&self.objective, &data);
+                scored.data[c] = data;
+                confirmed[c] = true;
+                best = Some(best.map_or(score, |b| b.min(score)));
+            }
+        }
     }
 
     /// The driver's own best: the lowest score ever seen (the algorithm's current solution
@@ -1047,6 +1186,8 @@ struct Scored {
     candidates: Vec<JournalCandidate>,
     scores: Vec<f64>,
     measures: Vec<Option<f64>>,
+    /// Each candidate's experiments (training, then any confirmation ones).
+    data: Vec<Vec<ExperimentData>>,
 }
 
 struct PendingMotion {

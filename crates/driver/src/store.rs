@@ -121,8 +121,17 @@ pub struct JournalTrial {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct JournalCandidate {
     pub wire: String,
+    /// The score the algorithm was told: with robust scoring, of a confirmed candidate, over
+    /// its training and confirmation experiments.
     pub score: f64,
     pub trials: Vec<JournalTrial>,
+    /// Robust scoring: the score over the training experiments alone, for a confirmed
+    /// candidate (absent otherwise, and in journals written before robust scoring).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub training_score: Option<f64>,
+    /// Robust scoring: the confirmation experiments (numbered after the training ones).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub confirm: Vec<JournalTrial>,
 }
 
 /// One iteration in the journal.
@@ -142,6 +151,7 @@ impl JournalEntry {
             .flat_map(move |(c, cand)| {
                 cand.trials
                     .iter()
+                    .chain(cand.confirm.iter())
                     .enumerate()
                     .map(move |(e, t)| TrialRecord {
                         iteration: self.iteration as u32,

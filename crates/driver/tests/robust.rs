@@ -153,7 +153,12 @@ fn thesis_fingerprint(
     exec: Arc<dyn TrialExecutor>,
 ) -> u64 {
     let dir = tmpdir(name);
-    drive_to_end(thesis_setup(name, skill, algorithm, iterations), &dir, exec, 2);
+    drive_to_end(
+        thesis_setup(name, skill, algorithm, iterations),
+        &dir,
+        exec,
+        2,
+    );
     let f = fingerprint(&dir);
     let _ = std::fs::remove_dir_all(&dir);
     f
@@ -181,6 +186,282 @@ fn thesis_configs_run_bit_for_bit_as_before_robust_scoring() {
     println!("fingerprints: {got:#x?}");
     // Recorded with the driver and objectives of commit 96ea968 (before robust scoring
     // and the side walk's heading term).
-    let want: [u64; 3] = [0xeb69_2d9c_0c5b_93e0, 0xfd2c_0c2b_de83_b659, 0x3bf8_d5d3_eb36_c431];
+    let want: [u64; 3] = [
+        0xeb69_2d9c_0c5b_93e0,
+        0xfd2c_0c2b_de83_b659,
+        0x3bf8_d5d3_eb36_c431,
+    ];
     assert_eq!(got, want);
+}
+
+/// A small hill climb on GetUpBack with robust scoring: 1 + 6 iterations x 3 candidates x 3
+/// experiments, and 3 confirmation experiments for each would-be new best.
+fn robust_config(algorithm: &str, confirm: usize, per_round: usize) -> String {
+    format!(
+        r#"
+behavior = "GetUpBack.xml"
+type = "SlotBehavior"
+objective = "get_up"
+algorithm = "{algorithm}"
+num_exp = 3
+num_thread = 3
+n_max = 6
+min_change = -5.0
+max_change = 5.0
+min_change_delta = -0.4
+max_change_delta = 0.4
+seed = 11
+
+[robust]
+confirm_experiments = {confirm}
+per_round = {per_round}
+"#
+    )
+}
+
+fn robust_setup(algorithm: &str, confirm: usize, per_round: usize) -> RunSetup {
+    RunSetup::new(
+        &robust_config(algorithm, confirm, per_round),
+        "robust.toml",
+        BehaviorSource::Text {
+            name: "GetUpBack.xml".into(),
+            xml: read("behaviors/thesis/original/GetUpBack.xml"),
+        },
+        None,
+        None,
+        None,
+    )
+    .unwrap()
+}
+
+/// The math stand-in with noise as large as the skills' differences: most "improvements"
+/// on 3 experiments are luck, which is what confirmation is for.
+fn noisy() -> MathExecutor {
+    MathExecutor {
+        noise: 0.5,
+        ..MathExecutor::default()
+    }
+}
+
+fn journal(dir: &Path) -> Vec<skillopt_driver::JournalEntry> {
+    std::fs::read_to_string(dir.join(RunDir::JOURNAL))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+#[test]
+fn exactly_the_would_be_new_bests_are_confirmed_on_fresh_seeds() {
+    for (algorithm, per_round) in [("hcr", 1), ("hcr", 3), ("cmaes", 1), ("cmaes", 4)] {
+        let dir = tmpdir(&format!("confirm-{algorithm}-{per_round}"));
+        drive_to_end(
+            robust_setup(algorithm, 3, per_round),
+            &dir,
+            Arc::new(noisy()),
+            2,
+        );
+        let o = skillopt_optimizer::Objective::default_for("get_up").unwrap();
+        let mut best: Option<f64> = None;
+        let (mut confirmed, mut trials, mut corrected) = (0, 0u64, 0);
+        for entry in journal(&dir) {
+            let it = entry.iteration;
+            let training: Vec<u64> = (0..3)
+                .map(|e| skillopt_driver::seeds::experiment_seed(11, it, e))
+                .collect();
+            // Every candidate the algorithm was told a better score than the best of the
+            // iterations before was confirmed; the others were not.
+            let mut best_now = best;
+            let mut order: Vec<usize> = (0..entry.candidates.len()).collect();
+            order.sort_by(|&a, &b| {
+                let ta = entry.candidates[a]
+                    .training_score
+                    .unwrap_or(entry.candidates[a].score);
+                let tb = entry.candidates[b]
+                    .training_score
+                    .unwrap_or(entry.candidates[b].score);
+                ta.total_cmp(&tb).then(a.cmp(&b))
+            });
+            for &c in &order {
+                let cand = &entry.candidates[c];
+                trials += (cand.trials.len() + cand.confirm.len()) as u64;
+                let training_score = cand.training_score.unwrap_or(cand.score);
+                let data = |ts: &[skillopt_driver::store::JournalTrial]| -> Vec<ExperimentData> {
+                    ts.iter()
+                        .map(|t| ExperimentData::from_line(&t.data_line).unwrap())
+                        .collect()
+                };
+                let train_data = data(&cand.trials);
+                assert_eq!(o.score(&train_data), training_score);
+                let would_win = best_now.is_none_or(|b| training_score < b);
+                if cand.confirm.is_empty() {
+                    assert!(
+                        !would_win || per_round > 1,
+                        "{algorithm} iteration {it} candidate {c}: beat the best ({training_score} < {best_now:?}) unconfirmed"
+                    );
+                    assert!(best_now.is_some_and(|b| cand.score >= b) || per_round > 1);
+                    continue;
+                }
+                assert!(
+                    would_win || per_round > 1,
+                    "{algorithm} {it}/{c}: confirmed a loser"
+                );
+                confirmed += 1;
+                // Fresh seeds: experiments 3, 4, 5 of the iteration, none a training seed.
+                for (k, t) in cand.confirm.iter().enumerate() {
+                    assert_eq!(
+                        t.seed,
+                        skillopt_driver::seeds::experiment_seed(11, it, 3 + k as u32)
+                    );
+                    assert!(!training.contains(&t.seed));
+                }
+                // The told score is the plain mean cost over all six experiments.
+                let mut all = train_data.clone();
+                all.extend(data(&cand.confirm));
+                assert_eq!(cand.score, o.mean_cost(&all));
+                if cand.score > training_score {
+                    corrected += 1;
+                }
+                best_now = Some(best_now.map_or(cand.score, |b| b.min(cand.score)));
+            }
+            // The run's best after this iteration: the lowest told score, a confirmed one.
+            let winner = entry
+                .candidates
+                .iter()
+                .reduce(|a, b| if b.score < a.score { b } else { a })
+                .unwrap();
+            if best.is_none_or(|b| winner.score < b) {
+                best = Some(winner.score);
+                assert!(
+                    !winner.confirm.is_empty(),
+                    "{algorithm} {it}: unconfirmed best"
+                );
+            }
+        }
+        let cp = skillopt_driver::Checkpoint::read(&dir).unwrap();
+        assert_eq!(cp.best.as_ref().map(|b| b.score), best);
+        assert_eq!(cp.trials_run, trials, "confirmation trials are counted");
+        // CMA-ES on this stand-in rarely beats its confirmed first best; the hill climb often.
+        let hc = algorithm == "hcr";
+        assert!(
+            confirmed >= if hc { 3 } else { 1 },
+            "{algorithm}: {confirmed} confirmations"
+        );
+        assert!(
+            !hc || corrected >= 1,
+            "{algorithm}: with noise this large some lucky candidate must score worse on fresh seeds"
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+/// Stops the run (as Ctrl-C does) once `after` trials are done, then resumes it to the end.
+fn stop_and_resume(setup: RunSetup, dir: &Path, after: u64) {
+    runtime().block_on(async {
+        let coord = Coordinator::bind("127.0.0.1:0", Token::generate(), options())
+            .await
+            .unwrap();
+        let exec = Arc::new(MathExecutor {
+            delay: Duration::from_millis(3),
+            ..noisy()
+        });
+        let local = spawn_local_workers(&coord, 2, 1, exec);
+        let (tx, rx) = tokio::sync::watch::channel(false);
+        let mut stats = coord.watch_stats();
+        tokio::spawn(async move {
+            let _ = stats.wait_for(|s| s.trials_completed >= after).await;
+            let _ = tx.send(true);
+        });
+        let mut run = Run::create(setup, dir, default_codec).unwrap();
+        let end = run
+            .drive(&coord, DriveOptions::new(rx), &mut Quiet)
+            .await
+            .unwrap();
+        assert_eq!(
+            end.reason,
+            EndReason::Stopped,
+            "stopped after {after} trials"
+        );
+        coord.shutdown();
+        local.join().await;
+    });
+    runtime().block_on(async {
+        let coord = Coordinator::bind("127.0.0.1:0", Token::generate(), options())
+            .await
+            .unwrap();
+        let local = spawn_local_workers(&coord, 1, 1, Arc::new(noisy()));
+        let mut run = Run::resume(dir, default_codec).unwrap();
+        let (_tx, rx) = tokio::sync::watch::channel(false);
+        let end = run
+            .drive(&coord, DriveOptions::new(rx), &mut Quiet)
+            .await
+            .unwrap();
+        assert_eq!(end.reason, EndReason::Finished);
+        coord.shutdown();
+        local.join().await;
+    });
+}
+
+#[test]
+fn a_robust_run_stopped_anywhere_and_resumed_equals_the_uninterrupted_one() {
+    let d0 = tmpdir("robust-ref");
+    drive_to_end(robust_setup("hcr", 3, 1), &d0, Arc::new(noisy()), 2);
+    let reference = fingerprint(&d0);
+    let total = skillopt_driver::Checkpoint::read(&d0).unwrap().trials_run;
+    // One worker gives the same run as two.
+    let d1 = tmpdir("robust-one");
+    drive_to_end(robust_setup("hcr", 3, 1), &d1, Arc::new(noisy()), 1);
+    assert_eq!(fingerprint(&d1), reference);
+    // Iteration 0: 3 trials + 3 confirming the original (a run stopped in it has no
+    // checkpoint yet); later iterations 9 + 3 per confirmation: stopping after 8, 16, 21 and
+    // 27 trials lands inside confirmation rounds and training batches alike.
+    for after in [8, 16, 21, 27] {
+        assert!(after < total);
+        let dir = tmpdir(&format!("robust-stop-{after}"));
+        stop_and_resume(robust_setup("hcr", 3, 1), &dir, after);
+        assert_eq!(fingerprint(&dir), reference, "stopped after {after} trials");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    // Robust scoring off by the override: the run without confirmations.
+    let mut off = robust_setup("hcr", 3, 1);
+    off.confirm_experiments = Some(0);
+    let d2 = tmpdir("robust-off");
+    drive_to_end(off, &d2, Arc::new(noisy()), 2);
+    let j = journal(&d2);
+    assert!(
+        j.iter()
+            .all(|e| e.candidates.iter().all(|c| c.confirm.is_empty()))
+    );
+    assert_eq!(
+        skillopt_driver::Checkpoint::read(&d2).unwrap().trials_run,
+        3 + 6 * 9
+    );
+    for d in [d0, d1, d2] {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+#[test]
+fn max_trials_ends_the_run_at_its_budget() {
+    let mut setup = robust_setup("hcr", 3, 1);
+    setup.max_trials = Some(30);
+    let dir = tmpdir("max-trials");
+    drive_to_end(setup, &dir, Arc::new(noisy()), 2);
+    let cp = skillopt_driver::Checkpoint::read(&dir).unwrap();
+    let j = journal(&dir);
+    let last: u64 = j
+        .last()
+        .unwrap()
+        .candidates
+        .iter()
+        .map(|c| (c.trials.len() + c.confirm.len()) as u64)
+        .sum();
+    // The iteration that reached the budget was the last one.
+    assert!(
+        cp.trials_run >= 30 && cp.trials_run - last < 30,
+        "{}",
+        cp.trials_run
+    );
+    assert!(cp.next_iteration < 7, "ended before n_max");
+    let _ = std::fs::remove_dir_all(&dir);
 }

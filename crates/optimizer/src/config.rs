@@ -265,6 +265,39 @@ pub struct Selection {
     pub sym: Option<Located<Vec<i64>>>,
 }
 
+/// Robust scoring (ours, issue 14; `[robust]` in a config): a candidate whose score would make
+/// it the run's new best is first re-evaluated on `confirm_experiments` fresh experiments (seeds
+/// no training experiment uses), and its score becomes the mean cost over all its experiments,
+/// training and confirmation, none dropped (the thesis's "without the worst" would let a skill
+/// that falls once in 10 through). The optimizer crate only holds
+/// the setting; the driver schedules the confirmation trials (it knows seeds and trials, the
+/// algorithms only scores). `confirm_experiments = 0` (and a config without `[robust]`, such as
+/// the thesis's own) is the thesis's scoring exactly.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Robust {
+    /// Fresh experiments per confirmed candidate; 0 = off.
+    pub confirm_experiments: usize,
+    /// Candidates confirmed together in one round (one batch of trials); the rounds go on
+    /// while an unconfirmed candidate still scores better than the best confirmed one.
+    pub per_round: usize,
+}
+
+impl Default for Robust {
+    fn default() -> Self {
+        Self {
+            confirm_experiments: 0,
+            per_round: 1,
+        }
+    }
+}
+
+impl Robust {
+    pub fn enabled(&self) -> bool {
+        self.confirm_experiments > 0
+    }
+}
+
 /// A validated config.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Config {
@@ -284,6 +317,8 @@ pub struct Config {
     /// `serverRestartTime`, s (SimSpark needed restarts; kept for reference).
     pub server_restart_time_s: Option<u64>,
     pub selection: Selection,
+    /// `[robust]`: confirmation of new bests on fresh experiments (off when absent).
+    pub robust: Robust,
 }
 
 #[derive(Deserialize)]
@@ -351,6 +386,7 @@ struct Raw {
     slot: Option<BTreeMap<String, Spanned<RawUnit>>>,
     joint: Option<BTreeMap<String, Spanned<RawUnit>>>,
     weights: Option<Spanned<toml::Table>>,
+    robust: Option<Spanned<toml::Table>>,
 }
 
 struct Ctx<'a> {
@@ -520,6 +556,7 @@ impl Config {
         let change = Self::change_ranges(&raw, ctx)?;
         let run = Self::run_params(&raw, ctx)?;
         let selection = Self::selection(&raw, behavior_type, ctx)?;
+        let robust = Self::robust(&raw, ctx)?;
         Ok(Config {
             file: ctx.file.to_string(),
             behavior: ctx.located(&raw.behavior),
@@ -535,7 +572,43 @@ impl Config {
                 None => None,
             },
             selection,
+            robust,
         })
+    }
+
+    /// `[robust]` (absent: off).
+    fn robust(raw: &Raw, ctx: &Ctx) -> Result<Robust, ConfigError> {
+        let Some(t) = &raw.robust else {
+            return Ok(Robust::default());
+        };
+        let r: Robust = t.get_ref().clone().try_into().map_err(|e: toml::de::Error| {
+            ctx.err(
+                t.span(),
+                format!(
+                    "[robust]: {} (keys: confirm_experiments = integer >= 0, per_round = integer >= 1)",
+                    friendly(e.message())
+                ),
+            )
+        })?;
+        if r.confirm_experiments as u64 > MAX_NUM_EXP {
+            return Err(ctx.err(
+                t.span(),
+                format!(
+                    "[robust] confirm_experiments must be at most {MAX_NUM_EXP} (a sanity limit), found {}",
+                    r.confirm_experiments
+                ),
+            ));
+        }
+        if r.per_round == 0 || r.per_round > MAX_POPULATION {
+            return Err(ctx.err(
+                t.span(),
+                format!(
+                    "[robust] per_round must be in 1..={MAX_POPULATION}, found {}",
+                    r.per_round
+                ),
+            ));
+        }
+        Ok(r)
     }
 
     /// `type`: one of [`BehaviorType::NAMES`].

@@ -30,6 +30,14 @@ impl Default for GetUp {
 /// `k` = 1 if `-dy < min_step_m` (0.1 m). The thesis's `-dy` is written `y_sign * dy`: skillopt's
 /// trials measure in the robot's start frame with y to the robot's **left**, so SideWalkLeft is
 /// `y_sign = +1` (the default); -1 optimizes the mirrored skill (SideWalkRight).
+///
+/// **Our extension (issue 14): a heading term** `- |direction| w_h`, `direction` the heading
+/// change over the walk in degrees. The thesis's eq. 6.5 penalises forward drift `|dx|` but not
+/// turning, and a side walk that turns is not a side walk: the thesis's SideLeft turns by about
+/// -129 deg in 4 s on our simulator and its optimized versions keep turning. `w_h` = 0 (the
+/// default) is the thesis's objective exactly, so the thesis's own configs keep it;
+/// configs/sideleft.toml sets `w_h = 0.1`: 10 deg of turn cost as much as 0.1 m/s of sideways
+/// speed, and the original's 129 deg (12.9) outweigh any speed the walk reaches.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SideWalk {
@@ -39,6 +47,8 @@ pub struct SideWalk {
     pub w_k: f64,
     pub min_step_m: f64,
     pub y_sign: f64,
+    /// Cost per degree of heading change (ours; 0 = the thesis's eq. 6.5).
+    pub w_h: f64,
 }
 
 impl Default for SideWalk {
@@ -50,6 +60,7 @@ impl Default for SideWalk {
             w_k: 200.0,
             min_step_m: 0.1,
             y_sign: 1.0,
+            w_h: 0.0,
         }
     }
 }
@@ -191,7 +202,14 @@ impl Objective {
                 let lateral = w.y_sign * e.ydist_m;
                 let speed = if t > 0.0 { lateral / t } else { 0.0 };
                 let k = if lateral < w.min_step_m { 1.0 } else { 0.0 };
-                1000.0 + speed * w.w_y - e.xdist_m.abs() * w.w_x - s * w.w_s - k * w.w_k
+                let f = 1000.0 + speed * w.w_y - e.xdist_m.abs() * w.w_x - s * w.w_s - k * w.w_k;
+                // Ours (issue 14): the heading term. Skipped at w_h = 0 so the thesis's
+                // objective stays bit for bit what it was (no `- 0 * x` rounding question).
+                if w.w_h == 0.0 {
+                    f
+                } else {
+                    f - wrap_deg(e.direction_deg).abs() * w.w_h
+                }
             }
             Self::RotateAround(w) => {
                 let ex = (e.xdist_m - w.target_x_m).abs();
@@ -214,6 +232,15 @@ impl Objective {
     /// Cost of one experiment: `-thesis_utility`.
     pub fn cost(&self, e: &ExperimentData) -> f64 {
         -self.thesis_utility(e)
+    }
+
+    /// The plain mean cost of the experiments, none dropped (robust scoring's score of a
+    /// confirmed candidate; `f64::MAX` for none).
+    pub fn mean_cost(&self, experiments: &[ExperimentData]) -> f64 {
+        if experiments.is_empty() {
+            return f64::MAX;
+        }
+        experiments.iter().map(|e| self.cost(e)).sum::<f64>() / experiments.len() as f64
     }
 
     /// Score of one candidate from its experiments (5.5.4): the mean cost without the worst.
@@ -278,6 +305,9 @@ mod tests {
             "a second failure still counts"
         );
         assert_eq!(mean_without_worst(&[3.0]), 3.0);
+        // Robust scoring's mean keeps the failure.
+        assert!((o.mean_cost(&runs) - (-980.0 * 2.0 + 9500.0) / 3.0).abs() < 1e-9);
+        assert_eq!(o.mean_cost(&[]), f64::MAX);
         assert_eq!(mean_without_worst(&[]), f64::MAX);
     }
 
@@ -303,6 +333,83 @@ mod tests {
             right.cost(&ExperimentData { ydist_m: -1.2, ..e }) == o.cost(&e),
             "mirror"
         );
+    }
+
+    #[test]
+    fn side_walk_heading_term_is_ours_and_off_at_the_thesis_weights() {
+        let thesis = Objective::default_for("side_walk").unwrap();
+        let e = ExperimentData {
+            time_s: 4.0,
+            fall: false,
+            xdist_m: 0.1,
+            ydist_m: 0.8,
+            direction_deg: -129.0,
+            ..ExperimentData::failed()
+        };
+        let straight = ExperimentData {
+            direction_deg: 0.0,
+            ..e
+        };
+        // The thesis's eq. 6.5 does not see the turn: the same utility, bit for bit.
+        assert_eq!(thesis.cost(&e).to_bits(), thesis.cost(&straight).to_bits());
+        assert!((-thesis.cost(&e) - (1000.0 + 0.2 * 10.0 - 0.1 * 5.0)).abs() < 1e-12);
+        let ours = Objective::SideWalk(SideWalk {
+            w_h: 0.1,
+            ..SideWalk::default()
+        });
+        // -|direction| w_h: 129 deg cost 12.9, more than the whole speed term.
+        assert!((ours.cost(&e) - thesis.cost(&e) - 12.9).abs() < 1e-9);
+        assert_eq!(ours.cost(&straight), thesis.cost(&straight));
+        // Left and right turns cost the same; a wrapped heading counts as its short way round.
+        let left = ExperimentData {
+            direction_deg: 129.0,
+            ..e
+        };
+        assert_eq!(ours.cost(&left), ours.cost(&e));
+        let wrapped = ExperimentData {
+            direction_deg: 350.0,
+            ..e
+        };
+        assert!((ours.cost(&wrapped) - ours.cost(&straight) - 1.0).abs() < 1e-9);
+        // A straighter, slower walk beats a fast one that turns.
+        let fast_turning = ExperimentData {
+            ydist_m: 1.2,
+            direction_deg: -60.0,
+            ..e
+        };
+        let slow_straight = ExperimentData {
+            ydist_m: 0.8,
+            direction_deg: -5.0,
+            ..e
+        };
+        assert!(ours.cost(&slow_straight) < ours.cost(&fast_turning));
+        assert!(thesis.cost(&slow_straight) > thesis.cost(&fast_turning));
+    }
+
+    #[test]
+    fn rotate_around_already_weighs_its_heading_error() {
+        // Eq. 6.7's (1 - E_d) w_d w_e: 20 per degree off the target heading, as much as
+        // 5 mm of position error; no term of ours is needed (docs/experiments.md).
+        let o = Objective::default_for("rotate_around").unwrap();
+        let on = ExperimentData {
+            time_s: 2.0,
+            fall: false,
+            xdist_m: 0.4,
+            ydist_m: -0.4,
+            direction_deg: 90.0,
+            bdistx_m: 0.0,
+            bdisty_m: 0.0,
+        };
+        let turned_less = ExperimentData {
+            direction_deg: 80.0,
+            ..on
+        };
+        assert!((o.cost(&turned_less) - o.cost(&on) - 200.0).abs() < 1e-9);
+        let off_5mm = ExperimentData {
+            xdist_m: 0.405,
+            ..on
+        };
+        assert!((o.cost(&off_5mm) - o.cost(&on) - 20.0).abs() < 1e-9);
     }
 
     #[test]

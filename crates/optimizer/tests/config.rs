@@ -303,3 +303,55 @@ fn mirrored_thesis_objectives_get_mirrored_targets() {
         matches!(c.objective, Objective::RotateAround(r) if r.target_y_m == 0.4 && r.target_direction_deg == -90.0)
     );
 }
+
+#[test]
+fn robust_scoring_is_on_in_the_project_configs_and_off_in_the_thesis_ones() {
+    use skillopt_optimizer::config::Robust;
+    for (name, k) in [
+        ("getupback", 14),
+        ("getupfront", 9),
+        ("sideleft", 6),
+        ("rotate40", 6),
+    ] {
+        let c = Config::parse(&read(&format!("configs/{name}.toml")), name).unwrap();
+        assert_eq!(
+            c.robust,
+            Robust {
+                confirm_experiments: k,
+                per_round: 1
+            },
+            "{name}"
+        );
+        assert_eq!(c.robust.confirm_experiments, c.num_exp, "{name}");
+        assert!(thesis(name).robust == Robust::default() && !thesis(name).robust.enabled());
+    }
+    // The heading term: ours in configs/sideleft.toml, the thesis's eq. 6.5 (w_h = 0) in A.3.
+    let side = Config::parse(&read("configs/sideleft.toml"), "sideleft").unwrap();
+    assert!(matches!(side.objective, Objective::SideWalk(w) if w.w_h == 0.1 && w.w_y == 10.0));
+    assert!(matches!(thesis("sideleft").objective, Objective::SideWalk(w) if w.w_h == 0.0));
+}
+
+#[test]
+fn bad_robust_tables_are_reported_with_their_place() {
+    let plain = base().replace("[robust]\nconfirm_experiments = 14", "");
+    assert!(!plain.contains("[robust]"));
+    let with = |t: &str| format!("{plain}\n[robust]\n{t}\n");
+    let e = error(&with("confirm_experiments = -2"));
+    assert!(e.starts_with("bad.toml:") && e.contains("[robust]"), "{e}");
+    let e = error(&with("confirm = 3"));
+    assert!(e.contains("[robust]") && e.contains("confirm"), "{e}");
+    let e = error(&with("confirm_experiments = 3\nper_round = 0"));
+    assert!(e.contains("per_round must be in 1..="), "{e}");
+    let e = error(&with("confirm_experiments = 99999999"));
+    assert!(e.contains("at most 10000"), "{e}");
+    let c = Config::parse(&with("confirm_experiments = 5\nper_round = 2"), "ok.toml").unwrap();
+    assert_eq!((c.robust.confirm_experiments, c.robust.per_round), (5, 2));
+    // The line of the table is named.
+    let text = with("confirm_experiments = \"x\"");
+    let line = text.lines().position(|l| l == "[robust]").unwrap() + 1;
+    let e = error(&text);
+    assert!(
+        e.starts_with(&format!("bad.toml:{line}:")),
+        "{e} (line {line})"
+    );
+}

@@ -37,6 +37,14 @@ pub struct Args {
     /// Iterations (replaces the config's `n_max`; generations for ga/pso/cmaes).
     #[arg(long, value_name = "N")]
     iterations: Option<u64>,
+    /// Robust scoring: fresh experiments a would-be new best is re-run on before it is
+    /// accepted (replaces the config's `[robust] confirm_experiments`; 0 turns it off).
+    #[arg(long, value_name = "K")]
+    confirm_experiments: Option<usize>,
+    /// End the run after the first iteration that brings its trials (confirmation trials
+    /// included) to at least N: equal trial budgets with and without robust scoring.
+    #[arg(long, value_name = "N")]
+    max_trials: Option<u64>,
     /// Trials run at once in this process [default: the cores this process may use].
     /// 0: only remote workers (`skillopt-worker --connect`) run trials.
     #[arg(long, value_name = "N")]
@@ -55,7 +63,7 @@ pub struct Args {
     out: Option<PathBuf>,
     /// Continue an interrupted run from its directory's checkpoint (same result as if it
     /// had never stopped). Takes no CONFIG, --seed, --algorithm, --iterations or --out.
-    #[arg(long, value_name = "RUN_DIR", conflicts_with_all = ["config", "seed", "algorithm", "iterations", "out"])]
+    #[arg(long, value_name = "RUN_DIR", conflicts_with_all = ["config", "seed", "algorithm", "iterations", "out", "confirm_experiments", "max_trials"])]
     resume: Option<PathBuf>,
     /// Do not re-run the original and each new best with motion recording for trials.mcap.
     #[arg(long)]
@@ -182,7 +190,7 @@ fn open_run(args: &Args) -> anyhow::Result<Run> {
             },
         ),
     };
-    let setup = RunSetup::new(
+    let mut setup = RunSetup::new(
         &text,
         &file,
         behavior,
@@ -190,6 +198,11 @@ fn open_run(args: &Args) -> anyhow::Result<Run> {
         args.algorithm.as_deref(),
         args.iterations,
     )?;
+    setup.confirm_experiments = args.confirm_experiments;
+    if args.max_trials == Some(0) {
+        bail!("--max-trials 0: expected at least 1 trial");
+    }
+    setup.max_trials = args.max_trials;
     let dir = match &args.out {
         Some(d) => d.clone(),
         None => driver::new_run_dir(Path::new("runs"), &setup.name)?,
