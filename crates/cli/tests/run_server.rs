@@ -174,17 +174,7 @@ fn live_walk_and_kick_on_simspark_move_the_robot_and_the_ball() {
         return;
     }
     let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
-    // `run --server` probes the monitor port once, at once: wait (bounded) until the new
-    // server listens there; on a loaded machine that takes longer than LocalServer's 200 ms.
-    let deadline = Instant::now() + Duration::from_secs(30);
-    while std::net::TcpStream::connect(srv.monitor_addr()).is_err() {
-        assert!(
-            Instant::now() < deadline,
-            "SimSpark's monitor port never opened: {}",
-            srv.log_text()
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    // LocalServer::start returns once both ports listen (read from /proc, not by connecting).
     let run = |file: &str, scenario: &str| {
         let out = skillopt()
             .arg("run")

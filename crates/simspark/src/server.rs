@@ -62,6 +62,43 @@ pub enum ServerError {
     },
     #[error("rcssserver3d exited during startup ({status}); its log: {log}")]
     Exited { status: String, log: String },
+    #[error(
+        "rcssserver3d did not listen on ports {agent_port} and {monitor_port} within {after_s} s; its log: {log}"
+    )]
+    NotListening {
+        after_s: f64,
+        agent_port: u16,
+        monitor_port: u16,
+        log: String,
+    },
+}
+
+/// How long a started server may take to listen on both ports (a loaded 2-core machine
+/// takes a few seconds).
+pub const STARTUP_LISTEN_TIMEOUT: Duration = Duration::from_secs(30);
+
+/// Whether a local TCP socket listens on `port` (127.0.0.1 or any address), from
+/// /proc/net/tcp and tcp6; `None` when neither file can be read.
+pub fn listening(port: u16) -> Option<bool> {
+    let want = format!(":{port:04X}");
+    let mut readable = false;
+    for file in ["/proc/net/tcp", "/proc/net/tcp6"] {
+        let Ok(text) = std::fs::read_to_string(file) else {
+            continue;
+        };
+        readable = true;
+        // Columns: sl local_address rem_address st ...; st 0A = LISTEN.
+        let found = text.lines().skip(1).any(|line| {
+            let mut cols = line.split_whitespace().skip(1);
+            let local = cols.next().unwrap_or("");
+            let state = cols.nth(1).unwrap_or("");
+            local.ends_with(&want) && state == "0A"
+        });
+        if found {
+            return Some(true);
+        }
+    }
+    readable.then_some(false)
 }
 
 /// Finds `rcssserver3d` on PATH; its install prefix is two levels up.
@@ -295,15 +332,37 @@ impl LocalServer {
             monitor_port,
             keep: opts.keep_run_dir,
         };
-        // Early death (bad install, port taken) is reported here; otherwise the client's
-        // connect retries until the ports open.
-        std::thread::sleep(Duration::from_millis(200));
-        if let Some(st) = s.try_status() {
-            s.keep = true;
-            return Err(ServerError::Exited {
-                status: st,
-                log: s.log_text(),
-            });
+        // Until both ports listen, read from /proc/net/tcp, not by connecting: rcssserver3d
+        // 0.7.3 mishandles a client that connects and leaves at once (its monitor closed the
+        // next real client in about 1 run of 3 under load; ../shared/simspark's harness
+        // waits the same way). Early death (bad install, port taken) is reported here.
+        let deadline = std::time::Instant::now() + STARTUP_LISTEN_TIMEOUT;
+        loop {
+            if let Some(st) = s.try_status() {
+                s.keep = true;
+                return Err(ServerError::Exited {
+                    status: st,
+                    log: s.log_text(),
+                });
+            }
+            match (listening(agent_port), listening(monitor_port)) {
+                (Some(true), Some(true)) => break,
+                // No /proc (not Linux): the client's connect retries until the ports open.
+                (None, _) | (_, None) => {
+                    std::thread::sleep(Duration::from_millis(200));
+                    break;
+                }
+                _ if std::time::Instant::now() >= deadline => {
+                    s.keep = true;
+                    return Err(ServerError::NotListening {
+                        after_s: STARTUP_LISTEN_TIMEOUT.as_secs_f64(),
+                        agent_port,
+                        monitor_port,
+                        log: s.log_text(),
+                    });
+                }
+                _ => std::thread::sleep(Duration::from_millis(20)),
+            }
         }
         Ok(s)
     }
@@ -397,5 +456,18 @@ mod tests {
         assert!(e.contains("f.rb") && e.contains("found 0"), "{e}");
         assert!(replace_once("(a false)(a false)", "(a false)", "", "g").is_err());
         assert!(main_script().contains("$agentSyncMode = true"));
+    }
+
+    #[test]
+    fn a_listening_socket_is_seen_in_proc_and_a_closed_one_is_not() {
+        if std::fs::metadata("/proc/net/tcp").is_err() {
+            eprintln!("SKIPPED: no /proc/net/tcp");
+            return;
+        }
+        let l = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+        let port = l.local_addr().unwrap().port();
+        assert_eq!(listening(port), Some(true));
+        drop(l);
+        assert_eq!(listening(port), Some(false));
     }
 }
