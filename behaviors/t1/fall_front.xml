@@ -1,4 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
+<!-- Written by hand for skillopt (session 4): angles from the T1's joint ranges (robots/t1/t1.json), checked on skillopt's T1 world to land on the front (crates/trial/tests/t1.rs; docs/t1.md). -->
 <behavior robot="T1" name="FallFront" description="Falls on the front from the prepare stand: ankles toes-up and hips forward tip the body forwards, then it lies with straight legs and the arms at its sides (the start of getup-front; with noise every angle moves by up to 3 deg).">
   <slot name="lean" delta="0.4" kp="300" kd="6">
     <move joint="Left_Hip_Pitch" angle="-35"/>

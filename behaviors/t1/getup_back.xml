@@ -1,4 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
+<!-- A first back get-up written by hand for skillopt (session 4): sit up with straight legs, fold, hips up, snap into a squat, stand; its numbers from a random search on skillopt's T1 world (docs/t1.md, docs/experiments.md "T1"). -->
 <behavior robot="T1" name="GetUpBack" description="First T1 get-up from the back (behaviors/t1/fall_back.xml's lying pose): sit up with straight legs, fold the knees with the hands behind, lift the hips, snap into a squat and stand to the prepare pose. Structure designed by hand from the T1's geometry, numbers found by a shaped random search on skillopt's sim (docs/experiments.md, T1).">
   <slot name="situp" delta="0.475" kp="350" kd="6">
     <move joint="Left_Hip_Pitch" angle="-101.65"/>

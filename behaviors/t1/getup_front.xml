@@ -1,4 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
+<!-- A first front get-up written by hand for skillopt (session 4) from the T1's joint ranges; it reaches a pike but does not get up yet (docs/t1.md). -->
 <behavior robot="T1" name="GetUpFront" description="First attempt at a T1 get-up from the front (fall_front.xml's lying pose): tuck the knees under the hips, straighten the legs into a pike with the hands down, fold, stand. It reaches a pike with the torso at 0.43 m but does not get up: not a working get-up yet (docs/experiments.md, T1).">
   <slot name="tuck" delta="0.4" kp="350" kd="6">
     <move joint="Left_Hip_Pitch" angle="-103"/>

@@ -1,4 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
+<!-- The T1's prepare stand (RCSSServerMJ's start pose, ../shared/rcssservermj/t1-facts.json), held with PD gains; written by hand for skillopt (session 4, docs/t1.md). -->
 <behavior robot="T1" name="Stand" description="Booster's prepare stand (booster_gym deploy/configs/T1.yaml, as skillopt-sim PREPARE_STAND): every joint to its prepare angle in 0.5 s with the prepare gains, from the beam's zero pose. The start of every T1 trial.">
   <slot name="prepare" delta="0.5">
     <move joint="AAHead_yaw" angle="0" kp="5" kd="0.1"/>
