@@ -250,26 +250,10 @@ impl LocalServer {
 
     /// SIGINT, up to 5 s to exit, then SIGKILL.
     pub fn stop(&mut self) {
-        let Some(mut c) = self.child.take() else {
+        let Some(c) = self.child.take() else {
             return;
         };
-        if let Ok(None) = c.try_wait() {
-            // SAFETY: signals our own child by its pid, which it keeps until we wait.
-            unsafe {
-                libc::kill(c.id() as libc::pid_t, libc::SIGINT);
-            }
-            let t0 = Instant::now();
-            while t0.elapsed() < Duration::from_secs(5) {
-                if let Ok(Some(_)) = c.try_wait() {
-                    break;
-                }
-                std::thread::sleep(Duration::from_millis(20));
-            }
-            if let Ok(None) = c.try_wait() {
-                let _ = c.kill();
-            }
-        }
-        let _ = c.wait();
+        skillopt_simspark::server::stop_child(c, Duration::from_secs(5));
         if !self.keep {
             let _ = std::fs::remove_dir_all(&self.run_dir);
         }

@@ -101,6 +101,28 @@ pub fn listening(port: u16) -> Option<bool> {
     readable.then_some(false)
 }
 
+/// Stops a server process we started: SIGINT, up to `grace` to exit, then SIGKILL; reaped.
+/// (Shared with `skillopt-rcssservermj`'s LocalServer.)
+pub fn stop_child(mut c: Child, grace: Duration) {
+    if let Ok(None) = c.try_wait() {
+        // SAFETY: signals our own child by its pid, which it keeps until we wait.
+        unsafe {
+            libc::kill(c.id() as libc::pid_t, libc::SIGINT);
+        }
+        let t0 = Instant::now();
+        while t0.elapsed() < grace {
+            if let Ok(Some(_)) = c.try_wait() {
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        if let Ok(None) = c.try_wait() {
+            let _ = c.kill();
+        }
+    }
+    let _ = c.wait();
+}
+
 /// Finds `rcssserver3d` on PATH; its install prefix is two levels up.
 pub fn find_rcssserver3d() -> Option<PathBuf> {
     let path = std::env::var_os("PATH")?;
@@ -336,7 +358,7 @@ impl LocalServer {
         // 0.7.3 mishandles a client that connects and leaves at once (its monitor closed the
         // next real client in about 1 run of 3 under load; ../shared/simspark's harness
         // waits the same way). Early death (bad install, port taken) is reported here.
-        let deadline = std::time::Instant::now() + STARTUP_LISTEN_TIMEOUT;
+        let deadline = Instant::now() + STARTUP_LISTEN_TIMEOUT;
         loop {
             if let Some(st) = s.try_status() {
                 s.keep = true;
@@ -352,7 +374,7 @@ impl LocalServer {
                     std::thread::sleep(Duration::from_millis(200));
                     break;
                 }
-                _ if std::time::Instant::now() >= deadline => {
+                _ if Instant::now() >= deadline => {
                     s.keep = true;
                     return Err(ServerError::NotListening {
                         after_s: STARTUP_LISTEN_TIMEOUT.as_secs_f64(),
@@ -403,26 +425,10 @@ impl LocalServer {
 
     /// SIGINT, up to 5 s to exit, then SIGKILL.
     pub fn stop(&mut self) {
-        let Some(mut c) = self.child.take() else {
+        let Some(c) = self.child.take() else {
             return;
         };
-        if let Ok(None) = c.try_wait() {
-            // SAFETY: signals our own child by its pid, which it keeps until we wait.
-            unsafe {
-                libc::kill(c.id() as libc::pid_t, libc::SIGINT);
-            }
-            let t0 = Instant::now();
-            while t0.elapsed() < Duration::from_secs(5) {
-                if let Ok(Some(_)) = c.try_wait() {
-                    break;
-                }
-                std::thread::sleep(Duration::from_millis(20));
-            }
-            if let Ok(None) = c.try_wait() {
-                let _ = c.kill();
-            }
-        }
-        let _ = c.wait();
+        stop_child(c, Duration::from_secs(5));
         if !self.keep {
             let _ = std::fs::remove_dir_all(&self.run_dir);
         }
