@@ -98,7 +98,7 @@ pub enum Budget {
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct RunKey {
     pub skill: Skill,
-    pub algorithm: String,
+    pub algorithm: AlgorithmName,
     pub seed: u64,
     pub budget: Budget,
     /// Sub-directory tag: "" for the comparison runs, "thesis" for the full-budget one.
@@ -121,7 +121,7 @@ pub struct Plan {
     pub name: String,
     pub budget: Budget,
     pub skills: Vec<Skill>,
-    pub algorithms: Vec<String>,
+    pub algorithms: Vec<AlgorithmName>,
     /// Seed of stage 1.
     pub first_seed: u64,
     /// Seeds of stage 2 ...
@@ -129,17 +129,14 @@ pub struct Plan {
     /// ... for this many best algorithms per skill.
     pub top_algorithms: usize,
     /// Stage 3: (skill, algorithm) at the thesis's budget.
-    pub thesis_run: Option<(Skill, String)>,
+    pub thesis_run: Option<(Skill, AlgorithmName)>,
     pub validation_seeds: u32,
     pub validation_seed_base: u64,
 }
 
 impl Plan {
     pub fn named(name: &str) -> Option<Plan> {
-        let algorithms = skillopt_optimizer::AlgorithmSpec::NAMES
-            .iter()
-            .map(|s| s.to_string())
-            .collect();
+        let algorithms = AlgorithmName::ALL.to_vec();
         let base = Plan {
             name: name.to_string(),
             budget: Budget::Trials(2_000),
@@ -148,7 +145,7 @@ impl Plan {
             first_seed: 1,
             extra_seeds: vec![2, 3],
             top_algorithms: 2,
-            thesis_run: Some((Skill::GetUpBack, "hc".into())),
+            thesis_run: Some((Skill::GetUpBack, AlgorithmName::Hc)),
             validation_seeds: 100,
             validation_seed_base: validate::VALIDATION_SEED_BASE,
         };
@@ -193,14 +190,19 @@ impl Plan {
                 }
             }
             if a != "*" {
-                if !self.algorithms.iter().any(|x| x == a) {
+                let known = a
+                    .parse::<AlgorithmName>()
+                    .ok()
+                    .filter(|x| self.algorithms.contains(x));
+                let Some(a) = known else {
+                    let names: Vec<&str> = self.algorithms.iter().map(|x| x.as_str()).collect();
                     return Err(format!(
                         "--only {o:?}: unknown algorithm {a:?}; expected one of {} or *",
-                        self.algorithms.join(", ")
+                        names.join(", ")
                     ));
-                }
-                if !algos.iter().any(|x: &String| x == a) {
-                    algos.push(a.to_string());
+                };
+                if !algos.contains(&a) {
+                    algos.push(a);
                 }
             }
         }
@@ -222,10 +224,10 @@ impl Plan {
     pub fn stage1(&self) -> Vec<RunKey> {
         let mut v = Vec::new();
         for &skill in &self.skills {
-            for a in &self.algorithms {
+            for &a in &self.algorithms {
                 v.push(RunKey {
                     skill,
-                    algorithm: a.clone(),
+                    algorithm: a,
                     seed: self.first_seed,
                     budget: self.budget,
                     tag: String::new(),
@@ -319,21 +321,21 @@ fn write_json<T: Serialize>(path: &Path, v: &T) -> anyhow::Result<()> {
 /// make).
 pub fn iterations_for_budget(
     setup: &RunSetup,
-    algorithm: &str,
+    algorithm: AlgorithmName,
     budget_trials: u64,
 ) -> anyhow::Result<(u64, u64)> {
     let mut setup = setup.clone();
-    setup.algorithm = Some(
-        algorithm
-            .parse()
-            .map_err(|e| anyhow::anyhow!("{}: {e}", setup.config_file))?,
-    );
+    setup.algorithm = Some(algorithm);
     let setup = &setup;
     // The setup's algorithm override (the GA's final hill climbing) counts; its run
     // parameters are the config file's (n_max is varied below).
     let mut config = setup.config()?;
-    config.run =
-        Config::parse_with_algorithm(&setup.config_text, &setup.config_file, Some(algorithm))?.run;
+    config.run = Config::parse_with_algorithm(
+        &setup.config_text,
+        &setup.config_file,
+        Some(algorithm.as_str()),
+    )?
+    .run;
     let base = Behavior::from_str(&setup.behavior_xml, &setup.behavior_file)
         .map_err(|e| anyhow::anyhow!("{}: {e}", setup.behavior_file))?;
     let codec = driver::default_codec(setup, &config, &base)?;
@@ -417,10 +419,7 @@ impl Runner {
         let text = std::fs::read_to_string(&file)
             .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", file.display()))?;
         let file_s = file.display().to_string();
-        let algorithm: AlgorithmName = key
-            .algorithm
-            .parse()
-            .map_err(|e| anyhow::anyhow!("{}: {e}", key.dir_name()))?;
+        let algorithm = key.algorithm;
         let ga_final_hc_iterations = match key.budget {
             Budget::Trials(t) if algorithm == AlgorithmName::Ga => {
                 ga_final_hc_iterations(&text, &file_s, t)?
@@ -432,20 +431,20 @@ impl Runner {
             &file_s,
             BehaviorSource::FromConfig,
             Some(key.seed),
-            Some(&key.algorithm),
+            Some(algorithm.as_str()),
             None,
         )?;
         probe.ga_final_hc_iterations = ga_final_hc_iterations;
         let n_max = match key.budget {
-            Budget::Trials(t) => iterations_for_budget(&probe, &key.algorithm, t)?.0,
+            Budget::Trials(t) => iterations_for_budget(&probe, algorithm, t)?.0,
             Budget::Thesis => {
-                let c = Config::parse_with_algorithm(&text, &file_s, Some(&key.algorithm))?;
+                let c = Config::parse_with_algorithm(&text, &file_s, Some(algorithm.as_str()))?;
                 let n = c.run.n_max.unwrap_or(500);
                 if algorithm.is_local_search() {
                     n
                 } else {
                     let hc_trials = (1 + n * c.run.num_thread as u64) * c.num_exp as u64;
-                    iterations_for_budget(&probe, &key.algorithm, hc_trials)?.0
+                    iterations_for_budget(&probe, algorithm, hc_trials)?.0
                 }
             }
         };
@@ -454,10 +453,18 @@ impl Runner {
             &file_s,
             BehaviorSource::FromConfig,
             Some(key.seed),
-            Some(&key.algorithm),
+            Some(algorithm.as_str()),
             Some(n_max),
         )?;
         setup.ga_final_hc_iterations = ga_final_hc_iterations;
+        // Robust scoring's confirmation trials depend on the scores (a confirmation runs
+        // only for a would-be new best), so `n_max` cannot count them: the driver's trial
+        // cap does, and a budget run with confirmations ends at the budget, not later.
+        if let Budget::Trials(t) = key.budget
+            && setup.config()?.robust.enabled()
+        {
+            setup.max_trials = Some(t);
+        }
         Ok((setup, n_max))
     }
 
@@ -661,7 +668,7 @@ impl Runner {
                 for &seed in &plan.extra_seeds {
                     let key = RunKey {
                         skill,
-                        algorithm: a.clone(),
+                        algorithm: a,
                         seed,
                         budget: plan.budget,
                         tag: String::new(),
@@ -673,10 +680,10 @@ impl Runner {
             }
         }
         // Stage 3: the thesis's budget once.
-        if let Some((skill, a)) = &plan.thesis_run {
+        if let Some((skill, a)) = plan.thesis_run {
             let key = RunKey {
-                skill: *skill,
-                algorithm: a.clone(),
+                skill,
+                algorithm: a,
                 seed: plan.first_seed,
                 budget: Budget::Thesis,
                 tag: "thesis".into(),
@@ -690,7 +697,7 @@ impl Runner {
         for &skill in &plan.skills {
             let setup = self.setup_for(&RunKey {
                 skill,
-                algorithm: "hc".into(),
+                algorithm: AlgorithmName::Hc,
                 seed: plan.first_seed,
                 budget: Budget::Trials(1),
                 tag: String::new(),
@@ -747,13 +754,21 @@ impl Runner {
 
 /// The `top` algorithms of `skill` with the lowest best score among `records` of `seed`
 /// (ties: name order).
-pub fn best_algorithms(records: &[RunRecord], skill: Skill, seed: u64, top: usize) -> Vec<String> {
-    let mut v: Vec<(f64, String)> = records
+pub fn best_algorithms(
+    records: &[RunRecord],
+    skill: Skill,
+    seed: u64,
+    top: usize,
+) -> Vec<AlgorithmName> {
+    let mut v: Vec<(f64, AlgorithmName)> = records
         .iter()
         .filter(|r| r.key.skill == skill && r.key.seed == seed && r.key.tag.is_empty())
-        .map(|r| (r.best_score.unwrap_or(f64::MAX), r.key.algorithm.clone()))
+        .map(|r| (r.best_score.unwrap_or(f64::MAX), r.key.algorithm))
         .collect();
-    v.sort_by(|a, b| a.0.total_cmp(&b.0).then_with(|| a.1.cmp(&b.1)));
+    v.sort_by(|a, b| {
+        a.0.total_cmp(&b.0)
+            .then_with(|| a.1.as_str().cmp(b.1.as_str()))
+    });
     v.into_iter().take(top).map(|(_, a)| a).collect()
 }
 

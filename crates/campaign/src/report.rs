@@ -124,7 +124,7 @@ pub fn markdown(s: &Summary, out: &Path) -> String {
                 r.best_score.map_or("-".into(), |v| format!("{v:.3}")),
                 r.best_measure.map_or("-".into(), |v| format!("{v:.3}")),
                 validation_cells(find(&label)),
-                thesis_figure(skill, &r.key.algorithm)
+                thesis_figure(skill, r.key.algorithm.as_str())
             );
         }
         let _ = writeln!(o);

@@ -36,7 +36,7 @@ fn tiny_plan() -> Plan {
 fn key(algorithm: &str) -> RunKey {
     RunKey {
         skill: Skill::GetUpFront,
-        algorithm: algorithm.into(),
+        algorithm: algorithm.parse().unwrap(),
         seed: 1,
         budget: Budget::Trials(200),
         tag: String::new(),
@@ -48,13 +48,18 @@ fn budget_gives_whole_iterations_near_the_trial_count() {
     let r = runner(Path::new("/nonexistent"), None);
     let (setup, n) = r.setup_for(&key("hc")).unwrap();
     // GetUpFront: 9 experiments, 6 neighbours; the start point's iteration is 1 x 9.
-    let (n2, trials) = iterations_for_budget(&setup, "hc", 2_000).unwrap();
+    let (n2, trials) = iterations_for_budget(&setup, AlgorithmName::Hc, 2_000).unwrap();
     assert_eq!(trials, (1 + n2 * 6) * 9);
     assert!((1_900..=2_100).contains(&trials), "{trials}");
-    assert_eq!(n, iterations_for_budget(&setup, "hc", 200).unwrap().0);
+    assert_eq!(
+        n,
+        iterations_for_budget(&setup, AlgorithmName::Hc, 200)
+            .unwrap()
+            .0
+    );
     // The GA's final hill climbing (20 iterations x 6 elite x 6 x 9 by default) alone is
     // three times the budget: counted now, it makes even one generation overshoot ...
-    let (_, ga_default) = iterations_for_budget(&setup, "ga", 2_000).unwrap();
+    let (_, ga_default) = iterations_for_budget(&setup, AlgorithmName::Ga, 2_000).unwrap();
     assert!(ga_default > 6_000, "{ga_default}");
     // ... so a budget run sizes it to about a quarter of the budget.
     let mut ga_key = key("ga");
@@ -62,13 +67,13 @@ fn budget_gives_whole_iterations_near_the_trial_count() {
     let (ga_setup, _) = r.setup_for(&ga_key).unwrap();
     // 2,000 / 4 / (6 elite x 6 x 9) = 1.5 -> 2 iterations.
     assert_eq!(ga_setup.ga_final_hc_iterations, Some(2));
-    let (_, ga_trials) = iterations_for_budget(&ga_setup, "ga", 2_000).unwrap();
+    let (_, ga_trials) = iterations_for_budget(&ga_setup, AlgorithmName::Ga, 2_000).unwrap();
     assert!((1_800..=2_200).contains(&ga_trials), "{ga_trials}");
     for a in ["pso", "cmaes", "sa", "tabu"] {
         let mut k = key(a);
         k.budget = Budget::Trials(2_000);
         let (setup, _) = r.setup_for(&k).unwrap();
-        let (_, t) = iterations_for_budget(&setup, a, 2_000).unwrap();
+        let (_, t) = iterations_for_budget(&setup, a.parse().unwrap(), 2_000).unwrap();
         assert!((1_800..=2_200).contains(&t), "{a}: {t}");
     }
 }
@@ -84,7 +89,7 @@ fn budget_runs_make_the_predicted_number_of_trials() {
         let mut k = key(a);
         k.budget = Budget::Trials(600);
         let (setup, _) = r.setup_for(&k).unwrap();
-        let (_, predicted) = iterations_for_budget(&setup, a, 600).unwrap();
+        let (_, predicted) = iterations_for_budget(&setup, a.parse().unwrap(), 600).unwrap();
         let (_, rec) = r.run_one(&k, &mut driver::Silent).unwrap();
         let rec = rec.unwrap();
         assert_eq!(rec.trials, predicted, "{a}");
@@ -174,7 +179,7 @@ fn only_filters_and_rejects_unknown_names() {
     p.restrict(&["GetUpBack/hc".into(), "*/tabu".into()])
         .unwrap();
     assert_eq!(p.skills, vec![Skill::GetUpBack]);
-    assert_eq!(p.algorithms, vec!["hc".to_string(), "tabu".to_string()]);
+    assert_eq!(p.algorithms, vec![AlgorithmName::Hc, AlgorithmName::Tabu]);
     assert!(p.thesis_run.is_some());
     let e = Plan::named("equal")
         .unwrap()
@@ -187,4 +192,48 @@ fn only_filters_and_rejects_unknown_names() {
         .unwrap_err();
     assert!(e.contains("SKILL/ALGO"), "{e}");
     assert!(Plan::named("huge").is_none());
+}
+
+/// With robust scoring on, a budget run's confirmation trials count against its budget: the
+/// driver's trial cap ends it at the budget (plus at most the iteration that crosses it),
+/// where `n_max` alone (which cannot know how many confirmations the scores will trigger)
+/// would overshoot.
+#[test]
+fn robust_budget_runs_count_their_confirmation_trials() {
+    let tmp = std::env::temp_dir().join(format!("skillopt-exp-robust-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let cfg_dir = tmp.join("configs/experiments");
+    std::fs::create_dir_all(&cfg_dir).unwrap();
+    let text = std::fs::read_to_string(root().join(Skill::GetUpFront.config_file())).unwrap();
+    let behavior = root()
+        .join("behaviors/thesis/original/GetUpFront.xml")
+        .canonicalize()
+        .unwrap();
+    let text = text.replace(
+        "\"../../behaviors/thesis/original/GetUpFront.xml\"",
+        &format!("{:?}", behavior.display().to_string()),
+    );
+    std::fs::write(
+        cfg_dir.join("getupfront.toml"),
+        format!("{text}\n[robust]\nconfirm_experiments = 3\n"),
+    )
+    .unwrap();
+    let mut r = runner(&tmp.join("out"), None);
+    r.root = tmp.clone();
+    let mut k = key("hc");
+    k.budget = Budget::Trials(300);
+    let (setup, _) = r.setup_for(&k).unwrap();
+    assert_eq!(setup.max_trials, Some(300));
+    let (_, rec) = r.run_one(&k, &mut driver::Silent).unwrap();
+    let rec = rec.unwrap();
+    // One hill-climbing iteration: 6 candidates x 9 experiments + up to 6 x 3 confirmations.
+    assert!(
+        (300..=300 + 6 * 9 + 6 * 3).contains(&rec.trials),
+        "{}",
+        rec.trials
+    );
+    // Without [robust] the trial cap is not set: n_max alone sizes the run.
+    let plain = runner(&tmp, None).setup_for(&k).unwrap().0;
+    assert_eq!(plain.max_trials, None);
+    let _ = std::fs::remove_dir_all(&tmp);
 }

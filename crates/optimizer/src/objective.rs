@@ -386,12 +386,10 @@ mod tests {
         assert!(thesis.cost(&slow_straight) > thesis.cost(&fast_turning));
     }
 
-    #[test]
-    fn rotate_around_already_weighs_its_heading_error() {
-        // Eq. 6.7's (1 - E_d) w_d w_e: 20 per degree off the target heading, as much as
-        // 5 mm of position error; no term of ours is needed (docs/experiments.md).
-        let o = Objective::default_for("rotate_around").unwrap();
-        let on = ExperimentData {
+    /// A rotate-around experiment that ends exactly on RotateAround's default target (2 s, no
+    /// fall, (0.4, -0.4) m, 90 deg).
+    fn rotated_onto_the_default_target() -> ExperimentData {
+        ExperimentData {
             time_s: 2.0,
             fall: false,
             xdist_m: 0.4,
@@ -399,7 +397,15 @@ mod tests {
             direction_deg: 90.0,
             bdistx_m: 0.0,
             bdisty_m: 0.0,
-        };
+        }
+    }
+
+    #[test]
+    fn rotate_around_already_weighs_its_heading_error() {
+        // Eq. 6.7's (1 - E_d) w_d w_e: 20 per degree off the target heading, as much as
+        // 5 mm of position error; no term of ours is needed (docs/experiments.md).
+        let o = Objective::default_for("rotate_around").unwrap();
+        let on = rotated_onto_the_default_target();
         let turned_less = ExperimentData {
             direction_deg: 80.0,
             ..on
@@ -415,15 +421,7 @@ mod tests {
     #[test]
     fn rotate_around_is_eq_6_7_and_its_target_is_a_parameter() {
         let o = Objective::default_for("rotate_around").unwrap();
-        let perfect = ExperimentData {
-            time_s: 2.0,
-            fall: false,
-            xdist_m: 0.4,
-            ydist_m: -0.4,
-            direction_deg: 90.0,
-            bdistx_m: 0.0,
-            bdisty_m: 0.0,
-        };
+        let perfect = rotated_onto_the_default_target();
         // 1000 + (200 + 200 + 1) * 20 - 20
         assert!((-o.cost(&perfect) - (1000.0 + 401.0 * 20.0 - 20.0)).abs() < 1e-9);
         let off = ExperimentData {

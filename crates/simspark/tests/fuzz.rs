@@ -66,47 +66,14 @@ const TOKENS: &[&str] = &[
     "TRF",
 ];
 
-#[derive(Debug, Clone)]
-enum Edit {
-    Insert(usize, usize),
-    Delete(usize, usize),
-    Duplicate(usize, usize),
-}
+use skillopt_testkit::fuzz::Edit;
 
 fn edits() -> impl Strategy<Value = Vec<Edit>> {
-    prop::collection::vec(
-        prop_oneof![
-            (any::<usize>(), 0..TOKENS.len()).prop_map(|(a, t)| Edit::Insert(a, t)),
-            (any::<usize>(), 1usize..12).prop_map(|(a, n)| Edit::Delete(a, n)),
-            (any::<usize>(), 1usize..40).prop_map(|(a, n)| Edit::Duplicate(a, n)),
-        ],
-        1..6,
-    )
+    skillopt_testkit::fuzz::edits(TOKENS.len(), 12)
 }
 
-/// Applies the edits at character boundaries (the parsers take `&str`).
-fn mutate(text: &str, edits: &[Edit]) -> String {
-    let mut c: Vec<char> = text.chars().collect();
-    for e in edits {
-        match *e {
-            Edit::Insert(at, t) => {
-                let at = at % (c.len() + 1);
-                c.splice(at..at, TOKENS[t].chars());
-            }
-            Edit::Delete(at, n) | Edit::Duplicate(at, n) if !c.is_empty() => {
-                let at = at % c.len();
-                let end = (at + n).min(c.len());
-                if matches!(e, Edit::Delete(..)) {
-                    c.drain(at..end);
-                } else {
-                    let piece: Vec<char> = c[at..end].to_vec();
-                    c.splice(end..end, piece);
-                }
-            }
-            _ => {}
-        }
-    }
-    c.into_iter().collect()
+fn mutate(seed: &str, edits: &[Edit]) -> String {
+    skillopt_testkit::fuzz::mutate(seed, TOKENS, edits)
 }
 
 fn random_text() -> impl Strategy<Value = String> {

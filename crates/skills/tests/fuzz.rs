@@ -99,54 +99,14 @@ const ALPHABET: &[&str] = &[
     "behavior",
 ];
 
-#[derive(Debug, Clone)]
-enum Edit {
-    Insert(usize, usize),
-    Delete(usize, usize),
-    Duplicate(usize, usize),
-}
+use skillopt_testkit::fuzz::Edit;
 
 fn edits() -> impl Strategy<Value = Vec<Edit>> {
-    prop::collection::vec(
-        prop_oneof![
-            (any::<usize>(), 0..ALPHABET.len()).prop_map(|(p, k)| Edit::Insert(p, k)),
-            (any::<usize>(), 1usize..20).prop_map(|(p, n)| Edit::Delete(p, n)),
-            (any::<usize>(), 1usize..40).prop_map(|(p, n)| Edit::Duplicate(p, n)),
-        ],
-        1..6,
-    )
-}
-
-fn floor_boundary(s: &str, mut i: usize) -> usize {
-    i = i.min(s.len());
-    while !s.is_char_boundary(i) {
-        i -= 1;
-    }
-    i
+    skillopt_testkit::fuzz::edits(ALPHABET.len(), 20)
 }
 
 fn mutate(seed: &str, edits: &[Edit]) -> String {
-    let mut s = seed.to_string();
-    for e in edits {
-        match *e {
-            Edit::Insert(p, k) => {
-                let at = floor_boundary(&s, p % (s.len() + 1));
-                s.insert_str(at, ALPHABET[k]);
-            }
-            Edit::Delete(p, n) => {
-                let a = floor_boundary(&s, p % (s.len() + 1));
-                let b = floor_boundary(&s, a + n);
-                s.replace_range(a..b, "");
-            }
-            Edit::Duplicate(p, n) => {
-                let a = floor_boundary(&s, p % (s.len() + 1));
-                let b = floor_boundary(&s, a + n);
-                let piece = s[a..b].to_string();
-                s.insert_str(b, &piece);
-            }
-        }
-    }
-    s
+    skillopt_testkit::fuzz::mutate(seed, ALPHABET, edits)
 }
 
 /// A refusal names the file, and a line and column inside `text`.
