@@ -103,15 +103,22 @@ pub struct RunKey {
     pub budget: Budget,
     /// Sub-directory tag: "" for the comparison runs, "thesis" for the full-budget one.
     pub tag: String,
+    /// Robust scoring's confirmation experiments replacing the config's (`--confirm-experiments`;
+    /// `None`: the config's, which the thesis's experiment configs leave off).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub confirm_experiments: Option<usize>,
 }
 
 impl RunKey {
     pub fn dir_name(&self) -> String {
-        if self.tag.is_empty() {
-            format!("{}-seed{}", self.algorithm, self.seed)
-        } else {
-            format!("{}-{}-seed{}", self.algorithm, self.tag, self.seed)
+        let mut tags = String::new();
+        if !self.tag.is_empty() {
+            tags = format!("-{}", self.tag);
         }
+        if let Some(k) = self.confirm_experiments {
+            tags.push_str(&format!("-confirm{k}"));
+        }
+        format!("{}{tags}-seed{}", self.algorithm, self.seed)
     }
 }
 
@@ -132,6 +139,11 @@ pub struct Plan {
     pub thesis_run: Option<(Skill, AlgorithmName)>,
     pub validation_seeds: u32,
     pub validation_seed_base: u64,
+    /// Every run's robust scoring (`--confirm-experiments K`; 0 = off); `None` keeps each
+    /// config's own setting. Campaigns with and without it at the same budget compare
+    /// robust scoring (docs/experiments.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub confirm_experiments: Option<usize>,
 }
 
 impl Plan {
@@ -148,6 +160,7 @@ impl Plan {
             thesis_run: Some((Skill::GetUpBack, AlgorithmName::Hc)),
             validation_seeds: 100,
             validation_seed_base: validate::VALIDATION_SEED_BASE,
+            confirm_experiments: None,
         };
         Some(match name {
             // A few hundred trials per run, 20 validation seeds: proves the pipeline.
@@ -231,6 +244,7 @@ impl Plan {
                     seed: self.first_seed,
                     budget: self.budget,
                     tag: String::new(),
+                    confirm_experiments: self.confirm_experiments,
                 });
             }
         }
@@ -435,6 +449,7 @@ impl Runner {
             None,
         )?;
         probe.ga_final_hc_iterations = ga_final_hc_iterations;
+        probe.confirm_experiments = key.confirm_experiments;
         let n_max = match key.budget {
             Budget::Trials(t) => iterations_for_budget(&probe, algorithm, t)?.0,
             Budget::Thesis => {
@@ -457,6 +472,7 @@ impl Runner {
             Some(n_max),
         )?;
         setup.ga_final_hc_iterations = ga_final_hc_iterations;
+        setup.confirm_experiments = key.confirm_experiments;
         // Robust scoring's confirmation trials depend on the scores (a confirmation runs
         // only for a would-be new best), so `n_max` cannot count them: the driver's trial
         // cap does, and a budget run with confirmations ends at the budget, not later.
@@ -609,16 +625,19 @@ impl Runner {
                 && old.extra_seeds == plan.extra_seeds
                 && old.top_algorithms == plan.top_algorithms
                 && old.validation_seeds == plan.validation_seeds
-                && old.validation_seed_base == plan.validation_seed_base;
+                && old.validation_seed_base == plan.validation_seed_base
+                && old.confirm_experiments == plan.confirm_experiments;
             if !same {
                 anyhow::bail!(
-                    "{}: this campaign was started with budget {:?}, seeds {}+{:?}, {} validation seeds from {}; continue it with the same settings or use another --out",
+                    "{}: this campaign was started with budget {:?}, seeds {}+{:?}, {} validation seeds from {}, confirmation experiments {}; continue it with the same settings or use another --out",
                     self.out.join("plan.json").display(),
                     old.budget,
                     old.first_seed,
                     old.extra_seeds,
                     old.validation_seeds,
-                    old.validation_seed_base
+                    old.validation_seed_base,
+                    old.confirm_experiments
+                        .map_or("as in the configs".to_string(), |k| k.to_string())
                 );
             }
         }
@@ -672,6 +691,7 @@ impl Runner {
                         seed,
                         budget: plan.budget,
                         tag: String::new(),
+                        confirm_experiments: plan.confirm_experiments,
                     };
                     if !do_run(&key, &mut records, observer, log)? {
                         return Ok(PlanEnd::Stopped(key));
@@ -687,6 +707,7 @@ impl Runner {
                 seed: plan.first_seed,
                 budget: Budget::Thesis,
                 tag: "thesis".into(),
+                confirm_experiments: plan.confirm_experiments,
             };
             if !do_run(&key, &mut records, observer, log)? {
                 return Ok(PlanEnd::Stopped(key));
@@ -701,6 +722,7 @@ impl Runner {
                 seed: plan.first_seed,
                 budget: Budget::Trials(1),
                 tag: String::new(),
+                confirm_experiments: plan.confirm_experiments,
             });
             let original = match setup {
                 Ok((s, _)) => PathBuf::from(s.behavior_file),

@@ -40,6 +40,7 @@ fn key(algorithm: &str) -> RunKey {
         seed: 1,
         budget: Budget::Trials(200),
         tag: String::new(),
+        confirm_experiments: None,
     }
 }
 
@@ -202,28 +203,16 @@ fn only_filters_and_rejects_unknown_names() {
 fn robust_budget_runs_count_their_confirmation_trials() {
     let tmp = std::env::temp_dir().join(format!("skillopt-exp-robust-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&tmp);
-    let cfg_dir = tmp.join("configs/experiments");
-    std::fs::create_dir_all(&cfg_dir).unwrap();
-    let text = std::fs::read_to_string(root().join(Skill::GetUpFront.config_file())).unwrap();
-    let behavior = root()
-        .join("behaviors/thesis/original/GetUpFront.xml")
-        .canonicalize()
-        .unwrap();
-    let text = text.replace(
-        "\"../../behaviors/thesis/original/GetUpFront.xml\"",
-        &format!("{:?}", behavior.display().to_string()),
-    );
-    std::fs::write(
-        cfg_dir.join("getupfront.toml"),
-        format!("{text}\n[robust]\nconfirm_experiments = 3\n"),
-    )
-    .unwrap();
-    let mut r = runner(&tmp.join("out"), None);
-    r.root = tmp.clone();
+    let r = runner(&tmp, None);
     let mut k = key("hc");
     k.budget = Budget::Trials(300);
+    // Without robust scoring (configs/experiments/ have none) no trial cap: n_max sizes it.
+    assert_eq!(r.setup_for(&k).unwrap().0.max_trials, None);
+    k.confirm_experiments = Some(3);
+    assert_eq!(k.dir_name(), "hc-confirm3-seed1");
     let (setup, _) = r.setup_for(&k).unwrap();
     assert_eq!(setup.max_trials, Some(300));
+    assert_eq!(setup.config().unwrap().robust.confirm_experiments, 3);
     let (_, rec) = r.run_one(&k, &mut driver::Silent).unwrap();
     let rec = rec.unwrap();
     // One hill-climbing iteration: 6 candidates x 9 experiments + up to 6 x 3 confirmations.
@@ -232,8 +221,5 @@ fn robust_budget_runs_count_their_confirmation_trials() {
         "{}",
         rec.trials
     );
-    // Without [robust] the trial cap is not set: n_max alone sizes the run.
-    let plain = runner(&tmp, None).setup_for(&k).unwrap().0;
-    assert_eq!(plain.max_trials, None);
     let _ = std::fs::remove_dir_all(&tmp);
 }

@@ -40,6 +40,11 @@ pub struct Args {
     /// Also re-run the original and each new best with motion recording into trials.mcap.
     #[arg(long)]
     motion: bool,
+    /// Robust scoring for every run: a would-be new best is re-run on K fresh experiments
+    /// (0 = off) [default: each config's `[robust]`, off in configs/experiments/]. The
+    /// confirmation trials count against the budget; run directories get `-confirmK`.
+    #[arg(long, value_name = "K")]
+    confirm_experiments: Option<usize>,
 }
 
 struct Lines {
@@ -72,6 +77,7 @@ pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
         }
         plan.budget = skillopt_campaign::Budget::Trials(t);
     }
+    plan.confirm_experiments = args.confirm_experiments;
     if let Some(n) = args.validation_seeds {
         if n == 0 {
             bail!("--validation-seeds 0: expected at least 1");
