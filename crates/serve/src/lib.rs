@@ -5,13 +5,15 @@
 //!   shared by every protocol (SimSpark and RCSSServerMJ both frame messages with a u32
 //!   big-endian length);
 //! * [`simspark`]: rcssserver3d 0.7.3's agent and monitor ports on `skillopt_sim::World`;
+//! * [`rcssservermj`]: RCSSServerMJ (rcsssmj 0.2.1)'s agent and monitor ports on
+//!   `skillopt_sim::T1World` (the Booster T1);
 //! * [`gfmt`]: numbers printed as C++ streams print them.
 //!
-//! A second protocol (RCSSServerMJ's, on `skillopt_sim::T1World`) is a sibling module of
-//! `simspark` with its own `Options`/`Server`, selected by [`Protocol`].
+//! Each protocol has its own `Options`/`Server`, selected by [`Protocol`].
 
 pub mod conn;
 pub mod gfmt;
+pub mod rcssservermj;
 pub mod simspark;
 
 use std::fmt;

@@ -1,23 +1,26 @@
-//! `skillopt serve --protocol simspark [--agent-port 3100] [--monitor-port 3200] ...`:
-//! skillopt's world behind a real server's protocol, for agents that train on SimSpark.
+//! `skillopt serve --protocol simspark|rcssservermj [--agent-port P] [--monitor-port Q] ...`:
+//! skillopt's world behind a real server's protocol, for agents that train on SimSpark (the
+//! Nao) or RCSSServerMJ (the Booster T1).
 
 use skillopt_serve::Protocol;
+use skillopt_serve::rcssservermj;
 use skillopt_serve::simspark::{Options, Server};
 use std::net::IpAddr;
 use std::time::Duration;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// simspark (rcssserver3d's agent and monitor ports); rcssservermj is not in this build.
+    /// simspark (rcssserver3d's agent and monitor ports, the Nao) or rcssservermj (rcsssmj's,
+    /// the Booster T1).
     #[arg(long, default_value = "simspark")]
     pub protocol: Protocol,
-    /// Agent port (default: the real server's, 3100 for simspark).
+    /// Agent port (default: the real server's, 3100 for simspark, 60000 for rcssservermj).
     #[arg(long)]
     pub agent_port: Option<u16>,
-    /// Monitor/trainer port (default 3200 for simspark).
+    /// Monitor/trainer port (default 3200 for simspark, 60001 for rcssservermj).
     #[arg(long)]
     pub monitor_port: Option<u16>,
-    /// Robot type (0-4) of the world before the first agent asks for one.
+    /// Robot type (0-4) of the world before the first agent asks for one (simspark only).
     #[arg(long, default_value_t = 0)]
     pub robot_type: u8,
     /// Robots in the world: how many agents (a team) this server takes.
@@ -26,11 +29,11 @@ pub struct Args {
     /// Address to listen on (loopback unless told otherwise).
     #[arg(long, default_value = "127.0.0.1")]
     pub bind: IpAddr,
-    /// Step every 20 ms of wall time instead of when every agent sent (syn).
+    /// Step every 20 ms of wall time instead of when every agent sent (syn) (simspark only).
     #[arg(long)]
     pub real_time: bool,
     /// Send `(See (mypos x y z) (myorien a))` every 3rd cycle (head pose; SimSpark's
-    /// setSenseMyPos).
+    /// setSenseMyPos; simspark only).
     #[arg(long)]
     pub see_mypos: bool,
     /// Drop an agent that has a robot and sends no (syn) for this long, s.
@@ -39,16 +42,13 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> anyhow::Result<()> {
-    if a.protocol != Protocol::Simspark {
-        anyhow::bail!(
-            "--protocol {}: not in this build yet (only simspark is implemented)",
-            a.protocol
-        );
-    }
     if !(a.agent_timeout_s.is_finite() && a.agent_timeout_s > 0.0) {
         anyhow::bail!("--agent-timeout-s must be a positive number of seconds");
     }
     let (ap, mp) = a.protocol.default_ports();
+    if a.protocol == Protocol::Rcssservermj {
+        return run_rcssservermj(&a, ap, mp);
+    }
     let opts = Options {
         bind: a.bind,
         agent_port: a.agent_port.unwrap_or(ap),
@@ -73,6 +73,38 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         } else {
             "sync mode (a step once every agent sent (syn))"
         }
+    );
+    let stats = server.run()?;
+    eprintln!(
+        "skillopt serve: stopped after {} cycles ({} connections, {} dropped)",
+        stats.cycles, stats.accepted, stats.dropped
+    );
+    Ok(())
+}
+
+fn run_rcssservermj(a: &Args, ap: u16, mp: u16) -> anyhow::Result<()> {
+    if a.real_time || a.see_mypos || a.robot_type != 0 {
+        anyhow::bail!(
+            "--real-time, --see-mypos and --robot-type are SimSpark options; the rcssservermj \
+             side serves the Booster T1 in sync mode only"
+        );
+    }
+    let opts = rcssservermj::Options {
+        bind: a.bind,
+        agent_port: a.agent_port.unwrap_or(ap),
+        monitor_port: a.monitor_port.unwrap_or(mp),
+        robots: a.robots,
+        agent_timeout: Duration::from_secs_f64(a.agent_timeout_s),
+        ..rcssservermj::Options::default()
+    };
+    let mut server = rcssservermj::Server::bind(opts)?;
+    stop_on_signals();
+    eprintln!(
+        "skillopt serve: RCSSServerMJ protocol, agents on {}, monitor on {}, {} Booster T1(s), \
+         sync mode (a step once every agent replied)",
+        server.agent_addr(),
+        server.monitor_addr(),
+        a.robots,
     );
     let stats = server.run()?;
     eprintln!(

@@ -1,0 +1,970 @@
+//! RCSSServerMJ's protocol (rcsssmj 0.2.1) on skillopt's Booster T1 (`skillopt_sim::T1World`):
+//! the agent port (init, beam, PD motor effectors, syn; perceptions in the real layout, units
+//! and truncation) and the monitor port (placement and game commands, an RSMP state stream),
+//! one thread, `poll(2)` over every connection ([`crate::conn`]).
+//!
+//! The cycle is the real server's parallel sync loop (`server.py`, `_parallel_update_loop`):
+//! (1) agents whose `init` arrived are activated (a T1 spawned at the side line, x = -(2 unum +
+//! 1) for the left team, y = 21 m, facing -y); (2) the server waits until every active agent
+//! sent one message (its reply to the previous perception); (3) every active agent gets the
+//! perception of the current state, the new ones included; (4) the collected actions are
+//! realised (beam, sticky motor commands) and every robot steps 20 ms (4 x 5 ms), the PD law
+//! recomputed at each 5 ms step by `T1World`; (5) the monitor commands of the cycle act;
+//! (6) every 2nd step the monitors get a state message. So a reply to perception k acts in the
+//! step after perception k+1, as on the real server (its "one cycle late").
+//!
+//! Each robot is its own `T1World` (one T1 on a flat ground): the robots of a team share the
+//! clock and the game but do not touch each other. No ball, no vision.
+//!
+//! Faults stay with the peer that made them (the real server dies on an unknown effector name
+//! and on an `init` before its first step): a malformed, oversized or non-text message, an
+//! unknown effector, a non-finite number, a first message that is not `(init T1 team unum)`, a
+//! taken player number or a full server, a peer that does not read, an agent that stays
+//! silent longer than the agent timeout, a robot whose world diverges: logged, that connection
+//! closed, its robot freed; the server and the other agents go on.
+
+pub mod wire;
+
+use crate::conn::{self, Conn};
+use skillopt_sim::{MotorCommand, T1Config, T1World};
+use std::io::ErrorKind;
+use std::net::{IpAddr, Ipv4Addr, SocketAddr, TcpListener};
+use std::os::fd::AsRawFd;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+use wire::{AgentCommand, MonitorCommand, PerceptContext};
+
+/// Cap on one agent or monitor message (a T1 motor message is ~600 bytes).
+pub const MAX_FRAME_BYTES: u32 = 64 * 1024;
+/// Monitor commands held for the next cycle at most (all monitors together).
+pub const MAX_QUEUED_MONITOR_COMMANDS: usize = 1024;
+/// MuJoCo steps per cycle and their length (the server's `n_substeps`, `timestep`).
+const SUBSTEPS: usize = 4;
+const SUBSTEP_S: f64 = 0.005;
+/// The spawn line: half the field width (18 m) plus the border (3 m).
+const SPAWN_Y_M: f64 = 21.0;
+/// rcsssmj's `PlayMode` values, in its order (the monitor's `play_mode` is an index).
+pub const PLAY_MODES: [&str; 22] = [
+    "BeforeKickOff",
+    "KickOff_Left",
+    "KickOff_Right",
+    "PlayOn",
+    "KickIn_Left",
+    "KickIn_Right",
+    "corner_kick_left",
+    "corner_kick_right",
+    "goal_kick_left",
+    "goal_kick_right",
+    "offside_left",
+    "offside_right",
+    "GameOver",
+    "Goal_Left",
+    "Goal_Right",
+    "free_kick_left",
+    "free_kick_right",
+    "direct_free_kick_left",
+    "direct_free_kick_right",
+    "penalty_kick_left",
+    "penalty_kick_right",
+    "penalty_shoot_left",
+];
+
+#[derive(Debug, Clone)]
+pub struct Options {
+    pub bind: IpAddr,
+    /// 0: any free port (tests).
+    pub agent_port: u16,
+    pub monitor_port: u16,
+    /// Robots this server simulates (the players it takes, both teams together).
+    pub robots: usize,
+    /// An active agent that sends nothing for this long is dropped (the real server: 5 s).
+    pub agent_timeout: Duration,
+    /// A connection that sends no `init` for this long is dropped.
+    pub handshake_timeout: Duration,
+    /// Open connections at most (both ports); more are closed at once.
+    pub max_connections: usize,
+    /// Output a peer may leave unread before it is dropped.
+    pub max_agent_backlog_bytes: usize,
+    pub max_monitor_backlog_bytes: usize,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            bind: IpAddr::V4(Ipv4Addr::LOCALHOST),
+            agent_port: 60000,
+            monitor_port: 60001,
+            robots: 1,
+            agent_timeout: Duration::from_secs(10),
+            handshake_timeout: Duration::from_secs(10),
+            max_connections: 1024,
+            max_agent_backlog_bytes: 1 << 20,
+            max_monitor_backlog_bytes: 16 << 20,
+        }
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ServeError {
+    #[error("cannot listen on {addr} ({port_name} port): {source}")]
+    Bind {
+        addr: SocketAddr,
+        port_name: &'static str,
+        source: std::io::Error,
+    },
+    #[error("--robots must be 1-22, got {0}")]
+    Robots(usize),
+    #[error("cannot build the T1 world: {0}")]
+    Sim(#[from] skillopt_sim::SimError),
+    #[error("poll failed: {0}")]
+    Poll(std::io::Error),
+}
+
+/// Counters of one server run (for tests and the log).
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Stats {
+    pub cycles: u64,
+    pub accepted: u64,
+    pub refused_over_cap: u64,
+    pub dropped: u64,
+    pub open_now: usize,
+    pub agents_now: usize,
+}
+
+struct AgentState {
+    /// The robot (world index) after `init`.
+    robot: Option<usize>,
+    side: usize,
+    unum: u32,
+    /// Has had its first perception (before that it waits for the next cycle).
+    active: bool,
+    /// Sent its message of this cycle.
+    replied: bool,
+    /// Sticky per-joint commands, SI units.
+    commands: Vec<MotorCommand>,
+    beam: Option<(f64, f64, f64)>,
+    /// The last perception sent or, before the first, the init.
+    waiting_since: Instant,
+}
+
+struct MonitorState {
+    sent_full: bool,
+}
+
+enum Role {
+    Agent(Box<AgentState>),
+    Monitor(MonitorState),
+}
+
+struct Client {
+    conn: Conn,
+    role: Role,
+    since: Instant,
+    drop_reason: Option<String>,
+}
+
+pub struct Server {
+    opts: Options,
+    agent_listener: TcpListener,
+    monitor_listener: TcpListener,
+    clients: Vec<Client>,
+    worlds: Vec<T1World>,
+    /// Which robots agents hold.
+    claimed: Vec<bool>,
+    effectors: Vec<String>,
+    perceptors: Vec<String>,
+    teams: [Option<String>; 2],
+    play_mode: usize,
+    play_time_ms: u64,
+    /// The server's `mj_data.time`: 5 ms added per MuJoCo step.
+    sim_time_s: f64,
+    /// Steps run (the server's `frame_id`).
+    frame: u64,
+    stop: Arc<AtomicBool>,
+    monitor_queue: Vec<MonitorCommand>,
+    stats: Stats,
+    text: String,
+    pollfds: Vec<libc::pollfd>,
+}
+
+fn log(msg: std::fmt::Arguments) {
+    eprintln!("skillopt serve: {msg}");
+}
+
+fn t1_config() -> T1Config {
+    T1Config {
+        // The server realises a reply after sending the next perception, which is the real
+        // server's one-cycle lateness already.
+        action_delay: false,
+        ..T1Config::default()
+    }
+}
+
+impl Server {
+    pub fn bind(opts: Options) -> Result<Server, ServeError> {
+        if opts.robots == 0 || opts.robots > 22 {
+            return Err(ServeError::Robots(opts.robots));
+        }
+        let listen = |port: u16, port_name: &'static str| {
+            let addr = SocketAddr::new(opts.bind, port);
+            let err = |source| ServeError::Bind {
+                addr,
+                port_name,
+                source,
+            };
+            let l = TcpListener::bind(addr).map_err(err)?;
+            l.set_nonblocking(true).map_err(err)?;
+            Ok::<_, ServeError>(l)
+        };
+        let agent_listener = listen(opts.agent_port, "agent")?;
+        let monitor_listener = listen(opts.monitor_port, "monitor")?;
+        let first = T1World::new(&t1_config())?;
+        let effectors = first
+            .model()
+            .joints()
+            .iter()
+            .map(|j| j.effector.clone())
+            .collect();
+        let perceptors = first
+            .model()
+            .joints()
+            .iter()
+            .map(|j| j.perceptor.clone())
+            .collect();
+        let mut worlds = vec![first];
+        for _ in 1..opts.robots {
+            worlds.push(T1World::with_model(
+                worlds[0].model().clone(),
+                &t1_config(),
+            )?);
+        }
+        Ok(Server {
+            agent_listener,
+            monitor_listener,
+            clients: Vec::new(),
+            claimed: vec![false; opts.robots],
+            worlds,
+            effectors,
+            perceptors,
+            teams: [None, None],
+            play_mode: 0,
+            play_time_ms: 0,
+            sim_time_s: 0.0,
+            frame: 0,
+            stop: Arc::new(AtomicBool::new(false)),
+            monitor_queue: Vec::new(),
+            stats: Stats::default(),
+            text: String::with_capacity(8 * 1024),
+            pollfds: Vec::new(),
+            opts,
+        })
+    }
+
+    pub fn agent_addr(&self) -> SocketAddr {
+        self.agent_listener.local_addr().expect("bound")
+    }
+
+    pub fn monitor_addr(&self) -> SocketAddr {
+        self.monitor_listener.local_addr().expect("bound")
+    }
+
+    /// Setting it ends [`Server::run`] within about 100 ms.
+    pub fn stop_handle(&self) -> Arc<AtomicBool> {
+        self.stop.clone()
+    }
+
+    pub fn stats(&self) -> Stats {
+        let mut s = self.stats.clone();
+        s.open_now = self.clients.len();
+        s.agents_now = self.claimed.iter().filter(|c| **c).count();
+        s
+    }
+
+    /// Serves until `killsim` or the stop handle.
+    pub fn run(&mut self) -> Result<Stats, ServeError> {
+        while !self.stop.load(Ordering::Relaxed) {
+            self.wait()?;
+            self.accept_all();
+            self.service();
+            self.reap();
+            if self.cycle_due() {
+                self.cycle();
+                // Agents that answered at once have their reply buffered already.
+                self.service_buffered();
+                self.reap();
+            }
+            self.check_timeouts();
+            self.reap();
+        }
+        for c in &mut self.clients {
+            let _ = c.conn.flush();
+        }
+        Ok(self.stats())
+    }
+
+    fn wait(&mut self) -> Result<(), ServeError> {
+        self.pollfds.clear();
+        self.pollfds
+            .push(conn::pollfd(self.agent_listener.as_raw_fd(), false));
+        self.pollfds
+            .push(conn::pollfd(self.monitor_listener.as_raw_fd(), false));
+        for c in &self.clients {
+            let mut p = conn::pollfd(c.conn.fd(), c.conn.has_output());
+            if matches!(&c.role, Role::Agent(a) if Self::waits(a)) {
+                p.events &= !libc::POLLIN;
+            }
+            self.pollfds.push(p);
+        }
+        conn::poll(&mut self.pollfds, Duration::from_millis(100)).map_err(ServeError::Poll)?;
+        Ok(())
+    }
+
+    /// An agent that sent its message of this cycle, or that joined and waits for its first
+    /// perception, reads nothing more until the cycle (one message per agent and cycle).
+    fn waits(a: &AgentState) -> bool {
+        a.replied || (a.robot.is_some() && !a.active)
+    }
+
+    fn accept_all(&mut self) {
+        for is_monitor in [false, true] {
+            loop {
+                let l = if is_monitor {
+                    &self.monitor_listener
+                } else {
+                    &self.agent_listener
+                };
+                let (stream, peer) = match l.accept() {
+                    Ok(x) => x,
+                    Err(e) if e.kind() == ErrorKind::WouldBlock => break,
+                    Err(e) if e.kind() == ErrorKind::Interrupted => continue,
+                    Err(e) => {
+                        log(format_args!("accept failed: {e}"));
+                        break;
+                    }
+                };
+                if self.clients.len() >= self.opts.max_connections {
+                    self.stats.refused_over_cap += 1;
+                    if self.stats.refused_over_cap.is_power_of_two() {
+                        log(format_args!(
+                            "{peer}: refused, {} connections open (cap {}); {} refused so far",
+                            self.clients.len(),
+                            self.opts.max_connections,
+                            self.stats.refused_over_cap
+                        ));
+                    }
+                    continue;
+                }
+                let backlog = if is_monitor {
+                    self.opts.max_monitor_backlog_bytes
+                } else {
+                    self.opts.max_agent_backlog_bytes
+                };
+                let conn = match Conn::new(stream, peer, MAX_FRAME_BYTES, backlog) {
+                    Ok(c) => c,
+                    Err(e) => {
+                        log(format_args!("{peer}: cannot set up the connection: {e}"));
+                        continue;
+                    }
+                };
+                self.stats.accepted += 1;
+                let role = if is_monitor {
+                    Role::Monitor(MonitorState { sent_full: false })
+                } else {
+                    Role::Agent(Box::new(AgentState {
+                        robot: None,
+                        side: 0,
+                        unum: 0,
+                        active: false,
+                        replied: false,
+                        commands: vec![MotorCommand::default(); self.effectors.len()],
+                        beam: None,
+                        waiting_since: Instant::now(),
+                    }))
+                };
+                self.clients.push(Client {
+                    conn,
+                    role,
+                    since: Instant::now(),
+                    drop_reason: None,
+                });
+                if is_monitor {
+                    // At once, not at the next step: with no agent this server does not step
+                    // (the real one free-runs), and clients wait for a first state message
+                    // before they send `init`.
+                    let k = self.clients.len() - 1;
+                    self.send_monitor(k);
+                }
+            }
+        }
+    }
+
+    fn service(&mut self) {
+        for k in 0..self.clients.len() {
+            if self.clients[k].drop_reason.is_some() {
+                continue;
+            }
+            if let Err(e) = self.clients[k].conn.flush() {
+                self.mark(k, e.to_string());
+                continue;
+            }
+            // A bounded number of reads per wake-up, so one chatty peer cannot starve others.
+            for _ in 0..8 {
+                if self.agent_waits(k) {
+                    break;
+                }
+                match self.clients[k].conn.fill() {
+                    Ok(more) => {
+                        self.handle_frames(k);
+                        if !more {
+                            break;
+                        }
+                    }
+                    Err(e) => {
+                        self.handle_frames(k);
+                        self.mark(k, e.to_string());
+                        break;
+                    }
+                }
+                if self.clients[k].drop_reason.is_some() {
+                    break;
+                }
+            }
+        }
+    }
+
+    fn service_buffered(&mut self) {
+        for k in 0..self.clients.len() {
+            if self.clients[k].drop_reason.is_none() {
+                self.handle_frames(k);
+            }
+        }
+    }
+
+    fn agent_waits(&self, k: usize) -> bool {
+        matches!(&self.clients[k].role, Role::Agent(a) if Self::waits(a))
+    }
+
+    fn handle_frames(&mut self, k: usize) {
+        while self.clients[k].drop_reason.is_none() && !self.agent_waits(k) {
+            match self.clients[k].conn.next_frame() {
+                Ok(Some(text)) => match self.clients[k].role {
+                    Role::Agent(_) => self.agent_message(k, &text),
+                    Role::Monitor(_) => self.monitor_message(k, &text),
+                },
+                Ok(None) => break,
+                Err(e) => self.mark(k, e.to_string()),
+            }
+        }
+    }
+
+    fn mark(&mut self, k: usize, reason: String) {
+        let c = &mut self.clients[k];
+        if c.drop_reason.is_none() {
+            c.drop_reason = Some(reason);
+        }
+    }
+
+    fn agent_mut(&mut self, k: usize) -> &mut AgentState {
+        match &mut self.clients[k].role {
+            Role::Agent(a) => a,
+            Role::Monitor(_) => unreachable!("an agent's index"),
+        }
+    }
+
+    fn agent_message(&mut self, k: usize, text: &str) {
+        let cmds = match wire::parse_agent(text, &self.effectors) {
+            Ok(c) => c,
+            Err(e) => return self.mark(k, format!("malformed agent message: {e}")),
+        };
+        if self.agent_mut(k).robot.is_none() {
+            // rcsssmj's `parse_init`: the first message is exactly one init.
+            return match cmds.as_slice() {
+                [AgentCommand::Init { model, team, unum }] => {
+                    if let Err(e) = self.join(k, model, team, *unum) {
+                        self.mark(k, e);
+                    }
+                }
+                _ => self.mark(
+                    k,
+                    "the first message must be (init T1 <team> <unum>)".into(),
+                ),
+            };
+        }
+        for c in cmds {
+            let a = self.agent_mut(k);
+            match c {
+                AgentCommand::Motor { joint, fields } => {
+                    let [q, dq, kp, kd, tau] = fields;
+                    a.commands[joint] = MotorCommand {
+                        // Python's math.radians.
+                        q_rad: q.to_radians(),
+                        dq_rad_s: dq.to_radians(),
+                        kp,
+                        kd,
+                        tau_nm: tau,
+                    };
+                }
+                AgentCommand::Beam { x_m, y_m, yaw_deg } => a.beam = Some((x_m, y_m, yaw_deg)),
+                AgentCommand::Init { .. } => {
+                    log(format_args!(
+                        "{}: a second (init ..) ignored",
+                        self.clients[k].conn.peer
+                    ));
+                }
+                AgentCommand::Syn | AgentCommand::Say => {}
+            }
+        }
+        let a = self.agent_mut(k);
+        a.replied = true;
+    }
+
+    /// `(init T1 team unum)`: a side for the team, the player number checked, a robot
+    /// claimed; the agent gets its first perception in the next cycle.
+    fn join(&mut self, k: usize, model: &str, team: &str, unum: u32) -> Result<(), String> {
+        if model != "T1" {
+            return Err(format!(
+                "robot model `{model}` is not simulated here (only T1)"
+            ));
+        }
+        let ok_name = !team.is_empty()
+            && team.len() <= 32
+            && team
+                .bytes()
+                .all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-');
+        if !ok_name {
+            return Err(format!(
+                "team name `{team}`: expected 1-32 characters of A-Z a-z 0-9 _ -"
+            ));
+        }
+        if unum == 0 {
+            return Err("player number 0: expected 1-99".into());
+        }
+        let side = match self.teams.iter().position(|t| t.as_deref() == Some(team)) {
+            Some(s) => s,
+            None => match self.teams.iter().position(Option::is_none) {
+                Some(s) => s,
+                None => {
+                    return Err(format!(
+                        "team `{team}` refused: `{}` and `{}` are playing",
+                        self.teams[0].as_deref().unwrap_or(""),
+                        self.teams[1].as_deref().unwrap_or("")
+                    ));
+                }
+            },
+        };
+        let taken = self.clients.iter().enumerate().any(|(j, c)| {
+            j != k
+                && c.drop_reason.is_none()
+                && matches!(&c.role, Role::Agent(a) if a.robot.is_some() && a.side == side && a.unum == unum)
+        });
+        if taken {
+            return Err(format!("player {unum} of team `{team}` is taken"));
+        }
+        self.free_marked_robots();
+        if !self.claimed.contains(&true) {
+            // The last players may have left in this very wake-up, before `reap` saw them.
+            self.reset_game();
+        }
+        let Some(r) = self.claimed.iter().position(|c| !c) else {
+            return Err(format!(
+                "no free robot: this server simulates {} (start it with --robots N for a team)",
+                self.opts.robots
+            ));
+        };
+        self.claimed[r] = true;
+        self.teams[side] = Some(team.to_string());
+        let a = self.agent_mut(k);
+        a.robot = Some(r);
+        a.side = side;
+        a.unum = unum;
+        a.waiting_since = Instant::now();
+        log(format_args!(
+            "{}: player {unum} of team {team} ({}) joined on robot {r}",
+            self.clients[k].conn.peer,
+            ["left", "right"][side]
+        ));
+        Ok(())
+    }
+
+    /// Robots of agents already marked for dropping are free for a newcomer.
+    fn free_marked_robots(&mut self) {
+        for j in 0..self.clients.len() {
+            if self.clients[j].drop_reason.is_some()
+                && let Role::Agent(a) = &mut self.clients[j].role
+                && let Some(r) = a.robot.take()
+            {
+                self.claimed[r] = false;
+            }
+        }
+    }
+
+    fn monitor_message(&mut self, k: usize, text: &str) {
+        let cmds = match wire::parse_monitor(text) {
+            Ok(c) => c,
+            Err(e) => return self.mark(k, format!("malformed monitor message: {e}")),
+        };
+        for c in cmds {
+            if c == MonitorCommand::KillSim {
+                log(format_args!("killsim from {}", self.clients[k].conn.peer));
+                self.stop.store(true, Ordering::Relaxed);
+            } else if !self.claimed.contains(&true) {
+                // Nothing steps: the real server would apply it at its next (free-running)
+                // step, i.e. at once.
+                self.monitor_now(c);
+            } else if self.monitor_queue.len() >= MAX_QUEUED_MONITOR_COMMANDS {
+                return self.mark(
+                    k,
+                    format!(
+                        "sent more than {MAX_QUEUED_MONITOR_COMMANDS} monitor commands in one cycle"
+                    ),
+                );
+            } else {
+                self.monitor_queue.push(c);
+            }
+        }
+    }
+
+    fn monitor_now(&mut self, c: MonitorCommand) {
+        match c {
+            MonitorCommand::PlaceAgent {
+                unum,
+                team,
+                pos_m,
+                yaw_deg,
+            } => {
+                let side = match team.as_str() {
+                    "Left" | "left" => Some(0),
+                    "Right" | "right" => Some(1),
+                    t => self.teams.iter().position(|n| n.as_deref() == Some(t)),
+                };
+                let robot = side.and_then(|side| {
+                    self.clients.iter().find_map(|c| match &c.role {
+                        Role::Agent(a)
+                            if a.side == side && a.unum == unum && c.drop_reason.is_none() =>
+                        {
+                            a.robot
+                        }
+                        _ => None,
+                    })
+                });
+                let Some(r) = robot else {
+                    log(format_args!(
+                        "monitor: player {unum} of team {team} does not exist; placement ignored"
+                    ));
+                    return;
+                };
+                let w = &mut self.worlds[r];
+                let yaw = yaw_deg.unwrap_or_else(|| {
+                    let [qw, qx, qy, qz] = w.perception().torso_quat_wxyz;
+                    (2.0 * (qw * qz + qx * qy))
+                        .atan2(1.0 - 2.0 * (qy * qy + qz * qz))
+                        .to_degrees()
+                });
+                // The server's place_at + init_joints: joints zeroed, at rest. The torso
+                // height is the beam's (z is not taken: T1World places upright only).
+                w.beam(pos_m[0], pos_m[1], yaw);
+            }
+            MonitorCommand::KickOff { left } => {
+                self.play_mode = if left.unwrap_or(true) { 1 } else { 2 };
+            }
+            MonitorCommand::PlayMode(m) => {
+                // rcsssmj 0.2.1's SetPlayModeCommand only logs (its request is commented out).
+                log(format_args!(
+                    "monitor: (playMode {m}) ignored, as rcsssmj 0.2.1 does"
+                ));
+            }
+            MonitorCommand::Ball | MonitorCommand::DropBall => {
+                log(format_args!(
+                    "monitor: there is no ball in this world; ignored"
+                ));
+            }
+            MonitorCommand::KillSim => self.stop.store(true, Ordering::Relaxed),
+        }
+    }
+
+    fn cycle_due(&self) -> bool {
+        let mut any = false;
+        for c in &self.clients {
+            if c.drop_reason.is_some() {
+                continue;
+            }
+            if let Role::Agent(a) = &c.role
+                && a.robot.is_some()
+            {
+                if a.active && !a.replied {
+                    return false;
+                }
+                any = true;
+            }
+        }
+        any
+    }
+
+    fn cycle(&mut self) {
+        // (1) + (3): perceptions of the current state, the newly joined included.
+        for k in 0..self.clients.len() {
+            if self.clients[k].drop_reason.is_some() {
+                continue;
+            }
+            let Role::Agent(a) = &mut self.clients[k].role else {
+                continue;
+            };
+            let Some(r) = a.robot else { continue };
+            if !a.active {
+                a.active = true;
+                let x = if a.side == 0 { -1.0 } else { 1.0 } * (2 * a.unum + 1) as f64;
+                let w = &mut self.worlds[r];
+                w.reset();
+                w.beam(x, SPAWN_Y_M, -90.0);
+                a.commands.fill(MotorCommand::default());
+            }
+            a.replied = false;
+            a.waiting_since = Instant::now();
+            self.send_perception(k);
+        }
+        // (4) the actions, then the step.
+        let beam_ok = matches!(
+            PLAY_MODES[self.play_mode],
+            "BeforeKickOff" | "Goal_Left" | "Goal_Right"
+        );
+        for k in 0..self.clients.len() {
+            if self.clients[k].drop_reason.is_some() {
+                continue;
+            }
+            let Role::Agent(a) = &mut self.clients[k].role else {
+                continue;
+            };
+            let Some(r) = a.robot else { continue };
+            if let Some((x, y, yaw)) = a.beam.take()
+                && beam_ok
+            {
+                // soccer_sim.beam_agent: own half, mirrored for the right team.
+                let (x, yaw) = if a.side == 0 {
+                    (-x.abs(), yaw)
+                } else {
+                    (x.abs(), yaw + 180.0)
+                };
+                self.worlds[r].beam(x, y, yaw);
+            }
+            if let Err(e) = self.worlds[r].step(&a.commands) {
+                let reason = format!("its robot's simulation diverged ({e})");
+                self.worlds[r].reset();
+                self.mark(k, reason);
+            }
+        }
+        for _ in 0..SUBSTEPS {
+            self.sim_time_s += SUBSTEP_S;
+        }
+        self.frame += 1;
+        self.stats.cycles += 1;
+        if !matches!(
+            PLAY_MODES[self.play_mode],
+            "BeforeKickOff" | "GameOver" | "Goal_Left" | "Goal_Right"
+        ) {
+            self.play_time_ms += 20;
+        }
+        // (5) monitor commands act after the physics (`_post_step`).
+        for c in std::mem::take(&mut self.monitor_queue) {
+            self.monitor_now(c);
+        }
+        // (6) monitors, every 2nd frame (RSMPMonitor's update_interval).
+        if self.frame.is_multiple_of(2) {
+            for k in 0..self.clients.len() {
+                if self.clients[k].drop_reason.is_none() {
+                    self.send_monitor(k);
+                }
+            }
+        }
+    }
+
+    fn send_perception(&mut self, k: usize) {
+        let Role::Agent(a) = &self.clients[k].role else {
+            return;
+        };
+        let Some(r) = a.robot else { return };
+        let ctx = PerceptContext {
+            time_s: self.sim_time_s,
+            play_time_s: self.play_time_ms as f64 / 1000.0,
+            play_mode: PLAY_MODES[self.play_mode],
+            team_left: self.teams[0].as_deref(),
+            team_right: self.teams[1].as_deref(),
+        };
+        wire::write_perception(
+            &mut self.text,
+            self.worlds[r].perception(),
+            &self.perceptors,
+            &ctx,
+        );
+        if let Err(e) = self.clients[k].conn.send(&self.text) {
+            self.mark(k, e.to_string());
+        }
+    }
+
+    /// `((RSMP 1 0)((gt 1 0)t)((sg 1 0)full|diff ..)((gs 1 0)..))`. The scene graph is a
+    /// stand-in: per robot a node with its agent description and the torso's world transform
+    /// (`SLT`, column-major, 4 decimals, as the real one prints transforms), no geometry.
+    fn send_monitor(&mut self, k: usize) {
+        use std::fmt::Write;
+        let Role::Monitor(m) = &mut self.clients[k].role else {
+            return;
+        };
+        let full = !m.sent_full;
+        m.sent_full = true;
+        let t = &mut self.text;
+        t.clear();
+        let _ = write!(t, "((RSMP 1 0)((gt 1 0){:.2})((sg 1 0)", self.sim_time_s);
+        t.push_str(if full { "full" } else { "diff" });
+        for c in &self.clients {
+            let Role::Agent(a) = &c.role else { continue };
+            let Some(r) = a.robot.filter(|_| a.active) else {
+                continue;
+            };
+            let team = self.teams[a.side].as_deref().unwrap_or("");
+            let p = self.worlds[r].perception();
+            let [w, x, y, z] = p.torso_quat_wxyz;
+            let rot = [
+                [
+                    1.0 - 2.0 * (y * y + z * z),
+                    2.0 * (x * y - w * z),
+                    2.0 * (x * z + w * y),
+                ],
+                [
+                    2.0 * (x * y + w * z),
+                    1.0 - 2.0 * (x * x + z * z),
+                    2.0 * (y * z - w * x),
+                ],
+                [
+                    2.0 * (x * z - w * y),
+                    2.0 * (y * z + w * x),
+                    1.0 - 2.0 * (x * x + y * y),
+                ],
+            ];
+            let _ = write!(t, "(nd DSC(agent {team} {})(nd TRF(SLT", a.unum);
+            for col in 0..4 {
+                for row in 0..4 {
+                    let v = match (row, col) {
+                        (3, 3) => 1.0,
+                        (3, _) => 0.0,
+                        (_, 3) => p.torso_pos_m[row],
+                        _ => rot[row][col],
+                    };
+                    let _ = write!(t, " {v:.4}");
+                }
+            }
+            t.push_str(")))");
+        }
+        t.push_str(")((gs 1 0)(time ");
+        wire::push_py_float(t, self.play_time_ms as f64 / 1000.0);
+        let _ = write!(
+            t,
+            ")(half 1)(score_left 0)(score_right 0)(play_mode {})",
+            self.play_mode
+        );
+        if full {
+            let _ = write!(
+                t,
+                "(team_left {})(team_right {})",
+                self.teams[0].as_deref().unwrap_or("<LEFT>"),
+                self.teams[1].as_deref().unwrap_or("<RIGHT>")
+            );
+        }
+        t.push_str("))");
+        if let Err(e) = self.clients[k].conn.send(&self.text) {
+            self.mark(k, e.to_string());
+        }
+    }
+
+    fn check_timeouts(&mut self) {
+        let now = Instant::now();
+        for k in 0..self.clients.len() {
+            let c = &self.clients[k];
+            if c.drop_reason.is_some() {
+                continue;
+            }
+            let reason = match &c.role {
+                Role::Agent(a) if a.robot.is_none() => {
+                    (now.duration_since(c.since) > self.opts.handshake_timeout).then(|| {
+                        format!(
+                            "sent no (init ..) within {:.1} s",
+                            self.opts.handshake_timeout.as_secs_f64()
+                        )
+                    })
+                }
+                Role::Agent(a) if a.active && !a.replied => {
+                    (now.duration_since(a.waiting_since) > self.opts.agent_timeout).then(|| {
+                        format!(
+                            "silent: no reply to its perception for {:.1} s",
+                            self.opts.agent_timeout.as_secs_f64()
+                        )
+                    })
+                }
+                _ => None,
+            };
+            if let Some(r) = reason {
+                self.mark(k, r);
+            }
+        }
+    }
+
+    /// Closes the marked connections and frees their robots.
+    fn reap(&mut self) {
+        let mut k = 0;
+        let mut freed = false;
+        while k < self.clients.len() {
+            let Some(reason) = self.clients[k].drop_reason.take() else {
+                k += 1;
+                continue;
+            };
+            let c = self.clients.swap_remove(k);
+            self.stats.dropped += 1;
+            match &c.role {
+                Role::Agent(a) => {
+                    if let Some(r) = a.robot {
+                        self.claimed[r] = false;
+                    }
+                    if a.robot.is_some() || a.unum != 0 {
+                        freed = true;
+                        log(format_args!(
+                            "{}: player {} dropped ({reason})",
+                            c.conn.peer, a.unum
+                        ));
+                    } else if reason != conn::ConnError::Closed.to_string()
+                        || self.stats.dropped.is_power_of_two()
+                    {
+                        log(format_args!(
+                            "{}: connection dropped ({reason})",
+                            c.conn.peer
+                        ));
+                    }
+                }
+                Role::Monitor(_) => {
+                    log(format_args!("{}: monitor dropped ({reason})", c.conn.peer))
+                }
+            }
+        }
+        if freed {
+            for side in 0..2 {
+                let used = self.clients.iter().any(
+                    |c| matches!(&c.role, Role::Agent(a) if a.robot.is_some() && a.side == side),
+                );
+                if !used {
+                    self.teams[side] = None;
+                }
+            }
+            if !self.claimed.contains(&true) {
+                self.reset_game();
+            }
+        }
+    }
+
+    /// Nobody plays: the next session starts from the same state as the first (each robot's
+    /// world is reset when its next player joins).
+    fn reset_game(&mut self) {
+        self.play_mode = 0;
+        self.play_time_ms = 0;
+        self.sim_time_s = 0.0;
+        self.frame = 0;
+        self.monitor_queue.clear();
+    }
+}

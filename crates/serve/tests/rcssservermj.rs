@@ -1,0 +1,460 @@
+//! `skillopt serve --protocol rcssservermj` over loopback: a session recorded from the real
+//! rcsssmj 0.2.1 replayed (layout, number format, timing of init, beam and commands), the
+//! project's own RCSSServerMJ client driving it, a team in one world, and hostile peers
+//! (garbage, huge length prefix, unknown effector, silent and vanishing agents, 500 idle
+//! connections), each dropped alone.
+
+mod common;
+
+use common::Raw;
+use skillopt_rcssservermj::{Session, SessionConfig};
+use skillopt_serve::rcssservermj::{Options, ServeError, Server, Stats};
+use skillopt_simspark::sexp::{self, Limits, Sexp};
+use std::io::Write;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+struct Running {
+    agent: String,
+    monitor: String,
+    stop: Arc<AtomicBool>,
+    handle: Option<JoinHandle<Result<Stats, ServeError>>>,
+}
+
+fn options() -> Options {
+    Options {
+        agent_port: 0,
+        monitor_port: 0,
+        ..Options::default()
+    }
+}
+
+impl Running {
+    fn start(opts: Options) -> Running {
+        let mut server = Server::bind(opts).expect("bind on loopback");
+        let agent = server.agent_addr().to_string();
+        let monitor = server.monitor_addr().to_string();
+        let stop = server.stop_handle();
+        let handle = std::thread::spawn(move || server.run());
+        Running {
+            agent,
+            monitor,
+            stop,
+            handle: Some(handle),
+        }
+    }
+
+    fn stop(mut self) -> Stats {
+        self.stop.store(true, Ordering::Relaxed);
+        self.handle
+            .take()
+            .unwrap()
+            .join()
+            .expect("server thread panicked")
+            .expect("server error")
+    }
+}
+
+impl Drop for Running {
+    fn drop(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+        if let Some(h) = self.handle.take() {
+            let _ = h.join();
+        }
+    }
+}
+
+fn load(name: &str) -> Vec<(String, String)> {
+    let path = format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// Heads and `(n name)`s in order, GS's keys; `See` left out (no vision here).
+fn layout(text: &str) -> Vec<String> {
+    let items = sexp::parse(text, Limits::AGENT).expect("perception parses");
+    items
+        .iter()
+        .filter(|it| it.head() != Some("See"))
+        .map(|it| {
+            let head = it.head().unwrap();
+            if head == "GS" {
+                let keys: Vec<&str> = it.list().unwrap()[1..]
+                    .iter()
+                    .filter_map(Sexp::head)
+                    .collect();
+                format!("GS {}", keys.join(" "))
+            } else {
+                let n = it
+                    .find("n")
+                    .and_then(|n| n.list()?.get(1)?.atom())
+                    .unwrap_or("");
+                format!("{head} {n}")
+            }
+        })
+        .collect()
+}
+
+/// Every number is Python's `str(float)` of a value truncated to `quat`/`pos`: 3 decimals,
+/// the rest 2 (GS's scores are integers): a `.`, at most that many decimals.
+fn python_numbers(text: &str) -> Result<(), String> {
+    let items = sexp::parse(text, Limits::AGENT).unwrap();
+    fn go(s: &Sexp, max: usize, head: &str) -> Result<(), String> {
+        match s {
+            Sexp::Atom(a) if a.parse::<f64>().is_ok() => {
+                let Some((_, frac)) = a.split_once('.') else {
+                    return Err(format!("{head}: `{a}` has no `.`"));
+                };
+                if frac.is_empty() || frac.len() > max {
+                    return Err(format!("{head}: `{a}` has {} decimals", frac.len()));
+                }
+                Ok(())
+            }
+            Sexp::Atom(_) => Ok(()),
+            Sexp::List(l) => l.iter().try_for_each(|x| go(x, max, head)),
+        }
+    }
+    for it in &items {
+        let head = it.head().unwrap();
+        match head {
+            "See" => {}
+            "GS" => go(it.find("t").unwrap(), 3, "GS t")?,
+            "quat" | "pos" => go(it, 3, head)?,
+            _ => go(it, 2, head)?,
+        }
+    }
+    Ok(())
+}
+
+fn num(text: &str, head: &str, key: &str) -> Vec<f64> {
+    let items = sexp::parse(text, Limits::AGENT).unwrap();
+    let it = items.iter().find(|i| i.head() == Some(head)).unwrap();
+    it.find(key).unwrap().list().unwrap()[1..]
+        .iter()
+        .map(|a| a.atom().unwrap().parse().unwrap())
+        .collect()
+}
+
+fn joint(text: &str, name: &str) -> f64 {
+    let items = sexp::parse(text, Limits::AGENT).unwrap();
+    let it = items
+        .iter()
+        .find(|i| {
+            i.head() == Some("HJ") && i.find("n").unwrap().list().unwrap()[1].atom() == Some(name)
+        })
+        .unwrap();
+    it.find("ax").unwrap().numbers::<1>().unwrap()[0]
+}
+
+#[test]
+fn a_recorded_real_session_replays_with_the_real_layout_numbers_and_timing() {
+    let log = load("rcssservermj_session.json");
+    let srv = Running::start(options());
+    let mut agent = Raw::connect(&srv.agent);
+    let mut prev: Option<(f64, f64)> = None;
+    let mut compared = 0;
+    let mut worst_knee_deg: f64 = 0.0;
+    for (i, (who, text)) in log.iter().enumerate() {
+        match who.as_str() {
+            "agent>" => agent.send(text).unwrap(),
+            "agent<" => {
+                let ours = agent.recv().unwrap();
+                assert_eq!(
+                    layout(&ours),
+                    layout(text),
+                    "message {i}\nreal: {text}\nours: {ours}"
+                );
+                python_numbers(text).expect("the recording is what we think the server sends");
+                python_numbers(&ours).unwrap_or_else(|e| panic!("message {i}: {e}\n{ours}"));
+                // 20 ms per cycle (both truncate the time to 2 decimals: +-0.01).
+                let (tr, to) = (num(text, "time", "now")[0], num(&ours, "time", "now")[0]);
+                if let Some((pr, po)) = prev {
+                    assert!((tr - pr - 0.02).abs() < 0.0101, "real {pr} -> {tr}");
+                    assert!(
+                        (to - po - 0.02).abs() < 0.0101,
+                        "message {i}: ours {po} -> {to}"
+                    );
+                }
+                prev = Some((tr, to));
+                // Spawn, then the beam one perception late, then the stand: the torso where
+                // the real one is (the physics differs: MuJoCo vs rapier).
+                let (pr, po) = (num(text, "pos", "p"), num(&ours, "pos", "p"));
+                // (By the last cycles of the knee bend skillopt's T1 has drifted 3 cm
+                // forward of MuJoCo's: crates/sim/README.md, "The Booster T1".)
+                for k in 0..2 {
+                    assert!(
+                        (pr[k] - po[k]).abs() < 0.05,
+                        "message {i}: torso real {pr:?} ours {po:?}"
+                    );
+                }
+                assert!(
+                    (pr[2] - po[2]).abs() < 0.04,
+                    "message {i}: torso real {pr:?} ours {po:?}"
+                );
+                let (qr, qo) = (num(text, "quat", "q"), num(&ours, "quat", "q"));
+                let dot: f64 = (0..4).map(|k| qr[k] * qo[k]).sum();
+                assert!(
+                    dot.abs() > 0.99,
+                    "message {i}: quat real {qr:?} ours {qo:?}"
+                );
+                assert_eq!(num(&ours, "GS", "t"), num(text, "GS", "t"));
+                worst_knee_deg =
+                    worst_knee_deg.max((joint(text, "q_llj4") - joint(&ours, "q_llj4")).abs());
+                compared += 1;
+            }
+            w => panic!("unexpected entry {w}"),
+        }
+    }
+    assert_eq!(compared, 41, "every perception compared");
+    // The knee follows the recorded commands as the real one does (a 0.3 rad bend).
+    assert!(worst_knee_deg < 4.0, "knee off by {worst_knee_deg} deg");
+    drop(agent);
+    srv.stop();
+}
+
+fn session(srv: &Running, unum: u32, monitor: bool) -> Session {
+    let mut cfg = SessionConfig::new(&srv.agent, monitor.then_some(srv.monitor.as_str()));
+    cfg.unum = unum;
+    Session::connect(cfg).expect("session")
+}
+
+fn stand(s: &mut Session, n: usize) {
+    let cmds = skillopt_sim::t1::prepare_stand_commands();
+    for _ in 0..n {
+        s.step(Some(&cmds), None)
+            .expect("the good agent keeps stepping");
+    }
+}
+
+#[test]
+fn the_projects_client_drives_it_stands_and_places() {
+    let srv = Running::start(options());
+    let mut s = session(&srv, 1, true);
+    let p = s.perception().clone();
+    assert_eq!(
+        p.torso_pos_m,
+        Some([-3.0, 21.0, 0.673]),
+        "spawn at the side line"
+    );
+    assert_eq!(p.play_mode.as_deref(), Some("BeforeKickOff"));
+    assert_eq!(p.team_left.as_deref(), Some("skillopt"));
+    let cmds = skillopt_sim::t1::prepare_stand_commands();
+    s.step(Some(&cmds), Some((-5.0, 0.0, 0.0))).unwrap();
+    stand(&mut s, 150);
+    let p = s.perception();
+    let t = p.torso_pos_m.unwrap();
+    assert!(
+        (t[0] + 5.0).abs() < 0.05 && t[1].abs() < 0.05,
+        "beamed: {t:?}"
+    );
+    assert!(t[2] > 0.6, "the prepare stand holds: {t:?}");
+    assert!(p.torso_up_z().unwrap() > 0.99);
+    assert!(
+        (p.accel_m_s2.unwrap()[2] - 9.81).abs() < 0.3,
+        "{:?}",
+        p.accel_m_s2
+    );
+    assert!(s.monitor_messages() > 50, "a state message every 2nd cycle");
+    // The monitor's placement (joints zeroed, as the server's place_at + init_joints).
+    let took = s
+        .place([2.0, 1.0, 0.6735], [1.0, 0.0, 0.0, 0.0], 10)
+        .unwrap();
+    assert!(took <= 3, "placed within {took} cycles");
+    drop(s);
+    let stats = srv.stop();
+    assert!(stats.cycles > 150, "{stats:?}");
+}
+
+#[test]
+fn a_team_shares_one_server_each_player_at_its_own_spawn() {
+    let srv = Running::start(Options {
+        robots: 3,
+        ..options()
+    });
+    let mut a = Raw::connect(&srv.agent);
+    let mut b = Raw::connect(&srv.agent);
+    let mut c = Raw::connect(&srv.agent);
+    a.send("(init T1 Blue 1)").unwrap();
+    b.send("(init T1 Blue 4)").unwrap();
+    c.send("(init T1 Red 2)").unwrap();
+    let (pa, pb, pc) = (a.recv().unwrap(), b.recv().unwrap(), c.recv().unwrap());
+    assert_eq!(num(&pa, "pos", "p"), vec![-3.0, 21.0, 0.673]);
+    assert_eq!(num(&pb, "pos", "p"), vec![-9.0, 21.0, 0.673]);
+    assert_eq!(num(&pc, "pos", "p"), vec![5.0, 21.0, 0.673]);
+    assert!(pc.contains("(tl Blue)(tr Red)"), "{pc}");
+    // Lock-step: nobody gets the next perception before everyone replied.
+    a.send("(beam 2 1 0)(syn)").unwrap();
+    c.send("(beam 2 1 0)(syn)").unwrap();
+    a.s.set_read_timeout(Some(Duration::from_millis(300)))
+        .unwrap();
+    assert!(a.recv().is_err(), "a cycle ran without b's reply");
+    a.s.set_read_timeout(Some(Duration::from_secs(10))).unwrap();
+    b.send("(syn)").unwrap();
+    let _ = (a.recv().unwrap(), b.recv().unwrap(), c.recv().unwrap());
+    for r in [&mut a, &mut b, &mut c] {
+        r.send("(syn)").unwrap();
+    }
+    let (pa, pc) = (a.recv().unwrap(), c.recv().unwrap());
+    b.recv().unwrap();
+    let (xa, xc) = (num(&pa, "pos", "p"), num(&pc, "pos", "p"));
+    // The left team's x is -|x|, the right team's +|x| (and it faces -x).
+    assert!(
+        (xa[0] + 2.0).abs() < 0.02 && (xa[1] - 1.0).abs() < 0.02,
+        "{xa:?}"
+    );
+    assert!(
+        (xc[0] - 2.0).abs() < 0.02 && (xc[1] - 1.0).abs() < 0.02,
+        "{xc:?}"
+    );
+    let q = num(&pc, "quat", "q");
+    assert!(q[3].abs() > 0.99, "the right team turned by 180 deg: {q:?}");
+    let mut d = Raw::connect(&srv.agent);
+    d.send("(init T1 Blue 1)").unwrap();
+    assert!(d.closed_by_server(), "player 1 of Blue is taken");
+    let mut e = Raw::connect(&srv.agent);
+    e.send("(init T1 Green 1)").unwrap();
+    assert!(e.closed_by_server(), "a third team is refused");
+    drop((a, b, c));
+    srv.stop();
+}
+
+#[test]
+fn garbage_huge_prefix_and_bad_messages_close_only_that_connection() {
+    let srv = Running::start(options());
+    let mut good = session(&srv, 1, true);
+    stand(&mut good, 5);
+    let mut http = Raw::connect(&srv.agent);
+    http.s
+        .write_all(b"GET / HTTP/1.1\r\nHost: x\r\n\r\n")
+        .unwrap();
+    assert!(http.closed_by_server(), "HTTP: a 1.2 GB length prefix");
+    stand(&mut good, 5);
+    let mut huge = Raw::connect(&srv.monitor);
+    huge.recv().unwrap();
+    huge.s.write_all(&[0xff, 0xff, 0xff, 0xff, b'(']).unwrap();
+    assert!(huge.closed_by_server(), "huge prefix on the monitor port");
+    for (what, msg) in [
+        ("unbalanced", "(init T1 x 2"),
+        ("not an init first", "(lle4 1 0 50 1 0)"),
+        ("not a T1", "(init K1 x 2)"),
+        ("a bad team name", "(init T1 a)(b 2)"),
+    ] {
+        let mut bad = Raw::connect(&srv.agent);
+        bad.send(msg).unwrap();
+        assert!(bad.closed_by_server(), "{what}");
+        stand(&mut good, 2);
+    }
+    let mut bin = Raw::connect(&srv.agent);
+    bin.s.write_all(&[0, 0, 0, 3, 0xff, 0xfe, 0xfd]).unwrap();
+    assert!(bin.closed_by_server(), "not text");
+    let mut mon = Raw::connect(&srv.monitor);
+    mon.recv().unwrap();
+    mon.send("(explode now)").unwrap();
+    assert!(mon.closed_by_server(), "unknown monitor command");
+    stand(&mut good, 20);
+    let t = good.perception().torso_pos_m.unwrap();
+    assert!(t[2] > 0.6, "the good robot was not disturbed: {t:?}");
+    drop(good);
+    let stats = srv.stop();
+    assert!(stats.dropped >= 8, "{stats:?}");
+}
+
+#[test]
+fn unknown_effector_silent_and_vanishing_agents_are_dropped_alone() {
+    let srv = Running::start(Options {
+        robots: 2,
+        agent_timeout: Duration::from_millis(500),
+        ..options()
+    });
+    let mut good = session(&srv, 1, false);
+    stand(&mut good, 3);
+    // An unknown effector name (it kills the real server).
+    let mut rogue = Raw::connect(&srv.agent);
+    rogue.send("(init T1 skillopt 2)").unwrap();
+    stand(&mut good, 1);
+    rogue.recv().unwrap();
+    rogue.send("(lle4 10 0 50 1 0)(bogus 10 0 50 1 0)").unwrap();
+    stand(&mut good, 1);
+    assert!(rogue.closed_by_server(), "unknown effector");
+    let mut nan = Raw::connect(&srv.agent);
+    nan.send("(init T1 skillopt 2)").unwrap();
+    stand(&mut good, 1);
+    nan.recv().unwrap();
+    nan.send("(lle4 nan 0 50 1 0)").unwrap();
+    stand(&mut good, 1);
+    assert!(nan.closed_by_server(), "a non-finite number");
+    // Silent after joining: the good agent waits at most the timeout.
+    let mut silent = Raw::connect(&srv.agent);
+    silent.send("(init T1 skillopt 3)").unwrap();
+    stand(&mut good, 1);
+    silent.recv().unwrap();
+    let t0 = Instant::now();
+    stand(&mut good, 1);
+    let waited = t0.elapsed();
+    assert!(
+        waited >= Duration::from_millis(400) && waited < Duration::from_secs(4),
+        "{waited:?}"
+    );
+    assert!(silent.closed_by_server());
+    // One that leaves mid-cycle.
+    let mut gone = Raw::connect(&srv.agent);
+    gone.send("(init T1 skillopt 4)").unwrap();
+    stand(&mut good, 1);
+    gone.recv().unwrap();
+    drop(gone);
+    stand(&mut good, 30);
+    let t = good.perception().torso_pos_m.unwrap();
+    assert!(t[2] > 0.6, "the good robot still stands: {t:?}");
+    drop(good);
+    let stats = srv.stop();
+    assert!(stats.dropped >= 4, "{stats:?}");
+}
+
+#[test]
+fn five_hundred_idle_connections_are_bounded_and_time_out() {
+    let srv = Running::start(Options {
+        handshake_timeout: Duration::from_secs(4),
+        max_connections: 300,
+        ..options()
+    });
+    let mut good = session(&srv, 1, true);
+    let idle: Vec<Raw> = (0..500).map(|_| Raw::connect(&srv.agent)).collect();
+    stand(&mut good, 50);
+    let t0 = Instant::now();
+    let mut closed = 0;
+    for mut c in idle {
+        c.s.set_read_timeout(Some(Duration::from_secs(10))).unwrap();
+        closed += c.closed_by_server() as usize;
+    }
+    assert_eq!(closed, 500);
+    assert!(t0.elapsed() < Duration::from_secs(20));
+    stand(&mut good, 10);
+    drop(good);
+    let stats = srv.stop();
+    assert!(stats.refused_over_cap > 0, "the cap was reached: {stats:?}");
+    assert!(stats.open_now <= 2, "{stats:?}");
+    assert_eq!(
+        stats.accepted,
+        2 + 500 - stats.refused_over_cap,
+        "{stats:?}"
+    );
+}
+
+#[test]
+fn a_second_session_starts_from_the_same_state_as_the_first() {
+    let srv = Running::start(options());
+    let run = || {
+        let mut s = session(&srv, 1, false);
+        let cmds = skillopt_sim::t1::prepare_stand_commands();
+        s.step(Some(&cmds), Some((-5.0, 0.0, 0.0))).unwrap();
+        stand(&mut s, 40);
+        s.perception().clone()
+    };
+    let (a, b) = (run(), run());
+    assert_eq!(a.joint_deg, b.joint_deg);
+    assert_eq!(a.torso_pos_m, b.torso_pos_m);
+    assert_eq!(a.time_s, b.time_s);
+    srv.stop();
+}
