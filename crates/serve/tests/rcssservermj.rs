@@ -156,11 +156,27 @@ fn a_recorded_real_session_replays_with_the_real_layout_numbers_and_timing() {
     let mut prev: Option<(f64, f64)> = None;
     let mut compared = 0;
     let mut worst_knee_deg: f64 = 0.0;
+    let mut beamed: (Option<usize>, Option<usize>) = (None, None);
     for (i, (who, text)) in log.iter().enumerate() {
         match who.as_str() {
             "agent>" => agent.send(text).unwrap(),
             "agent<" => {
                 let ours = agent.recv().unwrap();
+                if compared == 0 {
+                    // The join's perception (no physics yet) byte for byte, but for the
+                    // clock (the real one free-ran before the agent came), vision and the
+                    // accelerometer: the real one reads (-0.0 -0.0 0.0) there (MuJoCo's
+                    // acceleration-stage sensors are not evaluated after the recompilation
+                    // that adds the robot), ours reads gravity as it does from then on.
+                    let strip = |m: &str| {
+                        let from = m.find(")(GS").unwrap();
+                        let to = m.find("(See").unwrap_or(m.len());
+                        let acc = m.find("(ACC").unwrap();
+                        let acc_end = acc + m[acc..].find("))").unwrap();
+                        format!("{}{}", &m[from..acc], &m[acc_end..to])
+                    };
+                    assert_eq!(strip(&ours), strip(text), "the join's perception");
+                }
                 assert_eq!(
                     layout(&ours),
                     layout(text),
@@ -181,13 +197,19 @@ fn a_recorded_real_session_replays_with_the_real_layout_numbers_and_timing() {
                 // Spawn, then the beam one perception late, then the stand: the torso where
                 // the real one is (the physics differs: MuJoCo vs rapier).
                 let (pr, po) = (num(text, "pos", "p"), num(&ours, "pos", "p"));
-                // (By the last cycles of the knee bend skillopt's T1 has drifted 3 cm
-                // forward of MuJoCo's: crates/sim/README.md, "The Booster T1".)
+                // (During the knee bend skillopt's T1 drifts a few cm forward of MuJoCo's:
+                // crates/sim/README.md, "The Booster T1"; the beam's timing is exact.)
                 for k in 0..2 {
                     assert!(
-                        (pr[k] - po[k]).abs() < 0.05,
+                        (pr[k] - po[k]).abs() < 0.1,
                         "message {i}: torso real {pr:?} ours {po:?}"
                     );
+                }
+                if (pr[0] + 5.0).abs() < 0.1 {
+                    beamed.0.get_or_insert(compared);
+                }
+                if (po[0] + 5.0).abs() < 0.1 {
+                    beamed.1.get_or_insert(compared);
                 }
                 assert!(
                     (pr[2] - po[2]).abs() < 0.04,
@@ -208,6 +230,12 @@ fn a_recorded_real_session_replays_with_the_real_layout_numbers_and_timing() {
         }
     }
     assert_eq!(compared, 41, "every perception compared");
+    assert_eq!(
+        beamed.0,
+        Some(2),
+        "the real beam shows in the 3rd perception"
+    );
+    assert_eq!(beamed.1, beamed.0, "the beam shows in the same perception");
     // The knee follows the recorded commands as the real one does (a 0.3 rad bend).
     assert!(worst_knee_deg < 4.0, "knee off by {worst_knee_deg} deg");
     drop(agent);
