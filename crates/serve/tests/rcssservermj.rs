@@ -301,13 +301,35 @@ fn a_team_shares_one_server_each_player_at_its_own_spawn() {
         robots: 3,
         ..options()
     });
+    // A player that joins is activated at the start of a cycle, which waits for the players
+    // already in: they step (syn) until the newcomer's first perception comes.
+    fn join(new: &mut Raw, init: &str, others: &mut [&mut Raw]) -> String {
+        new.send(init).unwrap();
+        new.s
+            .set_read_timeout(Some(Duration::from_millis(500)))
+            .unwrap();
+        for _ in 0..20 {
+            if let Ok(p) = new.recv() {
+                new.s
+                    .set_read_timeout(Some(Duration::from_secs(10)))
+                    .unwrap();
+                return p;
+            }
+            for o in others.iter_mut() {
+                o.send("(syn)").unwrap();
+            }
+            for o in others.iter_mut() {
+                o.recv().unwrap();
+            }
+        }
+        panic!("{init}: no first perception");
+    }
     let mut a = Raw::connect(&srv.agent);
     let mut b = Raw::connect(&srv.agent);
     let mut c = Raw::connect(&srv.agent);
-    a.send("(init T1 Blue 1)").unwrap();
-    b.send("(init T1 Blue 4)").unwrap();
-    c.send("(init T1 Red 2)").unwrap();
-    let (pa, pb, pc) = (a.recv().unwrap(), b.recv().unwrap(), c.recv().unwrap());
+    let pa = join(&mut a, "(init T1 Blue 1)", &mut []);
+    let pb = join(&mut b, "(init T1 Blue 4)", &mut [&mut a]);
+    let pc = join(&mut c, "(init T1 Red 2)", &mut [&mut a, &mut b]);
     assert_eq!(num(&pa, "pos", "p"), vec![-3.0, 21.0, 0.673]);
     assert_eq!(num(&pb, "pos", "p"), vec![-9.0, 21.0, 0.673]);
     assert_eq!(num(&pc, "pos", "p"), vec![5.0, 21.0, 0.673]);
@@ -389,48 +411,59 @@ fn garbage_huge_prefix_and_bad_messages_close_only_that_connection() {
     assert!(stats.dropped >= 8, "{stats:?}");
 }
 
+/// Sends `init` on `new` and steps `good` until `new`'s first perception comes (a joining
+/// player is activated at the start of a cycle, which waits for `good`'s reply).
+fn join_beside(good: &mut Session, new: &mut Raw, init: &str) {
+    new.send(init).unwrap();
+    new.s
+        .set_read_timeout(Some(Duration::from_millis(200)))
+        .unwrap();
+    for _ in 0..20 {
+        stand(good, 1);
+        if new.recv().is_ok() {
+            new.s
+                .set_read_timeout(Some(Duration::from_secs(10)))
+                .unwrap();
+            return;
+        }
+    }
+    panic!("{init}: no first perception");
+}
+
 #[test]
 fn unknown_effector_silent_and_vanishing_agents_are_dropped_alone() {
     let srv = Running::start(Options {
         robots: 2,
-        agent_timeout: Duration::from_millis(500),
+        agent_timeout: Duration::from_millis(1500),
         ..options()
     });
     let mut good = session(&srv, 1, false);
     stand(&mut good, 3);
     // An unknown effector name (it kills the real server).
     let mut rogue = Raw::connect(&srv.agent);
-    rogue.send("(init T1 skillopt 2)").unwrap();
-    stand(&mut good, 1);
-    rogue.recv().unwrap();
+    join_beside(&mut good, &mut rogue, "(init T1 skillopt 2)");
     rogue.send("(lle4 10 0 50 1 0)(bogus 10 0 50 1 0)").unwrap();
     stand(&mut good, 1);
     assert!(rogue.closed_by_server(), "unknown effector");
     let mut nan = Raw::connect(&srv.agent);
-    nan.send("(init T1 skillopt 2)").unwrap();
-    stand(&mut good, 1);
-    nan.recv().unwrap();
+    join_beside(&mut good, &mut nan, "(init T1 skillopt 2)");
     nan.send("(lle4 nan 0 50 1 0)").unwrap();
     stand(&mut good, 1);
     assert!(nan.closed_by_server(), "a non-finite number");
     // Silent after joining: the good agent waits at most the timeout.
     let mut silent = Raw::connect(&srv.agent);
-    silent.send("(init T1 skillopt 3)").unwrap();
-    stand(&mut good, 1);
-    silent.recv().unwrap();
+    join_beside(&mut good, &mut silent, "(init T1 skillopt 3)");
     let t0 = Instant::now();
     stand(&mut good, 1);
     let waited = t0.elapsed();
     assert!(
-        waited >= Duration::from_millis(400) && waited < Duration::from_secs(4),
+        waited >= Duration::from_millis(1400) && waited < Duration::from_secs(6),
         "{waited:?}"
     );
     assert!(silent.closed_by_server());
     // One that leaves mid-cycle.
     let mut gone = Raw::connect(&srv.agent);
-    gone.send("(init T1 skillopt 4)").unwrap();
-    stand(&mut good, 1);
-    gone.recv().unwrap();
+    join_beside(&mut good, &mut gone, "(init T1 skillopt 4)");
     drop(gone);
     stand(&mut good, 30);
     let t = good.perception().torso_pos_m.unwrap();
@@ -484,5 +517,41 @@ fn a_second_session_starts_from_the_same_state_as_the_first() {
     assert_eq!(a.joint_deg, b.joint_deg);
     assert_eq!(a.torso_pos_m, b.torso_pos_m);
     assert_eq!(a.time_s, b.time_s);
+    srv.stop();
+}
+
+#[test]
+fn the_monitor_gets_a_state_at_once_then_every_second_step_with_each_players_torso() {
+    let srv = Running::start(options());
+    let mut mon = Raw::connect(&srv.monitor);
+    let first = mon.recv().unwrap();
+    assert!(
+        first.starts_with("((RSMP 1 0)((gt 1 0)0.00)((sg 1 0)full)((gs 1 0)(time 0.0)"),
+        "{first}"
+    );
+    let mut a = Raw::connect(&srv.agent);
+    a.send("(init T1 Blue 2)").unwrap();
+    a.recv().unwrap();
+    a.send("(syn)").unwrap();
+    a.recv().unwrap();
+    // Two steps: one state message, a diff with the player's torso at its spawn (x = -5).
+    let m = mon.recv().unwrap();
+    let items = sexp::parse(&m, Limits::MONITOR).expect("the state message parses");
+    let rsmp = items[0].list().unwrap();
+    assert_eq!(rsmp[0].head(), Some("RSMP"));
+    assert!(
+        m.contains("((sg 1 0)diff(nd DSC(agent Blue 2)(nd TRF(SLT "),
+        "{m}"
+    );
+    let slt = m.split("(SLT ").nth(1).unwrap().split(')').next().unwrap();
+    let v: Vec<f64> = slt.split(' ').map(|x| x.parse().unwrap()).collect();
+    assert_eq!(v.len(), 16);
+    assert!(
+        (v[12] + 5.0).abs() < 0.01 && (v[13] - 21.0).abs() < 0.01,
+        "{v:?}"
+    );
+    assert!((v[14] - 0.67).abs() < 0.02 && v[15] == 1.0, "{v:?}");
+    assert!(m.contains("(play_mode 0)"), "{m}");
+    drop(a);
     srv.stop();
 }

@@ -4,14 +4,19 @@
 //! one thread, `poll(2)` over every connection ([`crate::conn`]).
 //!
 //! The cycle is the real server's parallel sync loop (`server.py`, `_parallel_update_loop`):
-//! (1) agents whose `init` arrived are activated (a T1 spawned at the side line, x = -(2 unum +
-//! 1) for the left team, y = 21 m, facing -y); (2) the server waits until every active agent
-//! sent one message (its reply to the previous perception); (3) every active agent gets the
-//! perception of the current state, the new ones included; (4) the collected actions are
-//! realised (beam, sticky motor commands) and every robot steps 20 ms (4 x 5 ms), the PD law
-//! recomputed at each 5 ms step by `T1World`; (5) the monitor commands of the cycle act;
-//! (6) every 2nd step the monitors get a state message. So a reply to perception k acts in the
-//! step after perception k+1, as on the real server (its "one cycle late").
+//!
+//! 1. agents whose `init` arrived are activated (a T1 spawned at the side line, x = -(2 unum
+//!    + 1) for the left team, y = 21 m, facing -y);
+//! 2. the server waits until every active agent sent one message (its reply to the previous
+//!    perception);
+//! 3. every active agent gets the perception of the current state, the new ones included;
+//! 4. the collected actions are realised (beam, sticky motor commands) and every robot steps
+//!    20 ms (4 x 5 ms), the PD law recomputed at each 5 ms step by `T1World`;
+//! 5. the monitor commands of the cycle act;
+//! 6. every 2nd step the monitors get a state message.
+//!
+//! So a reply to perception k acts in the step after perception k+1, as on the real server
+//! (its "one cycle late").
 //!
 //! Each robot is its own `T1World` (one T1 on a flat ground): the robots of a team share the
 //! clock and the game but do not touch each other. No ball, no vision.
@@ -841,17 +846,17 @@ impl Server {
                 ],
             ];
             let _ = write!(t, "(nd DSC(agent {team} {})(nd TRF(SLT", a.unum);
-            for col in 0..4 {
-                for row in 0..4 {
-                    let v = match (row, col) {
-                        (3, 3) => 1.0,
-                        (3, _) => 0.0,
-                        (_, 3) => p.torso_pos_m[row],
-                        _ => rot[row][col],
-                    };
-                    let _ = write!(t, " {v:.4}");
+            // Column-major: the three rotation columns (with a 0 below), then the position.
+            for col in 0..3 {
+                for r in &rot {
+                    let _ = write!(t, " {:.4}", r[col]);
                 }
+                t.push_str(" 0.0000");
             }
+            for v in p.torso_pos_m {
+                let _ = write!(t, " {v:.4}");
+            }
+            t.push_str(" 1.0000");
             t.push_str(")))");
         }
         t.push_str(")((gs 1 0)(time ");

@@ -319,8 +319,8 @@ mod tests {
         // Values as they appear in shared/rcssservermj/wire-capture.txt.
         assert_eq!(py(trunc(218.5700001, 2)), "218.57");
         assert_eq!(py(trunc(21.0, 3)), "21.0");
-        assert_eq!(py(trunc(0.70710678, 3)), "0.707");
-        assert_eq!(py(trunc(-0.70710678, 3)), "-0.707");
+        assert_eq!(py(trunc(std::f64::consts::FRAC_1_SQRT_2, 3)), "0.707");
+        assert_eq!(py(trunc(-std::f64::consts::FRAC_1_SQRT_2, 3)), "-0.707");
         assert_eq!(py(trunc(-0.0001, 2)), "-0.0");
         assert_eq!(py(trunc(0.6735, 3)), "0.673");
         assert_eq!(py(trunc(518.9234, 2)), "518.92");
