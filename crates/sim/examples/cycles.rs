@@ -5,9 +5,12 @@
 //!
 //! `cargo run --release -p skillopt-sim --example cycles -- standing|getup-back|random|t1 CYCLES`
 //! With `SKILLOPT_REFERENCE_PATHS=1` the vendored rapier runs its own (unpatched) code paths of
-//! patches 5 and later (vendor/rapier3d/VENDORED.md): same hash, more instructions.
-use skillopt_sim::bench::{Driver, Scenario, bench_world};
+//! patches 5 and later (vendor/rapier3d/VENDORED.md): same hash, more instructions. With
+//! `SKILLOPT_EXACT_MOTORS=1` the Nao's motors are solved exactly (change 11) and with
+//! `SKILLOPT_ARMATURE=X` its hinges get armature X kg m^2 (default 0.005).
+use skillopt_sim::bench::{Driver, Scenario};
 use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};
+use skillopt_sim::{PhysicsSettings, World, WorldConfig};
 
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -34,7 +37,19 @@ fn main() {
             "random" => Scenario::Random,
             other => panic!("unknown scenario `{other}` (standing, getup-back, random, t1)"),
         };
-        let mut w = bench_world().expect("world");
+        let env = |k: &str| std::env::var(k).ok();
+        let mut physics = PhysicsSettings {
+            exact_motors: env("SKILLOPT_EXACT_MOTORS").is_some_and(|v| v == "1"),
+            ..PhysicsSettings::default()
+        };
+        if let Some(a) = env("SKILLOPT_ARMATURE") {
+            physics.joint_armature = a.parse().expect("SKILLOPT_ARMATURE: a number");
+        }
+        let mut w = World::new(&WorldConfig {
+            physics,
+            ..WorldConfig::default()
+        })
+        .expect("world");
         w.reset(scenario.start(), 1);
         let mut d = Driver::new(scenario, &w);
         let mut angles = w.perception().joint_deg.clone();

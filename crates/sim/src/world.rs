@@ -92,6 +92,10 @@ pub struct PhysicsSettings {
     /// `contact_slip`, VENDORED.md change 10), m/s of sliding per N of friction force; 0 = off.
     /// SimSpark's Nao: 5e-3 with friction mu = infinity (contactjointhandler.rsg).
     pub contact_slip_m_s_per_n: f32,
+    /// Solve the hinge velocity motors of each robot exactly, as one boxed LCP with the
+    /// multibody's inverse mass matrix (as ODE's `dWorldStep` does), contacts and limits still
+    /// by PGS (vendored rapier's `exact_motors`, VENDORED.md change 11). Off by default.
+    pub exact_motors: bool,
 }
 
 impl Default for PhysicsSettings {
@@ -110,6 +114,7 @@ impl Default for PhysicsSettings {
             friction_every_iteration: false,
             stabilization_iterations: 1,
             contact_slip_m_s_per_n: 0.0,
+            exact_motors: false,
         }
     }
 }
@@ -432,6 +437,7 @@ impl World {
             friction_in_bias_pass: ps.friction_every_iteration,
             num_internal_stabilization_iterations: ps.stabilization_iterations,
             contact_slip: ps.contact_slip_m_s_per_n.max(0.0),
+            exact_motors: ps.exact_motors,
             ..Default::default()
         };
 

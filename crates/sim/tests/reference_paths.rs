@@ -3,12 +3,22 @@
 //! (vendor/rapier3d/VENDORED.md). Global to the process, so this file holds a single test.
 
 use rapier3d::dynamics::set_skillopt_reference_paths;
-use skillopt_sim::bench::{Driver, Scenario, bench_world};
+use skillopt_sim::bench::{Driver, Scenario};
 use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};
+use skillopt_sim::{PhysicsSettings, World, WorldConfig};
 
 /// State hash after every cycle of `cycles` cycles of a Nao scenario.
 fn nao_hashes(scenario: Scenario, cycles: usize) -> Vec<u64> {
-    let mut w = bench_world().unwrap();
+    nao_hashes_with(PhysicsSettings::default(), scenario, cycles)
+}
+
+/// [`nao_hashes`] with other physics.
+fn nao_hashes_with(physics: PhysicsSettings, scenario: Scenario, cycles: usize) -> Vec<u64> {
+    let mut w = World::new(&WorldConfig {
+        physics,
+        ..WorldConfig::default()
+    })
+    .unwrap();
     w.reset(scenario.start(), 7);
     let mut d = Driver::new(scenario, &w);
     let mut angles = w.perception().joint_deg.clone();
@@ -34,6 +44,16 @@ fn t1_hashes(cycles: usize) -> Vec<u64> {
             w.state_hash()
         })
         .collect()
+}
+
+/// The exact motor solve (change 11) with armature 0, as SimSpark's joints.
+fn exact_motor_hashes(scenario: Scenario, cycles: usize) -> Vec<u64> {
+    let physics = PhysicsSettings {
+        exact_motors: true,
+        joint_armature: 0.0,
+        ..PhysicsSettings::default()
+    };
+    nao_hashes_with(physics, scenario, cycles)
 }
 
 /// Patch 5 (unit-Jacobian joint rows read one velocity instead of a dense dot; inactive limit
@@ -66,4 +86,18 @@ fn patched_joint_rows_give_the_same_trajectories_bit_for_bit() {
             "{name}: the state did not change"
         );
     }
+    let pgs = nao_hashes(Scenario::GetupBack, 150);
+    let exact = nao_hashes_with(
+        PhysicsSettings {
+            exact_motors: true,
+            ..PhysicsSettings::default()
+        },
+        Scenario::GetupBack,
+        150,
+    );
+    assert_ne!(
+        pgs.last(),
+        exact.last(),
+        "exact motors changed nothing in getup-back"
+    );
 }

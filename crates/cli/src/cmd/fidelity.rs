@@ -61,6 +61,10 @@ pub struct PhysicsArgs {
     /// every iteration (applied before the other knobs).
     #[arg(long)]
     pub simspark_slip: bool,
+    /// Hinge motors solved exactly (one boxed LCP per robot, vendored rapier change 11), not
+    /// by PGS.
+    #[arg(long)]
+    pub exact_motors: Option<bool>,
     /// rapier sub-steps per 20 ms cycle.
     #[arg(long)]
     pub substeps: Option<usize>,
@@ -97,7 +101,8 @@ impl PhysicsArgs {
              contact_zeta => contact_damping_ratio, joint_damping => joint_damping,
              root_damping => root_damping, slip => contact_slip_m_s_per_n,
              stab_iters => stabilization_iterations,
-             friction_every_iteration => friction_every_iteration);
+             friction_every_iteration => friction_every_iteration,
+             exact_motors => exact_motors);
         ps
     }
 }
