@@ -6,7 +6,7 @@
 //! `cargo run --release -p skillopt-sim --example cycles -- standing|getup-back|random|t1 CYCLES`
 //! With `SKILLOPT_REFERENCE_PATHS=1` the vendored rapier runs its own (unpatched) code paths of
 //! patches 5 and later (vendor/rapier3d/VENDORED.md): same hash, more instructions. With
-//! `SKILLOPT_EXACT_MOTORS=1` the Nao's motors are solved exactly (change 11) and with
+//! `SKILLOPT_EXACT_MOTORS=1` the Nao's motors are solved exactly (change 12) and with
 //! `SKILLOPT_ARMATURE=X` its hinges get armature X kg m^2 (default 0.005).
 use skillopt_sim::bench::{Driver, Scenario};
 use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};

@@ -94,7 +94,7 @@ pub struct PhysicsSettings {
     pub contact_slip_m_s_per_n: f32,
     /// Solve the hinge velocity motors of each robot exactly, as one boxed LCP with the
     /// multibody's inverse mass matrix (as ODE's `dWorldStep` does), contacts and limits still
-    /// by PGS (vendored rapier's `exact_motors`, VENDORED.md change 11). Off by default.
+    /// by PGS (vendored rapier's `exact_motors`, VENDORED.md change 12). Off by default.
     pub exact_motors: bool,
 }
 

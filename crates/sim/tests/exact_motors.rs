@@ -1,4 +1,4 @@
-//! The vendored rapier's exact motor solve (vendor/rapier3d/VENDORED.md, change 11): the boxed
+//! The vendored rapier's exact motor solve (vendor/rapier3d/VENDORED.md, change 12): the boxed
 //! LCP solver against a brute-force enumeration and against the LCP conditions on the Nao's own
 //! inverse mass matrix, and what it changes physically (`PhysicsSettings::exact_motors`).
 

@@ -46,7 +46,7 @@ fn t1_hashes(cycles: usize) -> Vec<u64> {
         .collect()
 }
 
-/// The exact motor solve (change 11) with armature 0, as SimSpark's joints.
+/// The exact motor solve (change 12) with armature 0, as SimSpark's joints.
 fn exact_motor_hashes(scenario: Scenario, cycles: usize) -> Vec<u64> {
     let physics = PhysicsSettings {
         exact_motors: true,

@@ -61,7 +61,7 @@ pub struct PhysicsArgs {
     /// every iteration (applied before the other knobs).
     #[arg(long)]
     pub simspark_slip: bool,
-    /// Hinge motors solved exactly (one boxed LCP per robot, vendored rapier change 11), not
+    /// Hinge motors solved exactly (one boxed LCP per robot, vendored rapier change 12), not
     /// by PGS.
     #[arg(long)]
     pub exact_motors: Option<bool>,
