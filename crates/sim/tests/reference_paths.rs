@@ -59,14 +59,23 @@ fn exact_motor_hashes(scenario: Scenario, cycles: usize) -> Vec<u64> {
 /// Patch 5 (unit-Jacobian joint rows read one velocity instead of a dense dot; inactive limit
 /// rows are skipped) adds or multiplies nothing differently, so trajectories must agree bit for
 /// bit with rapier's dense rows, cycle by cycle: standing, the get-up-like motion (limits hit
-/// and left, contacts changing), random commands, and the T1 (friction-loss rows).
+/// and left, contacts changing), random commands, and the T1 (friction-loss rows). Change 12
+/// (exact motors) takes its rows' DoFs from the unit row kind or, on rapier's dense rows, from
+/// the Jacobian, and reads the same `M⁻¹Jᵀ`: the same trajectories on both paths too (and not
+/// those of PGS motors: the switch does something).
 #[test]
 fn patched_joint_rows_give_the_same_trajectories_bit_for_bit() {
-    let runs: [Run; 4] = [
+    let runs: [Run; 6] = [
         ("standing", || nao_hashes(Scenario::Standing, 100)),
         ("getup-back", || nao_hashes(Scenario::GetupBack, 150)),
         ("random", || nao_hashes(Scenario::Random, 150)),
         ("t1", || t1_hashes(60)),
+        ("exact motors, getup-back", || {
+            exact_motor_hashes(Scenario::GetupBack, 150)
+        }),
+        ("exact motors, random", || {
+            exact_motor_hashes(Scenario::Random, 150)
+        }),
     ];
     for (name, run) in runs {
         set_skillopt_reference_paths(false);
