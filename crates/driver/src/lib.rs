@@ -271,6 +271,13 @@ impl RunSetup {
                         self.robot.name().into(),
                     );
                 }
+                // Physics-robust scoring: only when the config asks for it, so the job of
+                // every other run (and what its workers see) is as before. The config was
+                // checked when the setup was made (`prepare`), so it parses here.
+                let physics = self.config().map(|c| c.robust.physics).unwrap_or_default();
+                if !physics.is_empty() {
+                    ext.insert(skillopt_trial::physics::EXT_PHYSICS.into(), physics.into());
+                }
                 serde_json::Value::Object(ext)
             },
         }
@@ -646,7 +653,7 @@ impl Run {
             "codec": self.codec.describe(),
         });
         // Only when on: the thesis's runs keep their results.json as it was.
-        if self.config.robust.enabled() {
+        if self.config.robust.enabled() || self.config.robust.physics_enabled() {
             v["robust"] = json!(self.config.robust);
         }
         if let Some(m) = self.setup.max_trials {
@@ -978,7 +985,7 @@ impl Run {
         scored: &mut Scored,
         stop: &mut watch::Receiver<bool>,
     ) -> Result<Option<u64>, DriverError> {
-        let robust = self.config.robust;
+        let robust = self.config.robust.clone();
         if !robust.enabled() {
             return Ok(Some(0));
         }

@@ -357,14 +357,24 @@ fn exactly_the_would_be_new_bests_are_confirmed_on_fresh_seeds() {
 
 /// Stops the run (as Ctrl-C does) once `after` trials are done, then resumes it to the end.
 fn stop_and_resume(setup: RunSetup, dir: &Path, after: u64) {
+    stop_and_resume_with(setup, dir, after, |delay| {
+        Arc::new(MathExecutor { delay, ..noisy() })
+    })
+}
+
+/// [`stop_and_resume`] with the executor `make(delay)` (the delay slows the stopped run so
+/// that the stop lands where asked).
+fn stop_and_resume_with(
+    setup: RunSetup,
+    dir: &Path,
+    after: u64,
+    make: impl Fn(Duration) -> Arc<dyn TrialExecutor>,
+) {
     runtime().block_on(async {
         let coord = Coordinator::bind("127.0.0.1:0", Token::generate(), options())
             .await
             .unwrap();
-        let exec = Arc::new(MathExecutor {
-            delay: Duration::from_millis(3),
-            ..noisy()
-        });
+        let exec = make(Duration::from_millis(3));
         let local = spawn_local_workers(&coord, 2, 1, exec);
         let (tx, rx) = tokio::sync::watch::channel(false);
         let mut stats = coord.watch_stats();
@@ -389,7 +399,7 @@ fn stop_and_resume(setup: RunSetup, dir: &Path, after: u64) {
         let coord = Coordinator::bind("127.0.0.1:0", Token::generate(), options())
             .await
             .unwrap();
-        let local = spawn_local_workers(&coord, 1, 1, Arc::new(noisy()));
+        let local = spawn_local_workers(&coord, 1, 1, make(Duration::ZERO));
         let mut run = Run::resume(dir, default_codec).unwrap();
         let (_tx, rx) = tokio::sync::watch::channel(false);
         let end = run
@@ -464,4 +474,87 @@ fn max_trials_ends_the_run_at_its_budget() {
     );
     assert!(cp.next_iteration < 7, "ended before n_max");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The noisy math stand-in on physics variants: each trial's time grows by an amount that
+/// depends on the physics variant it plays (`experiment mod n` of the job's `physics`, read
+/// as the real executor reads it), so a run's result depends on which trial met which
+/// variant.
+struct PhysicsExecutor(MathExecutor);
+
+impl TrialExecutor for PhysicsExecutor {
+    fn run(&self, job: &JobSpec, trial: &TrialSpec) -> TrialOutcome {
+        let variants = skillopt_trial::physics::job_physics(job).unwrap();
+        let mut o = self.0.run(job, trial);
+        if let Some(v) = skillopt_trial::physics::variant_of_experiment(&variants, trial.experiment)
+        {
+            let mut d = ExperimentData::from_line(&o.data_line).unwrap();
+            let h = v.bytes().fold(0u64, |h, b| mix64(h ^ u64::from(b)));
+            d.time_s += (h >> 11) as f64 / (1u64 << 53) as f64;
+            o.data_line = d.to_line();
+        }
+        o
+    }
+}
+
+fn physics_setup(physics: &str) -> RunSetup {
+    let config = format!("{}physics = [{physics}]\n", robust_config("hcr", 3, 1));
+    RunSetup::new(
+        &config,
+        "robust.toml",
+        BehaviorSource::Text {
+            name: "GetUpBack.xml".into(),
+            xml: read("behaviors/thesis/original/GetUpBack.xml"),
+        },
+        None,
+        None,
+        None,
+    )
+    .unwrap()
+}
+
+#[test]
+fn a_run_on_physics_variants_resumes_bit_for_bit_and_differs_from_one_without() {
+    let make = |delay| -> Arc<dyn TrialExecutor> {
+        Arc::new(PhysicsExecutor(MathExecutor { delay, ..noisy() }))
+    };
+    let variants = r#""default", "simspark_slip", "armature_0.003""#;
+    let setup = physics_setup(variants);
+    let job = setup.job();
+    assert_eq!(
+        job.extension["physics"],
+        serde_json::json!(["default", "simspark_slip", "armature_0.003"])
+    );
+    let d0 = tmpdir("physics-ref");
+    drive_to_end(physics_setup(variants), &d0, make(Duration::ZERO), 2);
+    let reference = fingerprint(&d0);
+    for after in [8, 21] {
+        let dir = tmpdir(&format!("physics-stop-{after}"));
+        stop_and_resume_with(physics_setup(variants), &dir, after, make);
+        assert_eq!(fingerprint(&dir), reference, "stopped after {after} trials");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    // The variants matter: only default physics, or another order, is another run.
+    let d1 = tmpdir("physics-default");
+    drive_to_end(physics_setup(r#""default""#), &d1, make(Duration::ZERO), 2);
+    assert_ne!(fingerprint(&d1), reference);
+    let d2 = tmpdir("physics-order");
+    drive_to_end(
+        physics_setup(r#""armature_0.003", "default", "simspark_slip""#),
+        &d2,
+        make(Duration::ZERO),
+        2,
+    );
+    assert_ne!(fingerprint(&d2), reference);
+    // The results name the variants.
+    let results: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d0.join("results.json")).unwrap()).unwrap();
+    assert_eq!(
+        results["config"]["robust"]["physics"],
+        serde_json::json!(["default", "simspark_slip", "armature_0.003"]),
+        "{results}"
+    );
+    for d in [d0, d1, d2] {
+        let _ = std::fs::remove_dir_all(&d);
+    }
 }

@@ -273,7 +273,7 @@ pub struct Selection {
 /// the setting; the driver schedules the confirmation trials (it knows seeds and trials, the
 /// algorithms only scores). `confirm_experiments = 0` (and a config without `[robust]`, such as
 /// the thesis's own) is the thesis's scoring exactly.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Robust {
     /// Fresh experiments per confirmed candidate; 0 = off.
@@ -281,6 +281,15 @@ pub struct Robust {
     /// Candidates confirmed together in one round (one batch of trials); the rounds go on
     /// while an unconfirmed candidate still scores better than the best confirmed one.
     pub per_round: usize,
+    /// Physics-robust scoring (session 5; domain randomization): experiment `e` of every
+    /// candidate (training and confirmation alike) plays physics variant `e mod n` of these
+    /// `n`, so a candidate's score is its mean over perturbed physics and a skill that only
+    /// works on skillopt's exact physics is not kept. Each is a variant text ([`PHYSICS_PRESETS`]
+    /// and [`PHYSICS_KNOBS`] joined with `+`, e.g. `"simspark_slip+armature_0.003"`); the
+    /// trial crate applies them (`skillopt_trial::physics`). Empty (the default, and the
+    /// thesis's configs): every trial on the default physics, as before.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub physics: Vec<String>,
 }
 
 impl Default for Robust {
@@ -288,13 +297,69 @@ impl Default for Robust {
         Self {
             confirm_experiments: 0,
             per_round: 1,
+            physics: Vec::new(),
         }
     }
+}
+
+/// Whole-settings terms of a physics variant (see [`Robust::physics`]).
+pub const PHYSICS_PRESETS: [&str; 2] = ["default", "simspark_slip"];
+
+/// The numeric terms `KNOB_VALUE` of a physics variant: name and allowed range (the same
+/// table as `skillopt_trial::physics::KNOBS`, which applies them; the driver's tests check
+/// that the two agree, since this crate may not depend on the trial crate).
+pub const PHYSICS_KNOBS: [(&str, f64, f64); 7] = [
+    ("friction", 0.05, 100.0),
+    ("slip", 0.0, 0.1),
+    ("armature", 0.0, 0.1),
+    ("contact_hz", 5.0, 1000.0),
+    ("damping_ratio", 0.1, 100.0),
+    ("joint_damping", 0.0, 10.0),
+    ("motor_gain", 1e2, 1e9),
+];
+
+/// Most physics variants in `[robust] physics`.
+pub const MAX_PHYSICS_VARIANTS: usize = 64;
+
+/// Checks a physics variant text (`term(+term)*`); the error says what was expected.
+pub fn check_physics_variant(text: &str) -> Result<(), String> {
+    if text.trim().is_empty() {
+        return Err("empty physics variant".into());
+    }
+    let knobs: Vec<&str> = PHYSICS_KNOBS.iter().map(|k| k.0).collect();
+    let bad = |term: &str| {
+        format!(
+            "physics variant term `{term}`: expected one of {PHYSICS_PRESETS:?} or KNOB_VALUE with KNOB one of {knobs:?} (e.g. `armature_0.003`)"
+        )
+    };
+    for term in text.split('+') {
+        let term = term.trim();
+        if PHYSICS_PRESETS.contains(&term) {
+            continue;
+        }
+        let (knob, value) = term.rsplit_once('_').ok_or_else(|| bad(term))?;
+        let &(_, lo, hi) = PHYSICS_KNOBS
+            .iter()
+            .find(|k| k.0 == knob)
+            .ok_or_else(|| bad(term))?;
+        let v: f64 = value.parse().map_err(|_| bad(term))?;
+        if !(lo..=hi).contains(&v) {
+            return Err(format!(
+                "physics variant term `{term}`: {knob} must be in {lo}..={hi}, found {v}"
+            ));
+        }
+    }
+    Ok(())
 }
 
 impl Robust {
     pub fn enabled(&self) -> bool {
         self.confirm_experiments > 0
+    }
+
+    /// Whether candidates are scored over physics variants.
+    pub fn physics_enabled(&self) -> bool {
+        !self.physics.is_empty()
     }
 }
 
@@ -556,7 +621,8 @@ impl Config {
         let change = Self::change_ranges(&raw, ctx)?;
         let run = Self::run_params(&raw, ctx)?;
         let selection = Self::selection(&raw, behavior_type, ctx)?;
-        let robust = Self::robust(&raw, ctx)?;
+        let num_exp = ctx.count("num_exp", &raw.num_exp, 1, MAX_NUM_EXP)? as usize;
+        let robust = Self::robust(&raw, num_exp, ctx)?;
         Ok(Config {
             file: ctx.file.to_string(),
             behavior: ctx.located(&raw.behavior),
@@ -565,7 +631,7 @@ impl Config {
             script: raw.script,
             algorithm,
             run,
-            num_exp: ctx.count("num_exp", &raw.num_exp, 1, MAX_NUM_EXP)? as usize,
+            num_exp,
             change,
             server_restart_time_s: match &raw.server_restart_time {
                 Some(s) => Some(ctx.count("server_restart_time", s, 0, MAX_ITERATIONS)?),
@@ -577,7 +643,7 @@ impl Config {
     }
 
     /// `[robust]` (absent: off).
-    fn robust(raw: &Raw, ctx: &Ctx) -> Result<Robust, ConfigError> {
+    fn robust(raw: &Raw, num_exp: usize, ctx: &Ctx) -> Result<Robust, ConfigError> {
         let Some(t) = &raw.robust else {
             return Ok(Robust::default());
         };
@@ -585,7 +651,7 @@ impl Config {
             ctx.err(
                 t.span(),
                 format!(
-                    "[robust]: {} (keys: confirm_experiments = integer >= 0, per_round = integer >= 1)",
+                    "[robust]: {} (keys: confirm_experiments = integer >= 0, per_round = integer >= 1, physics = array of physics variant strings)",
                     friendly(e.message())
                 ),
             )
@@ -608,7 +674,54 @@ impl Config {
                 ),
             ));
         }
+        Self::physics_variants(&r, t, num_exp, ctx)?;
         Ok(r)
+    }
+
+    /// `[robust] physics`: every variant well-formed (the error at its own line), at most
+    /// [`MAX_PHYSICS_VARIANTS`], and no more than `num_exp` of them (else some variant would
+    /// never be met in training).
+    fn physics_variants(
+        r: &Robust,
+        t: &Spanned<toml::Table>,
+        num_exp: usize,
+        ctx: &Ctx,
+    ) -> Result<(), ConfigError> {
+        // The table's values carry no spans of their own: find each string in the
+        // section's text to point at its line (the first occurrence; the section's start
+        // when not found, e.g. written with escapes).
+        let section = t.span();
+        let at = |needle: &str| -> Range<usize> {
+            let body = ctx.text.get(section.clone()).unwrap_or_default();
+            let key = body.find("physics").unwrap_or(0);
+            match body[key..].find(needle) {
+                Some(i) => section.start + key + i..section.start + key + i + needle.len(),
+                None => section.start + key..section.start + key,
+            }
+        };
+        if r.physics.len() > MAX_PHYSICS_VARIANTS {
+            return Err(ctx.err(
+                at("physics"),
+                format!(
+                    "[robust] physics: at most {MAX_PHYSICS_VARIANTS} variants, found {}",
+                    r.physics.len()
+                ),
+            ));
+        }
+        for v in &r.physics {
+            check_physics_variant(v)
+                .map_err(|e| ctx.err(at(&format!("\"{v}\"")), format!("[robust] physics: {e}")))?;
+        }
+        if r.physics.len() > num_exp {
+            return Err(ctx.err(
+                at("physics"),
+                format!(
+                    "[robust] physics: {} variants but num_exp = {num_exp}; expected at most num_exp variants (experiment e plays variant e mod n, so each one is met in training)",
+                    r.physics.len()
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// `type`: one of [`BehaviorType::NAMES`].

@@ -318,7 +318,8 @@ fn robust_scoring_is_on_in_the_project_configs_and_off_in_the_thesis_ones() {
             c.robust,
             Robust {
                 confirm_experiments: k,
-                per_round: 1
+                per_round: 1,
+                physics: Vec::new(),
             },
             "{name}"
         );
@@ -354,4 +355,61 @@ fn bad_robust_tables_are_reported_with_their_place() {
         e.starts_with(&format!("bad.toml:{line}:")),
         "{e} (line {line})"
     );
+}
+
+#[test]
+fn physics_variants_parse_and_bad_ones_are_reported_at_their_line() {
+    let plain = base().replace("[robust]\nconfirm_experiments = 14", "");
+    let with = |t: &str| format!("{plain}\n[robust]\n{t}\n");
+    let c = Config::parse(
+        &with("physics = [\"default\", \"simspark_slip\", \"simspark_slip+armature_0.003\"]"),
+        "ok.toml",
+    )
+    .unwrap();
+    assert_eq!(
+        c.robust.physics,
+        ["default", "simspark_slip", "simspark_slip+armature_0.003"]
+    );
+    assert!(c.robust.physics_enabled() && !c.robust.enabled());
+    // Absent: off, and the thesis's configs have none.
+    assert!(
+        !Config::parse(&plain, "ok.toml")
+            .unwrap()
+            .robust
+            .physics_enabled()
+    );
+    for name in ["getupback", "getupfront", "sideleft", "rotate40"] {
+        assert!(thesis(name).robust.physics.is_empty(), "{name}");
+    }
+    // A bad variant on its own line is reported at that line, saying what was expected.
+    let text = with("confirm_experiments = 2\nphysics = [\n  \"default\",\n  \"armature_7\",\n]");
+    let line = text.lines().position(|l| l.contains("armature_7")).unwrap() + 1;
+    let e = error(&text);
+    assert!(
+        e.starts_with(&format!("bad.toml:{line}:")) && e.contains("armature must be in 0..=0.1"),
+        "{e} (line {line})"
+    );
+    let text = with("physics = [\"default\", \"gravity_2\"]");
+    let line = text.lines().position(|l| l.contains("gravity_2")).unwrap() + 1;
+    let e = error(&text);
+    assert!(
+        e.starts_with(&format!("bad.toml:{line}:"))
+            && e.contains("expected one of [\"default\", \"simspark_slip\"] or KNOB_VALUE"),
+        "{e}"
+    );
+    let e = error(&with("physics = [\"\"]"));
+    assert!(e.contains("empty physics variant"), "{e}");
+    let e = error(&with("physics = \"default\""));
+    assert!(
+        e.contains("[robust]") && e.contains("physics = array"),
+        "{e}"
+    );
+    let e = error(&with("physics = [1, 2]"));
+    assert!(e.contains("[robust]"), "{e}");
+    // More variants than experiments: some variant would never be met.
+    let many: Vec<String> = (0..15)
+        .map(|i| format!("\"armature_0.00{}\"", i % 10))
+        .collect();
+    let e = error(&with(&format!("physics = [{}]", many.join(", "))));
+    assert!(e.contains("15 variants but num_exp = 14"), "{e}");
 }

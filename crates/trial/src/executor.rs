@@ -5,6 +5,7 @@
 //! and every process caches the parsed base behaviour per job, so a trial costs one world
 //! reset, not a model or XML parse.
 
+use super::physics::{job_physics, parse_variant, variant_of_experiment};
 use super::t1::{T1PreparedCache, T1TrialRunner};
 use super::{PreparedCache, Robot, Scenario, ScenarioSpec, TrialInput, TrialRunner};
 use skillopt_net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
@@ -22,15 +23,18 @@ pub const EXT_ROBOT: &str = "robot";
 #[derive(Default)]
 pub struct SimExecutor {
     bases: Mutex<HashMap<String, Arc<Behavior>>>,
-    /// One prepared-state cache per (robot type, noise), shared by this executor's
-    /// thread-local runners: the threads play each seed's fall once between them.
-    prepared: Mutex<HashMap<(u8, bool), PreparedCache>>,
+    /// One prepared-state cache per (robot type, noise, physics variant), shared by this
+    /// executor's thread-local runners: the threads play each seed's fall once between them.
+    prepared: Mutex<HashMap<RunnerKey, PreparedCache>>,
     /// The T1's, per noise setting.
     t1_prepared: Mutex<HashMap<bool, T1PreparedCache>>,
 }
 
+/// What a Nao runner is built for: robot type, noise, physics variant text (None: default).
+type RunnerKey = (u8, bool, Option<String>);
+
 thread_local! {
-    static RUNNERS: RefCell<HashMap<(u8, bool), TrialRunner>> = RefCell::new(HashMap::new());
+    static RUNNERS: RefCell<HashMap<RunnerKey, TrialRunner>> = RefCell::new(HashMap::new());
     static T1_RUNNERS: RefCell<HashMap<bool, T1TrialRunner>> = RefCell::new(HashMap::new());
 }
 
@@ -135,6 +139,17 @@ impl TrialExecutor for SimExecutor {
                 Robot::of(&behavior)
             ));
         }
+        let variants = match job_physics(job) {
+            Ok(v) => v,
+            Err(e) => return fail(e),
+        };
+        let variant = variant_of_experiment(&variants, trial.experiment).map(str::to_string);
+        if robot == Robot::T1 && variant.is_some() {
+            return fail(format!(
+                "job extension `{}`: physics variants are for the Nao's world only",
+                super::physics::EXT_PHYSICS
+            ));
+        }
         if robot == Robot::T1 {
             return T1_RUNNERS.with(|cell| {
                 let mut runners = cell.borrow_mut();
@@ -169,19 +184,26 @@ impl TrialExecutor for SimExecutor {
         }
         RUNNERS.with(|cell| {
             let mut runners = cell.borrow_mut();
-            let key = (job.robot_type, noise);
-            let runner = match runners.entry(key) {
+            let key = (job.robot_type, noise, variant);
+            let runner = match runners.entry(key.clone()) {
                 std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
                 std::collections::hash_map::Entry::Vacant(e) => {
                     let cache = self
                         .prepared
                         .lock()
                         .unwrap_or_else(|p| p.into_inner())
-                        .entry(key)
+                        .entry(key.clone())
                         .or_default()
                         .clone();
-                    match TrialRunner::with_prepared_cache(job.robot_type, noise, cache) {
-                        Ok(r) => e.insert(r),
+                    let physics = match key.2.as_deref().map(parse_variant).transpose() {
+                        Ok(p) => p.unwrap_or_default(),
+                        Err(err) => return fail(err),
+                    };
+                    match TrialRunner::with_physics(job.robot_type, noise, physics) {
+                        Ok(mut r) => {
+                            r.prepared = cache;
+                            e.insert(r)
+                        }
                         Err(err) => return fail(err.to_string()),
                     }
                 }

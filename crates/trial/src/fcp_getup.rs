@@ -60,7 +60,12 @@ impl TrialRunner {
         let mut getup = FcpGetUp::new(&self.limits, back, front)
             .map_err(|e| TrialError::Skill(e.to_string()))?;
 
-        let cfg = Self::config(self.robot_type, self.noise, spec.ball_rel_m.is_some());
+        let cfg = Self::config(
+            self.robot_type,
+            self.noise,
+            &self.physics,
+            spec.ball_rel_m.is_some(),
+        );
         let slot = if cfg.ball {
             &mut self.world_with_ball
         } else {

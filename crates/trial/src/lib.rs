@@ -17,6 +17,7 @@
 
 pub mod executor;
 mod fcp_getup;
+pub mod physics;
 pub mod scenario;
 pub mod t1;
 
@@ -29,7 +30,9 @@ pub use t1::{T1TrialRunner, t1_is_up};
 
 use serde::{Deserialize, Serialize};
 use skillopt_output::{LinkPose, LinkShape};
-use skillopt_sim::{NoiseConfig, Perception, SimError, StartState, World, WorldConfig, WorldState};
+use skillopt_sim::{
+    NoiseConfig, Perception, PhysicsSettings, SimError, StartState, World, WorldConfig, WorldState,
+};
 use skillopt_skills::{Behavior, Command, ExperimentData, JointLimits, Player, PlayerOptions};
 
 /// Simulator cycle, s (SimSpark's 20 ms).
@@ -310,6 +313,9 @@ pub fn player_options(spec: &ScenarioSpec, b: &Behavior) -> PlayerOptions {
 pub struct TrialRunner {
     robot_type: u8,
     noise: bool,
+    /// The physics every trial of this runner plays on ([`physics`]: the default, or a
+    /// variant of physics-robust scoring).
+    physics: PhysicsSettings,
     world: Option<World>,
     world_with_ball: Option<World>,
     limits: Vec<JointLimits>,
@@ -328,8 +334,8 @@ pub struct TrialRunner {
 
 /// The prepared states of [`TrialRunner`], shareable between the runners of one process
 /// ([`TrialRunner::with_prepared_cache`]): the worker threads of a process then play each
-/// seed's preparation once between them, not once each. Only runners of one robot type and
-/// noise setting may share one (the key does not hold them).
+/// seed's preparation once between them, not once each. Only runners of one robot type,
+/// noise setting and physics may share one (the key does not hold them).
 #[derive(Clone, Default)]
 pub struct PreparedCache {
     entries: std::sync::Arc<std::sync::Mutex<std::collections::VecDeque<(PrepKey, Prepared)>>>,
@@ -382,7 +388,16 @@ const PREPARED_CAPACITY: usize = 32;
 impl TrialRunner {
     /// `noise`: SimSpark-like beam, initial-pose and sensing noise, seeded per trial.
     pub fn new(robot_type: u8, noise: bool) -> Result<TrialRunner, TrialError> {
-        let world = World::new(&Self::config(robot_type, noise, false))?;
+        Self::with_physics(robot_type, noise, PhysicsSettings::default())
+    }
+
+    /// [`TrialRunner::new`] on the given physics (a variant of physics-robust scoring).
+    pub fn with_physics(
+        robot_type: u8,
+        noise: bool,
+        physics: PhysicsSettings,
+    ) -> Result<TrialRunner, TrialError> {
+        let world = World::new(&Self::config(robot_type, noise, &physics, false))?;
         let limits = joint_limits(world.model());
         let parse = |xml: &str, name: &str| {
             Behavior::from_str(xml, name).map_err(|e| TrialError::Skill(e.to_string()))
@@ -390,6 +405,7 @@ impl TrialRunner {
         Ok(TrialRunner {
             robot_type,
             noise,
+            physics,
             world: Some(world),
             world_with_ball: None,
             commands: vec![0.0; limits.len()],
@@ -413,13 +429,19 @@ impl TrialRunner {
         Ok(r)
     }
 
-    fn config(robot_type: u8, noise: bool, ball: bool) -> WorldConfig {
+    fn config(robot_type: u8, noise: bool, physics: &PhysicsSettings, ball: bool) -> WorldConfig {
         WorldConfig {
             robot_type,
             ball,
             noise: noise.then(NoiseConfig::default),
+            physics: *physics,
             ..WorldConfig::default()
         }
+    }
+
+    /// The physics this runner's trials play on.
+    pub fn physics(&self) -> &PhysicsSettings {
+        &self.physics
     }
 
     /// How many trials started from a cached prepared state instead of playing the
@@ -531,13 +553,14 @@ impl TrialRunner {
 
         let ball = spec.ball_rel_m.is_some();
         let (robot_type, noise) = (self.robot_type, self.noise);
+        let physics = &self.physics;
         let slot = if ball {
             &mut self.world_with_ball
         } else {
             &mut self.world
         };
         if slot.is_none() {
-            *slot = Some(World::new(&Self::config(robot_type, noise, ball))?);
+            *slot = Some(World::new(&Self::config(robot_type, noise, physics, ball))?);
         }
         let world = slot.as_mut().expect("just built");
         let commands = &mut self.commands;

@@ -1,0 +1,229 @@
+//! Physics variants: a trial played on perturbed physics (robust scoring over physics, a.k.a.
+//! domain randomization; issue 14, docs/optimizers.md "Physics-robust scoring").
+//!
+//! skillopt's physics is not SimSpark's yet, and a skill optimized on one physics exploits it
+//! (docs/experiments.md: the optimized GetUpFront gets up on skillopt and never on SimSpark).
+//! Scoring a candidate over several physics variants keeps only skills that hold up across
+//! them. A variant is named by text, so that it travels in a job (`JobSpec::extension`) and a
+//! config (`[robust] physics`) unchanged:
+//!
+//! `term(+term)*`, each term `default`, `simspark_slip` (ODE's force-dependent slip,
+//! [`PhysicsSettings::with_simspark_slip`]) or `KNOB_VALUE` with KNOB one of [`KNOBS`], e.g.
+//! `simspark_slip+armature_0.003`. Terms apply left to right on [`PhysicsSettings::default`].
+//!
+//! Experiment `e` of a candidate plays variant `e mod n` of the job's `n` variants
+//! ([`variant_of_experiment`]), so a trial stays a pure function of (skill, robot, scenario,
+//! seed, physics variant) and a resumed run meets the same physics as an uninterrupted one.
+
+use skillopt_net::JobSpec;
+use skillopt_sim::PhysicsSettings;
+
+/// `JobSpec::extension` key: the job's physics variants, a JSON array of variant texts
+/// (absent or empty: every trial on the default physics).
+pub const EXT_PHYSICS: &str = "physics";
+
+/// Presets: whole-settings terms.
+pub const PRESETS: [&str; 2] = ["default", "simspark_slip"];
+
+/// The numeric knobs of a variant: (name, allowed range, what it sets). The ranges are
+/// sanity bounds (far outside them rapier's solver is not the question any more).
+pub const KNOBS: [(&str, f64, f64, &str); 7] = [
+    (
+        "friction",
+        0.05,
+        100.0,
+        "Coulomb friction mu of robot contacts",
+    ),
+    ("slip", 0.0, 0.1, "ODE force-dependent slip, m/s per N"),
+    ("armature", 0.0, 0.1, "rotor inertia per hinge, kg m^2"),
+    (
+        "contact_hz",
+        5.0,
+        1000.0,
+        "contact softness: natural frequency, Hz",
+    ),
+    (
+        "damping_ratio",
+        0.1,
+        100.0,
+        "contact softness: damping ratio",
+    ),
+    (
+        "joint_damping",
+        0.0,
+        10.0,
+        "damping per hinge, N m per rad/s",
+    ),
+    (
+        "motor_gain",
+        1e2,
+        1e9,
+        "velocity-motor gain (stiffness of the motor row)",
+    ),
+];
+
+/// The settings of variant `text`, or what is wrong with it.
+pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
+    let mut p = PhysicsSettings::default();
+    if text.trim().is_empty() {
+        return Err("empty physics variant".into());
+    }
+    for term in text.split('+') {
+        let term = term.trim();
+        p = match term {
+            "default" => PhysicsSettings::default(),
+            "simspark_slip" => p.with_simspark_slip(),
+            _ => {
+                let (knob, value) = term.rsplit_once('_').ok_or_else(|| bad_term(term))?;
+                let &(_, lo, hi, _) = KNOBS
+                    .iter()
+                    .find(|k| k.0 == knob)
+                    .ok_or_else(|| bad_term(term))?;
+                let v: f64 = value.parse().map_err(|_| bad_term(term))?;
+                if !(lo..=hi).contains(&v) {
+                    return Err(format!(
+                        "physics variant term `{term}`: {knob} must be in {lo}..={hi}, found {v}"
+                    ));
+                }
+                let v = v as f32;
+                match knob {
+                    "friction" => PhysicsSettings { friction: v, ..p },
+                    "slip" => PhysicsSettings {
+                        contact_slip_m_s_per_n: v,
+                        // Slip converges only with friction solved in every iteration
+                        // (with_simspark_slip's reason).
+                        friction_every_iteration: p.friction_every_iteration || v > 0.0,
+                        ..p
+                    },
+                    "armature" => PhysicsSettings {
+                        joint_armature: v,
+                        ..p
+                    },
+                    "contact_hz" => PhysicsSettings { contact_hz: v, ..p },
+                    "damping_ratio" => PhysicsSettings {
+                        contact_damping_ratio: v,
+                        ..p
+                    },
+                    "joint_damping" => PhysicsSettings {
+                        joint_damping: v,
+                        ..p
+                    },
+                    "motor_gain" => PhysicsSettings { motor_gain: v, ..p },
+                    _ => unreachable!("every KNOBS name has an arm"),
+                }
+            }
+        };
+    }
+    Ok(p)
+}
+
+fn bad_term(term: &str) -> String {
+    let knobs: Vec<&str> = KNOBS.iter().map(|k| k.0).collect();
+    format!(
+        "physics variant term `{term}`: expected one of {PRESETS:?} or KNOB_VALUE with KNOB one of {knobs:?} (e.g. `armature_0.003`)"
+    )
+}
+
+/// The job's physics variants ([`EXT_PHYSICS`]; empty when absent), each checked.
+pub fn job_physics(job: &JobSpec) -> Result<Vec<String>, String> {
+    let Some(v) = job.extension.get(EXT_PHYSICS) else {
+        return Ok(Vec::new());
+    };
+    let list = v.as_array().ok_or_else(|| {
+        format!("job extension `{EXT_PHYSICS}`: expected an array of strings, found {v}")
+    })?;
+    list.iter()
+        .map(|s| {
+            let s = s.as_str().ok_or_else(|| {
+                format!("job extension `{EXT_PHYSICS}`: expected strings, found {s}")
+            })?;
+            parse_variant(s)?;
+            Ok(s.to_string())
+        })
+        .collect()
+}
+
+/// The variant experiment `experiment` plays: `variants[experiment mod n]` (None: the
+/// default physics, when there are no variants).
+pub fn variant_of_experiment(variants: &[String], experiment: u32) -> Option<&str> {
+    if variants.is_empty() {
+        None
+    } else {
+        Some(&variants[experiment as usize % variants.len()])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_and_knobs_apply_left_to_right() {
+        assert_eq!(
+            parse_variant("default").unwrap(),
+            PhysicsSettings::default()
+        );
+        assert_eq!(
+            parse_variant("simspark_slip").unwrap(),
+            PhysicsSettings::default().with_simspark_slip()
+        );
+        let p = parse_variant("simspark_slip+armature_0.003").unwrap();
+        assert_eq!(p.joint_armature, 0.003);
+        assert_eq!(p.contact_slip_m_s_per_n, 5e-3);
+        assert!(p.friction.is_infinite());
+        let q = parse_variant("friction_0.7+contact_hz_30+damping_ratio_2").unwrap();
+        assert_eq!(
+            (q.friction, q.contact_hz, q.contact_damping_ratio),
+            (0.7, 30.0, 2.0)
+        );
+        // A later `default` resets what came before.
+        assert_eq!(
+            parse_variant("armature_0.01+default").unwrap(),
+            PhysicsSettings::default()
+        );
+        assert!(
+            parse_variant("slip_0.002")
+                .unwrap()
+                .friction_every_iteration
+        );
+    }
+
+    #[test]
+    fn bad_variants_say_what_was_expected() {
+        for (text, needle) in [
+            ("", "empty"),
+            ("armature", "expected one of"),
+            ("gravity_3", "expected one of"),
+            ("armature_x", "expected one of"),
+            ("armature_5", "armature must be in 0..=0.1, found 5"),
+            ("friction_NaN", "friction must be in"),
+            ("default+", "expected one of"),
+        ] {
+            let e = parse_variant(text).unwrap_err();
+            assert!(e.contains(needle), "{text:?}: {e}");
+        }
+    }
+
+    #[test]
+    fn experiments_cycle_through_the_variants() {
+        let v: Vec<String> = ["default", "simspark_slip", "armature_0.003"]
+            .map(String::from)
+            .into();
+        let got: Vec<_> = (0..7)
+            .map(|e| variant_of_experiment(&v, e).unwrap())
+            .collect();
+        assert_eq!(
+            got,
+            [
+                "default",
+                "simspark_slip",
+                "armature_0.003",
+                "default",
+                "simspark_slip",
+                "armature_0.003",
+                "default"
+            ]
+        );
+        assert_eq!(variant_of_experiment(&[], 3), None);
+    }
+}
