@@ -690,13 +690,18 @@ impl Config {
         // The table's values carry no spans of their own: find each string in the
         // section's text to point at its line (the first occurrence; the section's start
         // when not found, e.g. written with escapes).
-        let section = t.span();
+        // The table's span is its header: search from there to the next table header.
+        let start = t.span().start.min(ctx.text.len());
+        let rest = &ctx.text[start..];
+        let body = match rest.get(1..).and_then(|r| r.find("\n[")) {
+            Some(end) => &rest[..end + 1],
+            None => rest,
+        };
         let at = |needle: &str| -> Range<usize> {
-            let body = ctx.text.get(section.clone()).unwrap_or_default();
             let key = body.find("physics").unwrap_or(0);
             match body[key..].find(needle) {
-                Some(i) => section.start + key + i..section.start + key + i + needle.len(),
-                None => section.start + key..section.start + key,
+                Some(i) => start + key + i..start + key + i + needle.len(),
+                None => start + key..start + key,
             }
         };
         if r.physics.len() > MAX_PHYSICS_VARIANTS {

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# A skill on the real SimSpark (rcssserver3d 0.7.3): 4 x 5 seeds, a fresh server per 5 seeds
+# (0.7.3 aborts after about seven agent reconnects), on ports 3330+k / 3430+k.
+# Usage: scripts/simspark-validate.sh FILE SCENARIO [ROUNDS]   (prints one JSON line per trial)
+set -u
+file=$1; scenario=$2; rounds=${3:-4}
+. /work/shared/simspark/env.sh
+bin=${SKILLOPT:-target/release/skillopt}
+for k in $(seq 0 $((rounds - 1))); do
+  ap=$((3330 + k)); mp=$((3430 + k))
+  nice -n 10 python3 /work/shared/simspark/agent.py serve --agent-port $ap --monitor-port $mp >/dev/null 2>&1 &
+  spid=$!
+  sleep 3
+  nice -n 10 "$bin" run "$file" --scenario "$scenario" --server 127.0.0.1:$ap --monitor 127.0.0.1:$mp \
+    --seed $((5 * k)) --repeat 5 --json 2>&1 | grep '^{' 
+  kill -INT $spid 2>/dev/null; wait $spid 2>/dev/null
+done
