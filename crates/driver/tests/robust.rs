@@ -558,3 +558,21 @@ fn a_run_on_physics_variants_resumes_bit_for_bit_and_differs_from_one_without() 
         let _ = std::fs::remove_dir_all(&d);
     }
 }
+
+#[test]
+fn the_config_and_the_trial_crate_agree_on_the_physics_variant_grammar() {
+    use skillopt_optimizer::config::{PHYSICS_KNOBS, PHYSICS_PRESETS, check_physics_variant};
+    use skillopt_trial::physics::{KNOBS, PRESETS, parse_variant};
+    assert_eq!(PHYSICS_PRESETS, PRESETS);
+    let config: Vec<_> = PHYSICS_KNOBS.iter().map(|k| (k.0, k.1, k.2)).collect();
+    let trial: Vec<_> = KNOBS.iter().map(|k| (k.0, k.1, k.2)).collect();
+    assert_eq!(config, trial);
+    // What the config accepts the trial crate applies, and what it rejects is rejected there.
+    for (name, lo, hi) in config {
+        for (v, ok) in [(lo, true), (hi, true), (hi * 2.0 + 1.0, false)] {
+            let text = format!("simspark_slip+{name}_{v}");
+            assert_eq!(check_physics_variant(&text).is_ok(), ok, "{text}");
+            assert_eq!(parse_variant(&text).is_ok(), ok, "{text}");
+        }
+    }
+}
