@@ -12,7 +12,9 @@
 //!   guarded;
 //! * [`server`]: [`LocalServer`], `python3 -m rcsssmj` on given ports, killed on drop;
 //! * [`trace`]: golden-trace rows, CSV writer and reader;
-//! * [`record`]: scripted motions and their recording (`rcssservermj-record`).
+//! * [`record`]: scripted motions and their recording (`rcssservermj-record`);
+//! * [`world`]: [`ServerWorld`], a session as a `skillopt_sim::T1Env`, so the T1 trial flow
+//!   of `skillopt_trial::t1` plays on the server unchanged.
 
 pub mod client;
 pub mod effector;
@@ -21,7 +23,9 @@ pub mod percept;
 pub mod record;
 pub mod server;
 pub mod trace;
+pub mod world;
 
 pub use client::{ClientError, Session, SessionConfig};
 pub use percept::Perception;
 pub use server::{LocalServer, ServerOptions};
+pub use world::ServerWorld;

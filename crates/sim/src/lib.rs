@@ -12,7 +12,9 @@ pub mod world;
 pub use model::{
     BodySpec, Geometry, JOINT_NAMES_BY_ID, JointSpec, ModelError, RobotModel, joint_id,
 };
-pub use t1::{MotorCommand, T1Config, T1Model, T1Perception, T1Physics, T1World, T1WorldState};
+pub use t1::{
+    MotorCommand, T1Config, T1Env, T1Model, T1Perception, T1Physics, T1World, T1WorldState,
+};
 pub use world::{
     CYCLE_S, FootForce, NoiseConfig, Perception, PhysicsSettings, SimError, StartState, World,
     WorldConfig, WorldState,

@@ -515,7 +515,8 @@ pub struct T1Perception {
 }
 
 impl T1Perception {
-    fn new(n: usize) -> Self {
+    /// At rest, upright at the origin, `n` joints at 0, time 0.
+    pub fn new(n: usize) -> Self {
         T1Perception {
             time_s: 0.0,
             joint_rad: vec![0.0; n],
@@ -1109,6 +1110,45 @@ impl T1World {
             }
         }
         h
+    }
+}
+
+/// A T1 world a trial can be played on: beamed, stepped one 20 ms cycle at a time with one
+/// PD command per joint, read through a [`T1Perception`]. skillopt's [`T1World`] is one;
+/// a session with the real RCSSServerMJ (`skillopt_rcssservermj::ServerWorld`) is the other,
+/// so the T1 trial flow (`skillopt_trial::t1`) is written once for both.
+pub trait T1Env {
+    /// What can go wrong stepping it (diverged physics, a server that stops answering).
+    type Error: std::error::Error + Send + Sync + 'static;
+
+    /// The start of a trial: the robot beamed to `(x_m, y_m)` facing `yaw_deg` (0 = the
+    /// world's +x; a server adds its own origin), every joint at 0 and at rest, limp
+    /// until the first command acts; [`T1Perception::time_s`] counts from here (0).
+    fn reset_beam(&mut self, x_m: f64, y_m: f64, yaw_deg: f64) -> Result<(), Self::Error>;
+
+    /// One cycle with one command per joint (effector order); the perception after it.
+    /// The command acts one cycle late (the server's default loop).
+    fn step_cycle(&mut self, commands: &[MotorCommand]) -> Result<&T1Perception, Self::Error>;
+
+    /// The last perception (after [`T1Env::reset_beam`]: the beamed pose).
+    fn perception(&self) -> &T1Perception;
+}
+
+impl T1Env for T1World {
+    type Error = SimError;
+
+    fn reset_beam(&mut self, x_m: f64, y_m: f64, yaw_deg: f64) -> Result<(), SimError> {
+        self.reset();
+        self.beam(x_m, y_m, yaw_deg);
+        Ok(())
+    }
+
+    fn step_cycle(&mut self, commands: &[MotorCommand]) -> Result<&T1Perception, SimError> {
+        self.step(commands)
+    }
+
+    fn perception(&self) -> &T1Perception {
+        T1World::perception(self)
     }
 }
 

@@ -817,7 +817,8 @@ fn drive(
     Ok(())
 }
 
-fn failed_report(why: String) -> TrialReport {
+/// The report of a trial that could not produce real data: the thesis's timeout data, `failed` set.
+pub fn failed_report(why: String) -> TrialReport {
     TrialReport {
         data: ExperimentData::failed(),
         torso_height_m: 0.0,

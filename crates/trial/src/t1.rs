@@ -32,7 +32,7 @@ use super::{
 };
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use skillopt_sim::{MotorCommand, SimError, T1Config, T1Perception, T1World, T1WorldState};
+use skillopt_sim::{MotorCommand, SimError, T1Config, T1Env, T1Perception, T1World, T1WorldState};
 use skillopt_skills::t1::{T1_CYCLE_S, T1Command, T1Player};
 use skillopt_skills::{Behavior, BehaviorKind, Dialect, ExperimentData};
 
@@ -84,12 +84,52 @@ impl Default for T1Noise {
     }
 }
 
-/// What an observer of a T1 trial sees after each cycle (and once after the beam).
-pub struct T1CycleView<'w> {
+/// What an observer of a T1 trial sees after each cycle (and once after the beam). `W` is the
+/// world the trial plays on: skillopt's [`T1World`], or a server's (`T1Env`).
+pub struct T1CycleView<'w, W: ?Sized = T1World> {
     pub phase: Phase,
-    pub world: &'w T1World,
+    pub world: &'w W,
     /// The commands sent this cycle (None after the beam).
     pub commands: Option<&'w [T1Command]>,
+}
+
+/// The behaviours a T1 trial plays besides the skill: the stand and the falls (parsed once).
+#[derive(Debug, Clone)]
+pub struct T1Fixtures {
+    pub stand: Behavior,
+    pub fall_back: Behavior,
+    pub fall_front: Behavior,
+}
+
+impl T1Fixtures {
+    /// `behaviors/t1/stand.xml`, `fall_back.xml`, `fall_front.xml` as compiled in.
+    pub fn builtin() -> Result<T1Fixtures, TrialError> {
+        Ok(T1Fixtures {
+            stand: parse_t1(STAND_XML, "behaviors/t1/stand.xml")?,
+            fall_back: parse_t1(FALL_BACK_XML, "behaviors/t1/fall_back.xml")?,
+            fall_front: parse_t1(FALL_FRONT_XML, "behaviors/t1/fall_front.xml")?,
+        })
+    }
+
+    /// The preparation behaviour a scenario uses by default.
+    pub fn preparation(&self, p: Preparation) -> Option<&Behavior> {
+        match p {
+            Preparation::None => None,
+            Preparation::FallBack => Some(&self.fall_back),
+            Preparation::FallFront => Some(&self.fall_front),
+        }
+    }
+}
+
+/// Why a T1 trial on a [`T1Env`] stopped: the world failed (`World`: diverged physics, a
+/// server that died) or the trial itself (`Trial`: a skill the T1 cannot play, a
+/// non-finite command). Callers decide which of the two is a failed trial and which an error.
+#[derive(Debug, thiserror::Error)]
+pub enum T1TrialError<E: std::error::Error + 'static> {
+    #[error(transparent)]
+    World(E),
+    #[error(transparent)]
+    Trial(#[from] TrialError),
 }
 
 /// Prepared states shared by the T1 runners of one process (see [`super::PreparedCache`]).
@@ -110,9 +150,7 @@ const PREPARED_CAPACITY: usize = 32;
 pub struct T1TrialRunner {
     noise: Option<T1Noise>,
     world: Option<T1World>,
-    stand: Behavior,
-    fall_back: Behavior,
-    fall_front: Behavior,
+    fixtures: T1Fixtures,
     motor: Vec<MotorCommand>,
     prepared: T1PreparedCache,
     prepared_hits: u64,
@@ -149,15 +187,64 @@ pub fn t1_gyro_norm_deg_s(p: &T1Perception) -> f64 {
         .to_degrees()
 }
 
+/// A player for a behaviour the T1 plays (slot behaviours of the T1 dialect).
+fn t1_player(b: &Behavior) -> Result<T1Player, TrialError> {
+    if matches!(b.kind, BehaviorKind::Param(_)) {
+        return Err(TrialError::Skill(format!(
+            "behaviour `{}` is a ParamBehavior; the T1 plays slot behaviours",
+            b.name
+        )));
+    }
+    T1Player::new(b).map_err(|e| TrialError::Skill(e.to_string()))
+}
+
+/// The skill's player for a trial, or why the T1 cannot play this input (a ball scenario,
+/// a scenario that does not end with the skill, a skill that is not a T1 slot behaviour).
+pub fn t1_skill_player(input: &TrialInput) -> Result<T1Player, TrialError> {
+    let spec = &input.spec;
+    if spec.ball_rel_m.is_some() {
+        return Err(TrialError::Skill(
+            "the T1 world has no ball yet: the T1 kick scenario is not available".into(),
+        ));
+    }
+    if !matches!(spec.stop, StopRule::Finished) {
+        return Err(TrialError::Skill(
+            "the T1 plays only scenarios that end when the skill ends (stand, getup-back, getup-front)".into(),
+        ));
+    }
+    t1_player(input.behavior)
+}
+
+/// One T1 trial on any [`T1Env`] (module doc, steps 1-4): no cache, every phase played.
+/// `noise`: the seeded noise ([`T1Noise::default`] as the sim's trials use), `None` for
+/// none. `motor`: a scratch buffer of the joint count.
+pub fn run_t1_trial<W: T1Env>(
+    world: &mut W,
+    input: &TrialInput,
+    fixtures: &T1Fixtures,
+    noise: Option<T1Noise>,
+    observer: &mut dyn FnMut(&T1CycleView<W>),
+) -> Result<TrialReport, T1TrialError<W::Error>> {
+    let mut skill = t1_skill_player(input)?;
+    let mut motor = vec![MotorCommand::default(); skillopt_skills::t1::T1_JOINT_COUNT];
+    let settled = t1_prepare(world, input, fixtures, noise, &mut motor, observer)?;
+    t1_play_skill(
+        world,
+        &mut skill,
+        &input.spec,
+        settled,
+        &mut motor,
+        observer,
+    )
+}
+
 impl T1TrialRunner {
     /// `noise`: [`T1Noise::default`] seeded per trial.
     pub fn new(noise: bool) -> Result<T1TrialRunner, TrialError> {
         Ok(T1TrialRunner {
             noise: noise.then(T1Noise::default),
             world: Some(T1World::new(&T1Config::default())?),
-            stand: parse_t1(STAND_XML, "behaviors/t1/stand.xml")?,
-            fall_back: parse_t1(FALL_BACK_XML, "behaviors/t1/fall_back.xml")?,
-            fall_front: parse_t1(FALL_FRONT_XML, "behaviors/t1/fall_front.xml")?,
+            fixtures: T1Fixtures::builtin()?,
             motor: vec![MotorCommand::default(); skillopt_skills::t1::T1_JOINT_COUNT],
             prepared: T1PreparedCache::default(),
             prepared_hits: 0,
@@ -184,11 +271,7 @@ impl T1TrialRunner {
 
     /// The preparation behaviour a scenario uses by default.
     pub fn default_preparation(&self, p: Preparation) -> Option<&Behavior> {
-        match p {
-            Preparation::None => None,
-            Preparation::FallBack => Some(&self.fall_back),
-            Preparation::FallFront => Some(&self.fall_front),
-        }
+        self.fixtures.preparation(p)
     }
 
     /// Runs one trial; a diverging simulation or a bad skill comes back `failed`.
@@ -237,27 +320,11 @@ impl T1TrialRunner {
         observer: &mut dyn FnMut(&T1CycleView),
         use_prepared: bool,
     ) -> Result<TrialReport, TrialError> {
-        let spec = &input.spec;
-        if spec.ball_rel_m.is_some() {
-            return Err(TrialError::Skill(
-                "the T1 world has no ball yet: the T1 kick scenario is not available".into(),
-            ));
-        }
-        if !matches!(spec.stop, StopRule::Finished) {
-            return Err(TrialError::Skill(
-                "the T1 plays only scenarios that end when the skill ends (stand, getup-back, getup-front)".into(),
-            ));
-        }
-        let player = |b: &Behavior| {
-            if matches!(b.kind, BehaviorKind::Param(_)) {
-                return Err(TrialError::Skill(format!(
-                    "behaviour `{}` is a ParamBehavior; the T1 plays slot behaviours",
-                    b.name
-                )));
-            }
-            T1Player::new(b).map_err(|e| TrialError::Skill(e.to_string()))
+        let world_err = |e: T1TrialError<SimError>| match e {
+            T1TrialError::World(e) => TrialError::Sim(e),
+            T1TrialError::Trial(e) => e,
         };
-        let mut skill = player(input.behavior)?;
+        let mut skill = t1_skill_player(input)?;
         if self.world.is_none() {
             self.world = Some(T1World::new(&T1Config::default())?);
         }
@@ -280,29 +347,8 @@ impl T1TrialRunner {
             self.prepared_hits += 1;
             p.settled
         } else {
-            let mut rng = ChaCha8Rng::seed_from_u64(input.seed);
-            let prep_b = input.prepare.or(match spec.preparation {
-                Preparation::None => None,
-                Preparation::FallBack => Some(&self.fall_back),
-                Preparation::FallFront => Some(&self.fall_front),
-            });
-            let prep_b = match (prep_b, self.noise) {
-                (Some(b), Some(n)) => Some(jittered(b, n.prepare_angle_deg, &mut rng)),
-                (Some(b), None) => Some(b.clone()),
-                (None, _) => None,
-            };
-            let mut prep = prep_b.as_ref().map(player).transpose()?;
-            let mut stand = player(&self.stand)?;
-            let settled = prepare_and_settle(
-                world,
-                spec,
-                self.noise,
-                &mut rng,
-                &mut stand,
-                prep.as_mut(),
-                motor,
-                observer,
-            )?;
+            let settled = t1_prepare(world, input, &self.fixtures, self.noise, motor, observer)
+                .map_err(world_err)?;
             if let Some(k) = key {
                 let mut entries = self
                     .prepared
@@ -324,27 +370,81 @@ impl T1TrialRunner {
             }
             settled
         };
-        let prepare_s = world.perception().time_s;
-        let start = world.perception().clone();
-        let mut timed_out = true;
-        for _ in 0..cycles(spec.run_timeout_s) {
-            drive(world, &mut skill, motor, Phase::Skill, observer)?;
-            if skill.finished() {
-                timed_out = false;
-                break;
-            }
-        }
-        let skill_time_s = skill.cycles() as f64 * T1_CYCLE_S;
-        for _ in 0..cycles(spec.wait_after_s) {
-            drive(world, &mut skill, motor, Phase::WaitAfter, observer)?;
-        }
-        let time_s = if timed_out {
-            ExperimentData::TIMEOUT_S
-        } else {
-            skill_time_s
-        };
-        t1_measure(world.perception(), &start, time_s, prepare_s, settled)
+        t1_play_skill(world, &mut skill, &input.spec, settled, motor, observer).map_err(world_err)
     }
+}
+
+/// Steps 1-3 of the module doc on any [`T1Env`]: the beam (with noise shifted and turned),
+/// the stand, the scenario's preparation (or `input.prepare`; with noise its angles
+/// jittered), the wait until still. Every draw from a ChaCha8 generator seeded with
+/// `input.seed`. Returns whether the robot became still.
+pub fn t1_prepare<W: T1Env>(
+    world: &mut W,
+    input: &TrialInput,
+    fixtures: &T1Fixtures,
+    noise: Option<T1Noise>,
+    motor: &mut [MotorCommand],
+    observer: &mut dyn FnMut(&T1CycleView<W>),
+) -> Result<bool, T1TrialError<W::Error>> {
+    let spec = &input.spec;
+    let mut rng = ChaCha8Rng::seed_from_u64(input.seed);
+    let prep_b = input.prepare.or(fixtures.preparation(spec.preparation));
+    let prep_b = match (prep_b, noise) {
+        (Some(b), Some(n)) => Some(jittered(b, n.prepare_angle_deg, &mut rng)),
+        (Some(b), None) => Some(b.clone()),
+        (None, _) => None,
+    };
+    let mut prep = prep_b.as_ref().map(t1_player).transpose()?;
+    let mut stand = t1_player(&fixtures.stand)?;
+    prepare_and_settle(
+        world,
+        spec,
+        noise,
+        &mut rng,
+        &mut stand,
+        prep.as_mut(),
+        motor,
+        observer,
+    )
+}
+
+/// Step 4 of the module doc on any [`T1Env`]: the skill to its end (at most the scenario's
+/// run timeout), `wait_after_s` holding its last commands, the measurement in the robot's
+/// frame at the skill's start.
+pub fn t1_play_skill<W: T1Env>(
+    world: &mut W,
+    skill: &mut T1Player,
+    spec: &ScenarioSpec,
+    settled: bool,
+    motor: &mut [MotorCommand],
+    observer: &mut dyn FnMut(&T1CycleView<W>),
+) -> Result<TrialReport, T1TrialError<W::Error>> {
+    let prepare_s = world.perception().time_s;
+    let start = world.perception().clone();
+    let mut timed_out = true;
+    for _ in 0..cycles(spec.run_timeout_s) {
+        drive(world, skill, motor, Phase::Skill, observer)?;
+        if skill.finished() {
+            timed_out = false;
+            break;
+        }
+    }
+    let skill_time_s = skill.cycles() as f64 * T1_CYCLE_S;
+    for _ in 0..cycles(spec.wait_after_s) {
+        drive(world, skill, motor, Phase::WaitAfter, observer)?;
+    }
+    let time_s = if timed_out {
+        ExperimentData::TIMEOUT_S
+    } else {
+        skill_time_s
+    };
+    Ok(t1_measure(
+        world.perception(),
+        &start,
+        time_s,
+        prepare_s,
+        settled,
+    )?)
 }
 
 /// A copy of `b` with every move's angle moved by a uniform draw in +-`deg`.
@@ -360,17 +460,16 @@ fn jittered(b: &Behavior, deg: f64, rng: &mut ChaCha8Rng) -> Behavior {
 
 /// Steps 1-3 (module doc). Returns whether the robot became still.
 #[allow(clippy::too_many_arguments)]
-fn prepare_and_settle(
-    world: &mut T1World,
+fn prepare_and_settle<W: T1Env>(
+    world: &mut W,
     spec: &ScenarioSpec,
     noise: Option<T1Noise>,
     rng: &mut ChaCha8Rng,
     stand: &mut T1Player,
     mut prep: Option<&mut T1Player>,
     motor: &mut [MotorCommand],
-    observer: &mut dyn FnMut(&T1CycleView),
-) -> Result<bool, TrialError> {
-    world.reset();
+    observer: &mut dyn FnMut(&T1CycleView<W>),
+) -> Result<bool, T1TrialError<W::Error>> {
     let (mut x, mut y, mut yaw, mut extra_s) = (0.0, 0.0, 0.0, 0.0);
     if let Some(n) = noise {
         x = rng.random_range(-1.0..=1.0) * n.beam_xy_m;
@@ -378,7 +477,7 @@ fn prepare_and_settle(
         yaw = rng.random_range(-1.0..=1.0) * n.beam_yaw_deg;
         extra_s = rng.random_range(0.0..=1.0) * n.extra_stand_s;
     }
-    world.beam(x, y, yaw);
+    world.reset_beam(x, y, yaw).map_err(T1TrialError::World)?;
     observer(&T1CycleView {
         phase: Phase::Start,
         world,
@@ -417,13 +516,13 @@ fn prepare_and_settle(
 }
 
 /// One cycle: the player's commands for the current perception, sent to the world.
-fn drive(
-    world: &mut T1World,
+fn drive<W: T1Env>(
+    world: &mut W,
     player: &mut T1Player,
     motor: &mut [MotorCommand],
     phase: Phase,
-    observer: &mut dyn FnMut(&T1CycleView),
-) -> Result<(), TrialError> {
+    observer: &mut dyn FnMut(&T1CycleView<W>),
+) -> Result<(), T1TrialError<W::Error>> {
     let cmds = player.step(&world.perception().joint_rad);
     for (j, (m, c)) in motor.iter_mut().zip(cmds).enumerate() {
         if ![c.q_rad, c.dq_rad_s, c.kp, c.kd, c.tau_nm]
@@ -433,7 +532,8 @@ fn drive(
             return Err(TrialError::Skill(format!(
                 "non-finite command for joint {j} at t = {:.2} s: {c:?}",
                 world.perception().time_s
-            )));
+            ))
+            .into());
         }
         *m = MotorCommand {
             q_rad: c.q_rad,
@@ -443,7 +543,7 @@ fn drive(
             tau_nm: c.tau_nm,
         };
     }
-    world.step(motor)?;
+    world.step_cycle(motor).map_err(T1TrialError::World)?;
     observer(&T1CycleView {
         phase,
         world,

@@ -310,7 +310,7 @@ pub(super) fn report_json(
     })
 }
 
-fn print_report(args: &Args, seed: u64, r: &TrialReport) {
+pub(super) fn print_report(args: &Args, seed: u64, r: &TrialReport) {
     let d = &r.data;
     if args.json {
         let v = report_json(args, seed, r, r.fcp_getup.and_then(|o| o.up_time_s));
@@ -374,7 +374,7 @@ fn fcp_mean_up_time(reports: &[TrialReport]) -> Option<f64> {
     (!t.is_empty()).then(|| mean(t.into_iter()))
 }
 
-fn print_summary(args: &Args, reports: &[TrialReport]) {
+pub(super) fn print_summary(args: &Args, reports: &[TrialReport]) {
     let n = reports.len();
     let up = reports.iter().filter(|r| !r.data.fall).count();
     let ok: Vec<&ExperimentData> = reports

@@ -1,24 +1,31 @@
 //! `skillopt run FILE --robot t1 --scenario S --server HOST:PORT --protocol rcssservermj
-//! [--monitor HOST:PORT] [--json] [--repeat K]`: a T1 trial played on a running RCSSServerMJ
-//! through `skillopt_rcssservermj` (torso pose from its perceptions, placement with its
-//! monitor commands).
+//! [--monitor HOST:PORT] [--seed N] [--repeat K] [--json] [--trace]`: a T1 trial played on a
+//! running RCSSServerMJ through `skillopt_rcssservermj` (torso pose from its perceptions).
 //!
-//! The command source is, for now, a T1 command trace: FILE is a CSV in the golden-trace
-//! format (`tests/golden/rcssservermj/*.csv`, `skillopt_rcssservermj::trace`) whose rows'
-//! commands are played open loop, one per cycle. T1 keyframe skills (issue 11 item 3) are
-//! not played by this path yet. Scenarios: `stand` (beamed standing, the way the golden
-//! traces start: the run is then also compared with the file's recorded states), and
-//! `getup-back` / `getup-front` (beamed, then placed lying by the monitor and left 1 s limp
-//! before row 0).
+//! FILE is either
+//! * a **T1 behaviour** (`.xml`, the T1 dialect): the very trial of skillopt's T1 world
+//!   (`skillopt_trial::t1::run_t1_trial` on a `skillopt_rcssservermj::ServerWorld`): beam
+//!   with the seed's offsets, the stand, the scenario's fall with the seed's jitter, the
+//!   wait until still, the skill played by `T1Player` on the server's perceptions, the
+//!   measurement; printed with the local trial's JSON keys. One session plays every seed
+//!   (each trial starts with a beam, which resets the robot); or
+//! * a **T1 command trace** (`.csv`, the golden-trace format, `skillopt_rcssservermj::trace`)
+//!   whose rows' commands are played open loop, one per cycle. Scenarios: `stand` (beamed
+//!   standing, the way the golden traces start: the run is then also compared with the
+//!   file's recorded states), and `getup-back` / `getup-front` (beamed, then placed lying by
+//!   the monitor and left 1 s limp before row 0).
 
 use anyhow::{Context, bail};
+use skillopt_rcssservermj::ServerWorld;
 use skillopt_rcssservermj::record::{BEAM, Player, Start, play};
 use skillopt_rcssservermj::trace::{Outcome, Trace};
 use skillopt_rcssservermj::{Perception, Session, SessionConfig};
-use skillopt_sim::MotorCommand;
-use skillopt_trial::Scenario;
+use skillopt_sim::{MotorCommand, T1Env};
+use skillopt_skills::{Behavior, Dialect};
+use skillopt_trial::t1::{T1Fixtures, T1Noise, T1TrialError, run_t1_trial};
+use skillopt_trial::{Scenario, TrialInput, TrialReport, failed_report};
 
-use super::run::Args;
+use super::run::{Args, OnOff};
 
 /// Plays a trace's commands, row by row.
 struct TracePlayer<'a>(&'a Trace);
@@ -34,7 +41,7 @@ impl Player for TracePlayer<'_> {
 }
 
 /// The monitor port next to an agent address (the server's defaults are 60000 / 60001).
-fn monitor_next_to(server: &str) -> anyhow::Result<String> {
+pub(super) fn monitor_next_to(server: &str) -> anyhow::Result<String> {
     let (host, port) = server
         .rsplit_once(':')
         .with_context(|| format!("--server {server}: expected HOST:PORT"))?;
@@ -76,10 +83,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     };
     let file = &args.behavior;
     if file.extension().is_none_or(|e| e != "csv") {
-        bail!(
-            "{}: --protocol rcssservermj plays T1 command traces (a .csv in the format of tests/golden/rcssservermj/); T1 keyframe skills are not supported by this path yet",
-            file.display()
-        );
+        return run_skill(args, server, &monitor);
     }
     if args.mcap.is_some() || args.trace || args.prepare.is_some() {
         bail!("--mcap, --trace and --prepare do not work with --protocol rcssservermj");
@@ -167,6 +171,94 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 }
             );
         }
+    }
+    Ok(())
+}
+
+/// Joins the server as the T1 a trial plays on; errors name the addresses.
+pub(super) fn connect_world(server: &str, monitor: &str) -> anyhow::Result<ServerWorld> {
+    let cfg = SessionConfig::new(server, Some(monitor));
+    let session = Session::connect(cfg).map_err(|e| {
+        anyhow::anyhow!("rcssservermj on --server {server} (monitor {monitor}): {e}")
+    })?;
+    Ok(ServerWorld::new(session))
+}
+
+/// One T1 trial of `input` on the server. A skill the T1 cannot play comes back `failed`
+/// (as on skillopt's sim); a server that fails (absent, stalled, dead, beam refused) is an
+/// error.
+pub(super) fn server_trial(
+    world: &mut ServerWorld,
+    input: &TrialInput,
+    fixtures: &T1Fixtures,
+    noise: Option<T1Noise>,
+    trace: bool,
+) -> Result<TrialReport, skillopt_rcssservermj::ClientError> {
+    let seed = input.seed;
+    let mut observer = |v: &skillopt_trial::t1::T1CycleView<ServerWorld>| {
+        if trace {
+            let p = v.world.perception();
+            eprintln!(
+                "trace seed={seed} phase={} t={:.2} torso_z={:.3} up_z={:.3} gyro={:.1}",
+                v.phase.name(),
+                p.time_s,
+                p.torso_pos_m[2],
+                p.torso_up_z,
+                skillopt_trial::t1::t1_gyro_norm_deg_s(p),
+            );
+        }
+    };
+    match run_t1_trial(world, input, fixtures, noise, &mut observer) {
+        Ok(r) => Ok(r),
+        Err(T1TrialError::Trial(e)) => Ok(failed_report(e.to_string())),
+        Err(T1TrialError::World(e)) => Err(e),
+    }
+}
+
+/// `skillopt run FILE.xml --protocol rcssservermj`: the T1 trial on the server, seed by seed.
+fn run_skill(args: &Args, server: &str, monitor: &str) -> anyhow::Result<()> {
+    if args.mcap.is_some() {
+        bail!("--mcap records skillopt's sim; it does not work with --protocol rcssservermj");
+    }
+    let behavior = Behavior::load(&args.behavior)?;
+    if behavior.dialect != Dialect::T1 {
+        bail!(
+            "{}: not a T1 behaviour (robot=\"T1\"): --protocol rcssservermj plays the Booster T1",
+            args.behavior.display()
+        );
+    }
+    let prepare = match &args.prepare {
+        Some(p) => Some(Behavior::load(p)?),
+        None => None,
+    };
+    let fixtures = T1Fixtures::builtin()?;
+    let noise = (args.noise == OnOff::On).then(T1Noise::default);
+    let mut world = connect_world(server, monitor)?;
+    let mut reports = Vec::new();
+    for k in 0..args.repeat.max(1) {
+        let seed = args.seed + k;
+        let input = TrialInput {
+            behavior: &behavior,
+            spec: args.scenario.spec(),
+            seed,
+            prepare: prepare.as_ref(),
+        };
+        let r = server_trial(&mut world, &input, &fixtures, noise, args.trace).map_err(|e| {
+            anyhow::anyhow!(
+                "rcssservermj trial on --server {server} (monitor {monitor}, seed {seed}): {e}"
+            )
+        })?;
+        super::run::print_report(args, seed, &r);
+        reports.push(r);
+    }
+    if args.repeat > 1 {
+        super::run::print_summary(args, &reports);
+    }
+    if let Some(r) = reports.iter().find(|r| r.failed.is_some()) {
+        bail!(
+            "trial failed: {}",
+            r.failed.as_deref().unwrap_or("unknown reason")
+        );
     }
     Ok(())
 }

@@ -2,6 +2,12 @@
 //! [--noise on|off] [--json]`: the skill on N fresh seeds (noise on), in parallel, with its
 //! success rate (no fall) and the mean and spread of its measure
 //! (`skillopt_campaign::validate`; seed scheme in docs/experiments.md).
+//!
+//! `--robot t1 --server HOST:PORT --protocol rcssservermj [--monitor HOST:PORT]`: the same
+//! validation of a T1 behaviour on a running RCSSServerMJ, the seeds one after another
+//! through one session (`run_mj::server_trial`: the local T1 trial's flow on the server);
+//! `--server-batch N` rejoins with a fresh agent every N seeds. A server that fails is an
+//! error, not a failed trial.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -35,6 +41,23 @@ pub struct Args {
     /// Print the report as one JSON object.
     #[arg(long)]
     pub json: bool,
+    /// The robot (a T1-dialect behaviour plays the T1 either way; checked against the file).
+    #[arg(long, value_enum)]
+    pub robot: Option<super::model::RobotArg>,
+    /// Validate on a running server at this agent address instead of skillopt's sim
+    /// (with --protocol rcssservermj and --robot t1).
+    #[arg(long, value_name = "HOST:PORT")]
+    pub server: Option<String>,
+    /// The server's monitor (default: the agent port + 1).
+    #[arg(long, value_name = "HOST:PORT", requires = "server")]
+    pub monitor: Option<String>,
+    /// The server's protocol with --server (only rcssservermj here).
+    #[arg(long, value_enum, requires = "server")]
+    pub protocol: Option<super::run::Protocol>,
+    /// With --server: a fresh agent (leave and rejoin) every N seeds [default: one agent
+    /// for all].
+    #[arg(long, value_name = "N", requires = "server")]
+    pub server_batch: Option<u32>,
 }
 
 fn parse_scenario(s: &str) -> Result<Scenario, String> {
@@ -47,21 +70,148 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         anyhow::bail!("--seeds 0: expected at least 1 experiment");
     }
     let behavior = Behavior::load(&args.behavior)?;
+    let is_t1 = behavior.dialect == skillopt_skills::Dialect::T1;
+    if let Some(r) = args.robot
+        && is_t1 != (r == super::model::RobotArg::T1)
+    {
+        anyhow::bail!(
+            "{}: a {} behaviour, but --robot {}",
+            args.behavior.display(),
+            if is_t1 { "T1" } else { "Nao" },
+            if is_t1 { "nao" } else { "t1" }
+        );
+    }
+    let report = if let Some(server) = &args.server {
+        if args.protocol != Some(super::run::Protocol::Rcssservermj) || !is_t1 {
+            anyhow::bail!(
+                "validate --server plays a T1 behaviour on RCSSServerMJ: give --robot t1 --protocol rcssservermj and a T1 file"
+            );
+        }
+        validate_on_server(&args, &behavior, server)?
+    } else {
+        validate_on_sim(&args, &behavior)
+    };
+    print_report(&args, &report)
+}
+
+fn validate_on_sim(
+    args: &Args,
+    behavior: &Behavior,
+) -> skillopt_campaign::validate::ValidationReport {
     let threads = args
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let report = validate(
+    validate(
         Arc::new(SimExecutor::new()),
-        &behavior,
+        behavior,
         &args.behavior.display().to_string(),
         args.scenario,
         args.seeds,
         args.seed_base,
         args.noise == OnOff::On,
         threads,
+    )
+}
+
+/// The seeds one after another on the server, through `validate`'s own bookkeeping (one
+/// thread; the executor holds the session).
+fn validate_on_server(
+    args: &Args,
+    behavior: &Behavior,
+    server: &str,
+) -> anyhow::Result<skillopt_campaign::validate::ValidationReport> {
+    use skillopt_trial::t1::{T1Fixtures, T1Noise};
+    use std::sync::Mutex;
+    let monitor = match &args.monitor {
+        Some(m) => m.clone(),
+        None => super::run_mj::monitor_next_to(server)?,
+    };
+    struct State {
+        world: Option<skillopt_rcssservermj::ServerWorld>,
+        since_join: u32,
+        fatal: Option<String>,
+    }
+    let state = Arc::new(Mutex::new(State {
+        world: Some(super::run_mj::connect_world(server, &monitor)?),
+        since_join: 0,
+        fatal: None,
+    }));
+    let fixtures = T1Fixtures::builtin()?;
+    let noise = (args.noise == OnOff::On).then(T1Noise::default);
+    let scenario = args.scenario;
+    let batch = args.server_batch.unwrap_or(0);
+    let (b, st, srv, mon) = (
+        behavior.clone(),
+        state.clone(),
+        server.to_string(),
+        monitor.clone(),
     );
+    let executor = move |_job: &skillopt_net::JobSpec, t: &skillopt_net::TrialSpec| {
+        let mut s = st.lock().unwrap_or_else(|p| p.into_inner());
+        if let Some(f) = &s.fatal {
+            return skillopt_net::TrialOutcome::failure(t.trial_id, f.clone());
+        }
+        if batch > 0 && s.since_join >= batch {
+            // Leave (close the agent's connection) before rejoining.
+            s.world = None;
+            match super::run_mj::connect_world(&srv, &mon) {
+                Ok(w) => {
+                    s.world = Some(w);
+                    s.since_join = 0;
+                }
+                Err(e) => {
+                    s.fatal = Some(format!("{e:#}"));
+                    return skillopt_net::TrialOutcome::failure(t.trial_id, format!("{e:#}"));
+                }
+            }
+        }
+        s.since_join += 1;
+        let input = skillopt_trial::TrialInput {
+            behavior: &b,
+            spec: scenario.spec(),
+            seed: t.seed,
+            prepare: None,
+        };
+        let world = s.world.as_mut().expect("joined");
+        match super::run_mj::server_trial(world, &input, &fixtures, noise, false) {
+            Ok(r) => skillopt_net::TrialOutcome {
+                trial_id: t.trial_id,
+                data_line: r.data.to_line(),
+                failed: r.failed,
+            },
+            Err(e) => {
+                let why = format!(
+                    "rcssservermj trial on --server {srv} (monitor {mon}, seed {}): {e}",
+                    t.seed
+                );
+                s.fatal = Some(why.clone());
+                skillopt_net::TrialOutcome::failure(t.trial_id, why)
+            }
+        }
+    };
+    let report = validate(
+        Arc::new(executor),
+        behavior,
+        &args.behavior.display().to_string(),
+        args.scenario,
+        args.seeds,
+        args.seed_base,
+        args.noise == OnOff::On,
+        1,
+    );
+    let s = state.lock().unwrap_or_else(|p| p.into_inner());
+    if let Some(f) = &s.fatal {
+        anyhow::bail!("{f}");
+    }
+    Ok(report)
+}
+
+fn print_report(
+    args: &Args,
+    report: &skillopt_campaign::validate::ValidationReport,
+) -> anyhow::Result<()> {
     if args.json {
-        println!("{}", serde_json::to_string(&report)?);
+        println!("{}", serde_json::to_string(report)?);
         return Ok(());
     }
     let s = |x: Option<skillopt_campaign::validate::Spread>| {
