@@ -70,6 +70,10 @@ pub struct Args {
     /// RCSSServerMJ (rcsssmj, the T1; FILE is then a T1 command trace CSV, see run_mj.rs).
     #[arg(long, value_enum, default_value = "simspark")]
     pub protocol: Protocol,
+    /// With --protocol rcssservermj and a T1 behaviour (--noise off, one seed): write the
+    /// trial's cycles as a golden-trace CSV (tests/golden/rcssservermj/ format).
+    #[arg(long, value_name = "FILE.csv", requires = "server")]
+    pub record_trace: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -89,6 +93,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             bail!("--protocol rcssservermj plays the Booster T1: add --robot t1");
         }
         return super::run_mj::run(&args);
+    }
+    if args.record_trace.is_some() {
+        bail!("--record-trace records T1 trials on RCSSServerMJ: add --protocol rcssservermj --robot t1");
     }
     let behavior = Behavior::load(&args.behavior)?;
     let prepare = match &args.prepare {

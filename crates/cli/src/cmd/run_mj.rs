@@ -17,8 +17,9 @@
 
 use anyhow::{Context, bail};
 use skillopt_rcssservermj::ServerWorld;
+use skillopt_rcssservermj::effector::WireCommand;
 use skillopt_rcssservermj::record::{BEAM, Player, Start, play};
-use skillopt_rcssservermj::trace::{Outcome, Trace};
+use skillopt_rcssservermj::trace::{Outcome, Trace, TraceRow};
 use skillopt_rcssservermj::{Perception, Session, SessionConfig};
 use skillopt_sim::{MotorCommand, T1Env};
 use skillopt_skills::{Behavior, Dialect};
@@ -186,18 +187,26 @@ pub(super) fn connect_world(server: &str, monitor: &str) -> anyhow::Result<Serve
 
 /// One T1 trial of `input` on the server. A skill the T1 cannot play comes back `failed`
 /// (as on skillopt's sim); a server that fails (absent, stalled, dead, beam refused) is an
-/// error.
+/// error. `trace`: a line per cycle on stderr. `record`: the trial's cycles as golden-trace
+/// rows (aligned to the physics, `skillopt_rcssservermj::trace`: row 0 is the limp step
+/// from the beam, row k+1's command the one the flow sent in cycle k).
 pub(super) fn server_trial(
     world: &mut ServerWorld,
     input: &TrialInput,
     fixtures: &T1Fixtures,
     noise: Option<T1Noise>,
     trace: bool,
+    mut record: Option<&mut Vec<TraceRow>>,
 ) -> Result<TrialReport, skillopt_rcssservermj::ClientError> {
     let seed = input.seed;
+    let limp = skillopt_rcssservermj::effector::wire_commands(
+        &[MotorCommand::default(); skillopt_rcssservermj::joints::T1_JOINTS],
+    )?;
+    // The command whose effect the next perception shows (rows are aligned to the physics).
+    let mut pending: Option<(&'static str, Vec<WireCommand>)> = None;
     let mut observer = |v: &skillopt_trial::t1::T1CycleView<ServerWorld>| {
+        let p = v.world.perception();
         if trace {
-            let p = v.world.perception();
             eprintln!(
                 "trace seed={seed} phase={} t={:.2} torso_z={:.3} up_z={:.3} gyro={:.1}",
                 v.phase.name(),
@@ -206,6 +215,36 @@ pub(super) fn server_trial(
                 p.torso_up_z,
                 skillopt_trial::t1::t1_gyro_norm_deg_s(p),
             );
+        }
+        if let Some(rows) = record.as_deref_mut() {
+            if let Some((phase, cmd)) = pending.take() {
+                let k = rows.len() as u32;
+                let t = ((k + 1) as f64 * 2.0).round() / 100.0;
+                rows.push(TraceRow::new(
+                    k,
+                    t,
+                    phase,
+                    &cmd,
+                    v.world.session().perception(),
+                ));
+            }
+            let sent = match v.commands {
+                None => limp.clone(),
+                Some(_) => v
+                    .world
+                    .session()
+                    .last_commands()
+                    .map(<[WireCommand]>::to_vec)
+                    .unwrap_or_else(|| limp.clone()),
+            };
+            pending = Some((
+                if v.commands.is_none() {
+                    "beam"
+                } else {
+                    v.phase.name()
+                },
+                sent,
+            ));
         }
     };
     match run_t1_trial(world, input, fixtures, noise, &mut observer) {
@@ -233,7 +272,13 @@ fn run_skill(args: &Args, server: &str, monitor: &str) -> anyhow::Result<()> {
     };
     let fixtures = T1Fixtures::builtin()?;
     let noise = (args.noise == OnOff::On).then(T1Noise::default);
+    if args.record_trace.is_some() && (args.repeat > 1 || noise.is_some()) {
+        bail!(
+            "--record-trace records one trial without noise (the beam at the trace's origin): add --noise off, drop --repeat"
+        );
+    }
     let mut world = connect_world(server, monitor)?;
+    let mut rows = Vec::new();
     let mut reports = Vec::new();
     for k in 0..args.repeat.max(1) {
         let seed = args.seed + k;
@@ -243,16 +288,71 @@ fn run_skill(args: &Args, server: &str, monitor: &str) -> anyhow::Result<()> {
             seed,
             prepare: prepare.as_ref(),
         };
-        let r = server_trial(&mut world, &input, &fixtures, noise, args.trace).map_err(|e| {
-            anyhow::anyhow!(
-                "rcssservermj trial on --server {server} (monitor {monitor}, seed {seed}): {e}"
-            )
-        })?;
+        let record = args.record_trace.is_some().then_some(&mut rows);
+        let r = server_trial(&mut world, &input, &fixtures, noise, args.trace, record).map_err(
+            |e| {
+                anyhow::anyhow!(
+                    "rcssservermj trial on --server {server} (monitor {monitor}, seed {seed}): {e}"
+                )
+            },
+        )?;
         super::run::print_report(args, seed, &r);
         reports.push(r);
     }
     if args.repeat > 1 {
         super::run::print_summary(args, &reports);
+    }
+    if let Some(path) = &args.record_trace {
+        let r = &reports[0];
+        let meta = vec![
+            (
+                "what".to_string(),
+                format!(
+                    "the T1 trial of {} in scenario {} (seed {}, noise {}) played through the server by `skillopt run --protocol rcssservermj`: beam, stand, preparation, settle, skill, wait (phase column), closed loop on the server's perceptions",
+                    args.behavior.display(),
+                    args.scenario.name(),
+                    args.seed,
+                    if noise.is_some() { "on" } else { "off" }
+                ),
+            ),
+            (
+                "server".to_string(),
+                format!(
+                    "{} at {server}",
+                    skillopt_rcssservermj::server::rcsssmj_version()
+                        .unwrap_or_else(|| "rcsssmj (version unknown)".into())
+                ),
+            ),
+            (
+                "command".to_string(),
+                std::env::args().collect::<Vec<_>>().join(" "),
+            ),
+            (
+                "result".to_string(),
+                format!(
+                    "{} (torso {:.3} m, up-z {:.3}, skill time {} s)",
+                    if r.upright { "up" } else { "not up" },
+                    r.torso_height_m,
+                    r.torso_up_z,
+                    r.data.time_s
+                ),
+            ),
+            (
+                "beam".to_string(),
+                format!(
+                    "{} {} 0",
+                    skillopt_rcssservermj::world::ORIGIN.0,
+                    skillopt_rcssservermj::world::ORIGIN.1
+                ),
+            ),
+        ];
+        let t = Trace { meta, rows };
+        std::fs::write(path, t.to_csv()).with_context(|| path.display().to_string())?;
+        eprintln!(
+            "skillopt run: wrote {} ({} rows)",
+            path.display(),
+            t.rows.len()
+        );
     }
     if let Some(r) = reports.iter().find(|r| r.failed.is_some()) {
         bail!(

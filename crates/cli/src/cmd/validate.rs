@@ -5,9 +5,13 @@
 //!
 //! `--robot t1 --server HOST:PORT --protocol rcssservermj [--monitor HOST:PORT]`: the same
 //! validation of a T1 behaviour on a running RCSSServerMJ, the seeds one after another
-//! through one session (`run_mj::server_trial`: the local T1 trial's flow on the server);
-//! `--server-batch N` rejoins with a fresh agent every N seeds. A server that fails is an
-//! error, not a failed trial.
+//! through one session (`run_mj::server_trial`: the local T1 trial's flow on the server;
+//! each trial starts with a beam, which resets the robot). `--start-server` starts rcsssmj
+//! itself on those (loopback) ports, and with `--server-batch N` a fresh server every N
+//! seeds. Reconnecting to one server is not offered: rcsssmj 0.2.1 degrades over rejoins
+//! (its memory grows ~30 MB per join, and a monitor that disconnects while the server
+//! sends kills its simulation thread; docs/t1.md). A server that fails is an error, not a
+//! failed trial.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -54,9 +58,12 @@ pub struct Args {
     /// The server's protocol with --server (only rcssservermj here).
     #[arg(long, value_enum, requires = "server")]
     pub protocol: Option<super::run::Protocol>,
-    /// With --server: a fresh agent (leave and rejoin) every N seeds [default: one agent
-    /// for all].
-    #[arg(long, value_name = "N", requires = "server")]
+    /// With --server: start rcsssmj (`python3 -m rcsssmj`, or $RCSSSMJ_PYTHON) on its
+    /// loopback ports for this validation, stopped at the end.
+    #[arg(long, requires = "server")]
+    pub start_server: bool,
+    /// With --start-server: a fresh server every N seeds [default: one for all].
+    #[arg(long, value_name = "N", requires = "start_server")]
     pub server_batch: Option<u32>,
 }
 
@@ -128,11 +135,29 @@ fn validate_on_server(
     };
     struct State {
         world: Option<skillopt_rcssservermj::ServerWorld>,
+        local: Option<skillopt_rcssservermj::LocalServer>,
         since_join: u32,
         fatal: Option<String>,
     }
+    let ports = if args.start_server {
+        Some((loopback_port(server)?, loopback_port(&monitor)?))
+    } else {
+        None
+    };
+    let start = move || -> anyhow::Result<Option<skillopt_rcssservermj::LocalServer>> {
+        match ports {
+            Some((a, m)) => {
+                let mut o = skillopt_rcssservermj::ServerOptions::new(a, m);
+                o.tag = "validate".into();
+                Ok(Some(skillopt_rcssservermj::LocalServer::start(&o)?))
+            }
+            None => Ok(None),
+        }
+    };
+    let local = start()?;
     let state = Arc::new(Mutex::new(State {
         world: Some(super::run_mj::connect_world(server, &monitor)?),
+        local,
         since_join: 0,
         fatal: None,
     }));
@@ -152,9 +177,14 @@ fn validate_on_server(
             return skillopt_net::TrialOutcome::failure(t.trial_id, f.clone());
         }
         if batch > 0 && s.since_join >= batch {
-            // Leave (close the agent's connection) before rejoining.
+            // A fresh server: the old one stopped first (its ports are reused).
             s.world = None;
-            match super::run_mj::connect_world(&srv, &mon) {
+            s.local = None;
+            let fresh = start().and_then(|l| {
+                s.local = l;
+                super::run_mj::connect_world(&srv, &mon)
+            });
+            match fresh {
                 Ok(w) => {
                     s.world = Some(w);
                     s.since_join = 0;
@@ -173,7 +203,7 @@ fn validate_on_server(
             prepare: None,
         };
         let world = s.world.as_mut().expect("joined");
-        match super::run_mj::server_trial(world, &input, &fixtures, noise, false) {
+        match super::run_mj::server_trial(world, &input, &fixtures, noise, false, None) {
             Ok(r) => skillopt_net::TrialOutcome {
                 trial_id: t.trial_id,
                 data_line: r.data.to_line(),
@@ -199,11 +229,27 @@ fn validate_on_server(
         args.noise == OnOff::On,
         1,
     );
-    let s = state.lock().unwrap_or_else(|p| p.into_inner());
+    let mut s = state.lock().unwrap_or_else(|p| p.into_inner());
+    s.world = None;
+    s.local = None;
     if let Some(f) = &s.fatal {
         anyhow::bail!("{f}");
     }
     Ok(report)
+}
+
+/// The port of a loopback `HOST:PORT` (a server this process starts listens on loopback).
+fn loopback_port(addr: &str) -> anyhow::Result<u16> {
+    let (host, port) = addr
+        .rsplit_once(':')
+        .ok_or_else(|| anyhow::anyhow!("{addr}: expected HOST:PORT"))?;
+    if !matches!(host, "127.0.0.1" | "localhost") {
+        anyhow::bail!(
+            "--start-server starts rcsssmj on loopback: give --server 127.0.0.1:PORT, not {addr}"
+        );
+    }
+    port.parse()
+        .map_err(|_| anyhow::anyhow!("{addr}: expected a port number after `:`"))
 }
 
 fn print_report(
