@@ -95,7 +95,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         return super::run_mj::run(&args);
     }
     if args.record_trace.is_some() {
-        bail!("--record-trace records T1 trials on RCSSServerMJ: add --protocol rcssservermj --robot t1");
+        bail!(
+            "--record-trace records T1 trials on RCSSServerMJ: add --protocol rcssservermj --robot t1"
+        );
     }
     let behavior = Behavior::load(&args.behavior)?;
     let prepare = match &args.prepare {
