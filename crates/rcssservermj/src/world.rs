@@ -103,9 +103,11 @@ pub fn to_t1_perception(p: &Perception, time_s: f64, out: &mut T1Perception) -> 
     out.time_s = time_s;
     out.joint_rad.resize(T1_JOINTS, 0.0);
     out.joint_vel_rad_s.resize(T1_JOINTS, 0.0);
-    for j in 0..T1_JOINTS {
-        out.joint_rad[j] = p.joint_deg[j].unwrap_or(0.0).to_radians();
-        out.joint_vel_rad_s[j] = p.joint_vel_deg_s[j].unwrap_or(0.0).to_radians();
+    for (q, a) in out.joint_rad.iter_mut().zip(&p.joint_deg) {
+        *q = a.unwrap_or(0.0).to_radians();
+    }
+    for (v, a) in out.joint_vel_rad_s.iter_mut().zip(&p.joint_vel_deg_s) {
+        *v = a.unwrap_or(0.0).to_radians();
     }
     out.gyro_rad_s = p.gyro_deg_s.unwrap_or([0.0; 3]).map(f64::to_radians);
     out.accel_m_s2 = p.accel_m_s2.unwrap_or([0.0, 0.0, T1_GRAVITY_M_S2]);
