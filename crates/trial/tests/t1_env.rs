@@ -11,7 +11,7 @@ use skillopt_trial::{Phase, Scenario, T1TrialRunner, TrialInput};
 
 fn repo_behavior(path: &str) -> Behavior {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    Behavior::load(&root.join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
+    Behavior::load(root.join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
 #[test]
