@@ -70,6 +70,10 @@ pub struct Args {
     /// RCSSServerMJ (rcsssmj, the T1; FILE is then a T1 command trace CSV, see run_mj.rs).
     #[arg(long, value_enum, default_value = "simspark")]
     pub protocol: Protocol,
+    /// With --protocol rcssservermj and a T1 behaviour (--noise off, one seed): write the
+    /// trial's cycles as a golden-trace CSV (tests/golden/rcssservermj/ format).
+    #[arg(long, value_name = "FILE.csv", requires = "server")]
+    pub record_trace: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -89,6 +93,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             bail!("--protocol rcssservermj plays the Booster T1: add --robot t1");
         }
         return super::run_mj::run(&args);
+    }
+    if args.record_trace.is_some() {
+        bail!(
+            "--record-trace records T1 trials on RCSSServerMJ: add --protocol rcssservermj --robot t1"
+        );
     }
     let behavior = Behavior::load(&args.behavior)?;
     let prepare = match &args.prepare {
@@ -310,7 +319,7 @@ pub(super) fn report_json(
     })
 }
 
-fn print_report(args: &Args, seed: u64, r: &TrialReport) {
+pub(super) fn print_report(args: &Args, seed: u64, r: &TrialReport) {
     let d = &r.data;
     if args.json {
         let v = report_json(args, seed, r, r.fcp_getup.and_then(|o| o.up_time_s));
@@ -374,7 +383,7 @@ fn fcp_mean_up_time(reports: &[TrialReport]) -> Option<f64> {
     (!t.is_empty()).then(|| mean(t.into_iter()))
 }
 
-fn print_summary(args: &Args, reports: &[TrialReport]) {
+pub(super) fn print_summary(args: &Args, reports: &[TrialReport]) {
     let n = reports.len();
     let up = reports.iter().filter(|r| !r.data.fall).count();
     let ok: Vec<&ExperimentData> = reports
