@@ -199,3 +199,49 @@ fn the_executor_runs_t1_jobs_and_refuses_a_mismatched_robot() {
         out.failed
     );
 }
+
+/// The committed optimized get-ups still get up on skillopt's T1 world: each on the same
+/// handful of seeds, at least as often as measured when they were committed (trials are
+/// pure functions of skill, scenario and seed, so a change in the count is a change in the
+/// physics, the trial or the skill; docs/experiments.md, T1, has the 100-seed figures).
+/// Seeds of the committed get-ups' check, and how many of them each got up on when it was
+/// committed (`skillopt run FILE --robot t1 --scenario S --seed N`, N = 0..7).
+const GETUP_SEEDS: std::ops::Range<u64> = 0..8;
+const MIN_UP_BACK: usize = 7;
+const MIN_UP_FRONT: usize = 4;
+
+#[test]
+fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
+    let mut runner = T1TrialRunner::new(true).unwrap();
+    for (path, scenario, min_up) in [
+        (
+            "behaviors/t1/getup_back_optimized.xml",
+            Scenario::GetUpBack,
+            MIN_UP_BACK,
+        ),
+        (
+            "behaviors/t1/getup_front_optimized.xml",
+            Scenario::GetUpFront,
+            MIN_UP_FRONT,
+        ),
+    ] {
+        let b = t1(&repo_file(path));
+        let mut up = Vec::new();
+        for seed in GETUP_SEEDS.clone() {
+            let r = runner.run(&TrialInput::new(&b, scenario, seed));
+            assert!(r.failed.is_none(), "{path} seed {seed}: {:?}", r.failed);
+            assert_eq!(r.upright, !r.data.fall);
+            if r.upright {
+                assert!(
+                    r.torso_height_m > 0.6,
+                    "{path} seed {seed}: standing, not squatting"
+                );
+                up.push(seed);
+            }
+        }
+        assert!(
+            up.len() >= min_up,
+            "{path}: up on seeds {up:?} of {GETUP_SEEDS:?}, expected at least {min_up}"
+        );
+    }
+}
