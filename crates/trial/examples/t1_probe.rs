@@ -41,7 +41,7 @@ fn main() {
     let r = runner.run_observed(&TrialInput::new(&b, sc, seed), &mut |v| {
         n += 1;
         let ph = format!("{:?}", v.phase);
-        if ph == "Prepare" || n % every != 0 {
+        if ph == "Prepare" || !n.is_multiple_of(every) {
             return;
         }
         let w = v.world;
