@@ -12,8 +12,10 @@ pub mod world;
 pub use model::{
     BodySpec, Geometry, JOINT_NAMES_BY_ID, JointSpec, ModelError, RobotModel, joint_id,
 };
+/// ODE's joint-stop parameters (vendored rapier, VENDORED.md change 11).
+pub use rapier3d::dynamics::OdeJointStops;
 pub use t1::{MotorCommand, T1Config, T1Model, T1Perception, T1Physics, T1World, T1WorldState};
 pub use world::{
-    CYCLE_S, FootForce, NoiseConfig, Perception, PhysicsSettings, SimError, StartState, World,
-    WorldConfig, WorldState,
+    CYCLE_S, FootForce, NoiseConfig, Perception, PhysicsSettings, SIMSPARK_JOINT_STOPS, SimError,
+    StartState, World, WorldConfig, WorldState,
 };

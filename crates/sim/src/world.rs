@@ -92,7 +92,22 @@ pub struct PhysicsSettings {
     /// `contact_slip`, VENDORED.md change 10), m/s of sliding per N of friction force; 0 = off.
     /// SimSpark's Nao: 5e-3 with friction mu = infinity (contactjointhandler.rsg).
     pub contact_slip_m_s_per_n: f32,
+    /// ODE's soft joint stops and motor-at-stop rule (vendored rapier's `ode_joint_stops`,
+    /// VENDORED.md change 11) instead of rapier's hard stops; `None` = rapier's (the default).
+    /// SimSpark's hinges: [`SIMSPARK_JOINT_STOPS`]. With it on, a command is taken exactly as
+    /// SimSpark's hinge effector takes it: only while the angle is strictly inside the range.
+    pub ode_stops: Option<OdeJointStops>,
 }
+
+/// SimSpark's hinge stops (rcssserver3d `rsg/agent/nao/hingejoint.rsg`): stop ERP 0.8, stop
+/// CFM 1e-8, bounce 1, fudge factor 1e-5, played by ODE 0.16 (the system `libode`) with one
+/// `dWorldStep` of 20 ms per cycle.
+pub const SIMSPARK_JOINT_STOPS: OdeJointStops = OdeJointStops {
+    stop_erp: 0.8,
+    stop_cfm: 1e-8,
+    bounce: 1.0,
+    fudge_factor: 1e-5,
+};
 
 impl Default for PhysicsSettings {
     fn default() -> Self {
@@ -110,6 +125,7 @@ impl Default for PhysicsSettings {
             friction_every_iteration: false,
             stabilization_iterations: 1,
             contact_slip_m_s_per_n: 0.0,
+            ode_stops: None,
         }
     }
 }
@@ -126,6 +142,18 @@ impl PhysicsSettings {
             friction: f32::INFINITY,
             contact_slip_m_s_per_n: 5e-3,
             friction_every_iteration: true,
+            ..self
+        }
+    }
+
+    /// SimSpark's joint stops emulated (VENDORED.md change 11, docs/fidelity.md "Soft
+    /// stops"): ODE's soft stop row with [`SIMSPARK_JOINT_STOPS`] (a joint can pass its stop
+    /// within a cycle and is pushed back, bouncing, from the next), a motor at a stop driven
+    /// away from it applies 1e-5 of its force, and commands are taken only strictly inside
+    /// the range (hingeeffector.cpp), without the stop tolerance rapier's hard stop needs.
+    pub fn with_ode_stops(self) -> Self {
+        PhysicsSettings {
+            ode_stops: Some(SIMSPARK_JOINT_STOPS),
             ..self
         }
     }
@@ -432,6 +460,7 @@ impl World {
             friction_in_bias_pass: ps.friction_every_iteration,
             num_internal_stabilization_iterations: ps.stabilization_iterations,
             contact_slip: ps.contact_slip_m_s_per_n.max(0.0),
+            ode_joint_stops: ps.ode_stops,
             ..Default::default()
         };
 
@@ -578,6 +607,7 @@ impl World {
         }
         let h = &self.handles[r];
         let gain = self.cfg.physics.motor_gain;
+        let ode_stops = self.cfg.physics.ode_stops.is_some();
         let mb = self
             .phys
             .multibody_joints
@@ -599,10 +629,17 @@ impl World {
             let c = self.applied[id];
             // NaN commands are treated as 0 rather than poisoning the solver.
             let c = if c.is_finite() { c } else { 0.0 };
-            let inside = q > lo + STOP_EPS_RAD && q < hi - STOP_EPS_RAD;
-            let off_low = q <= lo + STOP_EPS_RAD && c >= 0.0;
-            let off_high = q >= hi - STOP_EPS_RAD && c <= 0.0;
-            if inside || off_low || off_high {
+            // With ODE's stops (`PhysicsSettings::ode_stops`) a joint is never glued to its
+            // stop, so SimSpark's rule applies as it is.
+            let take = if ode_stops {
+                q > lo && q < hi
+            } else {
+                let inside = q > lo + STOP_EPS_RAD && q < hi - STOP_EPS_RAD;
+                let off_low = q <= lo + STOP_EPS_RAD && c >= 0.0;
+                let off_high = q >= hi - STOP_EPS_RAD && c <= 0.0;
+                inside || off_low || off_high
+            };
+            if take {
                 ctl.motor_vel[id] = c.clamp(-spec.max_speed_rad_s, spec.max_speed_rad_s);
             }
             link.joint

@@ -61,6 +61,23 @@ pub struct PhysicsArgs {
     /// every iteration (applied before the other knobs).
     #[arg(long)]
     pub simspark_slip: bool,
+    /// SimSpark's joint stops emulated: ODE's soft stop (stop ERP 0.8, CFM 1e-8, bounce 1)
+    /// and motor-at-stop rule (fudge factor 1e-5), commands taken strictly inside the range
+    /// (vendored rapier change 11; applied before the other knobs).
+    #[arg(long)]
+    pub ode_stops: bool,
+    /// ODE's stop ERP (implies --ode-stops).
+    #[arg(long)]
+    pub stop_erp: Option<f32>,
+    /// ODE's stop CFM (implies --ode-stops).
+    #[arg(long)]
+    pub stop_cfm: Option<f32>,
+    /// ODE's stop bounce, 0..1 (implies --ode-stops).
+    #[arg(long)]
+    pub stop_bounce: Option<f32>,
+    /// ODE's fudge factor of a motor driven away from its stop, 0..1 (implies --ode-stops).
+    #[arg(long)]
+    pub stop_fudge: Option<f32>,
     /// rapier sub-steps per 20 ms cycle.
     #[arg(long)]
     pub substeps: Option<usize>,
@@ -86,6 +103,19 @@ impl PhysicsArgs {
         let mut ps = PhysicsSettings::default();
         if self.simspark_slip {
             ps = ps.with_simspark_slip();
+        }
+        let stop_knob =
+            self.stop_erp.is_some() || self.stop_cfm.is_some() || self.stop_bounce.is_some();
+        if self.ode_stops || stop_knob || self.stop_fudge.is_some() {
+            ps = ps.with_ode_stops();
+            let stops = ps.ode_stops.as_mut().expect("set just above");
+            macro_rules! stop {
+                ($($arg:ident => $field:ident),*) => {
+                    $(if let Some(v) = self.$arg { stops.$field = v; })*
+                };
+            }
+            stop!(stop_erp => stop_erp, stop_cfm => stop_cfm, stop_bounce => bounce,
+                  stop_fudge => fudge_factor);
         }
         macro_rules! set {
             ($($arg:ident => $field:ident),*) => {
