@@ -1,10 +1,13 @@
 //! `cargo bench -p skillopt-sim --bench mass_matrix`: the vendored rapier's tree-sparse
 //! factorization of the Nao's augmented mass matrix and its solves (vendor/rapier3d/VENDORED.md)
-//! against the dense LU rapier used before, on a state from the get-up-back scenario.
+//! against the dense LU rapier used before, on a state from the get-up-back scenario; and the
+//! assembly of both mass matrices by composite rigid bodies (patch 11s) against the per-link
+//! sums over support pairs it replaced, on the Nao (get-up-back) and the T1 (standing).
 use criterion::{Criterion, criterion_group, criterion_main};
 use rapier3d::na::{DMatrix, DVector};
 use rapier3d::prelude::TreeFactorization;
 use skillopt_sim::bench::{Driver, Scenario, bench_world};
+use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};
 use std::hint::black_box;
 
 fn mass_matrix(c: &mut Criterion) {
@@ -16,6 +19,32 @@ fn mass_matrix(c: &mut Criterion) {
     for _ in 0..40 {
         let cmd = d.next(&angles);
         angles.copy_from_slice(&w.step(cmd).unwrap().joint_deg);
+    }
+    {
+        let (mb, bodies) = w.multibody_and_bodies();
+        let mut mb = mb.clone();
+        let n = mb.ndofs();
+        for (name, crba) in [("crba", true), ("per-link-sums", false)] {
+            c.bench_function(&format!("assemble/{name}/nao-{n}dof"), |b| {
+                b.iter(|| mb.skillopt_assemble_mass_matrices(0.005, black_box(bodies), crba))
+            });
+        }
+    }
+    {
+        let mut t1 = T1World::new(&T1Config::default()).unwrap();
+        t1.reset();
+        let cmds = prepare_stand_commands();
+        for _ in 0..20 {
+            t1.step(&cmds).unwrap();
+        }
+        let (mb, bodies) = t1.multibody_and_bodies();
+        let mut mb = mb.clone();
+        let n = mb.ndofs();
+        for (name, crba) in [("crba", true), ("per-link-sums", false)] {
+            c.bench_function(&format!("assemble/{name}/t1-{n}dof"), |b| {
+                b.iter(|| mb.skillopt_assemble_mass_matrices(0.005, black_box(bodies), crba))
+            });
+        }
     }
     let mb = w.multibody();
     let n = mb.ndofs();

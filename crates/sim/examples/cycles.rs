@@ -5,7 +5,10 @@
 //!
 //! `cargo run --release -p skillopt-sim --example cycles -- standing|getup-back|random|t1 CYCLES`
 //! With `SKILLOPT_REFERENCE_PATHS=1` the vendored rapier runs its own (unpatched) code paths of
-//! patches 5 and later (vendor/rapier3d/VENDORED.md): same hash, more instructions.
+//! patches 5 and later (vendor/rapier3d/VENDORED.md): same hash, more instructions (with
+//! `SKILLOPT_CRBA=0` as well: patch 11s's CRBA mass matrices change the rounding, so the
+//! reference paths' hashes are those of the per-link sums). `SKILLOPT_CRBA=0` alone selects
+//! the per-link mass-matrix sums of patches 1 and 6 instead of the CRBA assembly.
 use skillopt_sim::bench::{Driver, Scenario, bench_world};
 use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};
 
@@ -18,6 +21,9 @@ fn main() {
         .unwrap_or(100);
     if std::env::var_os("SKILLOPT_REFERENCE_PATHS").is_some_and(|v| v == "1") {
         rapier3d::dynamics::set_skillopt_reference_paths(true);
+    }
+    if std::env::var_os("SKILLOPT_CRBA").is_some_and(|v| v == "0") {
+        rapier3d::dynamics::set_skillopt_crba(false);
     }
     let hash = if scenario == "t1" {
         let mut w = T1World::new(&T1Config::default()).expect("T1 world");

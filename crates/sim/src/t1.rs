@@ -1088,6 +1088,18 @@ impl T1World {
         self.diverged = s.diverged;
     }
 
+    /// The T1's rapier multibody with the world's rigid bodies, for tests of the vendored
+    /// rapier's mass-matrix assembly (`Multibody::skillopt_assemble_mass_matrices`).
+    #[doc(hidden)]
+    pub fn multibody_and_bodies(&self) -> (&Multibody, &RigidBodySet) {
+        let mb = self
+            .phys
+            .multibody_joints
+            .get_multibody(self.multibody)
+            .expect("the T1's multibody");
+        (mb, &self.phys.bodies)
+    }
+
     /// FNV-1a over the bits of every body's pose and velocity.
     pub fn state_hash(&self) -> u64 {
         let mut h: u64 = 0xcbf2_9ce4_8422_2325;

@@ -909,6 +909,13 @@ impl World {
             .expect("robot 0's multibody")
     }
 
+    /// Robot 0's rapier multibody with the world's rigid bodies, for tests of the vendored
+    /// rapier's mass-matrix assembly (`Multibody::skillopt_assemble_mass_matrices`).
+    #[doc(hidden)]
+    pub fn multibody_and_bodies(&self) -> (&Multibody, &RigidBodySet) {
+        (self.multibody(), &self.phys.bodies)
+    }
+
     /// Mutable rapier integration parameters, for experiments (benchmarks, tuning).
     pub fn integration_parameters_mut(&mut self) -> &mut IntegrationParameters {
         &mut self.params

@@ -1,8 +1,11 @@
 //! The vendored rapier's patches 5 and later against rapier's own computations, in one build:
 //! `rapier3d::dynamics::set_skillopt_reference_paths(true)` selects the unpatched code paths
 //! (vendor/rapier3d/VENDORED.md). Global to the process, so this file holds a single test.
+//! Patch 11s (the CRBA mass matrices) changes the rounding, so the bit-for-bit comparison runs
+//! with it off (`set_skillopt_crba(false)`: the per-link sums of patches 1 and 6), and the CRBA
+//! trajectories are compared with those to a tolerance.
 
-use rapier3d::dynamics::set_skillopt_reference_paths;
+use rapier3d::dynamics::{set_skillopt_crba, set_skillopt_reference_paths};
 use skillopt_sim::bench::{Driver, Scenario, bench_world};
 use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};
 
@@ -40,8 +43,32 @@ fn t1_hashes(cycles: usize) -> Vec<u64> {
 /// rows are skipped) adds or multiplies nothing differently, so trajectories must agree bit for
 /// bit with rapier's dense rows, cycle by cycle: standing, the get-up-like motion (limits hit
 /// and left, contacts changing), random commands, and the T1 (friction-loss rows).
+/// Joint angles (deg) after `cycles` cycles of a Nao scenario, and of the T1 standing.
+fn nao_angles(scenario: Scenario, cycles: usize) -> Vec<f64> {
+    let mut w = bench_world().unwrap();
+    w.reset(scenario.start(), 7);
+    let mut d = Driver::new(scenario, &w);
+    let mut angles = w.perception().joint_deg.clone();
+    for _ in 0..cycles {
+        let cmd = d.next(&angles);
+        angles.copy_from_slice(&w.step(cmd).unwrap().joint_deg);
+    }
+    w.true_joint_deg()
+}
+
+fn t1_angles(cycles: usize) -> Vec<f64> {
+    let mut w = T1World::new(&T1Config::default()).unwrap();
+    w.reset();
+    let cmds = prepare_stand_commands();
+    for _ in 0..cycles {
+        w.step(&cmds).unwrap();
+    }
+    w.true_joint_rad().iter().map(|a| a.to_degrees()).collect()
+}
+
 #[test]
 fn patched_joint_rows_give_the_same_trajectories_bit_for_bit() {
+    set_skillopt_crba(false);
     let runs: [Run; 4] = [
         ("standing", || nao_hashes(Scenario::Standing, 100)),
         ("getup-back", || nao_hashes(Scenario::GetupBack, 150)),
@@ -66,4 +93,30 @@ fn patched_joint_rows_give_the_same_trajectories_bit_for_bit() {
             "{name}: the state did not change"
         );
     }
+
+    // Patch 11s: the CRBA mass matrices against the per-link sums. Rounding differences only,
+    // so the held stances stay together (a get-up amplifies them, as any change of summation
+    // order would: docs/performance.md, session 3).
+    type AngleRun = (&'static str, fn() -> Vec<f64>);
+    let runs: [AngleRun; 2] = [
+        ("standing", || nao_angles(Scenario::Standing, 250)),
+        ("t1", || t1_angles(100)),
+    ];
+    for (name, run) in runs {
+        set_skillopt_crba(false);
+        let sums = run();
+        set_skillopt_crba(true);
+        let crba = run();
+        let worst = sums
+            .iter()
+            .zip(&crba)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        eprintln!("{name}: CRBA vs per-link sums, worst joint angle difference {worst:e} deg");
+        assert!(
+            worst < 0.01,
+            "{name}: the CRBA trajectory drifted {worst} deg from the per-link sums'"
+        );
+    }
+    set_skillopt_crba(true);
 }
