@@ -3,7 +3,10 @@
 //! callgrind at two cycle counts and divides the difference) and for checking that a change
 //! keeps trajectories bit for bit (same hash).
 //!
-//! `cargo run --release -p skillopt-sim --example cycles -- standing|getup-back|random|t1 CYCLES`
+//! `cargo run --release -p skillopt-sim --example cycles -- standing|getup-back|random|t1 CYCLES [WORLDS]`
+//! WORLDS (Nao scenarios, default 1): that many independent worlds stepped in turn on the one
+//! thread, as a worker running several trials per core would; CYCLES is per world, the hash is
+//! the last world's (all worlds run the same trajectory).
 //! With `SKILLOPT_REFERENCE_PATHS=1` the vendored rapier runs its own (unpatched) code paths of
 //! patches 5 and later (vendor/rapier3d/VENDORED.md): same hash, more instructions (with
 //! `SKILLOPT_CRBA=0` as well: patch 11s's CRBA mass matrices change the rounding, so the
@@ -19,6 +22,10 @@ fn main() {
         .next()
         .map(|s| s.parse().expect("CYCLES: a whole number"))
         .unwrap_or(100);
+    let worlds: usize = args
+        .next()
+        .map(|s| s.parse().expect("WORLDS: a whole number"))
+        .unwrap_or(1);
     if std::env::var_os("SKILLOPT_REFERENCE_PATHS").is_some_and(|v| v == "1") {
         rapier3d::dynamics::set_skillopt_reference_paths(true);
     }
@@ -40,15 +47,22 @@ fn main() {
             "random" => Scenario::Random,
             other => panic!("unknown scenario `{other}` (standing, getup-back, random, t1)"),
         };
-        let mut w = bench_world().expect("world");
-        w.reset(scenario.start(), 1);
-        let mut d = Driver::new(scenario, &w);
-        let mut angles = w.perception().joint_deg.clone();
+        let mut runs: Vec<_> = (0..worlds.max(1))
+            .map(|_| {
+                let mut w = bench_world().expect("world");
+                w.reset(scenario.start(), 1);
+                let d = Driver::new(scenario, &w);
+                let angles = w.perception().joint_deg.clone();
+                (w, d, angles)
+            })
+            .collect();
         for _ in 0..cycles {
-            let cmd = d.next(&angles);
-            angles.copy_from_slice(&w.step(cmd).expect("step").joint_deg);
+            for (w, d, angles) in &mut runs {
+                let cmd = d.next(angles);
+                angles.copy_from_slice(&w.step(cmd).expect("step").joint_deg);
+            }
         }
-        w.state_hash()
+        runs.last().expect("a world").0.state_hash()
     };
     println!("{scenario} {cycles} cycles: state hash {hash:016x}");
 }
