@@ -118,14 +118,17 @@ const STATUS: &[(&str, Status)] = &[
     (
         "getup_back",
         Bounded {
-            z_m: 0.36,
-            joints_deg: 2.4,
-            same_outcome: true,
-            why: "measured 0.3122 m / 2.08 deg (worst hj2 5.33 deg): the closed-loop trial of \
-                  getup_back_optimized.xml recorded on the server (fall, settle, get-up, 2 s), its \
-                  commands replayed open loop; both end lying on the back (0.017 / 0.014 m) but \
-                  0.67 m apart: on the server the get-up rolls the robot over backwards, and the \
-                  trunk heights part while it does. Not investigated further yet; bounded at its \
+            z_m: 0.42,
+            joints_deg: 2.45,
+            same_outcome: false,
+            why: "measured 0.3589 m / 2.12 deg (worst hj2 5.21 deg): the closed-loop trial of \
+                  the session-4 getup_back_optimized.xml (now getup_back_optimized_s4.xml) \
+                  recorded on the server (fall, settle, get-up, 2 s), its commands replayed open \
+                  loop. On the server the get-up rolls the robot over backwards (ends lying, \
+                  0.017 m); on skillopt the same commands get it up (0.667 m) since the CRBA \
+                  mass matrices (rapier change 13) changed the rounding: before it, skillopt \
+                  also ended lying (0.3122 m / 2.08 deg). The motion is a throw at a knife edge \
+                  (35/100 up on fresh seeds), so the outcome flips with rounding; bounded at its \
                   figures + 15 %",
         },
     ),

@@ -207,7 +207,9 @@ fn the_executor_runs_t1_jobs_and_refuses_a_mismatched_robot() {
 /// Seeds of the committed get-ups' check, and how many of them each got up on when it was
 /// committed (`skillopt run FILE --robot t1 --scenario S --seed N`, N = 0..7).
 const GETUP_SEEDS: std::ops::Range<u64> = 0..8;
-const MIN_UP_BACK: usize = 7;
+// Back 7/8 when committed; 6/8 since the CRBA mass matrices (rapier change 13) changed the
+// rounding (the get-up is a throw at a knife edge: 71 -> 70/100 on fresh seeds).
+const MIN_UP_BACK: usize = 6;
 const MIN_UP_FRONT: usize = 4;
 
 #[test]
