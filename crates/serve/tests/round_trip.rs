@@ -137,20 +137,22 @@ fn a_team_shares_one_world_and_the_extra_agent_is_refused() {
                 cfg.unum = unum;
                 let mut s = Session::connect(cfg).expect("team member connects");
                 let beam = format!("(beam {} {} 0)", -2.0 * unum as f64, unum as f64);
-                s.step(&[], &beam, false).unwrap();
+                let t_beam = s.step(&[], &beam, false).unwrap().time_s;
                 let mut t = 0.0;
                 for _ in 0..50 {
                     t = s.step(&[0.0; 22], "", false).unwrap().time_s;
                 }
-                (unum, t, s.torso().map(|p| p.pos_m))
+                // Server time this member saw pass: a member that joins while the others
+                // already step starts a cycle or two later (sync mode steps once every
+                // *connected* agent has synced), so only the elapsed time is the same.
+                (unum, t - t_beam, s.torso().map(|p| p.pos_m))
             })
         })
         .collect();
     let results: Vec<_> = handles.into_iter().map(|h| h.join().unwrap()).collect();
-    // All stepped in lock-step: the same server time at the end.
-    let t0 = results[0].1;
+    // All stepped in lock-step: 50 cycles of server time each, none skipped or repeated.
     assert!(
-        results.iter().all(|r| (r.1 - t0).abs() < 1e-9),
+        results.iter().all(|r| (r.1 - 50.0 * 0.02).abs() < 1e-6),
         "{results:?}"
     );
     // The monitor tracks the first robot in the scene (the first to connect); it stands
