@@ -214,3 +214,48 @@ pub fn pollfd(fd: i32, want_write: bool) -> libc::pollfd {
         revents: 0,
     }
 }
+
+/// What a protocol's server exposes of its connection `k` so that [`service_peer`] can run
+/// the read loop both protocols share.
+pub(crate) trait Peers {
+    fn conn(&mut self, k: usize) -> &mut Conn;
+    /// The peer is marked for dropping (nothing more is read from it).
+    fn dropped(&self, k: usize) -> bool;
+    /// Marks the peer for dropping, with the reason logged.
+    fn mark(&mut self, k: usize, reason: String);
+    /// The peer reads nothing more until the next step (a synced agent in sync mode).
+    fn waits(&self, k: usize) -> bool;
+    /// Handles every whole message buffered for the peer.
+    fn handle_frames(&mut self, k: usize);
+}
+
+/// One wake-up's work on peer `k`: flush its output, then at most 8 reads, each followed by
+/// handling its whole messages (a bounded number, so one chatty peer cannot starve the
+/// others); a read error handles what arrived before it, then drops the peer.
+pub(crate) fn service_peer<P: Peers>(p: &mut P, k: usize) {
+    if p.dropped(k) {
+        return;
+    }
+    if let Err(e) = p.conn(k).flush() {
+        p.mark(k, e.to_string());
+        return;
+    }
+    for _ in 0..8 {
+        if p.waits(k) {
+            break;
+        }
+        let filled = p.conn(k).fill();
+        p.handle_frames(k);
+        match filled {
+            Ok(true) => {}
+            Ok(false) => break,
+            Err(e) => {
+                p.mark(k, e.to_string());
+                break;
+            }
+        }
+        if p.dropped(k) {
+            break;
+        }
+    }
+}

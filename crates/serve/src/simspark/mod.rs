@@ -434,35 +434,7 @@ impl Server {
             if monitors_only && !is_monitor {
                 continue;
             }
-            if self.clients[k].drop_reason.is_some() {
-                continue;
-            }
-            if let Err(e) = self.clients[k].conn.flush() {
-                self.mark(k, e.to_string());
-                continue;
-            }
-            // A bounded number of reads per wake-up, so one chatty peer cannot starve others.
-            for _ in 0..8 {
-                if self.agent_waits(k) {
-                    break;
-                }
-                match self.clients[k].conn.fill() {
-                    Ok(more) => {
-                        self.handle_frames(k);
-                        if !more {
-                            break;
-                        }
-                    }
-                    Err(e) => {
-                        self.handle_frames(k);
-                        self.mark(k, e.to_string());
-                        break;
-                    }
-                }
-                if self.clients[k].drop_reason.is_some() {
-                    break;
-                }
-            }
+            crate::conn::service_peer(self, k);
         }
     }
 
@@ -1054,5 +1026,23 @@ impl Server {
             // the monitor readers count them).
             self.rebuild_scene();
         }
+    }
+}
+
+impl crate::conn::Peers for Server {
+    fn conn(&mut self, k: usize) -> &mut crate::conn::Conn {
+        &mut self.clients[k].conn
+    }
+    fn dropped(&self, k: usize) -> bool {
+        self.clients[k].drop_reason.is_some()
+    }
+    fn mark(&mut self, k: usize, reason: String) {
+        Server::mark(self, k, reason)
+    }
+    fn waits(&self, k: usize) -> bool {
+        self.agent_waits(k)
+    }
+    fn handle_frames(&mut self, k: usize) {
+        Server::handle_frames(self, k)
     }
 }
