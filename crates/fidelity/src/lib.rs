@@ -20,6 +20,7 @@ use skillopt_skills::fcp::{FcpGetUp, GetUpObservation};
 use skillopt_skills::{Behavior, JointLimits, Player, PlayerOptions};
 use std::path::{Path, PathBuf};
 
+pub mod one_step;
 pub mod plot;
 pub mod report;
 pub mod t1;

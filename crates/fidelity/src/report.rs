@@ -3,7 +3,7 @@
 //! directory) table.md / table.json and per trace a PNG + SVG plot, SimSpark vs skillopt.
 
 use crate::{
-    ClosedLoop, FidelityError, Metrics, NamedTrace, Replay, closed_loop_fcp, fcp_getup_of,
+    ClosedLoop, FidelityError, one_step::OneStepSummary, Metrics, NamedTrace, Replay, closed_loop_fcp, fcp_getup_of,
     joint_rms_deg, load_dir, markdown_table, metrics, plot, replay, simspark_up_time_s,
 };
 use serde::Serialize;
@@ -54,12 +54,18 @@ pub const UP_TIME_TOLERANCE_S: f64 = 0.06;
 pub struct Report {
     pub open_loop: Vec<Metrics>,
     pub closed_loop: Vec<ClosedLoopRow>,
+    /// One-step errors of every trace ([`crate::one_step`]): row k's state, one step with row
+    /// k+1's command, compared with row k+1.
+    pub one_step: Vec<OneStepSummary>,
 }
 
 impl Report {
     /// Both tables as Markdown (the open-loop one with its summary line).
     pub fn markdown(&self) -> String {
         let mut s = markdown_table(&self.open_loop);
+        if !self.one_step.is_empty() {
+            s.push_str(&one_step_table(&self.one_step));
+        }
         if !self.closed_loop.is_empty() {
             s.push_str(
                 "\n| FCP trace | SimSpark up_time (s) | skillopt noiseless: up, up_time | noisy seeds up | up_time within 0.06 s |\n|---|---|---|---|---|\n",
@@ -90,6 +96,37 @@ impl Report {
         }
         s
     }
+}
+
+/// The one-step table with a mean row.
+pub fn one_step_table(rows: &[OneStepSummary]) -> String {
+    let mut s = String::from(
+        "\n| trace | one-step rows | joints RMS (deg) | worst joint (deg) | torso centre RMS (mm) | torso orientation RMS (deg) | gyro RMS (deg/s) |\n|---|---|---|---|---|---|---|\n",
+    );
+    let names = skillopt_sim::JOINT_NAMES_BY_ID;
+    for r in rows {
+        let (wj, wv) = r
+            .per_joint_rms_deg
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(b.1))
+            .map_or(("-", 0.0), |(j, v)| (names.get(j).copied().unwrap_or("?"), *v));
+        s.push_str(&format!(
+            "| {} | {} | {:.3} | {wj} {wv:.2} | {:.2} | {:.3} | {:.1} |\n",
+            r.name, r.rows, r.joint_rms_deg, r.torso_rms_mm, r.torso_rot_rms_deg, r.gyro_rms_deg_s
+        ));
+    }
+    let n = rows.len().max(1) as f64;
+    let mean = |f: fn(&OneStepSummary) -> f64| rows.iter().map(f).sum::<f64>() / n;
+    s.push_str(&format!(
+        "\nOne-step mean over {} traces: joints {:.3} deg, torso centre {:.2} mm, orientation {:.3} deg, gyro {:.1} deg/s.\n",
+        rows.len(),
+        mean(|r| r.joint_rms_deg),
+        mean(|r| r.torso_rms_mm),
+        mean(|r| r.torso_rot_rms_deg),
+        mean(|r| r.gyro_rms_deg_s)
+    ));
+    s
 }
 
 fn write_file(path: &Path, text: &str) -> Result<(), FidelityError> {
@@ -127,6 +164,7 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
     }
     let _ = writeln!(log, "physics: {:?}", opts.physics);
     let mut open_loop = Vec::new();
+    let mut one_step = Vec::new();
     let mut replays = Vec::new();
     for t in &traces {
         let r = replay(t, opts.physics)?;
@@ -148,6 +186,7 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
         }
         open_loop.push(metrics(&r));
         replays.push(r);
+        one_step.push(crate::one_step::one_step(t, opts.physics, 0..usize::MAX)?.summary(0..usize::MAX));
     }
     let mut closed_loop = Vec::new();
     if opts.closed_loop_seeds > 0 {
@@ -212,6 +251,7 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
     let report = Report {
         open_loop,
         closed_loop,
+        one_step,
     };
     if let Some(o) = &opts.out {
         write_file(&o.join("table.md"), &report.markdown())?;

@@ -18,6 +18,7 @@ pub use t1::{
     MotorCommand, T1Config, T1Env, T1Model, T1Perception, T1Physics, T1World, T1WorldState,
 };
 pub use world::{
-    CYCLE_S, FootForce, NoiseConfig, Perception, PhysicsSettings, SIMSPARK_JOINT_STOPS, SimError,
+    CYCLE_S, FootForce, KinematicState, NoiseConfig, Perception, PhysicsSettings,
+    SIMSPARK_JOINT_STOPS, SimError,
     StartState, World, WorldConfig, WorldState,
 };

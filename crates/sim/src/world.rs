@@ -325,6 +325,24 @@ struct Snapshot {
     control: Vec<RobotControl>,
 }
 
+/// A robot's kinematic state in world axes ([`World::set_state`]): what SimSpark's monitor
+/// and perceptors give of a cycle, plus the velocities recovered from two of them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KinematicState {
+    /// Torso centre, m.
+    pub torso_pos_m: [f64; 3],
+    /// Torso orientation (torso frame x right, y forward, z up, to world), w first.
+    pub torso_quat_wxyz: [f64; 4],
+    pub torso_linvel_m_s: [f64; 3],
+    /// Torso angular velocity, world axes.
+    pub torso_angvel_rad_s: [f64; 3],
+    /// Per joint (skill id order).
+    pub joint_rad: Vec<f64>,
+    pub joint_rad_s: Vec<f64>,
+    /// The velocity each motor holds (SimSpark: the last command the joint took).
+    pub motor_rad_s: Vec<f64>,
+}
+
 /// A saved world state ([`World::save_state`]); opaque.
 #[derive(Clone)]
 pub struct WorldState {
@@ -741,11 +759,27 @@ impl World {
         let torso = &self.phys.bodies[h.torso];
         let rot = *torso.rotation();
         let inv = rot.inverse();
-        let vel = to_f64(torso.linvel());
+        let mb = &self.phys.multibody_joints[h.multibody];
+        // The torso's velocity from the multibody's own (the free root's generalized velocity,
+        // world axes: its centre of mass is its origin). rapier writes the links' velocities
+        // into their rigid bodies only at the start of the next step, so after a step
+        // `torso.linvel()`/`angvel()` still hold the velocity the step started from: read
+        // there, GYR and ACC lagged SimSpark's by one cycle (found by the one-step comparison,
+        // `skillopt fidelity --one-step`).
+        let (vel, angvel) = {
+            let v = mb.generalized_velocity();
+            if v.len() >= 6 {
+                (
+                    [v[0] as f64, v[1] as f64, v[2] as f64],
+                    Vector::new(v[3], v[4], v[5]),
+                )
+            } else {
+                (to_f64(torso.linvel()), torso.angvel())
+            }
+        };
         let ctl = &mut self.control[r];
         let p = &mut self.perceptions[r];
         p.time_s = self.time_s;
-        let mb = &self.phys.multibody_joints[h.multibody];
         let sense = self.cfg.noise.map(|n| n.joint_sensing_deg).unwrap_or(0.0);
         for (id, l) in h.links.iter().enumerate() {
             let q = (mb.link(*l).expect("link").joint.coords()[3] as f64).to_degrees();
@@ -755,7 +789,7 @@ impl World {
                 q
             };
         }
-        p.gyro_deg_s = to_f64(inv * torso.angvel()).map(|w| w.to_degrees());
+        p.gyro_deg_s = to_f64(inv * angvel).map(|w| w.to_degrees());
         let g = if self.gravity_on { GRAVITY_M_S2 } else { 0.0 };
         let acc_world = if at_reset {
             [0.0, 0.0, g]
@@ -1023,6 +1057,75 @@ impl World {
         p.translation.z = z_m as f32;
         self.set_root_pose(0, p);
         self.gravity_on = false;
+        self.update_perception(0, true);
+    }
+
+    /// Puts robot 0 into a full kinematic state (pose and velocities of the torso and every
+    /// joint), as read off a SimSpark trace, for one-step comparisons (`skillopt fidelity
+    /// --one-step`): SimSpark steps ODE once per cycle with its exact LCP solver and keeps no
+    /// solver state between steps, so positions and velocities are all it carries from one
+    /// cycle to the next. The motors keep their velocity targets; rapier's contact warm start
+    /// is whatever the last step left (the one thing this cannot reproduce).
+    pub fn set_state(&mut self, state: &KinematicState) {
+        let q = &state.joint_rad;
+        let n = self.num_joints();
+        assert_eq!(q.len(), n, "joint_rad: one angle per joint");
+        assert_eq!(state.joint_rad_s.len(), n, "joint_rad_s: one speed per joint");
+        assert_eq!(state.motor_rad_s.len(), n, "motor_rad_s: one target per joint");
+        let [qw, qx, qy, qz] = state.torso_quat_wxyz;
+        let rot = Rotation::from_xyzw(qx as f32, qy as f32, qz as f32, qw as f32).normalize();
+        let [x, y, z] = state.torso_pos_m;
+        self.set_joint_angles_rad(0, q);
+        self.set_root_pose(
+            0,
+            Pose::from_parts(Vector::new(x as f32, y as f32, z as f32), rot),
+        );
+        let h = &self.handles[0];
+        let mb = self
+            .phys
+            .multibody_joints
+            .get_multibody_mut(h.multibody)
+            .expect("multibody");
+        // The free root's generalized velocity is the torso's (its centre of mass is its
+        // origin) in world axes: linear, then angular.
+        {
+            let mut v = mb.generalized_velocity_mut();
+            for i in 0..3 {
+                v[i] = state.torso_linvel_m_s[i] as f32;
+                v[3 + i] = state.torso_angvel_rad_s[i] as f32;
+            }
+        }
+        let ids: Vec<usize> = h
+            .links
+            .iter()
+            .map(|l| mb.link(*l).expect("link").assembly_id())
+            .collect();
+        {
+            let mut v = mb.generalized_velocity_mut();
+            for (id, a) in ids.iter().enumerate() {
+                v[*a] = state.joint_rad_s[id] as f32;
+            }
+        }
+        // Every body's velocity from the body Jacobians (contacts and sensors read them).
+        let qdot: Vec<f32> = mb.generalized_velocity().iter().copied().collect();
+        let mut vels = Vec::with_capacity(mb.num_links());
+        for (i, link) in mb.links().enumerate() {
+            let j = mb.body_jacobian(i);
+            let mut out = [0.0f32; 6];
+            for (r, o) in out.iter_mut().enumerate() {
+                *o = (0..qdot.len()).map(|c| j[(r, c)] * qdot[c]).sum();
+            }
+            vels.push((link.rigid_body_handle(), out));
+        }
+        for (hb, v) in vels {
+            let rb = &mut self.phys.bodies[hb];
+            rb.set_linvel(Vector::new(v[0], v[1], v[2]), true);
+            rb.set_angvel(Vector::new(v[3], v[4], v[5]), true);
+        }
+        self.control[0]
+            .motor_vel
+            .copy_from_slice(&state.motor_rad_s);
+        self.control[0].prev_torso_vel = state.torso_linvel_m_s;
         self.update_perception(0, true);
     }
 
