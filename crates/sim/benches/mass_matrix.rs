@@ -2,8 +2,11 @@
 //! factorization of the Nao's augmented mass matrix and its solves (vendor/rapier3d/VENDORED.md)
 //! against the dense LU rapier used before, on a state from the get-up-back scenario; and the
 //! assembly of both mass matrices by composite rigid bodies (patch 13) against the per-link
-//! sums over support pairs it replaced, on the Nao (get-up-back) and the T1 (standing).
+//! sums over support pairs it replaced, on the Nao (get-up-back) and the T1 (standing); and the
+//! solves without bounds checks (patch 15) against the checked ones, and the T1's step-start
+//! forward kinematics skipped (patch 14) against rapier's pass.
 use criterion::{Criterion, criterion_group, criterion_main};
+use rapier3d::dynamics::set_skillopt_reference_paths;
 use rapier3d::na::{DMatrix, DVector};
 use rapier3d::prelude::TreeFactorization;
 use skillopt_sim::bench::{Driver, Scenario, bench_world};
@@ -45,6 +48,14 @@ fn mass_matrix(c: &mut Criterion) {
                 b.iter(|| mb.skillopt_assemble_mass_matrices(0.005, black_box(bodies), crba))
             });
         }
+        // Patch 14: the step-start forward kinematics when nothing changed (the input
+        // comparison) against rapier's unconditional pass.
+        c.bench_function("step-start-kinematics/skipped/t1", |b| {
+            b.iter(|| mb.forward_kinematics_on_user_change(black_box(bodies)))
+        });
+        c.bench_function("step-start-kinematics/rapier/t1", |b| {
+            b.iter(|| mb.forward_kinematics(black_box(bodies), true))
+        });
     }
     let mb = w.multibody();
     let n = mb.ndofs();
@@ -64,6 +75,19 @@ fn mass_matrix(c: &mut Criterion) {
         b.iter(|| black_box(m.clone()).lu())
     });
     for (name, rhs) in [("unit", &unit), ("dense", &dense)] {
+        // Patch 15: the in-place slice solve without bounds checks (what the engine runs)
+        // against the bounds-checked loops of patch 2 (its reference path).
+        for (path, reference) in [("unchecked", false), ("checked", true)] {
+            let mut x: Vec<f32> = rhs.iter().copied().collect();
+            set_skillopt_reference_paths(reference);
+            c.bench_function(&format!("solve-{name}/tree-slice-{path}/nao-{n}dof"), |b| {
+                b.iter(|| {
+                    x.copy_from_slice(rhs.as_slice());
+                    tree.solve_slice(black_box(&mut x))
+                })
+            });
+            set_skillopt_reference_paths(false);
+        }
         let mut x = rhs.clone();
         c.bench_function(&format!("solve-{name}/tree/nao-{n}dof"), |b| {
             b.iter(|| {

@@ -1,0 +1,77 @@
+//! The vendored rapier's change 15 (vendor/rapier3d/VENDORED.md): the tree-sparse solves without
+//! bounds checks against the bounds-checked solve of change 2 that they replace (selected by
+//! `set_skillopt_reference_paths(true)`, global to the process: this file holds one test).
+//! Same operations in the same order, so the solutions must agree bit for bit.
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rapier3d::dynamics::set_skillopt_reference_paths;
+use rapier3d::na::DMatrix;
+use rapier3d::prelude::TreeFactorization;
+
+const NO_PARENT: usize = usize::MAX;
+
+#[test]
+fn unchecked_tree_solves_equal_the_checked_ones_bit_for_bit() {
+    let mut rng = ChaCha8Rng::seed_from_u64(15);
+    let mut compared = 0;
+    for _ in 0..200 {
+        let n = rng.random_range(1..40);
+        // A random DoF tree (parents first) and a matrix on its pattern (ancestor pairs),
+        // diagonally dominant and not symmetric, as rapier's matrix with Coriolis terms.
+        let parents: Vec<usize> = (0..n)
+            .map(|k| {
+                if k == 0 || rng.random_range(0..8) == 0 {
+                    NO_PARENT
+                } else {
+                    rng.random_range(k.saturating_sub(6)..k)
+                }
+            })
+            .collect();
+        let mut m = DMatrix::<f32>::zeros(n, n);
+        for k in 0..n {
+            m[(k, k)] = rng.random_range(5.0..10.0);
+            let mut a = parents[k];
+            while a != NO_PARENT {
+                m[(k, a)] = rng.random_range(-1.0..1.0);
+                m[(a, k)] = rng.random_range(-1.0..1.0);
+                a = parents[a];
+            }
+        }
+        let excluded: Vec<bool> = (0..n).map(|_| rng.random_range(0..10) == 0).collect();
+        let mut f = TreeFactorization::<f32>::new();
+        f.set_tree(&parents);
+        f.factorize(&m, |k| excluded[k]);
+        // Unit right-hand sides (motor, limit rows), sparse and dense ones (contact rows).
+        let mut rhs: Vec<Vec<f32>> = (0..n)
+            .map(|i| (0..n).map(|k| if k == i { 1.0 } else { 0.0 }).collect())
+            .collect();
+        for _ in 0..4 {
+            rhs.push((0..n).map(|_| rng.random_range(-1.0..1.0)).collect());
+            rhs.push(
+                (0..n)
+                    .map(|_| {
+                        if rng.random_range(0..3) == 0 {
+                            rng.random_range(-1.0..1.0)
+                        } else {
+                            0.0
+                        }
+                    })
+                    .collect(),
+            );
+        }
+        for b in &rhs {
+            let mut patched = b.clone();
+            f.solve_slice(&mut patched);
+            set_skillopt_reference_paths(true);
+            let mut checked = b.clone();
+            f.solve_slice(&mut checked);
+            set_skillopt_reference_paths(false);
+            for (k, (p, c)) in patched.iter().zip(&checked).enumerate() {
+                assert_eq!(p.to_bits(), c.to_bits(), "n = {n}, DoF {k}: {p} vs {c}");
+            }
+            compared += 1;
+        }
+    }
+    assert!(compared > 4000);
+}
