@@ -142,8 +142,11 @@ fn random_tree(
         *v = rng.random_range(-3.0..3.0);
     }
     let mut pipeline = PhysicsPipeline::new();
-    let (mut islands, mut broad_phase, mut narrow_phase) =
-        (IslandManager::new(), BroadPhaseBvh::new(), NarrowPhase::new());
+    let (mut islands, mut broad_phase, mut narrow_phase) = (
+        IslandManager::new(),
+        BroadPhaseBvh::new(),
+        NarrowPhase::new(),
+    );
     let (mut impulse_joints, mut soft_bodies, mut ccd) =
         (ImpulseJointSet::new(), SoftBodySet::new(), CCDSolver::new());
     for _ in 0..5 {
@@ -184,7 +187,11 @@ fn a_user_change_between_steps_runs_the_step_start_pass() {
             .map(|_| rng.random_range(-0.3..0.3))
             .collect();
         moved.apply_displacements(&disp);
-        assert!(check_step_start(&moved, &bodies, &format!("tree {tree}, displaced")));
+        assert!(check_step_start(
+            &moved,
+            &bodies,
+            &format!("tree {tree}, displaced")
+        ));
 
         // The root body placed elsewhere (`set_position` on it).
         let mut placed = bodies.clone();
@@ -193,13 +200,27 @@ fn a_user_change_between_steps_runs_the_step_start_pass() {
             Rotation::from_rotation_z(rng.random_range(-3.0..3.0)),
         );
         placed[handles[0]].set_position(pose, true);
-        assert!(check_step_start(mb, &placed, &format!("tree {tree}, root placed")));
+        assert!(check_step_start(
+            mb,
+            &placed,
+            &format!("tree {tree}, root placed")
+        ));
 
         // A joint frame edited.
         let mut edited = mb.clone();
         let l = rng.random_range(1..links);
-        edited.link_mut(l).unwrap().joint.data.local_frame2.translation += Vector::X * 0.01;
-        assert!(check_step_start(&edited, &bodies, &format!("tree {tree}, frame edited")));
+        edited
+            .link_mut(l)
+            .unwrap()
+            .joint
+            .data
+            .local_frame2
+            .translation += Vector::X * 0.01;
+        assert!(check_step_start(
+            &edited,
+            &bodies,
+            &format!("tree {tree}, frame edited")
+        ));
 
         // A link body's centre of mass moved.
         let mut heavier = bodies.clone();
@@ -209,6 +230,10 @@ fn a_user_change_between_steps_runs_the_step_start_pass() {
             true,
         );
         heavier[h].recompute_mass_properties_from_colliders(&ColliderSet::new());
-        assert!(check_step_start(mb, &heavier, &format!("tree {tree}, mass moved")));
+        assert!(check_step_start(
+            mb,
+            &heavier,
+            &format!("tree {tree}, mass moved")
+        ));
     }
 }
