@@ -20,7 +20,7 @@ fn unchecked_tree_solves_equal_the_checked_ones_bit_for_bit() {
         // A random DoF tree (parents first) and a matrix on its pattern (ancestor pairs),
         // diagonally dominant and not symmetric, as rapier's matrix with Coriolis terms.
         let parents: Vec<usize> = (0..n)
-            .map(|k| {
+            .map(|k: usize| {
                 if k == 0 || rng.random_range(0..8) == 0 {
                     NO_PARENT
                 } else {
