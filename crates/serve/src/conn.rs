@@ -259,3 +259,57 @@ pub(crate) fn service_peer<P: Peers>(p: &mut P, k: usize) {
         }
     }
 }
+
+/// One line on stderr, prefixed as every server's log line.
+pub(crate) fn log(msg: std::fmt::Arguments) {
+    eprintln!("skillopt serve: {msg}");
+}
+
+/// How [`accept_pending`] sets up the connections of one listener.
+pub(crate) struct AcceptLimits {
+    /// Open connections at most (all listeners together); more are closed at once.
+    pub max_open: usize,
+    pub max_frame: u32,
+    /// Output a peer may leave unread before it is dropped.
+    pub max_out: usize,
+}
+
+/// Accepts every connection pending on the non-blocking `listener` while fewer than
+/// `limits.max_open` are open (`open` now, the returned ones included); the extra ones are
+/// closed at once, counted in `refused` and logged at powers of two. Accept errors (EMFILE
+/// and friends) end the round and are logged: the open connections are served on.
+pub(crate) fn accept_pending(
+    listener: &std::net::TcpListener,
+    limits: &AcceptLimits,
+    open: usize,
+    refused: &mut u64,
+) -> Vec<Conn> {
+    let mut out = Vec::new();
+    loop {
+        let (stream, peer) = match listener.accept() {
+            Ok(x) => x,
+            Err(e) if e.kind() == ErrorKind::WouldBlock => break,
+            Err(e) if e.kind() == ErrorKind::Interrupted => continue,
+            Err(e) => {
+                log(format_args!("accept failed: {e}"));
+                break;
+            }
+        };
+        let now = open + out.len();
+        if now >= limits.max_open {
+            *refused += 1;
+            if refused.is_power_of_two() {
+                log(format_args!(
+                    "{peer}: refused, {now} connections open (cap {}); {refused} refused so far",
+                    limits.max_open
+                ));
+            }
+            continue;
+        }
+        match Conn::new(stream, peer, limits.max_frame, limits.max_out) {
+            Ok(c) => out.push(c),
+            Err(e) => log(format_args!("{peer}: cannot set up the connection: {e}")),
+        }
+    }
+    out
+}

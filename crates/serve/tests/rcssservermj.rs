@@ -526,7 +526,7 @@ fn the_monitor_gets_a_state_at_once_then_every_second_step_with_each_players_tor
     let mut mon = Raw::connect(&srv.monitor);
     let first = mon.recv().unwrap();
     assert!(
-        first.starts_with("((RSMP 1 0)((gt 1 0)0.00)((sg 1 0)full)((gs 1 0)(time 0.0)"),
+        first.starts_with("((RSMP 1 0)((gt 1 0)0.00)((sg 1 0)full(nd TRF(SLT 1.0000 "),
         "{first}"
     );
     let mut a = Raw::connect(&srv.agent);
@@ -540,7 +540,7 @@ fn the_monitor_gets_a_state_at_once_then_every_second_step_with_each_players_tor
     let rsmp = items[0].list().unwrap();
     assert_eq!(rsmp[0].head(), Some("RSMP"));
     assert!(
-        m.contains("((sg 1 0)diff(nd DSC(agent Blue 2)(nd TRF(SLT "),
+        m.contains("((sg 1 0)diff(nd(nd(nd(nd)))(nd DSC(agent Blue 2)(nd TRF(SLT "),
         "{m}"
     );
     let slt = m.split("(SLT ").nth(1).unwrap().split(')').next().unwrap();
@@ -553,5 +553,312 @@ fn the_monitor_gets_a_state_at_once_then_every_second_step_with_each_players_tor
     assert!((v[14] - 0.67).abs() < 0.02 && v[15] == 1.0, "{v:?}");
     assert!(m.contains("(play_mode 0)"), "{m}");
     drop(a);
+    srv.stop();
+}
+
+/// `(See ..)` of a perception as name -> (distance, azimuth, elevation); players as
+/// `P<team>.<id>.<part>`.
+fn see(text: &str) -> Option<Vec<(String, [f64; 3])>> {
+    let items = sexp::parse(text, Limits::AGENT).unwrap();
+    let it = items.iter().find(|i| i.head() == Some("See"))?;
+    let mut out = Vec::new();
+    for d in &it.list().unwrap()[1..] {
+        let head = d.head().unwrap();
+        if head == "P" {
+            let team = d.find("team").unwrap().list().unwrap()[1].atom().unwrap();
+            let id = d.find("id").unwrap().list().unwrap()[1].atom().unwrap();
+            for part in &d.list().unwrap()[1..] {
+                if let Some(pol) = part.find("pol") {
+                    let name = format!("P{team}.{id}.{}", part.head().unwrap());
+                    out.push((name, pol.numbers::<3>().unwrap()));
+                }
+            }
+        } else {
+            out.push((head.to_string(), d.find("pol").unwrap().numbers::<3>().unwrap()));
+        }
+    }
+    Some(out)
+}
+
+fn names(s: &[(String, [f64; 3])]) -> Vec<&str> {
+    s.iter().map(|(n, _)| n.as_str()).collect()
+}
+
+fn ball_of(s: &[(String, [f64; 3])]) -> Option<[f64; 3]> {
+    s.iter().find(|(n, _)| n == "B").map(|(_, p)| *p)
+}
+
+/// The ball's translation in a monitor message (full or diff), if sent.
+fn monitor_ball(m: &str) -> Option<[f64; 3]> {
+    let at = if let Some(i) = m.find("(nd DSC(ball)(nd TRF(SLT ") {
+        i + "(nd DSC(ball)(nd TRF(SLT ".len()
+    } else {
+        let pre = "(sg 1 0)diff(nd(nd(nd TRF(SLT ";
+        m.find(pre)? + pre.len()
+    };
+    let v: Vec<f64> = m[at..]
+        .split(')')
+        .next()
+        .unwrap()
+        .split(' ')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(v.len(), 16, "{m}");
+    Some([v[12], v[13], v[14]])
+}
+
+#[test]
+fn a_recorded_real_session_with_the_ball_and_a_lying_placement_replays() {
+    // rcssservermj_ball.json (record_rcssservermj_ball.py on the real rcsssmj 0.2.1): the ball
+    // put 1 m ahead of the robot, then rolled across in front of it at 2 m/s, then the robot
+    // laid on its back by the monitor's move3d.
+    let log = load("rcssservermj_ball.json");
+    let srv = Running::start(options());
+    let mut mon = Raw::connect(&srv.monitor);
+    let first = mon.recv().unwrap();
+    // The ball's node as rcsssmj writes it, at the centre spot (ours sits 0.2 mm lower).
+    let real_first = &log
+        .iter()
+        .find(|(w, t)| w == "monitor<" && t.contains("full"))
+        .unwrap()
+        .1;
+    let node = |m: &str| {
+        let i = m.find("(nd DSC(ball)").unwrap();
+        m[i..i + m[i..].find("(SLT").unwrap()].to_string()
+    };
+    assert_eq!(node(&first), node(real_first));
+    assert!(
+        first.contains(
+            "(sg 1 0)full(nd TRF(SLT 1.0000 0.0000 0.0000 0.0000 0.0000 1.0000 0.0000 0.0000 0.0000 0.0000 1.0000 0.0000 0.0000 0.0000 0.0000 1.0000)(nd DSC(ball)(nd TRF(SLT 1.0000 0.0000 0.0000 0.0000 0.0000 1.0000 0.0000 0.0000 0.0000 0.0000 1.0000 0.0000 0.0000 0.0000 0.1"
+        ),
+        "{first}"
+    );
+    assert!(
+        first.contains("(nd SMN (setVisible 1)(load StdUnitSphere)(sMat ball)(sSc 0.11 0.11 0.11))))"),
+        "{first}"
+    );
+    let mut mon_msgs = vec![first];
+    let mut agent = Raw::connect(&srv.agent);
+    let mut n = 0usize; // perceptions received
+    let (mut seen_ball, mut lying_at, mut real_lying_at) = (0, None, None);
+    let mut worst = [0.0f64; 3];
+    let mut last_pos = (vec![], vec![]);
+    let mut real_sees: Vec<(usize, Vec<(String, [f64; 3])>)> = Vec::new();
+    let mut our_sees = 0;
+    for (i, (who, text)) in log.iter().enumerate() {
+        match who.as_str() {
+            "agent>" => agent.send(text).unwrap(),
+            "monitor>" => mon.send(text).unwrap(),
+            "monitor<" => {}
+            "agent<" => {
+                let ours = agent.recv().unwrap();
+                // Every perception has the real one's layout and vision in the same cycles.
+                assert_eq!(layout(&ours), layout(text), "message {i}");
+                // Vision every 2nd perception on both; which ones depends on the frame
+                // parity at the join (the real server free-runs before it): ours is compared
+                // with the real one of the same perception or, with the other parity, of the
+                // one before (20 ms earlier: the rolling ball moves 4 cm).
+                let (sr, so) = (see(text), see(&ours));
+                if let Some(sr) = &sr {
+                    real_sees.push((n, sr.clone()));
+                }
+                if let Some(so) = so {
+                    let shifted = sr.is_none();
+                    our_sees += 1;
+                    let real = real_sees.iter().rev().find(|(k, _)| *k + 1 >= n);
+                    if let Some((_, sr)) = real {
+                        assert_eq!(names(&so), names(sr), "message {i}: what is in view");
+                        for ((_, r), (name, o)) in sr.iter().zip(&so) {
+                            // Markers: the robot's pose differs by millimetres (rapier vs
+                            // MuJoCo).
+                            let tol = match (name == "B", shifted) {
+                                (false, _) => [0.1, 0.5, 0.5],
+                                (true, false) => [0.06, 2.5, 2.5],
+                                (true, true) => [0.1, 4.0, 4.0],
+                            };
+                            for k in 0..3 {
+                                assert!(
+                                    (r[k] - o[k]).abs() <= tol[k],
+                                    "message {i}: {name} real {r:?} ours {o:?}"
+                                );
+                                if name == "B" {
+                                    worst[k] = worst[k].max((r[k] - o[k]).abs());
+                                }
+                            }
+                        }
+                        if ball_of(&so).is_some() {
+                            seen_ball += 1;
+                        }
+                    }
+                }
+                let (pr, po) = (num(text, "pos", "p"), num(&ours, "pos", "p"));
+                if pr[2] < 0.3 {
+                    real_lying_at.get_or_insert(n);
+                }
+                if po[2] < 0.3 {
+                    lying_at.get_or_insert(n);
+                }
+                if real_lying_at == Some(n) {
+                    // The placement itself: where and how the monitor put it.
+                    let (qr, qo) = (num(text, "quat", "q"), num(&ours, "quat", "q"));
+                    for k in 0..3 {
+                        assert!((pr[k] - po[k]).abs() < 0.01, "placed: real {pr:?} ours {po:?}");
+                    }
+                    for k in 0..4 {
+                        assert!((qr[k] - qo[k]).abs() < 0.015, "placed: real {qr:?} ours {qo:?}");
+                    }
+                }
+                last_pos = (pr, po);
+                n += 1;
+                // The monitor messages of the frames run so far (one at connect, then every
+                // 2nd frame): perception n comes after n frames.
+                while mon_msgs.len() < 1 + n / 2 {
+                    mon_msgs.push(mon.recv().unwrap());
+                }
+            }
+            w => panic!("unexpected entry {w}"),
+        }
+    }
+    assert_eq!(n, 60, "every perception compared");
+    assert_eq!(our_sees, 30, "See every 2nd perception");
+    assert_eq!(real_sees.len(), 30, "the real one's every 2nd");
+    assert!(seen_ball >= 25, "the ball in view in {seen_ball} perceptions");
+    assert_eq!(lying_at, real_lying_at, "the placement in the same perception");
+    assert!(lying_at.is_some());
+    // Lying on its back at the end, both (the real torso origin is at 0.015 m).
+    let (pr, po) = last_pos;
+    assert!(pr[2] < 0.1 && po[2] < 0.12, "real {pr:?} ours {po:?}");
+    // The ball through the monitor: placed, rolled, slowed as the real one (MuJoCo: from
+    // (-4, -1) at 2 m/s along y to y = 0.96 after 2.1 s).
+    let ours: Vec<[f64; 3]> = mon_msgs.iter().filter_map(|m| monitor_ball(m)).collect();
+    let reals: Vec<[f64; 3]> = log
+        .iter()
+        .filter(|(w, _)| w == "monitor<")
+        .filter_map(|(_, m)| monitor_ball(m))
+        .collect();
+    let (o, r) = (ours.last().unwrap(), reals.last().unwrap());
+    assert!(
+        (o[0] - r[0]).abs() < 0.02 && (o[1] - r[1]).abs() < 0.12 && (o[2] - r[2]).abs() < 0.005,
+        "the ball at the end: real {r:?} ours {o:?}"
+    );
+    // A diff without the ball moving says so as rcsssmj does.
+    assert!(
+        mon_msgs[1..].iter().any(|m| m.contains("(sg 1 0)diff(nd(nd(nd(nd)))")),
+        "an unmoved ball's diff"
+    );
+    eprintln!(
+        "ball in See vs the real server, worst |d| {:.3} m, |az| {:.2} deg, |el| {:.2} deg; \
+         monitor: real {r:?} ours {o:?}",
+        worst[0], worst[1], worst[2]
+    );
+    drop(agent);
+    srv.stop();
+}
+
+/// Booster's prepare stand as 23 motor commands (deg; the recording scripts' gains).
+fn stand_msg() -> String {
+    const EFF: [&str; 23] = [
+        "he1", "he2", "lae1", "lae2", "lae3", "lae4", "rae1", "rae2", "rae3", "rae4", "te1",
+        "lle1", "lle2", "lle3", "lle4", "lle5", "lle6", "rle1", "rle2", "rle3", "rle4", "rle5",
+        "rle6",
+    ];
+    const Q: [f64; 23] = [
+        0.0, 0.0, 0.25, -1.4, 0.0, -0.5, 0.25, 1.4, 0.0, 0.5, 0.0, -0.1, 0.0, 0.0, 0.2, -0.1, 0.0,
+        -0.1, 0.0, 0.0, 0.2, -0.1, 0.0,
+    ];
+    const KP: [f64; 23] = [
+        5.0, 5.0, 40.0, 50.0, 20.0, 10.0, 40.0, 50.0, 20.0, 10.0, 100.0, 350.0, 350.0, 180.0,
+        350.0, 450.0, 450.0, 350.0, 350.0, 180.0, 350.0, 450.0, 450.0,
+    ];
+    const KD: [f64; 23] = [
+        0.1, 0.1, 0.5, 1.5, 0.2, 0.2, 0.5, 1.5, 0.2, 0.2, 5.0, 7.5, 7.5, 3.0, 5.5, 0.5, 0.5, 7.5,
+        7.5, 3.0, 5.5, 0.5, 0.5,
+    ];
+    (0..23)
+        .map(|i| format!("({} {:.4} 0 {} {} 0)", EFF[i], Q[i].to_degrees(), KP[i], KD[i]))
+        .collect()
+}
+
+#[test]
+fn the_monitor_places_the_ball_and_drops_it_and_players_see_each_other() {
+    let mut opts = options();
+    opts.robots = 2;
+    let srv = Running::start(opts);
+    let mut mon = Raw::connect(&srv.monitor);
+    mon.recv().unwrap();
+    // Before any agent: the ball placed at once, and kept when a player joins.
+    mon.send("(ball (pos 2 1 0.5) (vel 0 0 0))").unwrap();
+    let mut a = Raw::connect(&srv.agent);
+    a.send("(init T1 Blue 1)").unwrap();
+    let p0 = a.recv().unwrap();
+    // The ball kept its placement (in the air, 0.5 m up) when the player joined: from the
+    // spawn's camera (-3, 20.89, 1.10), facing -y, it is 20.5 m away, 14 deg to the left.
+    let b0 = ball_of(&see(&p0).unwrap()).unwrap();
+    let (dx, dy, dz) = (5.0f64, 19.89f64, -0.6f64);
+    let d0 = (dx * dx + dy * dy + dz * dz).sqrt();
+    assert!((b0[0] - d0).abs() < 0.02, "{b0:?} vs {d0}");
+    assert!((b0[1] - dx.atan2(dy).to_degrees()).abs() < 0.05, "{b0:?}");
+    let mut b = Raw::connect(&srv.agent);
+    b.send("(init T1 Red 1)").unwrap();
+    let stand = stand_msg();
+    a.send(&format!("(beam -1 0 0){stand}")).unwrap();
+    // Player b's first perception in the same cycle as a's second.
+    a.recv().unwrap();
+    b.recv().unwrap();
+    let mut both = |am: &str, bm: &str| {
+        a.send(am).unwrap();
+        b.send(bm).unwrap();
+        (a.recv().unwrap(), b.recv().unwrap())
+    };
+    // b (the right team) beams to (1, 0) facing -x: the two face each other 2 m apart.
+    both(&stand, &format!("(beam 1 0 0){stand}"));
+    let mut pa = String::new();
+    for _ in 0..30 {
+        pa = both(&stand, &stand).0;
+    }
+    let pa = if see(&pa).is_some() {
+        pa
+    } else {
+        both(&stand, &stand).0
+    };
+    let s = see(&pa).unwrap();
+    let ball = ball_of(&s).expect("the ball ahead is in view");
+    // From a's camera (about (-0.89, 0, 1.09) standing) to (2, 1, 0.11 after its fall).
+    let (dx, dy, dz) = (2.89f64, 1.0f64, -0.98f64);
+    let d = (dx * dx + dy * dy + dz * dz).sqrt();
+    assert!((ball[0] - d).abs() < 0.1, "{ball:?} vs {d}");
+    assert!((ball[1] - dy.atan2(dx).to_degrees()).abs() < 2.5, "{ball:?}");
+    // The goal posts at x = 27.5 m are in view, and so is b: head and both feet, its head
+    // straight ahead 1.8 m away (a's camera at x = -0.89, b's head marker at x = 0.93).
+    assert!(names(&s).contains(&"g_rup") && names(&s).contains(&"g_rlp"), "{s:?}");
+    for part in ["PRed.1.head", "PRed.1.lfoot", "PRed.1.rfoot"] {
+        assert!(names(&s).contains(&part), "{part} not in {s:?}");
+    }
+    let head = s.iter().find(|(n, _)| n == "PRed.1.head").unwrap().1;
+    assert!((head[0] - 1.815).abs() < 0.08 && head[1].abs() < 0.5, "{head:?}");
+    // a does not see itself (its head marker is behind its camera, its feet below the view).
+    assert!(!names(&s).iter().any(|n| n.starts_with("PBlue")), "{s:?}");
+    // Roll it away and drop it: it stops where it is, on the ground, play on.
+    mon.send("(ball (pos 0 0 0.11) (vel 3 0 0))").unwrap();
+    for _ in 0..4 {
+        both(&stand, &stand);
+    }
+    mon.send("(dropBall)").unwrap();
+    let mut seen = Vec::new();
+    for _ in 0..12 {
+        let (p, _) = both(&stand, &stand);
+        if let Some(s) = see(&p) {
+            seen.push((p.contains("(pm PlayOn)"), ball_of(&s).unwrap()));
+        }
+    }
+    // Dropped after about 5 cycles at about 2.6-3 m/s from x = 0: 0.15-0.45 m ahead of x = 0,
+    // 1.0-1.35 m ahead of a's camera; not 0.89 (never rolled), not rolling on.
+    let (play_on, ball) = seen[1];
+    assert!(play_on, "play mode after dropBall");
+    let ahead = (ball[0] * ball[0] - 0.99f64.powi(2)).max(0.0).sqrt();
+    assert!((1.0..1.35).contains(&ahead), "{ball:?} ({ahead} m ahead)");
+    let last = seen.last().unwrap().1;
+    assert!((last[0] - ball[0]).abs() < 0.02, "still: {ball:?} then {last:?}");
+    drop((a, b));
     srv.stop();
 }

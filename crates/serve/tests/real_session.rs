@@ -92,6 +92,31 @@ fn header_keys(text: &str) -> Vec<String> {
         .collect()
 }
 
+/// The objects of `See` (no lines, no mypos/myorien): name -> (distance, h-angle, v-angle);
+/// a robot's parts as `P<team>.<id>.<part>`.
+fn see_objects(text: &str) -> Option<Vec<(String, [f64; 3])>> {
+    let items = sexp::parse(text, Limits::AGENT).unwrap();
+    let it = items.iter().find(|i| i.head() == Some("See"))?;
+    let mut out = Vec::new();
+    for d in &it.list().unwrap()[1..] {
+        match d.head().unwrap() {
+            "L" | "mypos" | "myorien" => {}
+            "P" => {
+                let team = d.find("team").unwrap().list().unwrap()[1].atom().unwrap();
+                let id = d.find("id").unwrap().list().unwrap()[1].atom().unwrap();
+                for part in &d.list().unwrap()[1..] {
+                    if let Some(pol) = part.find("pol") {
+                        let name = format!("P{team}.{id}.{}", part.head().unwrap());
+                        out.push((name, pol.numbers::<3>().unwrap()));
+                    }
+                }
+            }
+            name => out.push((name.to_string(), d.find("pol").unwrap().numbers::<3>().unwrap())),
+        }
+    }
+    Some(out)
+}
+
 fn replay(file: &str, robot_type: u8) {
     let log = load(file);
     let srv = Running::start(Options {
@@ -110,6 +135,8 @@ fn replay(file: &str, robot_type: u8) {
     let mut compared = (0, 0);
     let mut prev_time: Option<(f64, f64)> = None;
     let mut last_real_percept = String::new();
+    let mut see_compared = 0;
+    let mut worst_see = [0.0f64; 3];
     let mut i = 0;
     while i < log.len() {
         let (who, text) = (&log[i].0, &log[i].1);
@@ -229,6 +256,41 @@ fn replay(file: &str, robot_type: u8) {
                     }
                     prev_time = Some((t(text), t(&ours)));
                 }
+                // Vision: what is in view and where, against the real server's (its noise on:
+                // sigma 0.1 % of the distance and 0.15 deg, a calibration error of up to 5 mm,
+                // which is up to 1.5 deg at the 0.19 m of the robot's own lower arms).
+                if !handshake
+                    && let (Some(sr), Some(so)) = (see_objects(text), see_objects(&ours))
+                {
+                    let names = |v: &[(String, [f64; 3])]| {
+                        let mut n: Vec<String> = v.iter().map(|(n, _)| n.clone()).collect();
+                        n.sort();
+                        n
+                    };
+                    assert_eq!(names(&so), names(&sr), "message {i}: in view
+real: {text}
+ours: {ours}");
+                    for (name, r) in &sr {
+                        let o = so.iter().find(|(n, _)| n == name).unwrap().1;
+                        let d = r[0];
+                        let tol = [
+                            0.01 * d + 0.03,
+                            1.0 + (0.015 / d).atan().to_degrees(),
+                            1.0 + (0.015 / d).atan().to_degrees(),
+                        ];
+                        for k in 0..3 {
+                            let e = (r[k] - o[k]).abs();
+                            assert!(
+                                e <= tol[k],
+                                "message {i}: {name} real {r:?} ours {o:?}"
+                            );
+                            if !name.starts_with('P') {
+                                worst_see[k] = worst_see[k].max(e);
+                            }
+                        }
+                    }
+                    see_compared += 1;
+                }
                 last_real_percept = text.clone();
                 compared.0 += 1;
             }
@@ -238,6 +300,12 @@ fn replay(file: &str, robot_type: u8) {
     }
     assert!(!last_real_percept.is_empty());
     assert_eq!(compared, (15, 13), "percepts and monitor messages compared");
+    assert!(see_compared >= 4, "See compared in {see_compared} percepts");
+    eprintln!(
+        "{file}: See in {see_compared} percepts, flags/goals/ball worst |d| {:.3} m, |h| {:.2} \
+         deg, |v| {:.2} deg",
+        worst_see[0], worst_see[1], worst_see[2]
+    );
     drop(agent);
     drop(mon);
     srv.stop();

@@ -238,3 +238,71 @@ fn real_time_mode_steps_on_the_clock() {
     drop(s);
     srv.stop();
 }
+
+/// `(B (pol d h v))` of a percept's `See`, if there.
+fn ball_pol(text: &str) -> Option<[f64; 3]> {
+    use skillopt_simspark::sexp::{self, Limits};
+    let items = sexp::parse(text, Limits::AGENT).unwrap();
+    let see = items.iter().find(|i| i.head() == Some("See"))?;
+    see.find("B")?.find("pol")?.numbers::<3>()
+}
+
+#[test]
+fn the_trainer_sets_the_balls_position_and_velocity_and_see_shows_it() {
+    let srv = Running::start(options());
+    let mut mon = Raw::connect(&srv.monitor);
+    mon.recv().unwrap();
+    let mut a = Raw::connect(&srv.agent);
+    a.send("(scene rsg/agent/nao/nao_hetero.rsg 0)").unwrap();
+    a.recv().unwrap();
+    a.send("(init (unum 1)(teamname Test))(syn)").unwrap();
+    a.recv().unwrap();
+    a.send("(beam -5 0 0)(syn)").unwrap();
+    a.recv().unwrap();
+    // Every cycle: a percept to the agent, a message to the monitor (drained).
+    fn cycle(a: &mut Raw, mon: &mut Raw) -> String {
+        a.send("(syn)").unwrap();
+        let p = a.recv().unwrap();
+        mon.recv().unwrap();
+        p
+    }
+    fn see_ball(a: &mut Raw, mon: &mut Raw) -> Option<[f64; 3]> {
+        loop {
+            let p = cycle(a, mon);
+            if p.contains("(See") {
+                return ball_pol(&p);
+            }
+        }
+    }
+    // The ball at the centre spot, 5 m ahead (the head about 0.5 m up).
+    let b0 = see_ball(&mut a, &mut mon).expect("the ball ahead is in view");
+    assert!((b0[0] - 5.02).abs() < 0.05 && b0[1].abs() < 0.5, "{b0:?}");
+    // The position: 2 m ahead of the robot, on the ground; no velocity: it stays.
+    mon.send("(ball (pos -3 0 0.042))").unwrap();
+    let b1 = see_ball(&mut a, &mut mon).unwrap();
+    let b1b = see_ball(&mut a, &mut mon).unwrap();
+    assert!((b1[0] - 2.06).abs() < 0.05, "{b1:?}");
+    assert!((b1b[0] - b1[0]).abs() < 0.01, "at rest: {b1:?} {b1b:?}");
+    // A velocity alone: it rolls from where it is, away from the robot.
+    mon.send("(ball (vel 1 0 0))").unwrap();
+    for _ in 0..25 {
+        cycle(&mut a, &mut mon);
+    }
+    let b2 = see_ball(&mut a, &mut mon).unwrap();
+    assert!(
+        b2[0] > b1[0] + 0.3 && b2[0] < b1[0] + 0.6,
+        "rolled about 0.5 s at <= 1 m/s: {b1:?} -> {b2:?}"
+    );
+    // Position and velocity together, the position in the air: it falls and moves sideways
+    // (+y: to the robot's left, a positive h-angle).
+    mon.send("(ball (pos -3 0 0.6) (vel 0 2 0))").unwrap();
+    let b3 = see_ball(&mut a, &mut mon).unwrap();
+    for _ in 0..12 {
+        cycle(&mut a, &mut mon);
+    }
+    let b4 = see_ball(&mut a, &mut mon).unwrap();
+    assert!(b4[1] > b3[1] + 10.0, "moved left: {b3:?} -> {b4:?}");
+    assert!(b4[2] < b3[2], "fell: {b3:?} -> {b4:?}");
+    drop(a);
+    srv.stop();
+}

@@ -20,6 +20,12 @@ use serde::Deserialize;
 use crate::model::ModelError;
 use crate::world::SimError;
 
+mod ball;
+pub use ball::{
+    T1_BALL_FRICTION, T1_BALL_MASS_KG, T1_BALL_RADIUS_M, T1_BALL_RESTITUTION,
+    T1_BALL_ROLLING_FRICTION_M, T1BallState,
+};
+
 /// The converted model, embedded so the binary needs no data files.
 const T1_JSON: &str = include_str!("../../../robots/t1/t1.json");
 const T1_SOURCE: &str = "robots/t1/t1.json";
@@ -578,6 +584,8 @@ pub struct T1World {
     /// Scratch (no allocation in `step`).
     applied: Vec<MotorCommand>,
     torque: Vec<f64>,
+    /// RCSSServerMJ's ball, after [`T1World::add_ball`] (`t1/ball.rs`).
+    ball: Option<ball::Ball>,
 }
 
 impl T1World {
@@ -787,6 +795,7 @@ impl T1World {
             diverged: false,
             applied: vec![MotorCommand::default(); n],
             torque: vec![0.0; n],
+            ball: None,
             model,
         };
         w.reset();
@@ -819,16 +828,34 @@ impl T1World {
         self.time_s = 0.0;
         self.diverged = false;
         self.prev_origin_vel = [0.0; 3];
+        if let Some(b) = self.ball.as_mut() {
+            b.reset_sensed();
+        }
         self.update_perception(true);
     }
 
     /// The server's beam: torso origin at (x, y, 0.6735 m), upright, facing `yaw_deg`
     /// (0 = +x); all joint angles and every velocity zeroed. The pending command is kept.
     pub fn beam(&mut self, x_m: f64, y_m: f64, yaw_deg: f64) {
-        let pose = Pose::from_parts(
+        self.place_pose(Pose::from_parts(
             Vector::new(x_m as f32, y_m as f32, T1_BEAM_HEIGHT_M as f32),
             Rotation::from_rotation_z((yaw_deg as f32).to_radians()),
-        );
+        ));
+    }
+
+    /// The monitor's placement (rcsssmj's `place_at` + `init_joints`): torso origin at `pos_m`
+    /// with orientation `quat_wxyz` (torso -> world; normalised, identity if degenerate), e.g.
+    /// lying for a get-up; all joint angles and every velocity zeroed. The pending command is
+    /// kept. Non-finite numbers: nothing happens.
+    pub fn place(&mut self, pos_m: [f64; 3], quat_wxyz: [f64; 4]) {
+        if !pos_m.iter().chain(&quat_wxyz).all(|v| v.is_finite()) {
+            return;
+        }
+        let q = unit_quat(quat_wxyz).unwrap_or([1.0, 0.0, 0.0, 0.0]);
+        self.place_pose(Pose::from_parts(v3(pos_m), rot(q)));
+    }
+
+    fn place_pose(&mut self, pose: Pose) {
         self.phys.bodies[self.torso].set_position(pose, true);
         let mb = self
             .phys
@@ -884,6 +911,7 @@ impl T1World {
                 // The server's sensors are evaluated at the start of the last step.
                 self.update_perception(false);
             }
+            self.ball_substep(s + 1 == substeps);
             self.apply_pd_torques();
             self.advance()?;
         }

@@ -839,6 +839,29 @@ impl World {
         }
     }
 
+    /// SimSpark's trainer `(ball (pos x y z))`: the centre moved there, its velocities kept
+    /// (ODE's `SetPosition`). Non-finite numbers: nothing happens.
+    pub fn set_ball_position(&mut self, pos_m: [f64; 3]) {
+        if let Some(b) = self.ball
+            && pos_m.iter().all(|v| v.is_finite())
+        {
+            self.phys.bodies[b].set_translation(v3(pos_m), true);
+            self.perceptions[0].ball_pos_m = Some(pos_m);
+        }
+    }
+
+    /// SimSpark's trainer `(ball (vel vx vy vz))`: that linear velocity, no spin
+    /// (`SetVelocity`, `SetAngularVelocity(0)`). Non-finite numbers: nothing happens.
+    pub fn set_ball_velocity(&mut self, vel_m_s: [f64; 3]) {
+        if let Some(b) = self.ball
+            && vel_m_s.iter().all(|v| v.is_finite())
+        {
+            let rb = &mut self.phys.bodies[b];
+            rb.set_linvel(v3(vel_m_s), true);
+            rb.set_angvel(Vector::ZERO, true);
+        }
+    }
+
     /// World pose of every body of robot 0: (name, centre, quaternion x y z w).
     pub fn link_poses(&self) -> impl Iterator<Item = (&str, [f64; 3], [f64; 4])> {
         self.link_poses_of(0)

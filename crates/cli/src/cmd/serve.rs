@@ -36,6 +36,18 @@ pub struct Args {
     /// setSenseMyPos; simspark only).
     #[arg(long)]
     pub see_mypos: bool,
+    /// Leave the objects out of `See` (goal posts, corner flags, ball, robots; sent every
+    /// 3rd cycle as the real server does; simspark only).
+    #[arg(long)]
+    pub no_see_objects: bool,
+    /// Vision noise as SimSpark's `addNoise true` (the installed server's default): a
+    /// calibration error per robot and Gaussian noise per object; off by default
+    /// (deterministic; simspark only).
+    #[arg(long)]
+    pub see_noise: bool,
+    /// Seed of that noise.
+    #[arg(long, default_value_t = 0)]
+    pub see_noise_seed: u64,
     /// Drop an agent that has a robot and sends no (syn) for this long, s.
     #[arg(long, default_value_t = 10.0)]
     pub agent_timeout_s: f64,
@@ -57,6 +69,9 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         robots: a.robots,
         real_time: a.real_time,
         see_mypos: a.see_mypos,
+        see_objects: !a.no_see_objects,
+        see_noise: a.see_noise,
+        see_noise_seed: a.see_noise_seed,
         agent_timeout: Duration::from_secs_f64(a.agent_timeout_s),
         ..Options::default()
     };
@@ -83,9 +98,10 @@ pub fn run(a: Args) -> anyhow::Result<()> {
 }
 
 fn run_rcssservermj(a: &Args, ap: u16, mp: u16) -> anyhow::Result<()> {
-    if a.real_time || a.see_mypos || a.robot_type != 0 {
+    if a.real_time || a.see_mypos || a.no_see_objects || a.see_noise || a.robot_type != 0 {
         anyhow::bail!(
-            "--real-time, --see-mypos and --robot-type are SimSpark options; the rcssservermj \
+            "--real-time, --see-mypos, --no-see-objects, --see-noise and --robot-type are \
+             SimSpark options; the rcssservermj \
              side serves the Booster T1 in sync mode only"
         );
     }

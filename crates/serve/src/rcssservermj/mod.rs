@@ -19,7 +19,9 @@
 //! (its "one cycle late").
 //!
 //! Each robot is its own `T1World` (one T1 on a flat ground): the robots of a team share the
-//! clock and the game but do not touch each other. No ball, no vision.
+//! clock and the game but do not touch each other. The ball (rcsssmj's: `T1World::add_ball`)
+//! lives in robot 0's world: every player sees it (`See`, [`vision`]) and the monitor shows it,
+//! only robot 0 touches it.
 //!
 //! Faults stay with the peer that made them (the real server dies on an unknown effector name
 //! and on an `init` before its first step): a malformed, oversized or non-text message, an
@@ -28,11 +30,12 @@
 //! silent longer than the agent timeout, a robot whose world diverges: logged, that connection
 //! closed, its robot freed; the server and the other agents go on.
 
+pub mod vision;
 pub mod wire;
 
-use crate::conn::{self, Conn};
+use crate::conn::{self, Conn, log};
+use skillopt_sim::t1::T1_BALL_RADIUS_M;
 use skillopt_sim::{MotorCommand, T1Config, T1World};
-use std::io::ErrorKind;
 use std::net::{IpAddr, Ipv4Addr, SocketAddr, TcpListener};
 use std::os::fd::AsRawFd;
 use std::sync::Arc;
@@ -155,6 +158,9 @@ struct AgentState {
 
 struct MonitorState {
     sent_full: bool,
+    /// The ball's transform as last sent to this monitor (a diff sends it again only where an
+    /// element moved more than 0.005, as rcsssmj's `TransformNode.update`).
+    ball_slt: [f64; 16],
 }
 
 enum Role {
@@ -179,6 +185,10 @@ pub struct Server {
     claimed: Vec<bool>,
     effectors: Vec<String>,
     perceptors: Vec<String>,
+    /// Body indices of the head (`H2`, camera and head marker) and the feet (markers).
+    head_body: usize,
+    lfoot_body: usize,
+    rfoot_body: usize,
     teams: [Option<String>; 2],
     play_mode: usize,
     play_time_ms: u64,
@@ -191,11 +201,10 @@ pub struct Server {
     stats: Stats,
     text: String,
     pollfds: Vec<libc::pollfd>,
+    /// Scratch: the players' markers for `See` (side, number, head, left foot, right foot).
+    players: Vec<(usize, u32, [f64; 3], [f64; 3], [f64; 3])>,
 }
 
-fn log(msg: std::fmt::Arguments) {
-    eprintln!("skillopt serve: {msg}");
-}
 
 fn t1_config() -> T1Config {
     T1Config {
@@ -237,7 +246,19 @@ impl Server {
             .iter()
             .map(|j| j.perceptor.clone())
             .collect();
+        let body = |name: &str| {
+            first.model().body_index(name).ok_or_else(|| {
+                ServeError::Sim(skillopt_sim::SimError::Diverged {
+                    time_s: 0.0,
+                    what: format!("the T1 model has no body `{name}`"),
+                })
+            })
+        };
+        let (head_body, lfoot_body, rfoot_body) =
+            (body("H2")?, body("left_foot_link")?, body("right_foot_link")?);
         let mut worlds = vec![first];
+        // The ball: in robot 0's world.
+        worlds[0].add_ball();
         for _ in 1..opts.robots {
             worlds.push(T1World::with_model(
                 worlds[0].model().clone(),
@@ -252,6 +273,9 @@ impl Server {
             worlds,
             effectors,
             perceptors,
+            head_body,
+            lfoot_body,
+            rfoot_body,
             teams: [None, None],
             play_mode: 0,
             play_time_ms: 0,
@@ -262,6 +286,7 @@ impl Server {
             stats: Stats::default(),
             text: String::with_capacity(8 * 1024),
             pollfds: Vec::new(),
+            players: Vec::new(),
             opts,
         })
     }
@@ -333,48 +358,33 @@ impl Server {
 
     fn accept_all(&mut self) {
         for is_monitor in [false, true] {
-            loop {
-                let l = if is_monitor {
-                    &self.monitor_listener
-                } else {
-                    &self.agent_listener
-                };
-                let (stream, peer) = match l.accept() {
-                    Ok(x) => x,
-                    Err(e) if e.kind() == ErrorKind::WouldBlock => break,
-                    Err(e) if e.kind() == ErrorKind::Interrupted => continue,
-                    Err(e) => {
-                        log(format_args!("accept failed: {e}"));
-                        break;
-                    }
-                };
-                if self.clients.len() >= self.opts.max_connections {
-                    self.stats.refused_over_cap += 1;
-                    if self.stats.refused_over_cap.is_power_of_two() {
-                        log(format_args!(
-                            "{peer}: refused, {} connections open (cap {}); {} refused so far",
-                            self.clients.len(),
-                            self.opts.max_connections,
-                            self.stats.refused_over_cap
-                        ));
-                    }
-                    continue;
-                }
-                let backlog = if is_monitor {
+            let limits = conn::AcceptLimits {
+                max_open: self.opts.max_connections,
+                max_frame: MAX_FRAME_BYTES,
+                max_out: if is_monitor {
                     self.opts.max_monitor_backlog_bytes
                 } else {
                     self.opts.max_agent_backlog_bytes
-                };
-                let conn = match Conn::new(stream, peer, MAX_FRAME_BYTES, backlog) {
-                    Ok(c) => c,
-                    Err(e) => {
-                        log(format_args!("{peer}: cannot set up the connection: {e}"));
-                        continue;
-                    }
-                };
+                },
+            };
+            let l = if is_monitor {
+                &self.monitor_listener
+            } else {
+                &self.agent_listener
+            };
+            let new = conn::accept_pending(
+                l,
+                &limits,
+                self.clients.len(),
+                &mut self.stats.refused_over_cap,
+            );
+            for conn in new {
                 self.stats.accepted += 1;
                 let role = if is_monitor {
-                    Role::Monitor(MonitorState { sent_full: false })
+                    Role::Monitor(MonitorState {
+                        sent_full: false,
+                        ball_slt: [0.0; 16],
+                    })
                 } else {
                     Role::Agent(Box::new(AgentState {
                         robot: None,
@@ -608,7 +618,7 @@ impl Server {
                 unum,
                 team,
                 pos_m,
-                yaw_deg,
+                quat_wxyz,
             } => {
                 let side = match team.as_str() {
                     "Left" | "left" => Some(0),
@@ -631,16 +641,9 @@ impl Server {
                     ));
                     return;
                 };
-                let w = &mut self.worlds[r];
-                let yaw = yaw_deg.unwrap_or_else(|| {
-                    let [qw, qx, qy, qz] = w.perception().torso_quat_wxyz;
-                    (2.0 * (qw * qz + qx * qy))
-                        .atan2(1.0 - 2.0 * (qy * qy + qz * qz))
-                        .to_degrees()
-                });
-                // The server's place_at + init_joints: joints zeroed, at rest. The torso
-                // height is the beam's (z is not taken: T1World places upright only).
-                w.beam(pos_m[0], pos_m[1], yaw);
+                // The server's place_at + init_joints: the torso at that pose (lying, if so
+                // given), joints zeroed, at rest.
+                self.worlds[r].place(pos_m, quat_wxyz);
             }
             MonitorCommand::KickOff { left } => {
                 self.play_mode = if left.unwrap_or(true) { 1 } else { 2 };
@@ -651,10 +654,20 @@ impl Server {
                     "monitor: (playMode {m}) ignored, as rcsssmj 0.2.1 does"
                 ));
             }
-            MonitorCommand::Ball | MonitorCommand::DropBall => {
-                log(format_args!(
-                    "monitor: there is no ball in this world; ignored"
-                ));
+            MonitorCommand::Ball { pos_m, vel_m_s } => match pos_m {
+                // rcsssmj's place_at: identity orientation, that velocity or none, no spin.
+                Some(p) => self.worlds[0].place_ball(p, vel_m_s.unwrap_or([0.0; 3])),
+                None => log(format_args!(
+                    "monitor: (ball ..) without (pos x y z) ignored, as rcsssmj does"
+                )),
+            },
+            MonitorCommand::DropBall => {
+                // The referee's drop_ball: where it is, on the ground, at rest; play on.
+                if let Some(b) = self.worlds[0].ball() {
+                    self.worlds[0]
+                        .place_ball([b.pos_m[0], b.pos_m[1], T1_BALL_RADIUS_M], [0.0; 3]);
+                }
+                self.play_mode = 3;
             }
             MonitorCommand::KillSim => self.stop.store(true, Ordering::Relaxed),
         }
@@ -692,7 +705,12 @@ impl Server {
                 a.active = true;
                 let x = if a.side == 0 { -1.0 } else { 1.0 } * (2 * a.unum + 1) as f64;
                 let w = &mut self.worlds[r];
+                // The ball stays where it is when a player joins.
+                let ball = w.ball();
                 w.reset();
+                if let Some(b) = ball {
+                    w.set_ball(&b);
+                }
                 w.beam(x, SPAWN_Y_M, -90.0);
                 a.commands.fill(MotorCommand::default());
             }
@@ -773,16 +791,60 @@ impl Server {
             &self.perceptors,
             &ctx,
         );
+        // Vision every 2nd frame (SoccerSimulation's vision_interval).
+        if self.frame.is_multiple_of(2) {
+            let head = self.body_frame(r, self.head_body);
+            let cam = vision::Camera {
+                pos_m: vision::point_in(head, vision::CAMERA_IN_H2),
+                quat_wxyz: head.1,
+            };
+            let ball = self.worlds[0].ball_sensed_pos_m();
+            let mut markers = std::mem::take(&mut self.players);
+            markers.clear();
+            for c in &self.clients {
+                let Role::Agent(a) = &c.role else { continue };
+                let Some(r) = a.robot.filter(|_| a.active && c.drop_reason.is_none()) else {
+                    continue;
+                };
+                markers.push((
+                    a.side,
+                    a.unum,
+                    vision::point_in(self.body_frame(r, self.head_body), vision::HEAD_MARKER_IN_H2),
+                    self.body_frame(r, self.lfoot_body).0,
+                    self.body_frame(r, self.rfoot_body).0,
+                ));
+            }
+            let players: Vec<vision::PlayerMarkers> = markers
+                .iter()
+                .map(|&(side, unum, head_m, lfoot_m, rfoot_m)| vision::PlayerMarkers {
+                    team: self.teams[side].as_deref().unwrap_or(""),
+                    unum,
+                    head_m,
+                    lfoot_m,
+                    rfoot_m,
+                })
+                .collect();
+            vision::push_see(&mut self.text, &cam, ball, &players);
+            drop(players);
+            self.players = markers;
+        }
         if let Err(e) = self.clients[k].conn.send(&self.text) {
             self.mark(k, e.to_string());
         }
     }
 
-    /// `((RSMP 1 0)((gt 1 0)t)((sg 1 0)full|diff ..)((gs 1 0)..))`. The scene graph is a
-    /// stand-in: per robot a node with its agent description and the torso's world transform
-    /// (`SLT`, column-major, 4 decimals, as the real one prints transforms), no geometry.
+    /// `((RSMP 1 0)((gt 1 0)t)((sg 1 0)full|diff ..)((gs 1 0)..))`. The scene graph: the
+    /// world's root node, in it the ball's node as rcsssmj writes it (full: `(nd DSC(ball)(nd
+    /// TRF(SLT ..)(nd SMN (setVisible 1)(load StdUnitSphere)(sMat ball)(sSc 0.11 0.11 0.11))))`,
+    /// diff: `(nd(nd TRF(SLT ..)(nd)))` or `(nd(nd(nd)))` unmoved), then a stand-in per robot:
+    /// a node with its agent description and the torso's world transform (`SLT`, column-major,
+    /// 4 decimals, as the real one prints transforms), no geometry; no goals or field.
     fn send_monitor(&mut self, k: usize) {
         use std::fmt::Write;
+        let ball = self.worlds[0]
+            .ball_sensed_pos_m()
+            .zip(self.worlds[0].ball_sensed_quat_wxyz())
+            .map(|(p, q)| slt(q, p));
         let Role::Monitor(m) = &mut self.clients[k].role else {
             return;
         };
@@ -792,6 +854,34 @@ impl Server {
         t.clear();
         let _ = write!(t, "((RSMP 1 0)((gt 1 0){:.2})((sg 1 0)", self.sim_time_s);
         t.push_str(if full { "full" } else { "diff" });
+        let push_slt = |t: &mut String, v: &[f64; 16]| {
+            t.push_str("(SLT");
+            for x in v {
+                let _ = write!(t, " {x:.4}");
+            }
+            t.push(')');
+        };
+        if full {
+            t.push_str("(nd TRF");
+            push_slt(t, &slt([1.0, 0.0, 0.0, 0.0], [0.0; 3]));
+        } else {
+            t.push_str("(nd");
+        }
+        if let Some(b) = ball {
+            if full {
+                t.push_str("(nd DSC(ball)(nd TRF");
+                push_slt(t, &b);
+                t.push_str("(nd SMN (setVisible 1)(load StdUnitSphere)(sMat ball)(sSc 0.11 0.11 0.11))))");
+                m.ball_slt = b;
+            } else if b.iter().zip(&m.ball_slt).any(|(x, y)| (x - y).abs() > 0.005) {
+                t.push_str("(nd(nd TRF");
+                push_slt(t, &b);
+                t.push_str("(nd)))");
+                m.ball_slt = b;
+            } else {
+                t.push_str("(nd(nd(nd)))");
+            }
+        }
         for c in &self.clients {
             let Role::Agent(a) = &c.role else { continue };
             let Some(r) = a.robot.filter(|_| a.active) else {
@@ -799,38 +889,12 @@ impl Server {
             };
             let team = self.teams[a.side].as_deref().unwrap_or("");
             let p = self.worlds[r].perception();
-            let [w, x, y, z] = p.torso_quat_wxyz;
-            let rot = [
-                [
-                    1.0 - 2.0 * (y * y + z * z),
-                    2.0 * (x * y - w * z),
-                    2.0 * (x * z + w * y),
-                ],
-                [
-                    2.0 * (x * y + w * z),
-                    1.0 - 2.0 * (x * x + z * z),
-                    2.0 * (y * z - w * x),
-                ],
-                [
-                    2.0 * (x * z - w * y),
-                    2.0 * (y * z + w * x),
-                    1.0 - 2.0 * (x * x + y * y),
-                ],
-            ];
-            let _ = write!(t, "(nd DSC(agent {team} {})(nd TRF(SLT", a.unum);
-            // Column-major: the three rotation columns (with a 0 below), then the position.
-            for col in 0..3 {
-                for r in &rot {
-                    let _ = write!(t, " {:.4}", r[col]);
-                }
-                t.push_str(" 0.0000");
-            }
-            for v in p.torso_pos_m {
-                let _ = write!(t, " {v:.4}");
-            }
-            t.push_str(" 1.0000");
-            t.push_str(")))");
+            let _ = write!(t, "(nd DSC(agent {team} {})(nd TRF", a.unum);
+            push_slt(t, &slt(p.torso_quat_wxyz, p.torso_pos_m));
+            t.push_str("))");
         }
+        // The root node.
+        t.push(')');
         t.push_str(")((gs 1 0)(time ");
         wire::push_py_float(t, self.play_time_ms as f64 / 1000.0);
         let _ = write!(
@@ -850,6 +914,15 @@ impl Server {
         if let Err(e) = self.clients[k].conn.send(&self.text) {
             self.mark(k, e.to_string());
         }
+    }
+
+    /// A body's world frame (origin, w x y z) in robot `r`'s world.
+    fn body_frame(&self, r: usize, body: usize) -> ([f64; 3], [f64; 4]) {
+        self.worlds[r]
+            .body_poses()
+            .nth(body)
+            .map(|(_, p, q)| (p, q))
+            .expect("a body of the model")
     }
 
     fn check_timeouts(&mut self) {
@@ -944,6 +1017,41 @@ impl Server {
         self.frame = 0;
         self.monitor_queue.clear();
     }
+}
+
+/// A transform as rcsssmj's monitor prints it: the 4x4 matrix of (rotation `q`, w x y z;
+/// translation `p`) transposed, i.e. column-major (rotation columns, each with a 0, then the
+/// position and 1).
+fn slt(q: [f64; 4], p: [f64; 3]) -> [f64; 16] {
+    let [w, x, y, z] = q;
+    let r = [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ];
+    let mut m = [0.0; 16];
+    for col in 0..3 {
+        for row in 0..3 {
+            m[4 * col + row] = r[row][col];
+        }
+    }
+    m[12] = p[0];
+    m[13] = p[1];
+    m[14] = p[2];
+    m[15] = 1.0;
+    m
 }
 
 impl crate::conn::Peers for Server {

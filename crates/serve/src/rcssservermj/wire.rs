@@ -219,14 +219,20 @@ pub fn parse_agent(text: &str, effectors: &[String]) -> Result<Vec<AgentCommand>
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum MonitorCommand {
-    /// `(agent ..)`: place a player (torso position; yaw in degrees if given).
+    /// `(agent ..)`: place a player's torso at `pos_m` with orientation `quat_wxyz` (torso ->
+    /// world): `pos` gives the identity (facing +x, as rcsssmj's `place_at` with no
+    /// quaternion), `move` a yaw, `move3d` any orientation.
     PlaceAgent {
         unum: u32,
         team: String,
         pos_m: [f64; 3],
-        yaw_deg: Option<f64>,
+        quat_wxyz: [f64; 4],
     },
-    Ball,
+    /// `(ball (pos x y z) [(vel vx vy vz)])`; without `pos` rcsssmj ignores it (`None`).
+    Ball {
+        pos_m: Option<[f64; 3]>,
+        vel_m_s: Option<[f64; 3]>,
+    },
     KickOff {
         left: Option<bool>,
     },
@@ -239,13 +245,21 @@ pub enum MonitorCommand {
 pub fn parse_monitor(text: &str) -> Result<Vec<MonitorCommand>, String> {
     let items = sexp::parse(text, Limits::AGENT).map_err(|e| e.to_string())?;
     let mut out = Vec::new();
+    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
     for it in &items {
         let head = it.head().ok_or("an expression without a name")?;
         let l = it.list().expect("has a head");
         match head {
             "killsim" => out.push(MonitorCommand::KillSim),
             "dropBall" => out.push(MonitorCommand::DropBall),
-            "ball" => out.push(MonitorCommand::Ball),
+            "ball" => {
+                let pos_m = it.find("pos").and_then(|p| p.numbers::<3>());
+                let vel_m_s = it.find("vel").and_then(|p| p.numbers::<3>());
+                if !pos_m.is_none_or(|p| finite(&p)) || !vel_m_s.is_none_or(|v| finite(&v)) {
+                    return Err("(ball ..): a non-finite number".into());
+                }
+                out.push(MonitorCommand::Ball { pos_m, vel_m_s });
+            }
             "kickOff" => {
                 let left = match l.get(1).and_then(Sexp::atom) {
                     Some("Left" | "left" | "L" | "l") => Some(true),
@@ -272,30 +286,27 @@ pub fn parse_monitor(text: &str) -> Result<Vec<MonitorCommand>, String> {
                     .and_then(|t| t.list()?.get(1)?.atom())
                     .ok_or("(agent ..) without (team T)")?
                     .to_string();
-                let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-                let (pos_m, yaw_deg) = if let Some(p) =
+                let (pos_m, quat_wxyz) = if let Some(p) =
                     it.find("pos").and_then(|p| p.numbers::<3>())
                 {
-                    (p, None)
+                    (p, [1.0, 0.0, 0.0, 0.0])
                 } else if let Some(m) = it.find("move").and_then(|p| p.numbers::<4>()) {
-                    ([m[0], m[1], m[2]], Some(m[3]))
+                    // quat_from_axis_angle((0, 0, 1), radians(theta)).
+                    let (s, c) = (m[3].to_radians() / 2.0).sin_cos();
+                    ([m[0], m[1], m[2]], [c, 0.0, 0.0, s])
                 } else if let Some(m) = it.find("move3d").and_then(|p| p.numbers::<7>()) {
-                    let [w, x, y, z] = [m[3], m[4], m[5], m[6]];
-                    let yaw = (2.0 * (w * z + x * y))
-                        .atan2(1.0 - 2.0 * (y * y + z * z))
-                        .to_degrees();
-                    ([m[0], m[1], m[2]], Some(yaw))
+                    ([m[0], m[1], m[2]], [m[3], m[4], m[5], m[6]])
                 } else {
                     return Err("(agent ..) without (pos x y z), (move x y z theta) or (move3d x y z qw qx qy qz)".into());
                 };
-                if !finite(&pos_m) || !yaw_deg.is_none_or(f64::is_finite) {
+                if !finite(&pos_m) || !finite(&quat_wxyz) {
                     return Err("(agent ..): a non-finite number".into());
                 }
                 out.push(MonitorCommand::PlaceAgent {
                     unum,
                     team,
                     pos_m,
-                    yaw_deg,
+                    quat_wxyz,
                 });
             }
             other => return Err(format!("unknown monitor command `{other}`")),
@@ -379,7 +390,7 @@ mod tests {
             unum,
             team,
             pos_m,
-            yaw_deg,
+            quat_wxyz,
         } = &c[0]
         else {
             panic!("{c:?}")
@@ -388,16 +399,43 @@ mod tests {
             (*unum, team.as_str(), *pos_m),
             (1, "skillopt", [-2.0, 1.0, 0.7])
         );
-        assert!((yaw_deg.unwrap() - 90.0).abs() < 1e-4);
-        let c = parse_monitor("(kickOff Left)(ball (pos 1 0 0.1))(killsim)").unwrap();
+        assert_eq!(*quat_wxyz, [0.7071068, 0.0, 0.0, 0.7071068]);
+        let c = parse_monitor("(agent (unum 2) (team Left) (move 1 2 0.3 90))").unwrap();
+        let MonitorCommand::PlaceAgent { quat_wxyz: q, .. } = &c[0] else {
+            panic!("{c:?}")
+        };
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert!((q[0] - h).abs() < 1e-12 && (q[3] - h).abs() < 1e-12, "{q:?}");
+        let c = parse_monitor("(agent (unum 2) (team Left) (pos 1 2 0.3))").unwrap();
+        let MonitorCommand::PlaceAgent { quat_wxyz: q, .. } = &c[0] else {
+            panic!("{c:?}")
+        };
+        assert_eq!(*q, [1.0, 0.0, 0.0, 0.0]);
+        let c = parse_monitor(
+            "(kickOff Left)(ball (pos 1 0 0.1))(ball (pos 1 2 3) (vel 4 5 6))(ball (vel 1 0 0))(dropBall)(killsim)",
+        )
+        .unwrap();
         assert_eq!(
             c,
             vec![
                 MonitorCommand::KickOff { left: Some(true) },
-                MonitorCommand::Ball,
+                MonitorCommand::Ball {
+                    pos_m: Some([1.0, 0.0, 0.1]),
+                    vel_m_s: None
+                },
+                MonitorCommand::Ball {
+                    pos_m: Some([1.0, 2.0, 3.0]),
+                    vel_m_s: Some([4.0, 5.0, 6.0])
+                },
+                MonitorCommand::Ball {
+                    pos_m: None,
+                    vel_m_s: Some([1.0, 0.0, 0.0])
+                },
+                MonitorCommand::DropBall,
                 MonitorCommand::KillSim
             ]
         );
+        assert!(parse_monitor("(ball (pos 1 nan 0))").is_err());
         assert!(parse_monitor("(explode)").unwrap_err().contains("explode"));
         assert!(parse_monitor("(agent (team x) (pos 1 2 3))").is_err());
     }

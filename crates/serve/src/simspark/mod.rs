@@ -19,13 +19,13 @@
 pub mod command;
 pub mod percept;
 pub mod scene;
+pub mod vision;
 
-use crate::conn::{self, Conn, ConnError};
+use crate::conn::{self, Conn, ConnError, log};
 use command::{AgentCommand, TrainerCommand};
 use percept::{PerceptContext, write_percept};
 use scene::{PLAY_MODES, Scene, SceneRobot, matrix, write_delta_header, write_full_header};
 use skillopt_sim::{CYCLE_S, SimError, StartState, World, WorldConfig};
-use std::io::ErrorKind;
 use std::net::{IpAddr, Ipv4Addr, SocketAddr, TcpListener};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -51,6 +51,13 @@ pub struct Options {
     /// `(See (mypos ..) (myorien ..))` every 3rd cycle (SimSpark: `setSenseMyPos` in the
     /// robot file; off in the installed server).
     pub see_mypos: bool,
+    /// The objects of `See` every 3rd cycle (goal posts, corner flags, ball, robots' parts;
+    /// [`vision`]): on, as the real server (off: `See` only with `see_mypos`).
+    pub see_objects: bool,
+    /// SimSpark's vision noise (`addNoise true` in the installed robot file): off by default
+    /// (deterministic); seeded per robot by `see_noise_seed`.
+    pub see_noise: bool,
+    pub see_noise_seed: u64,
     /// An agent with a robot that sends no `(syn)` for this long is dropped.
     pub agent_timeout: Duration,
     /// A connection that sends no `(scene ..)` (agent port) for this long is dropped.
@@ -72,6 +79,9 @@ impl Default for Options {
             robots: 1,
             real_time: false,
             see_mypos: false,
+            see_objects: true,
+            see_noise: false,
+            see_noise_seed: 0,
             agent_timeout: Duration::from_secs(10),
             handshake_timeout: Duration::from_secs(10),
             max_connections: 1024,
@@ -171,11 +181,11 @@ pub struct Server {
     text: String,
     cmds: Vec<Vec<f64>>,
     pollfds: Vec<libc::pollfd>,
+    /// Per robot: its vision noise (calibration error and stream), when `see_noise`.
+    noise: Vec<vision::Noise>,
+    see: String,
 }
 
-fn log(msg: std::fmt::Arguments) {
-    eprintln!("skillopt serve: {msg}");
-}
 
 fn world_config(robot_type: u8, robots: usize) -> WorldConfig {
     WorldConfig {
@@ -260,6 +270,8 @@ impl Server {
             text: String::with_capacity(64 * 1024),
             cmds: vec![vec![0.0; n]; opts.robots],
             pollfds: Vec::new(),
+            noise: Vec::new(),
+            see: String::new(),
             opts,
         };
         s.rebuild_scene();
@@ -350,46 +362,27 @@ impl Server {
 
     fn accept_all(&mut self) {
         for is_monitor in [false, true] {
-            loop {
-                let l = if is_monitor {
-                    &self.monitor_listener
+            let limits = conn::AcceptLimits {
+                max_open: self.opts.max_connections,
+                max_frame: MAX_AGENT_FRAME_BYTES,
+                max_out: if is_monitor {
+                    self.opts.max_monitor_backlog_bytes
                 } else {
-                    &self.agent_listener
-                };
-                let (stream, peer) = match l.accept() {
-                    Ok(x) => x,
-                    Err(e) if e.kind() == ErrorKind::WouldBlock => break,
-                    Err(e) if e.kind() == ErrorKind::Interrupted => continue,
-                    Err(e) => {
-                        // EMFILE and friends: keep serving the open connections.
-                        log(format_args!("accept failed: {e}"));
-                        break;
-                    }
-                };
-                if self.clients.len() >= self.opts.max_connections {
-                    self.stats.refused_over_cap += 1;
-                    if self.stats.refused_over_cap.is_power_of_two() {
-                        log(format_args!(
-                            "{peer}: refused, {} connections open (cap {}); {} refused so far",
-                            self.clients.len(),
-                            self.opts.max_connections,
-                            self.stats.refused_over_cap
-                        ));
-                    }
-                    continue;
-                }
-                let (max_frame, backlog) = if is_monitor {
-                    (MAX_AGENT_FRAME_BYTES, self.opts.max_monitor_backlog_bytes)
-                } else {
-                    (MAX_AGENT_FRAME_BYTES, self.opts.max_agent_backlog_bytes)
-                };
-                let conn = match Conn::new(stream, peer, max_frame, backlog) {
-                    Ok(c) => c,
-                    Err(e) => {
-                        log(format_args!("{peer}: cannot set up the connection: {e}"));
-                        continue;
-                    }
-                };
+                    self.opts.max_agent_backlog_bytes
+                },
+            };
+            let l = if is_monitor {
+                &self.monitor_listener
+            } else {
+                &self.agent_listener
+            };
+            let new = conn::accept_pending(
+                l,
+                &limits,
+                self.clients.len(),
+                &mut self.stats.refused_over_cap,
+            );
+            for conn in new {
                 self.stats.accepted += 1;
                 let role = if is_monitor {
                     Role::Monitor(MonitorState {
@@ -647,13 +640,13 @@ impl Server {
                     }
                 }
                 TrainerCommand::Ball { pos_m, vel_m_s } => {
+                    // TrainerCommandParser::ParseBallCommand: the position (velocity kept),
+                    // then the velocity (spin zeroed).
                     if let Some(p) = pos_m {
-                        self.world.place_ball(p[0], p[1]);
+                        self.world.set_ball_position(p);
                     }
-                    if vel_m_s.is_some_and(|v| v.iter().any(|x| *x != 0.0)) {
-                        log(format_args!(
-                            "trainer: a ball velocity is not supported; ignored"
-                        ));
+                    if let Some(v) = vel_m_s {
+                        self.world.set_ball_velocity(v);
                     }
                 }
                 TrainerCommand::Unsupported(name) => log(format_args!(
@@ -700,14 +693,61 @@ impl Server {
             return;
         };
         let Some(r) = a.robot else { return };
-        let see = (self.opts.see_mypos && self.cycles.is_multiple_of(3))
-            .then(|| {
-                self.world
-                    .link_poses_of(r)
-                    .find(|(n, _, _)| *n == "head")
-                    .map(|(_, p, q)| (p, heading_deg(q)))
-            })
+        let see_cycle = self.cycles.is_multiple_of(3);
+        let head = self
+            .world
+            .link_poses_of(r)
+            .find(|(n, _, _)| *n == "head")
+            .map(|(_, p, q)| (p, q));
+        let see = (self.opts.see_mypos && see_cycle)
+            .then(|| head.map(|(p, q)| (p, heading_deg(q))))
             .flatten();
+        let mut objects = std::mem::take(&mut self.see);
+        objects.clear();
+        if self.opts.see_objects
+            && see_cycle
+            && let Some((pos_m, quat_xyzw)) = head
+        {
+            let robots: Vec<vision::Robot> = self
+                .clients
+                .iter()
+                .filter_map(|c| match &c.role {
+                    Role::Agent(a) if c.drop_reason.is_none() => {
+                        let r = a.robot?;
+                        let side = a.side?;
+                        let mut parts_m = [[0.0; 3]; 5];
+                        for (name, p, _) in self.world.link_poses_of(r) {
+                            if let Some(i) = vision::BODY_PARTS.iter().position(|b| *b == name) {
+                                parts_m[i] = p;
+                            }
+                        }
+                        Some(vision::Robot {
+                            team: &self.teams[side],
+                            unum: a.unum,
+                            parts_m,
+                        })
+                    }
+                    _ => None,
+                })
+                .collect();
+            let noise = if self.opts.see_noise {
+                while self.noise.len() <= r {
+                    let i = self.noise.len() as u64;
+                    self.noise
+                        .push(vision::Noise::new(self.opts.see_noise_seed.wrapping_add(i)));
+                }
+                Some(&mut self.noise[r])
+            } else {
+                None
+            };
+            vision::push_objects(
+                &mut objects,
+                &vision::Head { pos_m, quat_xyzw },
+                self.world.perception().ball_pos_m,
+                &robots,
+                noise,
+            );
+        }
         let side_name = ["left", "right"];
         let ctx = PerceptContext {
             time_s: self.cycles as f64 * CYCLE_S,
@@ -720,8 +760,10 @@ impl Server {
                 None
             },
             see,
+            see_objects: (self.opts.see_objects && see_cycle).then_some(objects.as_str()),
         };
         write_percept(&mut self.text, self.world.perception_of(r), &ctx);
+        self.see = objects;
         if let Role::Agent(a) = &mut self.clients[k].role {
             a.announce = false;
         }

@@ -63,6 +63,9 @@ pub struct PerceptContext<'a> {
     /// `(See (mypos x y z) (myorien deg))`: head centre and heading, when switched on and
     /// on this cycle (every 3rd).
     pub see: Option<([f64; 3], f64)>,
+    /// The objects of `See` on this cycle ([`super::vision::push_objects`]: each followed by a
+    /// space), when vision is on: `See` is sent then even with nothing in view.
+    pub see_objects: Option<&'a str>,
 }
 
 /// Writes the percept of one robot into `out` (cleared first).
@@ -101,12 +104,22 @@ pub fn write_percept(out: &mut String, p: &Perception, ctx: &PerceptContext) {
             }
             Item::Hinge(_) => {}
             Item::See => {
-                if let Some((pos, orien)) = ctx.see {
-                    let _ = write!(
-                        out,
-                        "(See (mypos {:.2} {:.2} {:.2}) (myorien {:.2}))",
-                        pos[0], pos[1], pos[2], orien
-                    );
+                if ctx.see.is_some() || ctx.see_objects.is_some() {
+                    out.push_str("(See ");
+                    if let Some(o) = ctx.see_objects {
+                        out.push_str(o);
+                    }
+                    if let Some((pos, orien)) = ctx.see {
+                        let _ = write!(
+                            out,
+                            "(mypos {:.2} {:.2} {:.2}) (myorien {:.2})",
+                            pos[0], pos[1], pos[2], orien
+                        );
+                    }
+                    if out.ends_with(' ') {
+                        out.pop();
+                    }
+                    out.push(')');
                 }
             }
             Item::Frp(k) => {
