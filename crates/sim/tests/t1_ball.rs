@@ -37,7 +37,10 @@ fn ball_bounces_and_rolls_as_rcsssmjs() {
         prev_vz = b.vel_m_s[2];
     }
     let apex = apex.expect("the ball bounced");
-    assert!((apex - 0.478).abs() < 0.06, "first apex {apex:.3} m, MuJoCo 0.478 m");
+    assert!(
+        (apex - 0.478).abs() < 0.06,
+        "first apex {apex:.3} m, MuJoCo 0.478 m"
+    );
     // At rest on the ground.
     for _ in 0..100 {
         w.step(&cmd).unwrap();
@@ -63,6 +66,11 @@ fn ball_bounces_and_rolls_as_rcsssmjs() {
     assert!(
         (b.pos_m[0] - 2.06).abs() < 0.25,
         "stopped at {:.3} m, MuJoCo 2.06 m",
+        b.pos_m[0]
+    );
+    eprintln!(
+        "ball: first apex {apex:.3} m (MuJoCo 0.478), rest z {z:.4} m (0.1097), rolled from 2 m/s: \
+         {x_at_1s:.3} m after 1 s (1.28), stopped at {:.3} m (2.06)",
         b.pos_m[0]
     );
     // MuJoCo: 1.28 m after 1 s.
@@ -122,7 +130,11 @@ fn place_lays_the_robot_down_at_any_pose() {
     let h = std::f64::consts::FRAC_1_SQRT_2;
     w.place([-5.0, 0.0, 0.25], [h, 0.0, -h, 0.0]);
     let p = w.perception().clone();
-    assert!((p.torso_pos_m[2] - 0.25).abs() < 1e-6, "{:?}", p.torso_pos_m);
+    assert!(
+        (p.torso_pos_m[2] - 0.25).abs() < 1e-6,
+        "{:?}",
+        p.torso_pos_m
+    );
     assert!(p.torso_up_z.abs() < 1e-4, "up z {}", p.torso_up_z);
     assert!(p.joint_rad.iter().all(|q| q.abs() < 1e-6));
     let cmd = limp(&w);

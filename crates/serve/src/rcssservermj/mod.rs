@@ -198,13 +198,17 @@ pub struct Server {
     frame: u64,
     stop: Arc<AtomicBool>,
     monitor_queue: Vec<MonitorCommand>,
+    /// The commands taken at the start of this cycle, applied after its step: the real
+    /// server collects them before it waits for the agents, so one that arrives during that
+    /// wait acts after the next cycle's step (recorded: a placement shows in the second
+    /// perception after the command).
+    monitor_due: Vec<MonitorCommand>,
     stats: Stats,
     text: String,
     pollfds: Vec<libc::pollfd>,
     /// Scratch: the players' markers for `See` (side, number, head, left foot, right foot).
     players: Vec<(usize, u32, [f64; 3], [f64; 3], [f64; 3])>,
 }
-
 
 fn t1_config() -> T1Config {
     T1Config {
@@ -254,8 +258,11 @@ impl Server {
                 })
             })
         };
-        let (head_body, lfoot_body, rfoot_body) =
-            (body("H2")?, body("left_foot_link")?, body("right_foot_link")?);
+        let (head_body, lfoot_body, rfoot_body) = (
+            body("H2")?,
+            body("left_foot_link")?,
+            body("right_foot_link")?,
+        );
         let mut worlds = vec![first];
         // The ball: in robot 0's world.
         worlds[0].add_ball();
@@ -283,6 +290,7 @@ impl Server {
             frame: 0,
             stop: Arc::new(AtomicBool::new(false)),
             monitor_queue: Vec::new(),
+            monitor_due: Vec::new(),
             stats: Stats::default(),
             text: String::with_capacity(8 * 1024),
             pollfds: Vec::new(),
@@ -664,8 +672,7 @@ impl Server {
             MonitorCommand::DropBall => {
                 // The referee's drop_ball: where it is, on the ground, at rest; play on.
                 if let Some(b) = self.worlds[0].ball() {
-                    self.worlds[0]
-                        .place_ball([b.pos_m[0], b.pos_m[1], T1_BALL_RADIUS_M], [0.0; 3]);
+                    self.worlds[0].place_ball([b.pos_m[0], b.pos_m[1], T1_BALL_RADIUS_M], [0.0; 3]);
                 }
                 self.play_mode = 3;
             }
@@ -759,8 +766,13 @@ impl Server {
         ) {
             self.play_time_ms += 20;
         }
-        // (5) monitor commands act after the physics (`_post_step`).
-        for c in std::mem::take(&mut self.monitor_queue) {
+        // (5) monitor commands act after the physics (`_post_step`): those taken at the start
+        // of the previous cycle; the ones that came since are taken now.
+        let due = std::mem::replace(
+            &mut self.monitor_due,
+            std::mem::take(&mut self.monitor_queue),
+        );
+        for c in due {
             self.monitor_now(c);
         }
         // (6) monitors, every 2nd frame (RSMPMonitor's update_interval).
@@ -809,20 +821,25 @@ impl Server {
                 markers.push((
                     a.side,
                     a.unum,
-                    vision::point_in(self.body_frame(r, self.head_body), vision::HEAD_MARKER_IN_H2),
+                    vision::point_in(
+                        self.body_frame(r, self.head_body),
+                        vision::HEAD_MARKER_IN_H2,
+                    ),
                     self.body_frame(r, self.lfoot_body).0,
                     self.body_frame(r, self.rfoot_body).0,
                 ));
             }
             let players: Vec<vision::PlayerMarkers> = markers
                 .iter()
-                .map(|&(side, unum, head_m, lfoot_m, rfoot_m)| vision::PlayerMarkers {
-                    team: self.teams[side].as_deref().unwrap_or(""),
-                    unum,
-                    head_m,
-                    lfoot_m,
-                    rfoot_m,
-                })
+                .map(
+                    |&(side, unum, head_m, lfoot_m, rfoot_m)| vision::PlayerMarkers {
+                        team: self.teams[side].as_deref().unwrap_or(""),
+                        unum,
+                        head_m,
+                        lfoot_m,
+                        rfoot_m,
+                    },
+                )
                 .collect();
             vision::push_see(&mut self.text, &cam, ball, &players);
             drop(players);
@@ -871,9 +888,15 @@ impl Server {
             if full {
                 t.push_str("(nd DSC(ball)(nd TRF");
                 push_slt(t, &b);
-                t.push_str("(nd SMN (setVisible 1)(load StdUnitSphere)(sMat ball)(sSc 0.11 0.11 0.11))))");
+                t.push_str(
+                    "(nd SMN (setVisible 1)(load StdUnitSphere)(sMat ball)(sSc 0.11 0.11 0.11))))",
+                );
                 m.ball_slt = b;
-            } else if b.iter().zip(&m.ball_slt).any(|(x, y)| (x - y).abs() > 0.005) {
+            } else if b
+                .iter()
+                .zip(&m.ball_slt)
+                .any(|(x, y)| (x - y).abs() > 0.005)
+            {
                 t.push_str("(nd(nd TRF");
                 push_slt(t, &b);
                 t.push_str("(nd)))");
@@ -1016,6 +1039,7 @@ impl Server {
         self.sim_time_s = 0.0;
         self.frame = 0;
         self.monitor_queue.clear();
+        self.monitor_due.clear();
     }
 }
 

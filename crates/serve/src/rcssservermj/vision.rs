@@ -96,7 +96,11 @@ pub fn point_in(frame: ([f64; 3], [f64; 4]), local: [f64; 3]) -> [f64; 3] {
 /// elevation).
 pub fn polar(cam: &Camera, p: [f64; 3]) -> Option<[f64; 3]> {
     let [w, x, y, z] = cam.quat_wxyz;
-    let d = [p[0] - cam.pos_m[0], p[1] - cam.pos_m[1], p[2] - cam.pos_m[2]];
+    let d = [
+        p[0] - cam.pos_m[0],
+        p[1] - cam.pos_m[1],
+        p[2] - cam.pos_m[2],
+    ];
     let l = qrot([w, -x, -y, -z], d);
     let dist = (l[0] * l[0] + l[1] * l[1] + l[2] * l[2]).sqrt();
     let az = trunc(l[1].atan2(l[0]).to_degrees(), 2);
@@ -170,7 +174,8 @@ mod tests {
         let p = polar(&cam, [3.0, 3.0, 1.0]).unwrap();
         assert_eq!(p, [4.24, 45.0, 0.0]);
         let p = polar(&cam, [1.0, 0.0, 0.0]).unwrap();
-        assert_eq!(p, [1.41, 0.0, -45.0]);
+        // asin(-1/sqrt 2) in degrees is -44.99999..: truncated, as the server does.
+        assert_eq!(p, [1.41, 0.0, -44.99]);
         // Behind, and too far left.
         assert!(polar(&cam, [-1.0, 0.0, 1.0]).is_none());
         assert!(polar(&cam, [1.0, 2.0, 1.0]).is_none());

@@ -405,7 +405,10 @@ mod tests {
             panic!("{c:?}")
         };
         let h = std::f64::consts::FRAC_1_SQRT_2;
-        assert!((q[0] - h).abs() < 1e-12 && (q[3] - h).abs() < 1e-12, "{q:?}");
+        assert!(
+            (q[0] - h).abs() < 1e-12 && (q[3] - h).abs() < 1e-12,
+            "{q:?}"
+        );
         let c = parse_monitor("(agent (unum 2) (team Left) (pos 1 2 0.3))").unwrap();
         let MonitorCommand::PlaceAgent { quat_wxyz: q, .. } = &c[0] else {
             panic!("{c:?}")

@@ -186,7 +186,6 @@ pub struct Server {
     see: String,
 }
 
-
 fn world_config(robot_type: u8, robots: usize) -> WorldConfig {
     WorldConfig {
         robot_type,

@@ -191,8 +191,14 @@ mod tests {
         let p = polar(&head, [0.0, 1.0, -0.5], None).unwrap();
         assert!((p[2] + 45.0).abs() < 1e-9, "{p:?}");
         assert!(polar(&head, [0.0, -1.0, 0.5], None).is_none(), "behind");
-        assert!(polar(&head, [-2.0, 1.0, 0.5], None).is_none(), "63 deg left");
-        assert!(polar(&head, [0.0, 0.05, 0.5], None).is_none(), "within 0.1 m");
+        assert!(
+            polar(&head, [-2.0, 1.0, 0.5], None).is_none(),
+            "63 deg left"
+        );
+        assert!(
+            polar(&head, [0.0, 0.05, 0.5], None).is_none(),
+            "within 0.1 m"
+        );
         // Noise: close to the noise-free value, not equal, reproducible by seed.
         let clean = polar(&head, [3.0, 8.0, 0.0], None).unwrap();
         let a = polar(&head, [3.0, 8.0, 0.0], Some(&mut Noise::new(7))).unwrap();

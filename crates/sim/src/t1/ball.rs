@@ -12,8 +12,9 @@
 //! combines coefficients, MuJoCo takes the ball's: the geometric mean with the ball's
 //! `0.4^2 / ground_friction` gives 0.4 against the ground and against robot parts of the same
 //! friction as the ground); restitution [`T1_BALL_RESTITUTION`] for the bounce; the rolling and
-//! torsional friction as a dry torque against the ball's spin, `0.01 m x` the normal force of
-//! its ground contact, applied at each 5 ms step; the air's quadratic drag on the centre.
+//! torsional friction as a dry torque against the ball's spin, `0.72 x 0.01 m x` the normal
+//! force of its ground contact (the share calibrated on MuJoCo's stop distance), applied at each
+//! 5 ms step; the air's quadratic drag on the centre.
 
 use super::*;
 
@@ -29,6 +30,10 @@ pub const T1_BALL_ROLLING_FRICTION_M: f64 = 0.01;
 /// fall, a coefficient of 0.64); with rapier's soft contact 0.64 bounces back to about the same
 /// height (test `ball_bounces_and_rolls_as_rcsssmjs`).
 pub const T1_BALL_RESTITUTION: f64 = 0.64;
+/// The rolling friction torque as a share of `0.01 m x N`: MuJoCo's soft rolling constraint
+/// resists less than its nominal coefficient (measured: 2.06 m from 2 m/s, where the full
+/// `0.01 N` torque stops the ball after 1.57 m here); calibrated on that stop distance.
+const ROLLING_SHARE: f64 = 0.72;
 /// Air density, kg/m^3 (`<option density="1.2">`).
 const AIR_DENSITY: f64 = 1.2;
 
@@ -197,7 +202,7 @@ impl T1World {
         if normal_n > 0.0 && wn > 1e-9 {
             // Dry friction: at most mu N, never more than stops the spin in this step.
             let inertia = 0.4 * T1_BALL_MASS_KG * T1_BALL_RADIUS_M * T1_BALL_RADIUS_M;
-            let t = (T1_BALL_ROLLING_FRICTION_M * normal_n).min(inertia * wn / dt);
+            let t = (ROLLING_SHARE * T1_BALL_ROLLING_FRICTION_M * normal_n).min(inertia * wn / dt);
             rb.add_torque(v3([-w[0] / wn * t, -w[1] / wn * t, -w[2] / wn * t]), false);
         }
         // MuJoCo's inertia-box drag: per axis 2 rho r_j r_k |v_i| v_i with the half-sizes r of
@@ -206,7 +211,11 @@ impl T1World {
         let c = 2.0 * AIR_DENSITY * half * half;
         let v = to_f64(rb.linvel());
         rb.add_force(
-            v3([-c * v[0].abs() * v[0], -c * v[1].abs() * v[1], -c * v[2].abs() * v[2]]),
+            v3([
+                -c * v[0].abs() * v[0],
+                -c * v[1].abs() * v[1],
+                -c * v[2].abs() * v[2],
+            ]),
             false,
         );
     }
