@@ -175,6 +175,9 @@ struct Client {
     drop_reason: Option<String>,
 }
 
+/// A player's side, number and head, left foot and right foot markers (world, m).
+type Markers = (usize, u32, [f64; 3], [f64; 3], [f64; 3]);
+
 pub struct Server {
     opts: Options,
     agent_listener: TcpListener,
@@ -207,7 +210,7 @@ pub struct Server {
     text: String,
     pollfds: Vec<libc::pollfd>,
     /// Scratch: the players' markers for `See` (side, number, head, left foot, right foot).
-    players: Vec<(usize, u32, [f64; 3], [f64; 3], [f64; 3])>,
+    players: Vec<Markers>,
 }
 
 fn t1_config() -> T1Config {
