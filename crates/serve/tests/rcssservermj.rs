@@ -556,6 +556,8 @@ fn the_monitor_gets_a_state_at_once_then_every_second_step_with_each_players_tor
     srv.stop();
 }
 
+type Seen = Vec<(String, [f64; 3])>;
+
 /// `(See ..)` of a perception as name -> (distance, azimuth, elevation); players as
 /// `P<team>.<id>.<part>`.
 fn see(text: &str) -> Option<Vec<(String, [f64; 3])>> {
@@ -648,7 +650,7 @@ fn a_recorded_real_session_with_the_ball_and_a_lying_placement_replays() {
     let (mut seen_ball, mut lying_at, mut real_lying_at) = (0, None, None);
     let mut worst = [0.0f64; 3];
     let mut last_pos = (vec![], vec![]);
-    let mut real_sees: Vec<(usize, Vec<(String, [f64; 3])>)> = Vec::new();
+    let mut real_sees: Vec<(usize, Seen)> = Vec::new();
     let mut our_sees = 0;
     // The real torso of the perception before (a shifted comparison across a beam or a
     // placement is skipped).

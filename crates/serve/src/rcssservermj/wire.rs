@@ -399,7 +399,9 @@ mod tests {
             (*unum, team.as_str(), *pos_m),
             (1, "skillopt", [-2.0, 1.0, 0.7])
         );
-        assert_eq!(*quat_wxyz, [0.7071068, 0.0, 0.0, 0.7071068]);
+        // The numbers as sent (7 digits), not FRAC_1_SQRT_2.
+        let h = "0.7071068".parse::<f64>().unwrap();
+        assert_eq!(*quat_wxyz, [h, 0.0, 0.0, h]);
         let c = parse_monitor("(agent (unum 2) (team Left) (move 1 2 0.3 90))").unwrap();
         let MonitorCommand::PlaceAgent { quat_wxyz: q, .. } = &c[0] else {
             panic!("{c:?}")
