@@ -458,6 +458,22 @@ pub struct T1Physics {
     pub contact_hz: f32,
     /// Damping ratio of that softness (rapier's default 10).
     pub contact_damping_ratio: f32,
+    /// Force-dependent slip of every contact (vendored rapier's `contact_slip`, ODE's
+    /// `dContactSlip`), m/s of sliding per N of friction force; 0 = rigid Coulomb friction.
+    /// MuJoCo's contacts are soft in the tangent directions too (a friction row reaches only
+    /// the impedance's fraction of its reference acceleration), so its feet creep under shear.
+    /// 1e-3 (measured from MuJoCo's states, `scripts/t1_fidelity.py`: joints RMS 10 cycles
+    /// after a get-up state 2.90 -> 1.51 deg, torso 15 -> 13 mm; stand, squat, falls
+    /// unchanged within 0.02 deg).
+    pub contact_slip_m_s_per_n: f32,
+    /// Give the torso's rapier body its frame at the torso's centre of mass (MuJoCo's torso
+    /// frame moved by its `com_m`, 12 cm; every readout still reports MuJoCo's torso frame).
+    /// rapier's multibody treats its free root's linear velocity as the velocity of the
+    /// root's centre of mass in the dynamics but integrates it at the root's frame origin, so
+    /// with the two apart a tumbling robot's centre of mass drifts in free flight (0.7 m/s
+    /// per 0.5 s at 4 rad/s, `tests/t1.rs`); with them together the two agree. Off: the
+    /// frames of sessions 4-5.
+    pub root_frame_at_com: bool,
 }
 
 impl Default for T1Physics {
@@ -470,6 +486,8 @@ impl Default for T1Physics {
             self_contacts: true,
             contact_hz: 15.0,
             contact_damping_ratio: 10.0,
+            contact_slip_m_s_per_n: 1e-3,
+            root_frame_at_com: true,
         }
     }
 }
@@ -542,6 +560,19 @@ struct Physics {
     soft_bodies: SoftBodySet,
 }
 
+/// The T1's mechanical state in MuJoCo's coordinates: its free joint (torso body origin and
+/// orientation, the origin's linear velocity and the angular velocity, both in the world frame;
+/// MuJoCo's `qvel` has the angular one in the torso frame) and the 23 hinges in effector order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct T1MechState {
+    pub torso_pos_m: [f64; 3],
+    pub torso_quat_wxyz: [f64; 4],
+    pub torso_linvel_m_s: [f64; 3],
+    pub torso_angvel_rad_s: [f64; 3],
+    pub joint_rad: Vec<f64>,
+    pub joint_vel_rad_s: Vec<f64>,
+}
+
 /// A saved T1 world state ([`T1World::save_state`]); opaque.
 #[derive(Clone)]
 pub struct T1WorldState {
@@ -568,6 +599,9 @@ pub struct T1World {
     multibody: MultibodyIndex,
     /// Multibody link id per joint.
     links: Vec<usize>,
+    /// Where the torso's rapier frame sits in MuJoCo's torso frame (its centre of mass, or 0:
+    /// `T1Physics::root_frame_at_com`); the rapier frame has MuJoCo's orientation.
+    root_offset: Vector,
     /// Per joint: (parent body handle, child body handle).
     joint_bodies: Vec<(RigidBodyHandle, RigidBodyHandle)>,
     pending: Vec<MotorCommand>,
@@ -622,19 +656,26 @@ impl T1World {
                 }
             }
         }
+        let root_offset = if ps.root_frame_at_com {
+            v3(model.bodies()[0].com_m)
+        } else {
+            Vector::ZERO
+        };
+        // Body i's frame offset in its MuJoCo frame (only the torso's moves).
+        let offset = |i: usize| if i == 0 { root_offset } else { Vector::ZERO };
         let mut bodies = Vec::with_capacity(model.bodies().len());
         for (i, b) in model.bodies().iter().enumerate() {
             let (p, q) = frames[i];
-            let pos = [p[0], p[1], p[2] + T1_BEAM_HEIGHT_M];
+            let pos = v3([p[0], p[1], p[2] + T1_BEAM_HEIGHT_M]) + rot(q) * offset(i);
             let mprops = MassProperties::with_principal_inertia_frame(
-                v3(b.com_m),
+                v3(b.com_m) - offset(i),
                 b.mass_kg as f32,
                 v3(b.inertia_principal_kg_m2),
                 rot(b.inertia_quat_wxyz),
             );
             let h = phys.bodies.insert(
                 RigidBodyBuilder::dynamic()
-                    .pose(Pose::from_parts(v3(pos), rot(q)))
+                    .pose(Pose::from_parts(pos, rot(q)))
                     .additional_mass_properties(mprops)
                     .can_sleep(false),
             );
@@ -669,7 +710,10 @@ impl T1World {
                 }
             }
             let col = builder
-                .position(Pose::from_parts(v3(c.pos_m), rot(c.quat_wxyz)))
+                .position(Pose::from_parts(
+                    v3(c.pos_m) - offset(c.body),
+                    rot(c.quat_wxyz),
+                ))
                 .density(0.0)
                 .friction(c.friction[0] as f32)
                 .friction_combine_rule(CoefficientCombineRule::Max)
@@ -680,6 +724,11 @@ impl T1World {
                 ));
             phys.colliders
                 .insert_with_parent(col, bodies[c.body], &mut phys.bodies);
+        }
+        // Each body's mass properties now (rapier would derive them from the colliders and the
+        // additional ones at the first step only; `set_mech_state` reads them before that).
+        for h in &bodies {
+            phys.bodies[*h].recompute_mass_properties_from_colliders(&phys.colliders);
         }
         // Joints in body order (parents first).
         let mut joint_handles = Vec::with_capacity(model.joints().len());
@@ -697,7 +746,10 @@ impl T1World {
             let f = Rotation::from_rotation_arc(Vector::X, v3(s.axis).normalize());
             // Parent side: the child's frame at the zero angle, then the joint position.
             let cq = rot(child.quat_wxyz);
-            let frame1 = Pose::from_parts(v3(child.pos_m) + cq * v3(s.pos_m), cq * f);
+            let frame1 = Pose::from_parts(
+                v3(child.pos_m) + cq * v3(s.pos_m) - offset(parent),
+                cq * f,
+            );
             let frame2 = Pose::from_parts(v3(s.pos_m), f);
             let joint = GenericJointBuilder::new(JointAxesMask::LOCKED_REVOLUTE_AXES)
                 .local_frame1(frame1)
@@ -757,6 +809,7 @@ impl T1World {
             dt: (T1_CYCLE_S / ps.substeps.max(1) as f64) as f32,
             num_solver_iterations: 1,
             num_internal_pgs_iterations: ps.pgs_iterations.max(1),
+            contact_slip: ps.contact_slip_m_s_per_n.max(0.0),
             ..IntegrationParameters::default()
         };
         for soft in [
@@ -779,6 +832,7 @@ impl T1World {
             torso,
             multibody,
             links,
+            root_offset,
             joint_bodies,
             pending: vec![MotorCommand::default(); n],
             perception: T1Perception::new(n),
@@ -825,9 +879,10 @@ impl T1World {
     /// The server's beam: torso origin at (x, y, 0.6735 m), upright, facing `yaw_deg`
     /// (0 = +x); all joint angles and every velocity zeroed. The pending command is kept.
     pub fn beam(&mut self, x_m: f64, y_m: f64, yaw_deg: f64) {
+        let r = Rotation::from_rotation_z((yaw_deg as f32).to_radians());
         let pose = Pose::from_parts(
-            Vector::new(x_m as f32, y_m as f32, T1_BEAM_HEIGHT_M as f32),
-            Rotation::from_rotation_z((yaw_deg as f32).to_radians()),
+            Vector::new(x_m as f32, y_m as f32, T1_BEAM_HEIGHT_M as f32) + r * self.root_offset,
+            r,
         );
         self.phys.bodies[self.torso].set_position(pose, true);
         let mb = self
@@ -1000,8 +1055,14 @@ impl T1World {
     fn origin_vel(&self) -> [f64; 3] {
         let rb = &self.phys.bodies[self.torso];
         let w = rb.angvel();
-        let r = rb.translation() - rb.center_of_mass();
+        let r = self.torso_origin() - rb.center_of_mass();
         to_f64(rb.linvel() + w.cross(r))
+    }
+
+    /// The torso body origin (MuJoCo's torso frame, the `torso` site), world.
+    fn torso_origin(&self) -> Vector {
+        let rb = &self.phys.bodies[self.torso];
+        rb.translation() - *rb.rotation() * self.root_offset
     }
 
     fn update_perception(&mut self, at_rest: bool) {
@@ -1009,6 +1070,7 @@ impl T1World {
         let r = *rb.rotation();
         let inv = r.inverse();
         let vel = self.origin_vel();
+        let origin = self.torso_origin();
         let p = &mut self.perception;
         p.time_s = self.time_s;
         let mb = &self.phys.multibody_joints[self.multibody];
@@ -1030,7 +1092,7 @@ impl T1World {
             ]
         };
         p.accel_m_s2 = to_f64(inv * v3(acc));
-        p.torso_pos_m = to_f64(rb.translation());
+        p.torso_pos_m = to_f64(origin);
         p.torso_quat_wxyz = [r.w as f64, r.x as f64, r.y as f64, r.z as f64];
         p.torso_up_z = (r * Vector::Z).z as f64;
         self.prev_origin_vel = vel;
@@ -1047,7 +1109,7 @@ impl T1World {
 
     /// Torso origin now (ground truth), world, m.
     pub fn true_torso_pos_m(&self) -> [f64; 3] {
-        to_f64(self.phys.bodies[self.torso].translation())
+        to_f64(self.torso_origin())
     }
 
     /// World pose of every body frame now: (name, origin, quaternion w x y z).
@@ -1059,9 +1121,14 @@ impl T1World {
             .map(move |(b, h)| {
                 let rb = &self.phys.bodies[*h];
                 let q = rb.rotation();
+                let origin = if *h == self.torso {
+                    self.torso_origin()
+                } else {
+                    rb.translation()
+                };
                 (
                     b.name.as_str(),
-                    to_f64(rb.translation()),
+                    to_f64(origin),
                     [q.w as f64, q.x as f64, q.y as f64, q.z as f64],
                 )
             })
@@ -1099,6 +1166,124 @@ impl T1World {
             .get_multibody(self.multibody)
             .expect("the T1's multibody");
         (mb, &self.phys.bodies)
+    }
+
+    /// The mechanical state now, in MuJoCo's coordinates (the free joint and the 23 hinges).
+    pub fn mech_state(&self) -> T1MechState {
+        let rb = &self.phys.bodies[self.torso];
+        let q = rb.rotation();
+        let mb = &self.phys.multibody_joints[self.multibody];
+        T1MechState {
+            torso_pos_m: to_f64(self.torso_origin()),
+            torso_quat_wxyz: [q.w as f64, q.x as f64, q.y as f64, q.z as f64],
+            torso_linvel_m_s: self.origin_vel(),
+            torso_angvel_rad_s: to_f64(rb.angvel()),
+            joint_rad: self.true_joint_rad(),
+            joint_vel_rad_s: self
+                .links
+                .iter()
+                .map(|l| mb.joint_velocity(mb.link(*l).expect("link"))[0] as f64)
+                .collect(),
+        }
+    }
+
+    /// Puts the robot in `s` (e.g. MuJoCo's state of the same instant, for a step-by-step
+    /// comparison: `scripts/t1_fidelity.py`): the torso pose and velocity, every joint angle
+    /// (clamped to its range) and velocity; every body's pose and velocity follow. The pending
+    /// command, the time and the perception's accelerometer history are kept; the perception
+    /// is refreshed (accelerometer at rest). Fails on a wrong joint count or a non-finite value.
+    pub fn set_mech_state(&mut self, s: &T1MechState) -> Result<(), SimError> {
+        let n = self.num_joints();
+        if s.joint_rad.len() != n || s.joint_vel_rad_s.len() != n {
+            return Err(SimError::CommandCount {
+                expected: n,
+                got: s.joint_rad.len().min(s.joint_vel_rad_s.len()),
+            });
+        }
+        let finite = s.torso_pos_m.iter().all(|x| x.is_finite())
+            && s.torso_linvel_m_s.iter().all(|x| x.is_finite())
+            && s.torso_angvel_rad_s.iter().all(|x| x.is_finite())
+            && s.joint_rad.iter().chain(&s.joint_vel_rad_s).all(|x| x.is_finite());
+        let Some(quat) = unit_quat(s.torso_quat_wxyz).filter(|_| finite) else {
+            return Err(SimError::Diverged {
+                time_s: self.time_s,
+                what: "set_mech_state: a non-finite value or a zero quaternion".into(),
+            });
+        };
+        let r = rot(quat);
+        self.phys.bodies[self.torso]
+            .set_position(Pose::from_parts(v3(s.torso_pos_m) + r * self.root_offset, r), true);
+        let mb = self
+            .phys
+            .multibody_joints
+            .get_multibody_mut(self.multibody)
+            .expect("multibody");
+        let mut disp = vec![0.0f32; mb.ndofs()];
+        for (j, l) in self.links.iter().enumerate() {
+            let link = mb.link(*l).expect("link");
+            let [lo, hi] = self.model.joints()[j].range_rad;
+            disp[link.assembly_id()] =
+                s.joint_rad[j].clamp(lo, hi) as f32 - link.joint.coords()[3];
+        }
+        mb.apply_displacements(&disp);
+        mb.forward_kinematics(&self.phys.bodies, true);
+        mb.update_rigid_bodies(&mut self.phys.bodies, true);
+        // Generalized velocity: the free root's first 3 DoFs are the velocity of the torso's
+        // rapier frame origin (world), the next 3 its angular velocity (world); one DoF per
+        // hinge.
+        let mut v = vec![0.0f32; mb.ndofs()];
+        let w = v3(s.torso_angvel_rad_s);
+        let lin = v3(s.torso_linvel_m_s) + w.cross(r * self.root_offset);
+        v[..3].copy_from_slice(&[lin.x, lin.y, lin.z]);
+        v[3..6].copy_from_slice(&[w.x, w.y, w.z]);
+        for (j, l) in self.links.iter().enumerate() {
+            v[mb.link(*l).expect("link").assembly_id()] = s.joint_vel_rad_s[j] as f32;
+        }
+        mb.generalized_velocity_mut()
+            .iter_mut()
+            .zip(&v)
+            .for_each(|(a, b)| *a = *b);
+        // Each body's velocity from its Jacobian (linear: of its centre of mass; the root's
+        // row is its origin's, as rapier's own velocity update writes it).
+        let gv = mb.generalized_velocity().into_owned();
+        let mut vels = Vec::with_capacity(mb.num_links());
+        for link in mb.links() {
+            let jv = mb.body_jacobian(link.link_id()) * &gv;
+            vels.push((
+                link.rigid_body_handle(),
+                Vector::new(jv[0], jv[1], jv[2]),
+                Vector::new(jv[3], jv[4], jv[5]),
+            ));
+        }
+        for (h, lin, ang) in vels {
+            let rb = &mut self.phys.bodies[h];
+            rb.set_linvel(lin, true);
+            rb.set_angvel(ang, true);
+        }
+        self.prev_origin_vel = self.origin_vel();
+        self.update_perception(true);
+        Ok(())
+    }
+
+    /// Normal force of every contact pair touching the robot now, N, as (body, body or
+    /// `ground`, force): the impulses of the last 5 ms step over its length.
+    pub fn contact_normal_forces(&self) -> Vec<(String, String, f64)> {
+        let name = |c: ColliderHandle| {
+            let parent = self.phys.colliders.get(c).and_then(|c| c.parent());
+            parent
+                .and_then(|p| self.bodies.iter().position(|h| *h == p))
+                .map_or_else(|| "ground".to_string(), |i| self.model.bodies()[i].name.clone())
+        };
+        let dt = self.params.dt as f64;
+        self.phys
+            .narrow_phase
+            .contact_pairs()
+            .filter(|p| p.has_any_active_contact())
+            .map(|p| {
+                let f = p.total_impulse_magnitude() as f64 / dt;
+                (name(p.collider1), name(p.collider2), f)
+            })
+            .collect()
     }
 
     /// FNV-1a over the bits of every body's pose and velocity.

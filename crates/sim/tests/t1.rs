@@ -3,7 +3,9 @@
 //! behaviour on RCSSServerMJ's rules.
 
 use skillopt_sim::t1::{PREPARE_STAND, T1_BEAM_HEIGHT_M, T1Shape, prepare_stand_commands};
-use skillopt_sim::{ModelError, MotorCommand, SimError, T1Config, T1Model, T1World};
+use skillopt_sim::{
+    ModelError, MotorCommand, SimError, T1Config, T1MechState, T1Model, T1World,
+};
 
 const FACTS: &str = include_str!("../../../tests/golden/rcssservermj/t1-facts.json");
 
@@ -489,4 +491,102 @@ fn head_yaw_step_response_matches_the_servers() {
     for (g, s) in got.iter().zip(server) {
         assert!((g - s).abs() < 0.05, "{got:?} vs the server's {server:?}");
     }
+}
+
+/// Centre of mass of the whole robot (world) and its total mass.
+fn system_com(w: &T1World) -> [f64; 3] {
+    let m = w.model();
+    let mut c = [0.0; 3];
+    for ((_, p, q), b) in w.body_poses().zip(m.bodies()) {
+        // q rotates the body frame into the world.
+        let [qw, qx, qy, qz] = q;
+        let v = b.com_m;
+        let t = [
+            2.0 * (qy * v[2] - qz * v[1]),
+            2.0 * (qz * v[0] - qx * v[2]),
+            2.0 * (qx * v[1] - qy * v[0]),
+        ];
+        let r = [
+            v[0] + qw * t[0] + (qy * t[2] - qz * t[1]),
+            v[1] + qw * t[1] + (qz * t[0] - qx * t[2]),
+            v[2] + qw * t[2] + (qx * t[1] - qy * t[0]),
+        ];
+        for k in 0..3 {
+            c[k] += b.mass_kg * (p[k] + r[k]);
+        }
+    }
+    c.map(|x| x / m.total_mass_kg())
+}
+
+fn mech_state_at(w: &T1World, z: f64, angvel: [f64; 3], linvel: [f64; 3]) -> T1MechState {
+    let n = w.num_joints();
+    T1MechState {
+        torso_pos_m: [0.0, 0.0, z],
+        torso_quat_wxyz: [1.0, 0.0, 0.0, 0.0],
+        torso_linvel_m_s: linvel,
+        torso_angvel_rad_s: angvel,
+        joint_rad: vec![0.0; n],
+        joint_vel_rad_s: vec![0.0; n],
+    }
+}
+
+#[test]
+fn set_mech_state_puts_the_robot_in_the_given_state_and_reads_it_back() {
+    let mut w = world();
+    let n = w.num_joints();
+    let knee = idx(&w, "lle4");
+    let mut s = mech_state_at(&w, 1.5, [0.3, -1.2, 0.4], [0.5, -0.2, 1.0]);
+    s.torso_quat_wxyz = [0.9, 0.1, -0.3, 0.2];
+    s.joint_rad[knee] = 1.1;
+    s.joint_vel_rad_s[knee] = -2.0;
+    s.joint_rad[idx(&w, "lae1")] = -9.0; // beyond the range: clamped to -3.31
+    w.set_mech_state(&s).unwrap();
+    let r = w.mech_state();
+    let qn = (0.81f64 + 0.01 + 0.09 + 0.04).sqrt();
+    for k in 0..4 {
+        assert!((r.torso_quat_wxyz[k] - s.torso_quat_wxyz[k] / qn).abs() < 1e-6);
+    }
+    for k in 0..3 {
+        assert!((r.torso_pos_m[k] - s.torso_pos_m[k]).abs() < 1e-6);
+        assert!((r.torso_linvel_m_s[k] - s.torso_linvel_m_s[k]).abs() < 1e-5, "{r:?}");
+        assert!((r.torso_angvel_rad_s[k] - s.torso_angvel_rad_s[k]).abs() < 1e-6);
+    }
+    assert!((r.joint_rad[knee] - 1.1).abs() < 1e-6);
+    assert!((r.joint_vel_rad_s[knee] + 2.0).abs() < 1e-6);
+    assert!((r.joint_rad[idx(&w, "lae1")] + 3.31).abs() < 1e-6);
+    assert_eq!(r.joint_rad.len(), n);
+    // Wrong lengths and non-finite values are refused.
+    let mut bad = s.clone();
+    bad.joint_rad.pop();
+    assert!(w.set_mech_state(&bad).is_err());
+    let mut bad = s.clone();
+    bad.torso_linvel_m_s[1] = f64::NAN;
+    assert!(w.set_mech_state(&bad).is_err());
+}
+
+/// In free flight the centre of mass of the whole robot moves on a parabola whatever the
+/// robot spins: its horizontal velocity stays what it was (no contact, no external force but
+/// gravity). A tumbling torso whose centre of mass is off its frame origin (the T1's is 12 cm
+/// off) shows whether the free root is integrated consistently with its dynamics.
+#[test]
+fn in_free_flight_a_tumbling_robots_centre_of_mass_keeps_its_horizontal_velocity() {
+    let mut w = world();
+    let limp = vec![MotorCommand::default(); w.num_joints()];
+    let s = mech_state_at(&w, 5.0, [0.0, 4.0, 0.0], [0.0; 3]);
+    w.set_mech_state(&s).unwrap();
+    let mut prev = system_com(&w);
+    let mut worst: f64 = 0.0;
+    let mut v0 = None;
+    for _ in 0..25 {
+        w.step(&limp).unwrap();
+        let c = system_com(&w);
+        let vx = (c[0] - prev[0]) / 0.02;
+        let v0 = *v0.get_or_insert(vx);
+        worst = worst.max((vx - v0).abs());
+        prev = c;
+    }
+    assert!(
+        worst < 0.02,
+        "the centre of mass's horizontal velocity changed by {worst:.3} m/s in free flight"
+    );
 }
