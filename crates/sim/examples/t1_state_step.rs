@@ -139,7 +139,9 @@ fn main() {
                 .into_iter()
                 .map(|(a, b, f)| json!([a, b, f]))
                 .collect();
-            steps.push(json!({"sensed": sensed, "end": json_of(&w.mech_state()), "contacts": contacts}));
+            steps.push(
+                json!({"sensed": sensed, "end": json_of(&w.mech_state()), "contacts": contacts}),
+            );
         }
         println!("{}", json!({"start": k, "steps": steps}));
     }

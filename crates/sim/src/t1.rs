@@ -746,10 +746,8 @@ impl T1World {
             let f = Rotation::from_rotation_arc(Vector::X, v3(s.axis).normalize());
             // Parent side: the child's frame at the zero angle, then the joint position.
             let cq = rot(child.quat_wxyz);
-            let frame1 = Pose::from_parts(
-                v3(child.pos_m) + cq * v3(s.pos_m) - offset(parent),
-                cq * f,
-            );
+            let frame1 =
+                Pose::from_parts(v3(child.pos_m) + cq * v3(s.pos_m) - offset(parent), cq * f);
             let frame2 = Pose::from_parts(v3(s.pos_m), f);
             let joint = GenericJointBuilder::new(JointAxesMask::LOCKED_REVOLUTE_AXES)
                 .local_frame1(frame1)
@@ -1203,7 +1201,10 @@ impl T1World {
         let finite = s.torso_pos_m.iter().all(|x| x.is_finite())
             && s.torso_linvel_m_s.iter().all(|x| x.is_finite())
             && s.torso_angvel_rad_s.iter().all(|x| x.is_finite())
-            && s.joint_rad.iter().chain(&s.joint_vel_rad_s).all(|x| x.is_finite());
+            && s.joint_rad
+                .iter()
+                .chain(&s.joint_vel_rad_s)
+                .all(|x| x.is_finite());
         let Some(quat) = unit_quat(s.torso_quat_wxyz).filter(|_| finite) else {
             return Err(SimError::Diverged {
                 time_s: self.time_s,
@@ -1211,8 +1212,10 @@ impl T1World {
             });
         };
         let r = rot(quat);
-        self.phys.bodies[self.torso]
-            .set_position(Pose::from_parts(v3(s.torso_pos_m) + r * self.root_offset, r), true);
+        self.phys.bodies[self.torso].set_position(
+            Pose::from_parts(v3(s.torso_pos_m) + r * self.root_offset, r),
+            true,
+        );
         let mb = self
             .phys
             .multibody_joints
@@ -1222,8 +1225,7 @@ impl T1World {
         for (j, l) in self.links.iter().enumerate() {
             let link = mb.link(*l).expect("link");
             let [lo, hi] = self.model.joints()[j].range_rad;
-            disp[link.assembly_id()] =
-                s.joint_rad[j].clamp(lo, hi) as f32 - link.joint.coords()[3];
+            disp[link.assembly_id()] = s.joint_rad[j].clamp(lo, hi) as f32 - link.joint.coords()[3];
         }
         mb.apply_displacements(&disp);
         mb.forward_kinematics(&self.phys.bodies, true);
@@ -1272,7 +1274,10 @@ impl T1World {
             let parent = self.phys.colliders.get(c).and_then(|c| c.parent());
             parent
                 .and_then(|p| self.bodies.iter().position(|h| *h == p))
-                .map_or_else(|| "ground".to_string(), |i| self.model.bodies()[i].name.clone())
+                .map_or_else(
+                    || "ground".to_string(),
+                    |i| self.model.bodies()[i].name.clone(),
+                )
         };
         let dt = self.params.dt as f64;
         self.phys

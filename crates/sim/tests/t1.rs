@@ -3,9 +3,7 @@
 //! behaviour on RCSSServerMJ's rules.
 
 use skillopt_sim::t1::{PREPARE_STAND, T1_BEAM_HEIGHT_M, T1Shape, prepare_stand_commands};
-use skillopt_sim::{
-    ModelError, MotorCommand, SimError, T1Config, T1MechState, T1Model, T1World,
-};
+use skillopt_sim::{ModelError, MotorCommand, SimError, T1Config, T1MechState, T1Model, T1World};
 
 const FACTS: &str = include_str!("../../../tests/golden/rcssservermj/t1-facts.json");
 
@@ -548,7 +546,10 @@ fn set_mech_state_puts_the_robot_in_the_given_state_and_reads_it_back() {
     }
     for k in 0..3 {
         assert!((r.torso_pos_m[k] - s.torso_pos_m[k]).abs() < 1e-6);
-        assert!((r.torso_linvel_m_s[k] - s.torso_linvel_m_s[k]).abs() < 1e-5, "{r:?}");
+        assert!(
+            (r.torso_linvel_m_s[k] - s.torso_linvel_m_s[k]).abs() < 1e-5,
+            "{r:?}"
+        );
         assert!((r.torso_angvel_rad_s[k] - s.torso_angvel_rad_s[k]).abs() < 1e-6);
     }
     assert!((r.joint_rad[knee] - 1.1).abs() < 1e-6);

@@ -281,6 +281,11 @@ pub struct TrialReport {
     /// follow FCP's up rule, not [`is_up`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fcp_getup: Option<skillopt_skills::GetUpOutcome>,
+    /// A T1 trial that ends up: s from the first skill cycle to the end of the cycle from
+    /// which the robot stayed up ([`t1::t1_is_up`]) to the end of the trial; `None` when it
+    /// does not end up, and for the Nao (its FCP get-ups carry theirs in `fcp_getup`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub up_time_s: Option<f64>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -727,6 +732,7 @@ fn measure(
         settled,
         failed: None,
         fcp_getup: None,
+        up_time_s: None,
     })
 }
 
@@ -851,6 +857,7 @@ pub fn failed_report(why: String) -> TrialReport {
         settled: false,
         failed: Some(why),
         fcp_getup: None,
+        up_time_s: None,
     }
 }
 

@@ -422,8 +422,20 @@ pub fn t1_play_skill<W: T1Env>(
     let prepare_s = world.perception().time_s;
     let start = world.perception().clone();
     let mut timed_out = true;
+    // Cycles since the skill's start at the end of which the robot was up and stayed up.
+    let mut up_since: Option<usize> = None;
+    let mut n = 0usize;
+    let mut track_up = |p: &T1Perception, n: &mut usize| {
+        *n += 1;
+        if !t1_is_up(p) {
+            up_since = None;
+        } else if up_since.is_none() {
+            up_since = Some(*n);
+        }
+    };
     for _ in 0..cycles(spec.run_timeout_s) {
         drive(world, skill, motor, Phase::Skill, observer)?;
+        track_up(world.perception(), &mut n);
         if skill.finished() {
             timed_out = false;
             break;
@@ -432,19 +444,18 @@ pub fn t1_play_skill<W: T1Env>(
     let skill_time_s = skill.cycles() as f64 * T1_CYCLE_S;
     for _ in 0..cycles(spec.wait_after_s) {
         drive(world, skill, motor, Phase::WaitAfter, observer)?;
+        track_up(world.perception(), &mut n);
     }
     let time_s = if timed_out {
         ExperimentData::TIMEOUT_S
     } else {
         skill_time_s
     };
-    Ok(t1_measure(
-        world.perception(),
-        &start,
-        time_s,
-        prepare_s,
-        settled,
-    )?)
+    let mut report = t1_measure(world.perception(), &start, time_s, prepare_s, settled)?;
+    if report.upright {
+        report.up_time_s = up_since.map(|k| k as f64 * T1_CYCLE_S);
+    }
+    Ok(report)
 }
 
 /// A copy of `b` with every move's angle moved by a uniform draw in +-`deg`.
@@ -599,5 +610,6 @@ pub fn t1_measure(
         settled,
         failed: None,
         fcp_getup: None,
+        up_time_s: None,
     })
 }

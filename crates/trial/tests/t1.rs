@@ -234,6 +234,16 @@ fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
             let r = runner.run(&TrialInput::new(&b, scenario, seed));
             assert!(r.failed.is_none(), "{path} seed {seed}: {:?}", r.failed);
             assert_eq!(r.upright, !r.data.fall);
+            // up_time: from the skill's first cycle to the cycle it stayed up from; within
+            // the skill and the 2 s after it; none when it does not end up.
+            match r.up_time_s {
+                Some(t) => assert!(
+                    r.upright && t > 0.0 && t <= r.data.time_s + 2.0 + 1e-9,
+                    "{path} seed {seed}: up_time {t} with time {}",
+                    r.data.time_s
+                ),
+                None => assert!(!r.upright, "{path} seed {seed}: up without an up_time"),
+            }
             if r.upright {
                 up.push(seed);
             }

@@ -6,7 +6,9 @@
 //! A 2023-dialect (FCPCodebase) file in getup-back/getup-front is played FCP's way on its
 //! own: the fall, then FCP's get-up procedure and controller (`skillopt_skills::fcp`); its
 //! JSON then carries `up_time` (s from the first skill cycle, null when not up) and
-//! `fcp_getup` (side read, cycles, up). `up_time` is null for every other trial.
+//! `fcp_getup` (side read, cycles, up). A T1 trial's JSON carries `up_time` too (s from the
+//! first skill cycle to the cycle from which it stayed up, null when it does not end up);
+//! it is null for every other trial.
 
 use std::path::PathBuf;
 
@@ -287,7 +289,7 @@ fn run_t1(args: &Args, behavior: &Behavior, prepare: Option<&Behavior>) -> anyho
 }
 
 /// One experiment as the JSON line `--json` prints, for the sim and the `--server` path alike
-/// (`up_time`: s from the first skill cycle to upright, FCP get-ups only).
+/// (`up_time`: s from the first skill cycle to upright; FCP get-ups and T1 trials only).
 pub(super) fn report_json(
     args: &Args,
     seed: u64,
@@ -322,7 +324,8 @@ pub(super) fn report_json(
 pub(super) fn print_report(args: &Args, seed: u64, r: &TrialReport) {
     let d = &r.data;
     if args.json {
-        let v = report_json(args, seed, r, r.fcp_getup.and_then(|o| o.up_time_s));
+        let up_time = r.fcp_getup.and_then(|o| o.up_time_s).or(r.up_time_s);
+        let v = report_json(args, seed, r, up_time);
         println!("{v}");
     } else if args.repeat > 1 {
         println!(
@@ -374,11 +377,11 @@ fn mean(v: impl Iterator<Item = f64>) -> f64 {
     if n == 0 { f64::NAN } else { s / n as f64 }
 }
 
-/// Mean `up_time` of the FCP get-ups that got up (None when none did).
+/// Mean `up_time` of the FCP get-ups and T1 trials that got up (None when none did).
 fn fcp_mean_up_time(reports: &[TrialReport]) -> Option<f64> {
     let t: Vec<f64> = reports
         .iter()
-        .filter_map(|r| r.fcp_getup.and_then(|o| o.up_time_s))
+        .filter_map(|r| r.fcp_getup.and_then(|o| o.up_time_s).or(r.up_time_s))
         .collect();
     (!t.is_empty()).then(|| mean(t.into_iter()))
 }

@@ -164,6 +164,7 @@ fn print_report(args: &Args, seed: u64, r: &ServerTrialReport) {
             settled: r.settled,
             failed: None,
             fcp_getup: None,
+            up_time_s: None,
         };
         let v = super::run::report_json(args, seed, &as_sim, r.up_time_s);
         println!("{v}");
