@@ -1,6 +1,8 @@
 //! Length-prefixed frames: a u32 big-endian byte count, then that many bytes of
-//! payload (the same framing SimSpark uses for its S-expressions). Sizes are capped
-//! before anything is allocated, so a hostile length prefix costs nothing.
+//! payload (the same framing SimSpark uses for its S-expressions; the rules are
+//! `skillopt_frame`'s). Sizes are capped before anything is allocated, so a hostile length
+//! prefix costs nothing. This module adds the async reads and writes, the ban on empty
+//! frames and the JSON messages.
 
 use serde::Serialize;
 use serde::de::DeserializeOwned;
@@ -28,6 +30,12 @@ pub enum FrameError {
     Io(#[from] std::io::Error),
 }
 
+impl From<skillopt_frame::Oversized> for FrameError {
+    fn from(skillopt_frame::Oversized { len, max }: skillopt_frame::Oversized) -> FrameError {
+        FrameError::Oversized { len, max }
+    }
+}
+
 /// Reads one frame's payload. `Closed` only for a clean EOF before the header;
 /// an EOF inside a frame is an `Io` error (truncated frame).
 pub async fn read_frame<R: AsyncRead + Unpin>(
@@ -46,13 +54,7 @@ pub async fn read_frame<R: AsyncRead + Unpin>(
         }
         filled += n;
     }
-    let len = u32::from_be_bytes(header);
-    if len > max_bytes {
-        return Err(FrameError::Oversized {
-            len,
-            max: max_bytes,
-        });
-    }
+    let len = skillopt_frame::payload_len(header, max_bytes)?;
     if len == 0 {
         return Err(FrameError::Empty);
     }
@@ -67,20 +69,12 @@ pub async fn write_frame<W: AsyncWrite + Unpin>(
     payload: &[u8],
     max_bytes: u32,
 ) -> Result<(), FrameError> {
-    let len = u32::try_from(payload.len()).unwrap_or(u32::MAX);
-    if len > max_bytes {
-        return Err(FrameError::Oversized {
-            len,
-            max: max_bytes,
-        });
-    }
-    if len == 0 {
+    // One buffer, one write: header and payload leave in the same segment.
+    let mut buf = Vec::new();
+    skillopt_frame::encode(&mut buf, payload, max_bytes)?;
+    if payload.is_empty() {
         return Err(FrameError::Empty);
     }
-    // One buffer, one write: header and payload leave in the same segment.
-    let mut buf = Vec::with_capacity(4 + payload.len());
-    buf.extend_from_slice(&len.to_be_bytes());
-    buf.extend_from_slice(payload);
     writer.write_all(&buf).await?;
     writer.flush().await?;
     Ok(())

@@ -3,14 +3,17 @@
 //! monitor ports (and RCSSServerMJ's) frame each message as a u32 big-endian byte count
 //! followed by the text.
 //!
-//! Bounds: a frame longer than `max_frame` is refused as soon as its prefix is read (nothing
-//! is allocated for it); at most `max_frame + 4` bytes are buffered for input, and output
-//! beyond `max_out` means the peer does not read: the caller drops it.
+//! Bounds (the framing and the input buffer are `skillopt_frame`'s): a frame longer than
+//! `max_frame` is refused as soon as its prefix is read (nothing is allocated for it); at most
+//! `max_frame + 4` bytes are buffered for input, and output beyond `max_out` means the peer
+//! does not read: the caller drops it.
 
-use std::io::{ErrorKind, Read, Write};
+use std::io::{ErrorKind, Write};
 use std::net::{SocketAddr, TcpStream};
 use std::os::fd::AsRawFd;
 use std::time::Duration;
+
+use skillopt_frame::{Fill, RecvBuf};
 
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum ConnError {
@@ -32,11 +35,8 @@ pub enum ConnError {
 pub struct Conn {
     stream: TcpStream,
     pub peer: SocketAddr,
-    max_frame: u32,
     max_out: usize,
-    inbuf: Vec<u8>,
-    /// Start of unread input.
-    start: usize,
+    inbuf: RecvBuf,
     out: Vec<u8>,
     /// Bytes of `out` already written.
     sent: usize,
@@ -55,10 +55,8 @@ impl Conn {
         Ok(Conn {
             stream,
             peer,
-            max_frame,
             max_out,
-            inbuf: Vec::new(),
-            start: 0,
+            inbuf: RecvBuf::new(max_frame),
             out: Vec::new(),
             sent: 0,
         })
@@ -71,69 +69,37 @@ impl Conn {
     /// Reads what the socket has (at most one capped frame's worth beyond what is
     /// buffered). Ok(false): nothing more to read now.
     pub fn fill(&mut self) -> Result<bool, ConnError> {
-        if self.start == self.inbuf.len() {
-            self.inbuf.clear();
-            self.start = 0;
-        } else if self.start > 0 {
-            self.inbuf.drain(..self.start);
-            self.start = 0;
-        }
-        let cap = self.max_frame as usize + 4;
-        if self.inbuf.len() >= cap {
-            return Ok(false);
-        }
-        let room = (cap - self.inbuf.len()).min(64 * 1024);
-        let old = self.inbuf.len();
-        self.inbuf.resize(old + room, 0);
-        let r = self.stream.read(&mut self.inbuf[old..]);
-        match r {
-            Ok(0) => {
-                self.inbuf.truncate(old);
-                Err(if old > 0 {
-                    ConnError::ClosedInFrame
-                } else {
-                    ConnError::Closed
-                })
-            }
-            Ok(n) => {
-                self.inbuf.truncate(old + n);
-                Ok(true)
-            }
-            Err(e) => {
-                self.inbuf.truncate(old);
-                match e.kind() {
-                    ErrorKind::WouldBlock | ErrorKind::Interrupted => Ok(false),
-                    ErrorKind::ConnectionReset | ErrorKind::BrokenPipe => Err(ConnError::Closed),
-                    _ => Err(ConnError::Io(e.to_string())),
-                }
-            }
+        match self.inbuf.fill_from(&mut self.stream) {
+            Ok(Fill::Eof) => Err(if self.inbuf.pending() > 0 {
+                ConnError::ClosedInFrame
+            } else {
+                ConnError::Closed
+            }),
+            Ok(Fill::Read(_)) => Ok(true),
+            Ok(Fill::Full) => Ok(false),
+            Err(e) => match e.kind() {
+                ErrorKind::WouldBlock | ErrorKind::Interrupted => Ok(false),
+                ErrorKind::ConnectionReset | ErrorKind::BrokenPipe => Err(ConnError::Closed),
+                _ => Err(ConnError::Io(e.to_string())),
+            },
         }
     }
 
     /// The next whole message buffered, if any. The text is copied out so the caller may
     /// keep it while answering on this connection.
     pub fn next_frame(&mut self) -> Result<Option<String>, ConnError> {
-        let avail = &self.inbuf[self.start..];
-        if avail.len() < 4 {
+        let Some(range) = self
+            .inbuf
+            .next_frame()
+            .map_err(|skillopt_frame::Oversized { len, max }| ConnError::Oversized { len, max })?
+        else {
             return Ok(None);
-        }
-        let len = u32::from_be_bytes([avail[0], avail[1], avail[2], avail[3]]);
-        if len > self.max_frame {
-            return Err(ConnError::Oversized {
-                len,
-                max: self.max_frame,
-            });
-        }
-        if avail.len() < 4 + len as usize {
-            return Ok(None);
-        }
-        let body = &avail[4..4 + len as usize];
-        let text = std::str::from_utf8(body)
+        };
+        let text = std::str::from_utf8(self.inbuf.get(range))
             .map_err(|e| ConnError::NotText {
                 at: e.valid_up_to(),
             })?
             .to_string();
-        self.start += 4 + len as usize;
         Ok(Some(text))
     }
 
@@ -150,9 +116,9 @@ impl Conn {
             self.out.clear();
             self.sent = 0;
         }
-        self.out
-            .extend_from_slice(&(text.len() as u32).to_be_bytes());
-        self.out.extend_from_slice(text.as_bytes());
+        // Within the output cap, so within u32: no frame cap on what the server itself sends.
+        skillopt_frame::encode(&mut self.out, text.as_bytes(), u32::MAX)
+            .map_err(|skillopt_frame::Oversized { len, max }| ConnError::Oversized { len, max })?;
         self.flush()
     }
 

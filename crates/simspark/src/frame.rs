@@ -3,12 +3,16 @@
 //! lock-step loop (send, wait for the one answer), so there is nothing for an async runtime
 //! to overlap, and a deadline per read is what turns a stalled or dead server into an error.
 //!
-//! The length prefix is checked against a cap before anything is allocated, so a hostile
-//! or garbage prefix ("GET " = 1.2 GB) costs nothing.
+//! The framing rules and the receive buffer are `skillopt_frame`'s: the length prefix is
+//! checked against a cap before anything is allocated, so a hostile or garbage prefix
+//! ("GET " = 1.2 GB) costs nothing, and at most one capped message is buffered.
 
-use std::io::{ErrorKind, Read, Write};
+use std::io::{ErrorKind, Write};
 use std::net::{SocketAddr, TcpStream, ToSocketAddrs};
+use std::ops::Range;
 use std::time::{Duration, Instant};
+
+use skillopt_frame::{Fill, RecvBuf};
 
 /// Cap on one agent message (a Nao percept with vision is ~2-3 KB).
 pub const AGENT_MAX_FRAME_BYTES: u32 = 256 * 1024;
@@ -65,13 +69,7 @@ pub struct Conn {
     stream: TcpStream,
     peer: &'static str,
     addr: String,
-    max_bytes: u32,
-    buf: Vec<u8>,
-    /// Start of unread bytes in `buf`.
-    start: usize,
-    /// Length of the message handed out by the last `recv`, consumed on the next call.
-    taken: usize,
-    scratch: Box<[u8]>,
+    inbuf: RecvBuf,
 }
 
 impl Conn {
@@ -121,11 +119,7 @@ impl Conn {
             stream,
             peer,
             addr: addr.to_string(),
-            max_bytes,
-            buf: Vec::with_capacity(64 * 1024),
-            start: 0,
-            taken: 0,
-            scratch: vec![0u8; 64 * 1024].into_boxed_slice(),
+            inbuf: RecvBuf::new(max_bytes),
         };
         // Lock-step: one small message each way per cycle; Nagle would add its 40 ms delay.
         c.stream.set_nodelay(true).map_err(|e| c.io(e))?;
@@ -144,20 +138,23 @@ impl Conn {
         }
     }
 
+    fn oversized(
+        &self,
+        skillopt_frame::Oversized { len, max }: skillopt_frame::Oversized,
+    ) -> FrameError {
+        FrameError::Oversized {
+            peer: self.peer,
+            addr: self.addr.clone(),
+            len,
+            max,
+        }
+    }
+
     /// Sends one message (header and payload in one write).
     pub fn send(&mut self, text: &str) -> Result<(), FrameError> {
-        let len = u32::try_from(text.len()).unwrap_or(u32::MAX);
-        if len > self.max_bytes {
-            return Err(FrameError::Oversized {
-                peer: self.peer,
-                addr: self.addr.clone(),
-                len,
-                max: self.max_bytes,
-            });
-        }
-        let mut out = Vec::with_capacity(4 + text.len());
-        out.extend_from_slice(&len.to_be_bytes());
-        out.extend_from_slice(text.as_bytes());
+        let mut out = Vec::new();
+        skillopt_frame::encode(&mut out, text.as_bytes(), self.inbuf.max())
+            .map_err(|e| self.oversized(e))?;
         self.stream
             .set_write_timeout(Some(Duration::from_secs(5)))
             .map_err(|e| self.io(e))?;
@@ -165,40 +162,14 @@ impl Conn {
     }
 
     /// A whole message already buffered, if any (checks the cap first).
-    fn take(&mut self) -> Result<Option<(usize, usize)>, FrameError> {
-        let avail = &self.buf[self.start..];
-        if avail.len() < 4 {
-            return Ok(None);
-        }
-        let len = u32::from_be_bytes([avail[0], avail[1], avail[2], avail[3]]);
-        if len > self.max_bytes {
-            return Err(FrameError::Oversized {
-                peer: self.peer,
-                addr: self.addr.clone(),
-                len,
-                max: self.max_bytes,
-            });
-        }
-        if avail.len() < 4 + len as usize {
-            // Reserve what the (capped) frame needs, so one big monitor message is
-            // read without repeated re-allocation.
-            self.buf.reserve(4 + len as usize - avail.len());
-            return Ok(None);
-        }
-        let s = self.start + 4;
-        Ok(Some((s, s + len as usize)))
+    fn take(&mut self) -> Result<Option<Range<usize>>, FrameError> {
+        self.inbuf.next_frame().map_err(|e| self.oversized(e))
     }
 
     /// Reads what the socket has, waiting at most `wait` (`None`: do not wait).
-    /// Returns false when nothing arrived in time.
+    /// Returns false when nothing arrived in time. Called only when no whole message is
+    /// buffered, so the buffer has room.
     fn fill(&mut self, wait: Option<Duration>) -> Result<bool, FrameError> {
-        if self.start > 0 && self.start == self.buf.len() {
-            self.buf.clear();
-            self.start = 0;
-        } else if self.start > (1 << 20) {
-            self.buf.drain(..self.start);
-            self.start = 0;
-        }
         match wait {
             None => self.stream.set_nonblocking(true),
             Some(w) => self.stream.set_nonblocking(false).and_then(|_| {
@@ -207,36 +178,30 @@ impl Conn {
             }),
         }
         .map_err(|e| self.io(e))?;
-        let r = self.stream.read(&mut self.scratch);
+        let r = self.inbuf.fill_from(&mut self.stream);
         match r {
-            Ok(0) => Err(FrameError::Closed {
+            Ok(Fill::Eof) => Err(FrameError::Closed {
                 peer: self.peer,
                 addr: self.addr.clone(),
-                inside_frame: self.start < self.buf.len(),
+                inside_frame: self.inbuf.pending() > 0,
             }),
-            Ok(n) => {
-                self.buf.extend_from_slice(&self.scratch[..n]);
-                Ok(true)
-            }
+            Ok(Fill::Read(_)) => Ok(true),
+            // Unreachable (a whole capped message would have been taken first); as "nothing
+            // arrived" the caller's deadline still ends the wait.
+            Ok(Fill::Full) => Ok(false),
             Err(e) if matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::TimedOut) => Ok(false),
             Err(e) if e.kind() == ErrorKind::Interrupted => Ok(false),
             Err(e) if e.kind() == ErrorKind::ConnectionReset => Err(FrameError::Closed {
                 peer: self.peer,
                 addr: self.addr.clone(),
-                inside_frame: self.start < self.buf.len(),
+                inside_frame: self.inbuf.pending() > 0,
             }),
             Err(e) => Err(self.io(e)),
         }
     }
 
-    fn consume_taken(&mut self) {
-        self.start += self.taken;
-        self.taken = 0;
-    }
-
-    fn text(&mut self, (s, e): (usize, usize)) -> Result<&str, FrameError> {
-        self.taken = e - self.start;
-        match std::str::from_utf8(&self.buf[s..e]) {
+    fn text(&self, range: Range<usize>) -> Result<&str, FrameError> {
+        match std::str::from_utf8(self.inbuf.get(range)) {
             Ok(t) => Ok(t),
             Err(err) => Err(FrameError::NotText {
                 peer: self.peer,
@@ -248,7 +213,6 @@ impl Conn {
 
     /// One whole message, waiting at most `timeout` for it.
     pub fn recv(&mut self, timeout: Duration) -> Result<&str, FrameError> {
-        self.consume_taken();
         let t0 = Instant::now();
         loop {
             if let Some(range) = self.take()? {
@@ -267,7 +231,6 @@ impl Conn {
 
     /// A whole message if one is already available (never waits).
     pub fn try_recv(&mut self) -> Result<Option<&str>, FrameError> {
-        self.consume_taken();
         loop {
             if let Some(range) = self.take()? {
                 return self.text(range).map(Some);
@@ -282,6 +245,7 @@ impl Conn {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::io::Read;
     use std::net::TcpListener;
 
     fn pair(max: u32) -> (Conn, TcpStream) {
@@ -322,7 +286,7 @@ mod tests {
             other => panic!("expected Oversized, got {other:?}"),
         }
         assert!(
-            c.buf.capacity() < 1 << 20,
+            c.inbuf.capacity() < 1 << 20,
             "nothing allocated for the bogus length"
         );
     }
