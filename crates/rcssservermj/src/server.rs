@@ -9,8 +9,8 @@
 //! also gets SIGKILL if this process dies first (`PR_SET_PDEATHSIG`), so no server outlives
 //! its client.
 
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use skillopt_simspark::server::{ServerProcess, SpawnError, new_run_dir};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 #[derive(Debug, Clone)]
@@ -45,11 +45,8 @@ pub enum ServerError {
         "rcsssmj is not installed for {python} (`{python} -m pip install rcsssmj==0.2.1`, or set RCSSSMJ_PYTHON to an interpreter that has it)"
     )]
     NotInstalled { python: String },
-    #[error("{path}: {source}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    Spawn(#[from] SpawnError),
     #[error("rcssservermj exited during startup ({status}); its log {log_path}: {log}")]
     Exited {
         status: String,
@@ -100,15 +97,28 @@ fn port_free(port: u16) -> bool {
     std::net::TcpListener::bind(("127.0.0.1", port)).is_ok()
 }
 
-/// A running rcssservermj; stopped on drop.
+/// A running rcssservermj; stopped on drop. The process handle's methods (`stop`, `kill`,
+/// `pause`, `pid`, `run_dir`, `log_tail`, ...) are SimSpark's [`ServerProcess`]'s, through
+/// `Deref`.
 pub struct LocalServer {
-    child: Option<Child>,
-    run_dir: PathBuf,
+    process: ServerProcess,
     pub agent_port: u16,
     pub monitor_port: u16,
     /// The command line it was started with (for trace headers).
     pub command_line: String,
-    keep: bool,
+}
+
+impl std::ops::Deref for LocalServer {
+    type Target = ServerProcess;
+    fn deref(&self) -> &ServerProcess {
+        &self.process
+    }
+}
+
+impl std::ops::DerefMut for LocalServer {
+    fn deref_mut(&mut self) -> &mut ServerProcess {
+        &mut self.process
+    }
 }
 
 impl LocalServer {
@@ -122,24 +132,7 @@ impl LocalServer {
                 return Err(ServerError::PortInUse { port });
             }
         }
-        static SEQ: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
-        let run_dir = std::env::temp_dir().join(format!(
-            "skillopt-rcsssmj-{}-{}-{}",
-            opts.tag,
-            std::process::id(),
-            SEQ.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
-        ));
-        std::fs::create_dir_all(&run_dir).map_err(|source| ServerError::Io {
-            path: run_dir.display().to_string(),
-            source,
-        })?;
-        let log_path = run_dir.join("server.log");
-        let io = |source| ServerError::Io {
-            path: log_path.display().to_string(),
-            source,
-        };
-        let log = std::fs::File::create(&log_path).map_err(io)?;
-        let log2 = log.try_clone().map_err(io)?;
+        let run_dir = new_run_dir(&std::env::temp_dir(), "skillopt-rcsssmj", &opts.tag);
         let mut args: Vec<String> = [
             "-m",
             "rcsssmj",
@@ -160,30 +153,13 @@ impl LocalServer {
         }
         let command_line = format!("{py} {}", args.join(" "));
         let mut cmd = Command::new(&py);
-        cmd.args(&args)
-            .current_dir(&run_dir)
-            .stdin(Stdio::null())
-            .stdout(log)
-            .stderr(log2);
-        // SAFETY: prctl is async-signal-safe; it only sets this child's parent-death signal.
-        unsafe {
-            use std::os::unix::process::CommandExt;
-            cmd.pre_exec(|| {
-                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL, 0, 0, 0);
-                Ok(())
-            });
-        }
-        let child = cmd.spawn().map_err(|source| ServerError::Io {
-            path: py.clone(),
-            source,
-        })?;
+        cmd.args(&args);
+        let process = ServerProcess::spawn(cmd, run_dir, opts.keep_run_dir)?;
         let mut s = LocalServer {
-            child: Some(child),
-            run_dir,
+            process,
             agent_port: opts.agent_port,
             monitor_port: opts.monitor_port,
             command_line,
-            keep: opts.keep_run_dir,
         };
         // An early death (bad install, a port taken meanwhile) is reported here; otherwise
         // the session's connect retries until the ports open (MuJoCo's compile takes ~1 s).
@@ -200,10 +176,10 @@ impl LocalServer {
     /// `Some(error with the log)` once the server has exited.
     pub fn exited_error(&mut self) -> Option<ServerError> {
         let st = self.try_status()?;
-        self.keep = true;
+        self.keep_run_dir();
         Some(ServerError::Exited {
             status: st,
-            log_path: self.run_dir.join("server.log").display().to_string(),
+            log_path: self.log_path().display().to_string(),
             log: self.log_tail(2000),
         })
     }
@@ -214,76 +190,5 @@ impl LocalServer {
 
     pub fn monitor_addr(&self) -> String {
         format!("127.0.0.1:{}", self.monitor_port)
-    }
-
-    pub fn run_dir(&self) -> &Path {
-        &self.run_dir
-    }
-
-    pub fn pid(&self) -> Option<u32> {
-        self.child.as_ref().map(Child::id)
-    }
-
-    /// `Some(exit status)` once the server has exited.
-    pub fn try_status(&mut self) -> Option<String> {
-        let c = self.child.as_mut()?;
-        match c.try_wait() {
-            Ok(Some(st)) => Some(st.to_string()),
-            _ => None,
-        }
-    }
-
-    /// The last `max_bytes` of the server's log.
-    pub fn log_tail(&self, max_bytes: usize) -> String {
-        let t = std::fs::read_to_string(self.run_dir.join("server.log")).unwrap_or_default();
-        let mut k = t.len().saturating_sub(max_bytes);
-        while !t.is_char_boundary(k) {
-            k += 1;
-        }
-        t[k..].to_string()
-    }
-
-    /// Keeps the run directory (server.log) after stopping, e.g. after an error.
-    pub fn keep_run_dir(&mut self) {
-        self.keep = true;
-    }
-
-    /// SIGINT, up to 5 s to exit, then SIGKILL.
-    pub fn stop(&mut self) {
-        let Some(c) = self.child.take() else {
-            return;
-        };
-        skillopt_simspark::server::stop_child(c, Duration::from_secs(5));
-        if !self.keep {
-            let _ = std::fs::remove_dir_all(&self.run_dir);
-        }
-    }
-
-    /// Kills the server abruptly (tests of a server dying mid-trial).
-    pub fn kill(&mut self) {
-        if let Some(c) = self.child.as_mut() {
-            let _ = c.kill();
-            let _ = c.wait();
-        }
-    }
-
-    /// Stops (SIGSTOP) or resumes (SIGCONT) the server: tests of a server that stops
-    /// answering.
-    pub fn pause(&mut self, paused: bool) {
-        if let Some(c) = self.child.as_ref() {
-            let sig = if paused { libc::SIGSTOP } else { libc::SIGCONT };
-            // SAFETY: signals our own child by its pid, which it keeps until we wait.
-            unsafe {
-                libc::kill(c.id() as libc::pid_t, sig);
-            }
-        }
-    }
-}
-
-impl Drop for LocalServer {
-    fn drop(&mut self) {
-        // A stopped process does not handle SIGINT: resume it first.
-        self.pause(false);
-        self.stop();
     }
 }

@@ -20,7 +20,11 @@
 use crate::effector::{WireCommand, write_wire_value};
 use crate::joints::{T1_EFFECTORS, T1_JOINTS, T1_PERCEPTORS};
 use crate::percept::Perception;
-use std::fmt::Write;
+use skillopt_simspark::tracecsv::{self, Reader, write_num as num};
+
+/// The file form (meta lines, header, `cycle,time_s,phase` rows, compact numbers) is
+/// SimSpark's golden traces': shared, not copied.
+pub use skillopt_simspark::tracecsv::TraceError;
 
 /// What a T1 is doing at the end of a trace.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -124,36 +128,6 @@ pub struct Trace {
     pub rows: Vec<TraceRow>,
 }
 
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{file}:{line}: {what}")]
-pub struct TraceError {
-    pub file: String,
-    pub line: usize,
-    pub what: String,
-}
-
-/// Fixed decimals, trailing zeros dropped (`0.5000` -> `0.5`, `-0.00` -> `0`), `nan`.
-fn num(out: &mut String, v: f64, decimals: usize) {
-    if v.is_nan() {
-        out.push_str("nan");
-        return;
-    }
-    let start = out.len();
-    let _ = write!(out, "{v:.decimals$}");
-    if out[start..].contains('.') {
-        while out.ends_with('0') {
-            out.pop();
-        }
-        if out.ends_with('.') {
-            out.pop();
-        }
-    }
-    if &out[start..] == "-0" {
-        out.truncate(start);
-        out.push('0');
-    }
-}
-
 /// The 5 command fields per joint.
 pub const CMD_FIELDS: [&str; 5] = ["q_deg", "dq_deg_s", "kp", "kd", "tau_nm"];
 
@@ -192,10 +166,7 @@ pub fn header() -> Vec<String> {
 
 impl Trace {
     pub fn meta(&self, key: &str) -> Option<&str> {
-        self.meta
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, v)| v.as_str())
+        tracecsv::meta_value(&self.meta, key)
     }
 
     /// `# beam: x y yaw_deg` (where the server put the robot before row 0).
@@ -213,15 +184,9 @@ impl Trace {
 
     pub fn to_csv(&self) -> String {
         let mut out = String::with_capacity(self.rows.len() * 1600);
-        for (k, v) in &self.meta {
-            let _ = writeln!(out, "# {k}: {}", v.replace('\n', " "));
-        }
-        out.push_str(&header().join(","));
-        out.push('\n');
+        tracecsv::write_head(&mut out, &self.meta, &header());
         for r in &self.rows {
-            let _ = write!(out, "{},", r.cycle);
-            num(&mut out, r.time_s, 2);
-            let _ = write!(out, ",{}", r.phase);
+            tracecsv::write_row_start(&mut out, r.cycle, r.time_s, &r.phase);
             for c in &r.cmd {
                 for v in c.fields() {
                     out.push(',');
@@ -249,35 +214,17 @@ impl Trace {
 
     /// Reads a trace written by [`Trace::to_csv`]; errors name the file and line.
     pub fn parse_csv(text: &str, file: &str) -> Result<Trace, TraceError> {
-        let err = |line: usize, what: String| TraceError {
-            file: file.to_string(),
-            line,
-            what,
-        };
-        let mut meta = Vec::new();
-        let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l));
-        let (hline, hdr) = loop {
-            match lines.next() {
-                Some((n, l)) if l.starts_with('#') => {
-                    let (k, v) = l[1..]
-                        .trim()
-                        .split_once(':')
-                        .ok_or_else(|| err(n, format!("expected `# key: value`, got `{l}`")))?;
-                    meta.push((k.trim().to_string(), v.trim().to_string()));
-                }
-                Some((n, l)) => break (n, l),
-                None => return Err(err(0, "no header row".into())),
-            }
-        };
+        let mut r = Reader::new(text, file)?;
+        let hline = r.header_line;
         let want = header();
-        let got: Vec<&str> = hdr.split(',').collect();
+        let got: Vec<&str> = r.header.split(',').collect();
         if got != want {
             let first_bad = want
                 .iter()
                 .zip(&got)
                 .position(|(a, b)| a != b)
                 .unwrap_or(want.len().min(got.len()));
-            return Err(err(
+            return Err(r.err(
                 hline,
                 format!(
                     "header: expected the T1 trace's {} columns, got {}; first difference at column {} (expected `{}`)",
@@ -288,39 +235,12 @@ impl Trace {
                 ),
             ));
         }
+        let meta = std::mem::take(&mut r.meta);
         let mut rows = Vec::new();
-        for (n, l) in lines {
-            if l.trim().is_empty() {
-                continue;
-            }
-            let f: Vec<&str> = l.split(',').collect();
-            if f.len() != want.len() {
-                return Err(err(
-                    n,
-                    format!("expected {} fields, got {}", want.len(), f.len()),
-                ));
-            }
-            let x = |i: usize| -> Result<f64, TraceError> {
-                f[i].parse::<f64>().map_err(|_| {
-                    err(
-                        n,
-                        format!("column `{}`: expected a number, got `{}`", want[i], f[i]),
-                    )
-                })
-            };
-            let cycle = f[0].parse().map_err(|_| {
-                err(
-                    n,
-                    format!("column `cycle`: expected an integer, got `{}`", f[0]),
-                )
-            })?;
-            let mut i = 3;
-            let mut take = |k: usize| -> Result<Vec<f64>, TraceError> {
-                let v = (i..i + k).map(&x).collect::<Result<Vec<_>, _>>()?;
-                i += k;
-                Ok(v)
-            };
-            let c = take(5 * T1_JOINTS)?;
+        for row in r.rows(&want) {
+            let mut row = row?;
+            let cycle = row.cycle()?;
+            let c = row.take(5 * T1_JOINTS)?;
             let cmd = c
                 .chunks(5)
                 .map(|c| WireCommand {
@@ -331,14 +251,14 @@ impl Trace {
                     tau_nm: c[4],
                 })
                 .collect();
-            let t = take(7)?;
-            let joint_deg = take(T1_JOINTS)?;
-            let joint_vel_deg_s = take(T1_JOINTS)?;
-            let ga = take(6)?;
+            let t = row.take(7)?;
+            let joint_deg = row.take(T1_JOINTS)?;
+            let joint_vel_deg_s = row.take(T1_JOINTS)?;
+            let ga = row.take(6)?;
             rows.push(TraceRow {
                 cycle,
-                time_s: x(1)?,
-                phase: f[2].to_string(),
+                time_s: row.time_s()?,
+                phase: row.phase().to_string(),
                 cmd,
                 torso_pos_m: [t[0], t[1], t[2]],
                 torso_quat_wxyz: [t[3], t[4], t[5], t[6]],
@@ -349,7 +269,11 @@ impl Trace {
             });
         }
         if rows.is_empty() {
-            return Err(err(hline, "no rows after the header".into()));
+            return Err(TraceError {
+                file: file.to_string(),
+                line: hline,
+                what: "no rows after the header".into(),
+            });
         }
         Ok(Trace { meta, rows })
     }

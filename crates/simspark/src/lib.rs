@@ -8,7 +8,9 @@
 //! * [`monitor`]: the scene-graph stream (torso pose) and trainer commands;
 //! * [`client`]: a lock-step sync-mode session (agent + monitor);
 //! * [`server`]: starting a local rcssserver3d with the measuring configuration;
-//! * [`trace`]: golden-trace rows, CSV writer and reader.
+//! * [`trace`]: golden-trace rows, CSV writer and reader;
+//! * [`tracecsv`]: the file form shared with RCSSServerMJ's T1 traces (meta lines, header,
+//!   `cycle,time_s,phase` rows, compact numbers).
 
 pub mod client;
 pub mod effector;
@@ -19,6 +21,7 @@ pub mod record;
 pub mod server;
 pub mod sexp;
 pub mod trace;
+pub mod tracecsv;
 pub mod trial;
 
 pub use client::{ClientError, Session, SessionConfig};

@@ -53,47 +53,18 @@ pub enum PerceptError {
     NoTime(String),
 }
 
-fn show(s: &Sexp) -> String {
-    let mut out = String::new();
-    fn go(s: &Sexp, out: &mut String) {
-        match s {
-            Sexp::Atom(a) => out.push_str(a),
-            Sexp::List(l) => {
-                out.push('(');
-                for (i, x) in l.iter().enumerate() {
-                    if i > 0 {
-                        out.push(' ');
-                    }
-                    go(x, out);
-                }
-                out.push(')');
-            }
-        }
-    }
-    go(s, &mut out);
-    if out.len() > 120 {
-        let mut k = 117;
-        while !out.is_char_boundary(k) {
-            k -= 1;
-        }
-        out.truncate(k);
-        out.push_str("...");
-    }
-    out
-}
-
 fn field<const N: usize>(
     parent: &Sexp,
     name: &str,
     what: &'static str,
 ) -> Result<[f64; N], PerceptError> {
-    let e = |got: String| PerceptError::Field {
-        name: format!("{} {name}", parent.head().unwrap_or("?")),
-        expected: what,
-        got,
-    };
-    let f = parent.find(name).ok_or_else(|| e(show(parent)))?;
-    f.numbers::<N>().ok_or_else(|| e(show(f)))
+    parent
+        .numbers_of::<N>(name)
+        .map_err(|m| PerceptError::Field {
+            name: m.name,
+            expected: what,
+            got: m.got,
+        })
 }
 
 fn name_of<'a>(s: &Sexp<'a>) -> Option<&'a str> {

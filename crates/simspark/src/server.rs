@@ -20,6 +20,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
+use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{Duration, Instant};
 
 #[derive(Debug, Clone)]
@@ -60,6 +61,8 @@ pub enum ServerError {
         path: String,
         source: std::io::Error,
     },
+    #[error(transparent)]
+    Spawn(#[from] SpawnError),
     #[error("rcssserver3d exited during startup ({status}); its log: {log}")]
     Exited { status: String, log: String },
     #[error(
@@ -102,7 +105,6 @@ pub fn listening(port: u16) -> Option<bool> {
 }
 
 /// Stops a server process we started: SIGINT, up to `grace` to exit, then SIGKILL; reaped.
-/// (Shared with `skillopt-rcssservermj`'s LocalServer.)
 pub fn stop_child(mut c: Child, grace: Duration) {
     if let Ok(None) = c.try_wait() {
         // SAFETY: signals our own child by its pid, which it keeps until we wait.
@@ -121,6 +123,155 @@ pub fn stop_child(mut c: Child, grace: Duration) {
         }
     }
     let _ = c.wait();
+}
+
+/// A fresh run directory's path under `parent`: `<prefix>-<tag>-<pid>-<n>`, `n` counting the
+/// servers this process started.
+pub fn new_run_dir(parent: &Path, prefix: &str, tag: &str) -> PathBuf {
+    static SEQ: AtomicU32 = AtomicU32::new(0);
+    parent.join(format!(
+        "{prefix}-{tag}-{}-{}",
+        std::process::id(),
+        SEQ.fetch_add(1, Ordering::Relaxed)
+    ))
+}
+
+/// Starting a server process failed: what could not be created or run, and why.
+#[derive(Debug, thiserror::Error)]
+#[error("{path}: {source}")]
+pub struct SpawnError {
+    pub path: String,
+    pub source: std::io::Error,
+}
+
+/// A server process this process started in its own run directory, shared by the local
+/// rcssserver3d ([`LocalServer`]) and rcssservermj (`skillopt_rcssservermj::LocalServer`):
+/// its stdout and stderr go to `server.log` there, and it gets SIGKILL if this process dies
+/// first (`PR_SET_PDEATHSIG`), so no server outlives its client. Dropped, it is resumed if
+/// paused, stopped (SIGINT, up to 5 s, then SIGKILL) and its run directory removed unless
+/// kept.
+#[derive(Debug)]
+pub struct ServerProcess {
+    child: Option<Child>,
+    run_dir: PathBuf,
+    keep: bool,
+}
+
+impl ServerProcess {
+    /// Runs `cmd` (program, arguments and environment set by the caller) in `run_dir`
+    /// (created if missing); `keep`: keep the run directory after a clean stop too.
+    pub fn spawn(
+        mut cmd: Command,
+        run_dir: PathBuf,
+        keep: bool,
+    ) -> Result<ServerProcess, SpawnError> {
+        let at = |p: &Path| {
+            let path = p.display().to_string();
+            move |source| SpawnError { path, source }
+        };
+        std::fs::create_dir_all(&run_dir).map_err(at(&run_dir))?;
+        let log_path = run_dir.join("server.log");
+        let log = std::fs::File::create(&log_path).map_err(at(&log_path))?;
+        let log2 = log.try_clone().map_err(at(&log_path))?;
+        cmd.current_dir(&run_dir)
+            .stdin(Stdio::null())
+            .stdout(log)
+            .stderr(log2);
+        // SAFETY: prctl is async-signal-safe; it only sets this child's parent-death signal.
+        unsafe {
+            use std::os::unix::process::CommandExt;
+            cmd.pre_exec(|| {
+                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL, 0, 0, 0);
+                Ok(())
+            });
+        }
+        let child = cmd.spawn().map_err(at(Path::new(cmd.get_program())))?;
+        Ok(ServerProcess {
+            child: Some(child),
+            run_dir,
+            keep,
+        })
+    }
+
+    pub fn run_dir(&self) -> &Path {
+        &self.run_dir
+    }
+
+    pub fn log_path(&self) -> PathBuf {
+        self.run_dir.join("server.log")
+    }
+
+    pub fn pid(&self) -> Option<u32> {
+        self.child.as_ref().map(Child::id)
+    }
+
+    /// `Some(exit status)` once the server has exited.
+    pub fn try_status(&mut self) -> Option<String> {
+        let c = self.child.as_mut()?;
+        match c.try_wait() {
+            Ok(Some(st)) => Some(st.to_string()),
+            _ => None,
+        }
+    }
+
+    /// The server's log (stdout and stderr).
+    pub fn log_text(&self) -> String {
+        std::fs::read_to_string(self.log_path()).unwrap_or_default()
+    }
+
+    /// The last `max_bytes` of the server's log.
+    pub fn log_tail(&self, max_bytes: usize) -> String {
+        let t = self.log_text();
+        let mut k = t.len().saturating_sub(max_bytes);
+        while !t.is_char_boundary(k) {
+            k += 1;
+        }
+        t[k..].to_string()
+    }
+
+    /// Keeps the run directory (server.log) after stopping, e.g. after an error.
+    pub fn keep_run_dir(&mut self) {
+        self.keep = true;
+    }
+
+    /// SIGINT, up to 5 s to exit, then SIGKILL.
+    pub fn stop(&mut self) {
+        let Some(c) = self.child.take() else {
+            return;
+        };
+        stop_child(c, Duration::from_secs(5));
+        if !self.keep {
+            let _ = std::fs::remove_dir_all(&self.run_dir);
+        }
+    }
+
+    /// Kills the server abruptly (tests of a server dying mid-trial).
+    pub fn kill(&mut self) {
+        if let Some(c) = self.child.as_mut() {
+            let _ = c.kill();
+            let _ = c.wait();
+        }
+    }
+
+    /// Stops (SIGSTOP) or resumes (SIGCONT) the server: tests of a server that stops
+    /// answering.
+    pub fn pause(&mut self, paused: bool) {
+        if let Some(c) = self.child.as_ref() {
+            let sig = if paused { libc::SIGSTOP } else { libc::SIGCONT };
+            // SAFETY: signals our own child by its pid, which it keeps until we wait.
+            unsafe {
+                libc::kill(c.id() as libc::pid_t, sig);
+            }
+        }
+    }
+}
+
+impl Drop for ServerProcess {
+    fn drop(&mut self) {
+        // A stopped process does not handle SIGINT: resume it first.
+        self.pause(false);
+        self.stop();
+    }
 }
 
 /// Finds `rcssserver3d` on PATH; its install prefix is two levels up.
@@ -190,13 +341,25 @@ fn free_port() -> Result<u16, ServerError> {
     Ok(l.local_addr().expect("bound").port())
 }
 
-/// A running rcssserver3d; stopped on drop.
+/// A running rcssserver3d; stopped on drop. The process handle's methods (`stop`, `kill`,
+/// `pid`, `run_dir`, `log_text`, ...) are [`ServerProcess`]'s, through `Deref`.
 pub struct LocalServer {
-    child: Option<Child>,
-    run_dir: PathBuf,
+    process: ServerProcess,
     pub agent_port: u16,
     pub monitor_port: u16,
-    keep: bool,
+}
+
+impl std::ops::Deref for LocalServer {
+    type Target = ServerProcess;
+    fn deref(&self) -> &ServerProcess {
+        &self.process
+    }
+}
+
+impl std::ops::DerefMut for LocalServer {
+    fn deref_mut(&mut self) -> &mut ServerProcess {
+        &mut self.process
+    }
 }
 
 impl LocalServer {
@@ -225,13 +388,7 @@ impl LocalServer {
             })
             .unwrap_or_else(std::env::temp_dir)
             .join("runs");
-        static SEQ: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
-        let run_dir = runs.join(format!(
-            "skillopt-{}-{}-{}",
-            opts.tag,
-            std::process::id(),
-            SEQ.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
-        ));
+        let run_dir = new_run_dir(&runs, "skillopt", &opts.tag);
         let write = |rel: &str, text: &str| {
             let p = run_dir.join(rel);
             std::fs::create_dir_all(p.parent().expect("has a parent"))
@@ -304,15 +461,6 @@ impl LocalServer {
         while monitor_port == agent_port {
             monitor_port = free_port()?;
         }
-        let log_path = run_dir.join("server.log");
-        let log = std::fs::File::create(&log_path).map_err(|source| ServerError::Io {
-            path: log_path.display().to_string(),
-            source,
-        })?;
-        let log2 = log.try_clone().map_err(|source| ServerError::Io {
-            path: log_path.display().to_string(),
-            source,
-        })?;
         let lib = format!(
             "{}:{}",
             prefix.join("lib/simspark").display(),
@@ -329,30 +477,13 @@ impl LocalServer {
             .arg(agent_port.to_string())
             .arg("--server-port")
             .arg(monitor_port.to_string())
-            .current_dir(&run_dir)
             .env("HOME", run_dir.join("home"))
-            .env("LD_LIBRARY_PATH", ld)
-            .stdin(Stdio::null())
-            .stdout(log)
-            .stderr(log2);
-        // SAFETY: prctl is async-signal-safe; it only sets this child's parent-death signal.
-        unsafe {
-            use std::os::unix::process::CommandExt;
-            cmd.pre_exec(|| {
-                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL, 0, 0, 0);
-                Ok(())
-            });
-        }
-        let child = cmd.spawn().map_err(|source| ServerError::Io {
-            path: exe.display().to_string(),
-            source,
-        })?;
+            .env("LD_LIBRARY_PATH", ld);
+        let process = ServerProcess::spawn(cmd, run_dir, opts.keep_run_dir)?;
         let mut s = LocalServer {
-            child: Some(child),
-            run_dir,
+            process,
             agent_port,
             monitor_port,
-            keep: opts.keep_run_dir,
         };
         // Until both ports listen, read from /proc/net/tcp, not by connecting: rcssserver3d
         // 0.7.3 mishandles a client that connects and leaves at once (its monitor closed the
@@ -361,7 +492,7 @@ impl LocalServer {
         let deadline = Instant::now() + STARTUP_LISTEN_TIMEOUT;
         loop {
             if let Some(st) = s.try_status() {
-                s.keep = true;
+                s.keep_run_dir();
                 return Err(ServerError::Exited {
                     status: st,
                     log: s.log_text(),
@@ -375,7 +506,7 @@ impl LocalServer {
                     break;
                 }
                 _ if Instant::now() >= deadline => {
-                    s.keep = true;
+                    s.keep_run_dir();
                     return Err(ServerError::NotListening {
                         after_s: STARTUP_LISTEN_TIMEOUT.as_secs_f64(),
                         agent_port,
@@ -395,57 +526,6 @@ impl LocalServer {
 
     pub fn monitor_addr(&self) -> String {
         format!("127.0.0.1:{}", self.monitor_port)
-    }
-
-    pub fn run_dir(&self) -> &Path {
-        &self.run_dir
-    }
-
-    pub fn pid(&self) -> Option<u32> {
-        self.child.as_ref().map(Child::id)
-    }
-
-    /// `Some(exit status)` once the server has exited.
-    pub fn try_status(&mut self) -> Option<String> {
-        let c = self.child.as_mut()?;
-        match c.try_wait() {
-            Ok(Some(st)) => Some(st.to_string()),
-            _ => None,
-        }
-    }
-
-    pub fn log_text(&self) -> String {
-        std::fs::read_to_string(self.run_dir.join("server.log")).unwrap_or_default()
-    }
-
-    /// Keeps the run directory (server.log) after stopping, e.g. after an error.
-    pub fn keep_run_dir(&mut self) {
-        self.keep = true;
-    }
-
-    /// SIGINT, up to 5 s to exit, then SIGKILL.
-    pub fn stop(&mut self) {
-        let Some(c) = self.child.take() else {
-            return;
-        };
-        stop_child(c, Duration::from_secs(5));
-        if !self.keep {
-            let _ = std::fs::remove_dir_all(&self.run_dir);
-        }
-    }
-
-    /// Kills the server abruptly (tests of a server dying mid-trial).
-    pub fn kill(&mut self) {
-        if let Some(c) = self.child.as_mut() {
-            let _ = c.kill();
-            let _ = c.wait();
-        }
-    }
-}
-
-impl Drop for LocalServer {
-    fn drop(&mut self) {
-        self.stop();
     }
 }
 

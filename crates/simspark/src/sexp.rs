@@ -74,6 +74,59 @@ impl<'a> Sexp<'a> {
         }
         Some(out)
     }
+
+    /// The numbers of the sub-list `name`: `(GYR (n torso) (rt 1 2 3))` -> [1, 2, 3] for
+    /// `rt`. A missing sub-list or one with other than `N` numbers is a [`FieldMiss`].
+    pub fn numbers_of<const N: usize>(&self, name: &str) -> Result<[f64; N], FieldMiss> {
+        let miss = |got: &Sexp| FieldMiss {
+            name: format!("{} {name}", self.head().unwrap_or("?")),
+            got: got.brief(),
+        };
+        let f = self.find(name).ok_or_else(|| miss(self))?;
+        f.numbers::<N>().ok_or_else(|| miss(f))
+    }
+
+    /// A short rendering for error messages: at most 120 bytes (cut with `...`); a long
+    /// expression is not walked to its end.
+    pub fn brief(&self) -> String {
+        fn go(s: &Sexp, out: &mut String) {
+            match s {
+                Sexp::Atom(a) => out.push_str(a),
+                Sexp::List(l) => {
+                    out.push('(');
+                    for (i, x) in l.iter().enumerate() {
+                        if i > 0 {
+                            out.push(' ');
+                        }
+                        go(x, out);
+                        if out.len() > 200 {
+                            break;
+                        }
+                    }
+                    out.push(')');
+                }
+            }
+        }
+        let mut out = String::new();
+        go(self, &mut out);
+        if out.len() > 120 {
+            let mut k = 117;
+            while !out.is_char_boundary(k) {
+                k -= 1;
+            }
+            out.truncate(k);
+            out.push_str("...");
+        }
+        out
+    }
+}
+
+/// A numeric field that is missing or malformed: `name` is `<parent head> <field>` (`GYR rt`),
+/// `got` what was there instead ([`Sexp::brief`]: the field, or the parent when it is missing).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldMiss {
+    pub name: String,
+    pub got: String,
 }
 
 /// SimSpark prints floats with C++ streams: `1e-05`, `-0`, `nan`, `inf`.
@@ -150,6 +203,20 @@ pub fn parse(text: &str, limits: Limits) -> Result<Vec<Sexp<'_>>, SexpError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_of_a_field_and_brief_renderings_for_errors() {
+        let v = parse("(GYR (n torso) (rt 1 2 3)) (x y)", Limits::AGENT).unwrap();
+        assert_eq!(v[0].numbers_of::<3>("rt"), Ok([1.0, 2.0, 3.0]));
+        let e = v[0].numbers_of::<2>("rt").unwrap_err();
+        assert_eq!((e.name.as_str(), e.got.as_str()), ("GYR rt", "(rt 1 2 3)"));
+        let e = v[1].numbers_of::<1>("now").unwrap_err();
+        assert_eq!((e.name.as_str(), e.got.as_str()), ("x now", "(x y)"));
+        let long = format!("(a {})", "b ".repeat(10_000));
+        let b = parse(&long, Limits::AGENT).unwrap()[0].brief();
+        assert_eq!(b.len(), 120);
+        assert!(b.starts_with("(a b b") && b.ends_with("..."), "{b}");
+    }
 
     #[test]
     fn nested_lists_atoms_and_numbers() {

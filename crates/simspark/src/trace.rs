@@ -19,8 +19,11 @@
 
 use crate::monitor::BodyPose;
 use crate::percept::{FOOT_NAMES, Percept};
+use crate::tracecsv::{self, Reader, write_num as num};
 use skillopt_sim::JOINT_NAMES_BY_ID;
 use std::fmt::Write;
+
+pub use crate::tracecsv::TraceError;
 
 /// Commands are quantized to this step (rad/s) before they are sent and recorded.
 pub const CMD_QUANTUM_RAD_S: f64 = 1e-4;
@@ -94,36 +97,6 @@ pub struct Trace {
     pub rows: Vec<TraceRow>,
 }
 
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{file}:{line}: {what}")]
-pub struct TraceError {
-    pub file: String,
-    pub line: usize,
-    pub what: String,
-}
-
-/// Fixed decimals, trailing zeros dropped (`0.5000` -> `0.5`, `-0.0000` -> `0`).
-fn num(out: &mut String, v: f64, decimals: usize) {
-    if v.is_nan() {
-        out.push_str("nan");
-        return;
-    }
-    let start = out.len();
-    let _ = write!(out, "{v:.decimals$}");
-    if out[start..].contains('.') {
-        while out.ends_with('0') {
-            out.pop();
-        }
-        if out.ends_with('.') {
-            out.pop();
-        }
-    }
-    if &out[start..] == "-0" {
-        out.truncate(start);
-        out.push('0');
-    }
-}
-
 pub fn header(num_joints: usize) -> Vec<String> {
     let mut h: Vec<String> = ["cycle", "time_s", "phase"].map(String::from).to_vec();
     let names = &JOINT_NAMES_BY_ID[..num_joints];
@@ -159,23 +132,14 @@ pub fn header(num_joints: usize) -> Vec<String> {
 
 impl Trace {
     pub fn meta(&self, key: &str) -> Option<&str> {
-        self.meta
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, v)| v.as_str())
+        tracecsv::meta_value(&self.meta, key)
     }
 
     pub fn to_csv(&self) -> String {
         let mut out = String::with_capacity(self.rows.len() * 512);
-        for (k, v) in &self.meta {
-            let _ = writeln!(out, "# {k}: {}", v.replace('\n', " "));
-        }
-        out.push_str(&header(self.num_joints).join(","));
-        out.push('\n');
+        tracecsv::write_head(&mut out, &self.meta, &header(self.num_joints));
         for r in &self.rows {
-            let _ = write!(out, "{},", r.cycle);
-            num(&mut out, r.time_s, 2);
-            let _ = write!(out, ",{}", r.phase);
+            tracecsv::write_row_start(&mut out, r.cycle, r.time_s, &r.phase);
             for &v in &r.cmd_rad_s {
                 out.push(',');
                 num(&mut out, v, 4);
@@ -211,42 +175,22 @@ impl Trace {
 
     /// Reads a trace written by [`Trace::to_csv`]; errors name the file and line.
     pub fn parse_csv(text: &str, file: &str) -> Result<Trace, TraceError> {
-        let err = |line: usize, what: String| TraceError {
-            file: file.to_string(),
-            line,
-            what,
-        };
-        let mut meta = Vec::new();
-        let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l));
-        let (hline, hdr) = loop {
-            match lines.next() {
-                Some((n, l)) if l.starts_with('#') => {
-                    let body = l[1..].trim();
-                    let (k, v) = body
-                        .split_once(':')
-                        .ok_or_else(|| err(n, format!("expected `# key: value`, got `{l}`")))?;
-                    meta.push((k.trim().to_string(), v.trim().to_string()));
-                }
-                Some((n, l)) => break (n, l),
-                None => return Err(err(0, "no header row".into())),
-            }
-        };
-        let robot_type: u8 = meta
-            .iter()
-            .find(|(k, _)| k == "robot_type")
-            .and_then(|(_, v)| v.parse().ok())
+        let mut r = Reader::new(text, file)?;
+        let hline = r.header_line;
+        let robot_type: u8 = tracecsv::meta_value(&r.meta, "robot_type")
+            .and_then(|v| v.parse().ok())
             .filter(|t| *t <= 4)
             .ok_or_else(|| {
-                err(
+                r.err(
                     hline,
                     "no `# robot_type: 0-4` line before the header".into(),
                 )
             })?;
         let num_joints = if robot_type == 4 { 24 } else { 22 };
         let want = header(num_joints);
-        let got: Vec<&str> = hdr.split(',').collect();
+        let got: Vec<&str> = r.header.split(',').collect();
         if got != want {
-            return Err(err(
+            return Err(r.err(
                 hline,
                 format!(
                     "header does not match robot type {robot_type}'s columns (expected {} columns starting `{}`, got {})",
@@ -257,48 +201,21 @@ impl Trace {
             ));
         }
         let feet = (want.len() - 3 - 2 * num_joints - 15) / 3;
+        let meta = std::mem::take(&mut r.meta);
         let mut rows = Vec::new();
-        for (n, l) in lines {
-            if l.trim().is_empty() {
-                continue;
-            }
-            let f: Vec<&str> = l.split(',').collect();
-            if f.len() != want.len() {
-                return Err(err(
-                    n,
-                    format!("expected {} fields, got {}", want.len(), f.len()),
-                ));
-            }
-            let x = |i: usize| -> Result<f64, TraceError> {
-                f[i].parse::<f64>().map_err(|_| {
-                    err(
-                        n,
-                        format!("column `{}`: expected a number, got `{}`", want[i], f[i]),
-                    )
-                })
-            };
-            let cycle = f[0].parse().map_err(|_| {
-                err(
-                    n,
-                    format!("column `cycle`: expected an integer, got `{}`", f[0]),
-                )
-            })?;
-            let mut i = 3;
-            let mut take = |k: usize| -> Result<Vec<f64>, TraceError> {
-                let v = (i..i + k).map(&x).collect::<Result<Vec<_>, _>>()?;
-                i += k;
-                Ok(v)
-            };
-            let cmd = take(num_joints)?;
-            let joints = take(num_joints)?;
-            let t = take(8)?;
-            let exact = take(1)?[0] != 0.0;
-            let ga = take(6)?;
-            let ff = take(3 * feet)?;
+        for row in r.rows(&want) {
+            let mut row = row?;
+            let cycle = row.cycle()?;
+            let cmd = row.take(num_joints)?;
+            let joints = row.take(num_joints)?;
+            let t = row.take(8)?;
+            let exact = row.take(1)?[0] != 0.0;
+            let ga = row.take(6)?;
+            let ff = row.take(3 * feet)?;
             rows.push(TraceRow {
                 cycle,
-                time_s: x(1)?,
-                phase: f[2].to_string(),
+                time_s: row.time_s()?,
+                phase: row.phase().to_string(),
                 cmd_rad_s: cmd,
                 joint_deg: joints,
                 torso_pos_m: [t[0], t[1], t[2]],
