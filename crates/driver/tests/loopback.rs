@@ -18,62 +18,22 @@ use skillopt_net::{
 use skillopt_output::RunResults;
 use skillopt_testkit::{MathExecutor, StallingExecutor};
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+mod common;
+use common::{
+    Quiet, drive, drive_to_end, getupback_config, getupback_setup, options, runtime, tmpdir,
+};
 
-/// A small hill climb on GetUpBack: 1 + 6 iterations x 3 candidates x 3 experiments.
+/// A small hill climb on GetUpBack: 1 + 6 iterations x 3 candidates x 3 experiments (the
+/// population keys for ga and pso).
 fn config_text(algorithm: &str) -> String {
-    format!(
-        r#"
-behavior = "GetUpBack.xml"
-type = "SlotBehavior"
-objective = "get_up"
-algorithm = "{algorithm}"
-num_exp = 3
-num_thread = 3
-n_max = 6
-min_change = -5.0
-max_change = 5.0
-min_change_delta = -0.4
-max_change_delta = 0.4
-seed = 11
-pop_size = 6
-n_elite = 2
-p_mutate = 0.5
-p_crossover = 0.2
-"#
+    getupback_config(
+        algorithm,
+        "pop_size = 6\nn_elite = 2\np_mutate = 0.5\np_crossover = 0.2\n",
     )
 }
 
 fn setup(algorithm: &str) -> RunSetup {
-    let xml = std::fs::read_to_string(repo().join("behaviors/thesis/original/GetUpBack.xml"))
-        .expect("GetUpBack.xml");
-    RunSetup::new(
-        &config_text(algorithm),
-        "test.toml",
-        BehaviorSource::Text {
-            name: "GetUpBack.xml".into(),
-            xml,
-        },
-        None,
-        None,
-        None,
-    )
-    .expect("valid setup")
-}
-
-fn tmpdir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!(
-        "skillopt-driver-{tag}-{}-{}",
-        std::process::id(),
-        std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .unwrap()
-            .as_nanos()
-    ));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    getupback_setup(&config_text(algorithm), "test.toml")
 }
 
 /// What must be identical between runs: the per-iteration records, the best, and every
@@ -99,44 +59,11 @@ fn outcome_of(dir: &Path) -> Outcome {
     }
 }
 
-fn runtime() -> tokio::runtime::Runtime {
-    tokio::runtime::Builder::new_multi_thread()
-        .worker_threads(2)
-        .enable_all()
-        .build()
-        .unwrap()
-}
-
-fn options() -> CoordinatorOptions {
-    CoordinatorOptions {
-        heartbeat_interval: Duration::from_millis(100),
-        silence_timeout: Duration::from_secs(3),
-        ..CoordinatorOptions::default()
-    }
-}
-
-struct Quiet;
-impl Observer for Quiet {}
-
 /// Runs a fresh run to completion with `workers` local workers of one slot each.
 fn run_plain(algorithm: &str, workers: usize, exec: MathExecutor) -> (PathBuf, Outcome) {
     let dir = tmpdir(&format!("{algorithm}-{workers}"));
-    let rt = runtime();
-    rt.block_on(async {
-        let coord = Coordinator::bind("127.0.0.1:0", Token::generate(), options())
-            .await
-            .unwrap();
-        let local = spawn_local_workers(&coord, workers, 1, Arc::new(exec));
-        let mut run = Run::create(setup(algorithm), &dir, default_codec).unwrap();
-        let (_tx, rx) = tokio::sync::watch::channel(false);
-        let end = run
-            .drive(&coord, DriveOptions::new(rx), &mut Quiet)
-            .await
-            .unwrap();
-        assert_eq!(end.reason, EndReason::Finished);
-        coord.shutdown();
-        local.join().await;
-    });
+    let run = Run::create(setup(algorithm), &dir, default_codec).unwrap();
+    drive_to_end(run, Arc::new(exec), workers);
     let o = outcome_of(&dir);
     (dir, o)
 }
@@ -307,50 +234,18 @@ fn same_result_with_a_worker_killed_mid_trial_and_a_remote_joining_and_leaving()
 
 /// Stops the run (as Ctrl-C does) while iteration `at` is being evaluated.
 fn stop_mid_iteration(dir: &Path, at: u64) {
-    let rt = runtime();
-    rt.block_on(async {
-        let coord = Coordinator::bind("127.0.0.1:0", Token::generate(), options())
-            .await
-            .unwrap();
-        let exec = Arc::new(MathExecutor::with_delay(Duration::from_millis(5)));
-        let local = spawn_local_workers(&coord, 2, 1, exec);
-        let (tx, rx) = tokio::sync::watch::channel(false);
-        // Iteration 0 has 3 trials, the others 9: stop once part of iteration `at` is done.
-        let threshold = 3 + 9 * (at - 1) + 4;
-        let mut stats = coord.watch_stats();
-        tokio::spawn(async move {
-            let _ = stats.wait_for(|s| s.trials_completed >= threshold).await;
-            let _ = tx.send(true);
-        });
-        let mut run = Run::create(setup("hcr"), dir, default_codec).unwrap();
-        let end = run
-            .drive(&coord, DriveOptions::new(rx), &mut Quiet)
-            .await
-            .unwrap();
-        assert_eq!(end.reason, EndReason::Stopped);
-        assert_eq!(run.iterations_done(), at, "stopped inside iteration {at}");
-        coord.shutdown();
-        local.join().await;
-    });
+    let run = Run::create(setup("hcr"), dir, default_codec).unwrap();
+    let exec = Arc::new(MathExecutor::with_delay(Duration::from_millis(5)));
+    // Iteration 0 has 3 trials, the others 9: stop once part of iteration `at` is done.
+    let threshold = 3 + 9 * (at - 1) + 4;
+    let (reason, run) = drive(run, exec, 2, Some(threshold));
+    assert_eq!(reason, EndReason::Stopped);
+    assert_eq!(run.iterations_done(), at, "stopped inside iteration {at}");
 }
 
 fn resume_to_end(dir: &Path, workers: usize) {
-    let rt = runtime();
-    rt.block_on(async {
-        let coord = Coordinator::bind("127.0.0.1:0", Token::generate(), options())
-            .await
-            .unwrap();
-        let local = spawn_local_workers(&coord, workers, 1, Arc::new(MathExecutor::default()));
-        let mut run = Run::resume(dir, default_codec).unwrap();
-        let (_tx, rx) = tokio::sync::watch::channel(false);
-        let end = run
-            .drive(&coord, DriveOptions::new(rx), &mut Quiet)
-            .await
-            .unwrap();
-        assert_eq!(end.reason, EndReason::Finished);
-        coord.shutdown();
-        local.join().await;
-    });
+    let run = Run::resume(dir, default_codec).unwrap();
+    drive_to_end(run, Arc::new(MathExecutor::default()), workers);
 }
 
 #[test]
@@ -403,8 +298,7 @@ fn a_directory_with_a_run_is_not_overwritten_and_resume_needs_a_checkpoint() {
 fn bad_inputs_are_reported_with_their_place() {
     let xml = || BehaviorSource::Text {
         name: "GetUpBack.xml".into(),
-        xml: std::fs::read_to_string(repo().join("behaviors/thesis/original/GetUpBack.xml"))
-            .unwrap(),
+        xml: common::read("behaviors/thesis/original/GetUpBack.xml"),
     };
     let e = RunSetup::new("behavior = 3\n", "bad.toml", xml(), None, None, None).unwrap_err();
     assert!(e.to_string().starts_with("bad.toml:1:"), "{e}");

@@ -20,26 +20,8 @@ use skillopt_optimizer::convert::convert_config;
 use skillopt_skills::ExperimentData;
 use skillopt_testkit::MathExecutor;
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn read(p: &str) -> String {
-    std::fs::read_to_string(repo().join(p)).unwrap_or_else(|e| panic!("{p}: {e}"))
-}
-
-fn tmpdir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!(
-        "skillopt-robust-{tag}-{}-{}",
-        std::process::id(),
-        std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .unwrap()
-            .as_nanos()
-    ));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+mod common;
+use common::{drive, drive_to_end, getupback_config, getupback_setup, read, tmpdir};
 
 /// A walking stand-in: every experiment walks sideways and turns, by amounts that depend on
 /// the skill's values and the seed, so the side-walk objective (and a heading term, if one
@@ -74,25 +56,6 @@ impl TrialExecutor for WalkExecutor {
     }
 }
 
-struct Quiet;
-impl Observer for Quiet {}
-
-fn runtime() -> tokio::runtime::Runtime {
-    tokio::runtime::Builder::new_multi_thread()
-        .worker_threads(2)
-        .enable_all()
-        .build()
-        .unwrap()
-}
-
-fn options() -> CoordinatorOptions {
-    CoordinatorOptions {
-        heartbeat_interval: Duration::from_millis(100),
-        silence_timeout: Duration::from_secs(3),
-        ..CoordinatorOptions::default()
-    }
-}
-
 /// A thesis-form config (`configs/thesis/<name>.conf`) converted, with the skill `skill`.
 fn thesis_setup(name: &str, skill: &str, algorithm: Option<&str>, iterations: u64) -> RunSetup {
     let toml = convert_config(&read(&format!("configs/thesis/{name}.conf"))).unwrap();
@@ -110,26 +73,15 @@ fn thesis_setup(name: &str, skill: &str, algorithm: Option<&str>, iterations: u6
     .unwrap()
 }
 
-fn drive_to_end(setup: RunSetup, dir: &Path, exec: Arc<dyn TrialExecutor>, workers: usize) {
-    runtime().block_on(async {
-        let coord = Coordinator::bind("127.0.0.1:0", Token::generate(), options())
-            .await
-            .unwrap();
-        let local = spawn_local_workers(&coord, workers, 1, exec);
-        let mut run = Run::create(setup, dir, default_codec).unwrap();
-        let (_tx, rx) = tokio::sync::watch::channel(false);
-        let end = run
-            .drive(&coord, DriveOptions::new(rx), &mut Quiet)
-            .await
-            .unwrap();
-        assert_eq!(end.reason, EndReason::Finished);
-        coord.shutdown();
-        local.join().await;
-    });
+/// A fresh run of `setup` in `dir`, driven to its end.
+fn run_to_end(setup: RunSetup, dir: &Path, exec: Arc<dyn TrialExecutor>, workers: usize) {
+    drive_to_end(
+        Run::create(setup, dir, default_codec).unwrap(),
+        exec,
+        workers,
+    );
 }
 
-/// One number for everything a run decided: its journal (every trial's seed, data line and
-/// every candidate's score), the algorithm's final state, the best and its skill file.
 fn fingerprint(dir: &Path) -> u64 {
     let cp = skillopt_driver::Checkpoint::read(dir).unwrap();
     let mut text = std::fs::read_to_string(dir.join(RunDir::JOURNAL)).unwrap();
@@ -153,7 +105,7 @@ fn thesis_fingerprint(
     exec: Arc<dyn TrialExecutor>,
 ) -> u64 {
     let dir = tmpdir(name);
-    drive_to_end(
+    run_to_end(
         thesis_setup(name, skill, algorithm, iterations),
         &dir,
         exec,
@@ -197,41 +149,14 @@ fn thesis_configs_run_bit_for_bit_as_before_robust_scoring() {
 /// A small hill climb on GetUpBack with robust scoring: 1 + 6 iterations x 3 candidates x 3
 /// experiments, and 3 confirmation experiments for each would-be new best.
 fn robust_config(algorithm: &str, confirm: usize, per_round: usize) -> String {
-    format!(
-        r#"
-behavior = "GetUpBack.xml"
-type = "SlotBehavior"
-objective = "get_up"
-algorithm = "{algorithm}"
-num_exp = 3
-num_thread = 3
-n_max = 6
-min_change = -5.0
-max_change = 5.0
-min_change_delta = -0.4
-max_change_delta = 0.4
-seed = 11
-
-[robust]
-confirm_experiments = {confirm}
-per_round = {per_round}
-"#
+    getupback_config(
+        algorithm,
+        &format!("\n[robust]\nconfirm_experiments = {confirm}\nper_round = {per_round}\n"),
     )
 }
 
 fn robust_setup(algorithm: &str, confirm: usize, per_round: usize) -> RunSetup {
-    RunSetup::new(
-        &robust_config(algorithm, confirm, per_round),
-        "robust.toml",
-        BehaviorSource::Text {
-            name: "GetUpBack.xml".into(),
-            xml: read("behaviors/thesis/original/GetUpBack.xml"),
-        },
-        None,
-        None,
-        None,
-    )
-    .unwrap()
+    getupback_setup(&robust_config(algorithm, confirm, per_round), "robust.toml")
 }
 
 /// The math stand-in with noise as large as the skills' differences: most "improvements"
@@ -255,7 +180,7 @@ fn journal(dir: &Path) -> Vec<skillopt_driver::JournalEntry> {
 fn exactly_the_would_be_new_bests_are_confirmed_on_fresh_seeds() {
     for (algorithm, per_round) in [("hcr", 1), ("hcr", 3), ("cmaes", 1), ("cmaes", 4)] {
         let dir = tmpdir(&format!("confirm-{algorithm}-{per_round}"));
-        drive_to_end(
+        run_to_end(
             robust_setup(algorithm, 3, per_round),
             &dir,
             Arc::new(noisy()),
@@ -370,57 +295,22 @@ fn stop_and_resume_with(
     after: u64,
     make: impl Fn(Duration) -> Arc<dyn TrialExecutor>,
 ) {
-    runtime().block_on(async {
-        let coord = Coordinator::bind("127.0.0.1:0", Token::generate(), options())
-            .await
-            .unwrap();
-        let exec = make(Duration::from_millis(3));
-        let local = spawn_local_workers(&coord, 2, 1, exec);
-        let (tx, rx) = tokio::sync::watch::channel(false);
-        let mut stats = coord.watch_stats();
-        tokio::spawn(async move {
-            let _ = stats.wait_for(|s| s.trials_completed >= after).await;
-            let _ = tx.send(true);
-        });
-        let mut run = Run::create(setup, dir, default_codec).unwrap();
-        let end = run
-            .drive(&coord, DriveOptions::new(rx), &mut Quiet)
-            .await
-            .unwrap();
-        assert_eq!(
-            end.reason,
-            EndReason::Stopped,
-            "stopped after {after} trials"
-        );
-        coord.shutdown();
-        local.join().await;
-    });
-    runtime().block_on(async {
-        let coord = Coordinator::bind("127.0.0.1:0", Token::generate(), options())
-            .await
-            .unwrap();
-        let local = spawn_local_workers(&coord, 1, 1, make(Duration::ZERO));
-        let mut run = Run::resume(dir, default_codec).unwrap();
-        let (_tx, rx) = tokio::sync::watch::channel(false);
-        let end = run
-            .drive(&coord, DriveOptions::new(rx), &mut Quiet)
-            .await
-            .unwrap();
-        assert_eq!(end.reason, EndReason::Finished);
-        coord.shutdown();
-        local.join().await;
-    });
+    let run = Run::create(setup, dir, default_codec).unwrap();
+    let (reason, _) = drive(run, make(Duration::from_millis(3)), 2, Some(after));
+    assert_eq!(reason, EndReason::Stopped, "stopped after {after} trials");
+    let run = Run::resume(dir, default_codec).unwrap();
+    drive_to_end(run, make(Duration::ZERO), 1);
 }
 
 #[test]
 fn a_robust_run_stopped_anywhere_and_resumed_equals_the_uninterrupted_one() {
     let d0 = tmpdir("robust-ref");
-    drive_to_end(robust_setup("hcr", 3, 1), &d0, Arc::new(noisy()), 2);
+    run_to_end(robust_setup("hcr", 3, 1), &d0, Arc::new(noisy()), 2);
     let reference = fingerprint(&d0);
     let total = skillopt_driver::Checkpoint::read(&d0).unwrap().trials_run;
     // One worker gives the same run as two.
     let d1 = tmpdir("robust-one");
-    drive_to_end(robust_setup("hcr", 3, 1), &d1, Arc::new(noisy()), 1);
+    run_to_end(robust_setup("hcr", 3, 1), &d1, Arc::new(noisy()), 1);
     assert_eq!(fingerprint(&d1), reference);
     // Iteration 0: 3 trials + 3 confirming the original (a run stopped in it has no
     // checkpoint yet); later iterations 9 + 3 per confirmation: stopping after 8, 16, 21 and
@@ -436,7 +326,7 @@ fn a_robust_run_stopped_anywhere_and_resumed_equals_the_uninterrupted_one() {
     let mut off = robust_setup("hcr", 3, 1);
     off.confirm_experiments = Some(0);
     let d2 = tmpdir("robust-off");
-    drive_to_end(off, &d2, Arc::new(noisy()), 2);
+    run_to_end(off, &d2, Arc::new(noisy()), 2);
     let j = journal(&d2);
     assert!(
         j.iter()
@@ -456,7 +346,7 @@ fn max_trials_ends_the_run_at_its_budget() {
     let mut setup = robust_setup("hcr", 3, 1);
     setup.max_trials = Some(30);
     let dir = tmpdir("max-trials");
-    drive_to_end(setup, &dir, Arc::new(noisy()), 2);
+    run_to_end(setup, &dir, Arc::new(noisy()), 2);
     let cp = skillopt_driver::Checkpoint::read(&dir).unwrap();
     let j = journal(&dir);
     let last: u64 = j
@@ -499,18 +389,7 @@ impl TrialExecutor for PhysicsExecutor {
 
 fn physics_setup(physics: &str) -> RunSetup {
     let config = format!("{}physics = [{physics}]\n", robust_config("hcr", 3, 1));
-    RunSetup::new(
-        &config,
-        "robust.toml",
-        BehaviorSource::Text {
-            name: "GetUpBack.xml".into(),
-            xml: read("behaviors/thesis/original/GetUpBack.xml"),
-        },
-        None,
-        None,
-        None,
-    )
-    .unwrap()
+    getupback_setup(&config, "robust.toml")
 }
 
 #[test]
@@ -526,7 +405,7 @@ fn a_run_on_physics_variants_resumes_bit_for_bit_and_differs_from_one_without() 
         serde_json::json!(["default", "simspark_slip", "armature_0.003"])
     );
     let d0 = tmpdir("physics-ref");
-    drive_to_end(physics_setup(variants), &d0, make(Duration::ZERO), 2);
+    run_to_end(physics_setup(variants), &d0, make(Duration::ZERO), 2);
     let reference = fingerprint(&d0);
     for after in [8, 21] {
         let dir = tmpdir(&format!("physics-stop-{after}"));
@@ -536,10 +415,10 @@ fn a_run_on_physics_variants_resumes_bit_for_bit_and_differs_from_one_without() 
     }
     // The variants matter: only default physics, or another order, is another run.
     let d1 = tmpdir("physics-default");
-    drive_to_end(physics_setup(r#""default""#), &d1, make(Duration::ZERO), 2);
+    run_to_end(physics_setup(r#""default""#), &d1, make(Duration::ZERO), 2);
     assert_ne!(fingerprint(&d1), reference);
     let d2 = tmpdir("physics-order");
-    drive_to_end(
+    run_to_end(
         physics_setup(r#""armature_0.003", "default", "simspark_slip""#),
         &d2,
         make(Duration::ZERO),
