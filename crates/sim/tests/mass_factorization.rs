@@ -9,6 +9,9 @@ use rapier3d::na::{DMatrix, DVector};
 use rapier3d::prelude::*;
 use skillopt_sim::{StartState, World, WorldConfig};
 
+mod random_tree;
+use random_tree::random_tree_world;
+
 /// Relative difference `|a - b| / |b|`.
 fn rel(a: &DVector<f64>, b: &DVector<f64>) -> f64 {
     (a - b).norm() / b.norm()
@@ -94,100 +97,6 @@ fn check_multibody(mb: &Multibody, rng: &mut ChaCha8Rng) -> (f64, f64) {
     worst
 }
 
-fn random_vector(rng: &mut ChaCha8Rng, r: f32) -> Vector {
-    Vector::new(
-        rng.random_range(-r..r),
-        rng.random_range(-r..r),
-        rng.random_range(-r..r),
-    )
-}
-
-/// A random tree of `links` bodies on revolute joints under a free root, stepped `steps` times
-/// from random joint velocities; returns the world after the steps.
-fn random_tree_world(rng: &mut ChaCha8Rng, links: usize, steps: usize) -> MultibodyJointSet {
-    let mut bodies = RigidBodySet::new();
-    let mut colliders = ColliderSet::new();
-    let mut joints = MultibodyJointSet::new();
-    let mut handles = Vec::new();
-    let mut positions: Vec<Vector> = Vec::new();
-    for i in 0..links {
-        let parent = (i > 0).then(|| rng.random_range(0..i));
-        let pos = match parent {
-            None => Vector::new(0.0, 0.0, 1.0),
-            Some(p) => positions[p] + random_vector(rng, 0.2),
-        };
-        let inertia = Vector::new(
-            rng.random_range(1e-4..1e-2),
-            rng.random_range(1e-4..1e-2),
-            rng.random_range(1e-4..1e-2),
-        );
-        let mprops = MassProperties::new(Vector::ZERO, rng.random_range(0.05..3.0), inertia);
-        let h = bodies.insert(
-            RigidBodyBuilder::dynamic()
-                .translation(pos)
-                .additional_mass_properties(mprops)
-                .can_sleep(false),
-        );
-        if let Some(p) = parent {
-            let anchor = (positions[p] + pos) * 0.5;
-            let axis = random_vector(rng, 1.0).normalize();
-            let joint = RevoluteJointBuilder::new(axis)
-                .local_anchor1(anchor - positions[p])
-                .local_anchor2(anchor - pos)
-                .contacts_enabled(false);
-            joints
-                .insert(handles[p], h, joint, true)
-                .expect("a tree has no loop");
-        }
-        handles.push(h);
-        positions.push(pos);
-    }
-    let link = *joints
-        .rigid_body_link(handles[0])
-        .expect("root in multibody");
-    {
-        let mb = joints.get_multibody_mut(link.multibody).expect("multibody");
-        let armature = rng.random_range(0.0..0.02);
-        let root_dofs = mb.root().joint().ndofs();
-        for (i, a) in mb.armature_mut().iter_mut().enumerate() {
-            *a = if i < root_dofs { 0.0 } else { armature };
-        }
-        for v in mb.generalized_velocity_mut().iter_mut() {
-            *v = rng.random_range(-3.0..3.0);
-        }
-    }
-
-    let mut pipeline = PhysicsPipeline::new();
-    let mut islands = IslandManager::new();
-    let mut broad_phase = BroadPhaseBvh::new();
-    let mut narrow_phase = NarrowPhase::new();
-    let mut impulse_joints = ImpulseJointSet::new();
-    let mut soft_bodies = SoftBodySet::new();
-    let mut ccd = CCDSolver::new();
-    let params = IntegrationParameters {
-        dt: 0.02,
-        ..IntegrationParameters::default()
-    };
-    for _ in 0..steps {
-        pipeline.step(
-            Vector::new(0.0, 0.0, -9.81),
-            &params,
-            &mut islands,
-            &mut broad_phase,
-            &mut narrow_phase,
-            &mut bodies,
-            &mut colliders,
-            &mut impulse_joints,
-            &mut joints,
-            &mut soft_bodies,
-            &mut ccd,
-            &(),
-            &(),
-        );
-    }
-    joints
-}
-
 #[test]
 fn tree_factorization_matches_dense_lu_on_random_trees() {
     let mut rng = ChaCha8Rng::seed_from_u64(13);
@@ -196,7 +105,7 @@ fn tree_factorization_matches_dense_lu_on_random_trees() {
     for case in 0..40 {
         let links = rng.random_range(2..32);
         let steps = rng.random_range(1..20);
-        let joints = random_tree_world(&mut rng, links, steps);
+        let (_, joints) = random_tree_world(&mut rng, links, steps);
         for mb in joints.multibodies() {
             assert_eq!(mb.ndofs(), 6 + (links - 1), "case {case}");
             let (t, l) = check_multibody(mb, &mut rng);
