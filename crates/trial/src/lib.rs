@@ -336,14 +336,61 @@ pub struct TrialRunner {
 /// ([`TrialRunner::with_prepared_cache`]): the worker threads of a process then play each
 /// seed's preparation once between them, not once each. Only runners of one robot type,
 /// noise setting and physics may share one (the key does not hold them).
-#[derive(Clone, Default)]
-pub struct PreparedCache {
-    entries: std::sync::Arc<std::sync::Mutex<std::collections::VecDeque<(PrepKey, Prepared)>>>,
+pub type PreparedCache = PreparedStates<WorldState>;
+
+/// Prepared states of one robot's runners, `S` its world's saved state ([`PreparedCache`]
+/// for the Nao, [`t1::T1PreparedCache`] for the T1): at most 32 (`PREPARED_CAPACITY`), the
+/// oldest dropped first.
+pub struct PreparedStates<S> {
+    entries: std::sync::Arc<std::sync::Mutex<std::collections::VecDeque<(PrepKey, Prepared<S>)>>>,
 }
 
-impl PreparedCache {
-    fn lock(&self) -> std::sync::MutexGuard<'_, std::collections::VecDeque<(PrepKey, Prepared)>> {
+impl<S> Clone for PreparedStates<S> {
+    fn clone(&self) -> Self {
+        PreparedStates {
+            entries: self.entries.clone(),
+        }
+    }
+}
+
+impl<S> Default for PreparedStates<S> {
+    fn default() -> Self {
+        PreparedStates {
+            entries: Default::default(),
+        }
+    }
+}
+
+impl<S> PreparedStates<S> {
+    fn lock(
+        &self,
+    ) -> std::sync::MutexGuard<'_, std::collections::VecDeque<(PrepKey, Prepared<S>)>> {
         self.entries.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// If a state is kept for `key`: `restore(state)`, and whether the robot had settled.
+    fn restore(&self, key: PrepKey, restore: impl FnOnce(&S)) -> Option<bool> {
+        let entries = self.lock();
+        let (_, p) = entries.iter().find(|(k, _)| *k == key)?;
+        restore(&p.state);
+        Some(p.settled)
+    }
+
+    /// Keeps `state()` for `key`, unless one is kept already.
+    fn keep(&self, key: PrepKey, settled: bool, state: impl FnOnce() -> S) {
+        let mut entries = self.lock();
+        if !entries.iter().any(|(k, _)| *k == key) {
+            if entries.len() >= PREPARED_CAPACITY {
+                entries.pop_front();
+            }
+            entries.push_back((
+                key,
+                Prepared {
+                    state: state(),
+                    settled,
+                },
+            ));
+        }
     }
 }
 
@@ -377,8 +424,8 @@ impl PrepKey {
     }
 }
 
-struct Prepared {
-    state: WorldState,
+struct Prepared<S> {
+    state: S,
     settled: bool,
 }
 
@@ -504,21 +551,11 @@ impl TrialRunner {
                 self.run_inner(input, observer, use_prepared)
             }
         }));
-        match caught {
-            Ok(Ok(report)) => report,
-            Ok(Err(e)) => {
-                self.discard_world(ball);
-                failed_report(e.to_string())
-            }
-            Err(payload) => {
-                // The world may be half-stepped: build a fresh one for the next trial.
-                self.discard_world(ball);
-                failed_report(format!(
-                    "trial panicked: {}",
-                    skillopt_net::panic_message(&*payload)
-                ))
-            }
-        }
+        caught_report(caught).unwrap_or_else(|why| {
+            // The world may be half-stepped: build a fresh one for the next trial.
+            self.discard_world(ball);
+            failed_report(why)
+        })
     }
 
     fn discard_world(&mut self, ball: bool) {
@@ -567,12 +604,7 @@ impl TrialRunner {
 
         // A custom preparation skill is not part of the key: never cached.
         let key = (use_prepared && input.prepare.is_none()).then(|| PrepKey::of(input));
-        let cached = key.and_then(|k| {
-            let entries = self.prepared.lock();
-            let (_, p) = entries.iter().find(|(pk, _)| *pk == k)?;
-            world.restore_state(&p.state);
-            Some(p.settled)
-        });
+        let cached = key.and_then(|k| self.prepared.restore(k, |s| world.restore_state(s)));
         let settled = if let Some(settled) = cached {
             self.prepared_hits += 1;
             settled
@@ -586,14 +618,7 @@ impl TrialRunner {
                 observer,
             )?;
             if let Some(k) = key {
-                let state = world.save_state();
-                let mut entries = self.prepared.lock();
-                if !entries.iter().any(|(pk, _)| *pk == k) {
-                    if entries.len() >= PREPARED_CAPACITY {
-                        entries.pop_front();
-                    }
-                    entries.push_back((k, Prepared { state, settled }));
-                }
+                self.prepared.keep(k, settled, || world.save_state());
             }
             settled
         };
@@ -683,8 +708,7 @@ fn measure(
     settled: bool,
 ) -> Result<TrialReport, TrialError> {
     let upright = is_up(end);
-    let (s, c) = start.torso_yaw_deg.to_radians().sin_cos();
-    let in_start_frame = |dx: f64, dy: f64| (c * dx + s * dy, -s * dx + c * dy);
+    let in_start_frame = heading_frame(start.torso_yaw_deg);
     let (xdist_m, ydist_m) = in_start_frame(
         end.torso_pos_m[0] - start.torso_pos_m[0],
         end.torso_pos_m[1] - start.torso_pos_m[1],
@@ -702,17 +726,48 @@ fn measure(
         bdistx_m,
         bdisty_m,
     };
-    if ![
+    let check = [
         data.xdist_m,
         data.ydist_m,
         data.direction_deg,
         data.bdistx_m,
         data.bdisty_m,
         end.torso_pos_m[2],
-    ]
-    .iter()
-    .all(|v| v.is_finite())
-    {
+    ];
+    let end = EndPose {
+        time_s: end.time_s,
+        torso_height_m: end.torso_pos_m[2],
+        torso_up_z: end.torso_up_z,
+        upright,
+    };
+    measured_report(data, end, prepare_s, settled, &check)
+}
+
+/// Step 7's frame, the same for every robot: a world displacement `(dx, dy)` in the frame
+/// of a robot heading `yaw_deg` (x forward, y to its left).
+fn heading_frame(yaw_deg: f64) -> impl Fn(f64, f64) -> (f64, f64) {
+    let (s, c) = yaw_deg.to_radians().sin_cos();
+    move |dx, dy| (c * dx + s * dy, -s * dx + c * dy)
+}
+
+/// Where the robot ended a trial (for its report).
+struct EndPose {
+    time_s: f64,
+    torso_height_m: f64,
+    torso_up_z: f64,
+    upright: bool,
+}
+
+/// A measured trial's report, or the divergence error if a value of `finite` (its
+/// measurements) is not finite: diverged physics.
+fn measured_report(
+    data: ExperimentData,
+    end: EndPose,
+    prepare_s: f64,
+    settled: bool,
+    finite: &[f64],
+) -> Result<TrialReport, TrialError> {
+    if !finite.iter().all(|v| v.is_finite()) {
         return Err(TrialError::Sim(SimError::Diverged {
             time_s: end.time_s,
             what: "non-finite measurement".into(),
@@ -720,9 +775,9 @@ fn measure(
     }
     Ok(TrialReport {
         data,
-        torso_height_m: end.torso_pos_m[2],
+        torso_height_m: end.torso_height_m,
         torso_up_z: end.torso_up_z,
-        upright,
+        upright: end.upright,
         prepare_s,
         settled,
         failed: None,
@@ -762,7 +817,6 @@ fn prepare_and_settle(
     }
     // Step 4: wait until still, holding the preparation's last targets (or the start
     // pose), at most the settle timeout.
-    let mut settled = false;
     let mut hold = if prep.is_none() {
         Some(
             Player::try_new(&hold_behavior(), limits, CYCLE_S, PlayerOptions::default())
@@ -771,24 +825,43 @@ fn prepare_and_settle(
     } else {
         None
     };
+    settle(
+        world,
+        spec,
+        |w| gyro_norm(w.perception()),
+        |w| {
+            let p = prep
+                .as_deref_mut()
+                .or(hold.as_mut())
+                .expect("one of the two");
+            drive(w, p, commands, Phase::Settle, observer)
+        },
+    )
+}
+
+/// Step 4's rule, the same for every robot: the robot is still once its gyro norm
+/// (`gyro_deg_s(world)`) stayed below the scenario's `still_gyro_deg_s` for `still_cycles`
+/// cycles in a row; `step(world)` plays one more cycle while it is not, at most
+/// `settle_timeout_s`. Returns whether it became still.
+fn settle<W: ?Sized, E>(
+    world: &mut W,
+    spec: &ScenarioSpec,
+    gyro_deg_s: impl Fn(&W) -> f64,
+    mut step: impl FnMut(&mut W) -> Result<(), E>,
+) -> Result<bool, E> {
     let mut still_cycles = 0usize;
     for _ in 0..cycles(spec.settle_timeout_s) {
-        if gyro_norm(world.perception()) < spec.still_gyro_deg_s {
+        if gyro_deg_s(world) < spec.still_gyro_deg_s {
             still_cycles += 1;
             if still_cycles >= spec.still_cycles.max(1) {
-                settled = true;
-                break;
+                return Ok(true);
             }
         } else {
             still_cycles = 0;
         }
-        let p = prep
-            .as_deref_mut()
-            .or(hold.as_mut())
-            .expect("one of the two");
-        drive(world, p, commands, Phase::Settle, observer)?;
+        step(world)?;
     }
-    Ok(settled)
+    Ok(false)
 }
 
 /// Number of whole cycles in `duration_s` (rounded, so 1 s is 50 cycles).
@@ -838,6 +911,20 @@ fn drive(
         command: Some(player.command()),
     });
     Ok(())
+}
+
+/// A guarded trial's report, or why there is none: the trial's error or the panic it raised.
+fn caught_report(
+    caught: std::thread::Result<Result<TrialReport, TrialError>>,
+) -> Result<TrialReport, String> {
+    match caught {
+        Ok(Ok(report)) => Ok(report),
+        Ok(Err(e)) => Err(e.to_string()),
+        Err(payload) => Err(format!(
+            "trial panicked: {}",
+            skillopt_net::panic_message(&*payload)
+        )),
+    }
 }
 
 /// The report of a trial that could not produce real data: the thesis's timeout data, `failed` set.

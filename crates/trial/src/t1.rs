@@ -27,8 +27,9 @@
 //! [`ExperimentData::failed`] (scored as the thesis's timeout).
 
 use super::{
-    Phase, PrepKey, Preparation, ScenarioSpec, StopRule, TrialError, TrialInput, TrialReport,
-    UP_MIN_TORSO_UP_Z, cycles, failed_report, wrap_deg,
+    EndPose, Phase, PrepKey, Preparation, PreparedStates, ScenarioSpec, StopRule, TrialError,
+    TrialInput, TrialReport, UP_MIN_TORSO_UP_Z, caught_report, cycles, failed_report,
+    heading_frame, measured_report, settle, wrap_deg,
 };
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -133,18 +134,7 @@ pub enum T1TrialError<E: std::error::Error + 'static> {
 }
 
 /// Prepared states shared by the T1 runners of one process (see [`super::PreparedCache`]).
-#[derive(Clone, Default)]
-pub struct T1PreparedCache {
-    entries: std::sync::Arc<std::sync::Mutex<std::collections::VecDeque<(PrepKey, T1Prepared)>>>,
-}
-
-#[derive(Clone)]
-struct T1Prepared {
-    state: T1WorldState,
-    settled: bool,
-}
-
-const PREPARED_CAPACITY: usize = 32;
+pub type T1PreparedCache = PreparedStates<T1WorldState>;
 
 /// Runs T1 trials, reusing one world.
 pub struct T1TrialRunner {
@@ -298,20 +288,10 @@ impl T1TrialRunner {
         let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             self.run_inner(input, observer, use_prepared)
         }));
-        match caught {
-            Ok(Ok(r)) => r,
-            Ok(Err(e)) => {
-                self.world = None;
-                failed_report(e.to_string())
-            }
-            Err(payload) => {
-                self.world = None;
-                failed_report(format!(
-                    "trial panicked: {}",
-                    skillopt_net::panic_message(&*payload)
-                ))
-            }
-        }
+        caught_report(caught).unwrap_or_else(|why| {
+            self.world = None;
+            failed_report(why)
+        })
     }
 
     fn run_inner(
@@ -329,44 +309,17 @@ impl T1TrialRunner {
             self.world = Some(T1World::new(&T1Config::default())?);
         }
         let key = (use_prepared && input.prepare.is_none()).then(|| PrepKey::of(input));
-        let cached = key.and_then(|k| {
-            let entries = self
-                .prepared
-                .entries
-                .lock()
-                .unwrap_or_else(|p| p.into_inner());
-            entries
-                .iter()
-                .find(|(pk, _)| *pk == k)
-                .map(|(_, p)| p.clone())
-        });
         let world = self.world.as_mut().expect("just built");
         let motor = &mut self.motor;
-        let settled = if let Some(p) = cached {
-            world.restore_state(&p.state);
+        let cached = key.and_then(|k| self.prepared.restore(k, |s| world.restore_state(s)));
+        let settled = if let Some(settled) = cached {
             self.prepared_hits += 1;
-            p.settled
+            settled
         } else {
             let settled = t1_prepare(world, input, &self.fixtures, self.noise, motor, observer)
                 .map_err(world_err)?;
             if let Some(k) = key {
-                let mut entries = self
-                    .prepared
-                    .entries
-                    .lock()
-                    .unwrap_or_else(|p| p.into_inner());
-                if !entries.iter().any(|(pk, _)| *pk == k) {
-                    if entries.len() >= PREPARED_CAPACITY {
-                        entries.pop_front();
-                    }
-                    entries.push_back((
-                        k,
-                        T1Prepared {
-                            state: world.save_state(),
-                            settled,
-                        },
-                    ));
-                }
+                self.prepared.keep(k, settled, || world.save_state());
             }
             settled
         };
@@ -494,25 +447,18 @@ fn prepare_and_settle<W: T1Env>(
             drive(world, p, motor, Phase::Prepare, observer)?;
         }
     }
-    let mut settled = false;
-    let mut still = 0usize;
-    for _ in 0..cycles(spec.settle_timeout_s) {
-        if t1_gyro_norm_deg_s(world.perception()) < spec.still_gyro_deg_s {
-            still += 1;
-            if still >= spec.still_cycles.max(1) {
-                settled = true;
-                break;
-            }
-        } else {
-            still = 0;
-        }
-        let p = match prep.as_deref_mut() {
-            Some(p) => p,
-            None => &mut *stand,
-        };
-        drive(world, p, motor, Phase::Settle, observer)?;
-    }
-    Ok(settled)
+    settle(
+        world,
+        spec,
+        |w| t1_gyro_norm_deg_s(w.perception()),
+        |w| {
+            let p = match prep.as_deref_mut() {
+                Some(p) => p,
+                None => &mut *stand,
+            };
+            drive(w, p, motor, Phase::Settle, observer)
+        },
+    )
 }
 
 /// One cycle: the player's commands for the current perception, sent to the world.
@@ -563,41 +509,31 @@ pub fn t1_measure(
 ) -> Result<TrialReport, TrialError> {
     let upright = t1_is_up(end);
     let yaw0 = t1_yaw_deg(start.torso_quat_wxyz);
-    let (s, c) = yaw0.to_radians().sin_cos();
-    let dx = end.torso_pos_m[0] - start.torso_pos_m[0];
-    let dy = end.torso_pos_m[1] - start.torso_pos_m[1];
+    let (xdist_m, ydist_m) = heading_frame(yaw0)(
+        end.torso_pos_m[0] - start.torso_pos_m[0],
+        end.torso_pos_m[1] - start.torso_pos_m[1],
+    );
     let data = ExperimentData {
         time_s,
         fall: !upright,
-        xdist_m: c * dx + s * dy,
-        ydist_m: -s * dx + c * dy,
+        xdist_m,
+        ydist_m,
         direction_deg: wrap_deg(t1_yaw_deg(end.torso_quat_wxyz) - yaw0),
         bdistx_m: 0.0,
         bdisty_m: 0.0,
     };
-    if ![
+    let check = [
         data.xdist_m,
         data.ydist_m,
         data.direction_deg,
         end.torso_pos_m[2],
         end.torso_up_z,
-    ]
-    .iter()
-    .all(|v| v.is_finite())
-    {
-        return Err(TrialError::Sim(SimError::Diverged {
-            time_s: end.time_s,
-            what: "non-finite measurement".into(),
-        }));
-    }
-    Ok(TrialReport {
-        data,
+    ];
+    let end = EndPose {
+        time_s: end.time_s,
         torso_height_m: end.torso_pos_m[2],
         torso_up_z: end.torso_up_z,
         upright,
-        prepare_s,
-        settled,
-        failed: None,
-        fcp_getup: None,
-    })
+    };
+    measured_report(data, end, prepare_s, settled, &check)
 }
