@@ -4,18 +4,14 @@
 //! change), and a run with confirmation trials is deterministic, stops and resumes to the
 //! uninterrupted run, and confirms exactly the candidates that would become the new best.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 use std::time::Duration;
 
 use skillopt_driver::{
-    BehaviorSource, DriveOptions, EndReason, Observer, Run, RunDir, RunSetup, default_codec,
-    seeds::mix64,
+    BehaviorSource, EndReason, Run, RunDir, RunSetup, default_codec, seeds::mix64,
 };
-use skillopt_net::{
-    Coordinator, CoordinatorOptions, JobSpec, Token, TrialExecutor, TrialOutcome, TrialSpec,
-    spawn_local_workers,
-};
+use skillopt_net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
 use skillopt_optimizer::convert::convert_config;
 use skillopt_skills::ExperimentData;
 use skillopt_testkit::MathExecutor;
