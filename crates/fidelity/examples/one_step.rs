@@ -5,7 +5,10 @@ use skillopt_sim::PhysicsSettings;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let name = args.get(1).map(String::as_str).unwrap_or("fcp_getup_back_t1");
+    let name = args
+        .get(1)
+        .map(String::as_str)
+        .unwrap_or("fcp_getup_back_t1");
     let from: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
     let to: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(100000);
     let mut physics = PhysicsSettings::default();
@@ -84,7 +87,10 @@ fn main() {
             );
             for (j, e) in st.joint_err_deg.iter().enumerate() {
                 if e.abs() > 0.5 {
-                    print!(" {}:{:+.1}/{:+.1}", os.joint_names[j], e, st.joint_moved_deg[j]);
+                    print!(
+                        " {}:{:+.1}/{:+.1}",
+                        os.joint_names[j], e, st.joint_moved_deg[j]
+                    );
                 }
             }
             println!();

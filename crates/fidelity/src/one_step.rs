@@ -97,7 +97,9 @@ fn quat_log(q: [f64; 4]) -> [f64; 3] {
 /// Angle between two orientations, deg.
 pub fn rotation_between_deg(a: [f64; 4], b: [f64; 4]) -> f64 {
     let d = quat_log(quat_mul(a, quat_conj(b)));
-    (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt().to_degrees()
+    (d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+        .sqrt()
+        .to_degrees()
 }
 
 /// SimSpark's state at `row` (velocities from `prev` to `row`); the motors hold `row`'s
@@ -107,7 +109,10 @@ pub fn state_of_rows(prev: &TraceRow, row: &TraceRow) -> KinematicState {
     let p0 = prev.torso_pos_m;
     // ODE integrates q_k = q_{k-1} + h/2 w_k q_{k-1} (then normalizes): the world-axes
     // angular velocity is the rotation from q_{k-1} to q_k over h.
-    let w = quat_log(quat_mul(row.torso_quat_wxyz, quat_conj(prev.torso_quat_wxyz)));
+    let w = quat_log(quat_mul(
+        row.torso_quat_wxyz,
+        quat_conj(prev.torso_quat_wxyz),
+    ));
     KinematicState {
         torso_pos_m: p,
         torso_quat_wxyz: row.torso_quat_wxyz,

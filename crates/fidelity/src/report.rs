@@ -3,8 +3,9 @@
 //! directory) table.md / table.json and per trace a PNG + SVG plot, SimSpark vs skillopt.
 
 use crate::{
-    ClosedLoop, FidelityError, one_step::OneStepSummary, Metrics, NamedTrace, Replay, closed_loop_fcp, fcp_getup_of,
-    joint_rms_deg, load_dir, markdown_table, metrics, plot, replay, simspark_up_time_s,
+    ClosedLoop, FidelityError, Metrics, NamedTrace, Replay, closed_loop_fcp, fcp_getup_of,
+    joint_rms_deg, load_dir, markdown_table, metrics, one_step::OneStepSummary, plot, replay,
+    simspark_up_time_s,
 };
 use serde::Serialize;
 use skillopt_sim::{NoiseConfig, PhysicsSettings};
@@ -110,7 +111,9 @@ pub fn one_step_table(rows: &[OneStepSummary]) -> String {
             .iter()
             .enumerate()
             .max_by(|a, b| a.1.total_cmp(b.1))
-            .map_or(("-", 0.0), |(j, v)| (names.get(j).copied().unwrap_or("?"), *v));
+            .map_or(("-", 0.0), |(j, v)| {
+                (names.get(j).copied().unwrap_or("?"), *v)
+            });
         s.push_str(&format!(
             "| {} | {} | {:.3} | {wj} {wv:.2} | {:.2} | {:.3} | {:.1} |\n",
             r.name, r.rows, r.joint_rms_deg, r.torso_rms_mm, r.torso_rot_rms_deg, r.gyro_rms_deg_s
@@ -186,7 +189,9 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
         }
         open_loop.push(metrics(&r));
         replays.push(r);
-        one_step.push(crate::one_step::one_step(t, opts.physics, 0..usize::MAX)?.summary(0..usize::MAX));
+        one_step.push(
+            crate::one_step::one_step(t, opts.physics, 0..usize::MAX)?.summary(0..usize::MAX),
+        );
     }
     let mut closed_loop = Vec::new();
     if opts.closed_loop_seeds > 0 {

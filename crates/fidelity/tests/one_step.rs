@@ -20,9 +20,21 @@ fn a_stand_and_a_squat_step_exactly_like_simspark() {
         assert!(s.rows > 190, "{name}: {} rows compared", s.rows);
         // Measured: 0.005 / 0.004 deg, 0.25 / 0.23 mm. A one-row misalignment of state and
         // command, or a wrong root velocity in `set_state`, gives degrees and centimetres.
-        assert!(s.joint_rms_deg < 0.05, "{name}: joints {:.3} deg", s.joint_rms_deg);
-        assert!(s.torso_rms_mm < 1.0, "{name}: torso {:.2} mm", s.torso_rms_mm);
-        assert!(s.torso_rot_rms_deg < 0.1, "{name}: orientation {:.3} deg", s.torso_rot_rms_deg);
+        assert!(
+            s.joint_rms_deg < 0.05,
+            "{name}: joints {:.3} deg",
+            s.joint_rms_deg
+        );
+        assert!(
+            s.torso_rms_mm < 1.0,
+            "{name}: torso {:.2} mm",
+            s.torso_rms_mm
+        );
+        assert!(
+            s.torso_rot_rms_deg < 0.1,
+            "{name}: orientation {:.3} deg",
+            s.torso_rot_rms_deg
+        );
     }
 }
 
@@ -38,7 +50,11 @@ fn the_gyro_reports_the_step_it_follows() {
         let r = &nt.trace.rows;
         let n = (r.len() - 2) as f64;
         let sum: f64 = (2..r.len())
-            .map(|k| (0..3).map(|i| (r[k].gyro_deg_s[i] - r[k - 1].gyro_deg_s[i]).powi(2)).sum::<f64>())
+            .map(|k| {
+                (0..3)
+                    .map(|i| (r[k].gyro_deg_s[i] - r[k - 1].gyro_deg_s[i]).powi(2))
+                    .sum::<f64>()
+            })
             .sum();
         (sum / n).sqrt()
     };

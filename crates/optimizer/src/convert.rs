@@ -268,6 +268,14 @@ fn statements(text: &str) -> Result<Vec<Stmt>, ConvertError> {
                 return Err(error(start, "comment `/*` is never closed with `*/`"));
             }
             at.1 += 2;
+            // A comment inside a statement stands for blanks of its own shape in the
+            // statement's text, so positions found in that text (`advance` over it) stay the
+            // file's: with the comment dropped, an error after it pointed past its line's end.
+            if !current.trim().is_empty() {
+                current.push_str("  ");
+                current.extend(body.chars().map(|b| if b == '\n' { '\n' } else { ' ' }));
+                current.push_str("  ");
+            }
             i = j + 2;
             let body = body.trim().to_string();
             match out.last_mut() {

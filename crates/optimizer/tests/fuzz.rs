@@ -343,3 +343,22 @@ mod findings {
         assert!(e.message.contains("out of range"), "{e}");
     }
 }
+
+/// Found by `thesis_conf_mutations` (session 6, proptest's random seed): five insertions into
+/// sideleft.conf made the converter report a column past the end of its line.
+#[test]
+fn conf_mutation_regression_column_inside_the_line() {
+    use skillopt_testkit::fuzz::Edit::Insert;
+    let e = [
+        Insert(3296225216252650891, 32),
+        Insert(6896236426176507613, 33),
+        Insert(121051515273499605, 0),
+        Insert(12, 0),
+        Insert(8107606711255723224, 0),
+    ];
+    let text = mutate(&conf_seeds()[1], &e);
+    check_conf(&text).unwrap();
+    // The comment splits the name: the error is about the name, where it starts.
+    let err = convert_config(&text).unwrap_err();
+    assert!(err.message.contains("not a parameter name"), "{err}");
+}

@@ -16,11 +16,9 @@ pub use model::{
 pub use rapier3d::dynamics::OdeJointStops;
 pub use t1::{
     MotorCommand, T1BallState, T1Config, T1Env, T1MechState, T1Model, T1Perception, T1Physics,
-    T1World,
-    T1WorldState,
+    T1World, T1WorldState,
 };
 pub use world::{
     CYCLE_S, FootForce, KinematicState, NoiseConfig, Perception, PhysicsSettings,
-    SIMSPARK_JOINT_STOPS, SimError,
-    StartState, World, WorldConfig, WorldState,
+    SIMSPARK_JOINT_STOPS, SimError, StartState, World, WorldConfig, WorldState,
 };

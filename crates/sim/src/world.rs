@@ -1093,8 +1093,16 @@ impl World {
         let q = &state.joint_rad;
         let n = self.num_joints();
         assert_eq!(q.len(), n, "joint_rad: one angle per joint");
-        assert_eq!(state.joint_rad_s.len(), n, "joint_rad_s: one speed per joint");
-        assert_eq!(state.motor_rad_s.len(), n, "motor_rad_s: one target per joint");
+        assert_eq!(
+            state.joint_rad_s.len(),
+            n,
+            "joint_rad_s: one speed per joint"
+        );
+        assert_eq!(
+            state.motor_rad_s.len(),
+            n,
+            "motor_rad_s: one target per joint"
+        );
         let [qw, qx, qy, qz] = state.torso_quat_wxyz;
         let rot = Rotation::from_xyzw(qx as f32, qy as f32, qz as f32, qw as f32).normalize();
         let [x, y, z] = state.torso_pos_m;
