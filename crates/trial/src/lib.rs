@@ -347,8 +347,11 @@ pub type PreparedCache = PreparedStates<WorldState>;
 /// for the Nao, [`t1::T1PreparedCache`] for the T1): at most 32 (`PREPARED_CAPACITY`), the
 /// oldest dropped first.
 pub struct PreparedStates<S> {
-    entries: std::sync::Arc<std::sync::Mutex<std::collections::VecDeque<(PrepKey, Prepared<S>)>>>,
+    entries: std::sync::Arc<std::sync::Mutex<PreparedQueue<S>>>,
 }
+
+/// Oldest first.
+type PreparedQueue<S> = std::collections::VecDeque<(PrepKey, Prepared<S>)>;
 
 impl<S> Clone for PreparedStates<S> {
     fn clone(&self) -> Self {
