@@ -118,21 +118,30 @@ pub struct Replay {
     pub diverged_at: Option<usize>,
 }
 
-/// Plays the trace's commands open loop on a fresh world with `physics`.
-pub fn replay(nt: &NamedTrace, physics: PhysicsSettings) -> Result<Replay, FidelityError> {
-    let t = &nt.trace;
+/// A world of the trace's robot type with `physics` and no action delay (the traces are
+/// aligned to the physics), settled in the zero-pose stand.
+pub(crate) fn trace_world(
+    nt: &NamedTrace,
+    physics: PhysicsSettings,
+) -> Result<World, FidelityError> {
     let cfg = WorldConfig {
-        robot_type: t.robot_type,
+        robot_type: nt.trace.robot_type,
         action_delay: false,
         physics,
         ..WorldConfig::default()
     };
-    let sim_err = |err| FidelityError::Sim {
+    let mut w = World::new(&cfg).map_err(|err| FidelityError::Sim {
         trace: nt.name.clone(),
         err,
-    };
-    let mut w = World::new(&cfg).map_err(sim_err)?;
+    })?;
     w.reset(StartState::StandingZero, 0);
+    Ok(w)
+}
+
+/// Plays the trace's commands open loop on a fresh world with `physics`.
+pub fn replay(nt: &NamedTrace, physics: PhysicsSettings) -> Result<Replay, FidelityError> {
+    let t = &nt.trace;
+    let mut w = trace_world(nt, physics)?;
     let mut skillopt = Vec::with_capacity(t.rows.len());
     let mut first = 0;
     if starts_from_beam(t) {

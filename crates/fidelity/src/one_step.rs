@@ -13,7 +13,7 @@
 
 use crate::{FidelityError, NamedTrace};
 use serde::Serialize;
-use skillopt_sim::{KinematicState, PhysicsSettings, World, WorldConfig};
+use skillopt_sim::{KinematicState, PhysicsSettings, World};
 use skillopt_simspark::trace::TraceRow;
 
 /// SimSpark's cycle, s.
@@ -141,19 +141,8 @@ pub fn one_step(
     rows: std::ops::Range<usize>,
 ) -> Result<OneStep, FidelityError> {
     let t = &nt.trace;
-    let cfg = WorldConfig {
-        robot_type: t.robot_type,
-        action_delay: false,
-        physics,
-        ..WorldConfig::default()
-    };
-    let sim_err = |err| FidelityError::Sim {
-        trace: nt.name.clone(),
-        err,
-    };
     let fresh = || -> Result<World, FidelityError> {
-        let mut w = World::new(&cfg).map_err(sim_err)?;
-        w.reset(skillopt_sim::StartState::StandingZero, 0);
+        let mut w = crate::trace_world(nt, physics)?;
         if crate::starts_from_beam(t) {
             w.set_max_torque(crate::LIMP_TORQUE_NM);
         }
