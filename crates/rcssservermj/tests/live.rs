@@ -14,10 +14,11 @@ const MPORT: u16 = 60101;
 
 #[test]
 fn an_absent_server_is_a_clear_error_within_10_s() {
-    // Nobody listens on this port (bound then released).
-    let l = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
-    let addr = l.local_addr().unwrap().to_string();
-    drop(l);
+    // Nobody listens on this port: a TCP socket bound to it but never listening holds it for
+    // the whole test (connections to it are refused), where a port bound and released could
+    // be taken by the rcsssmj server the other test starts (seen in a clean-clone CI run:
+    // "connection closed by the server").
+    let (_held, addr) = bound_not_listening();
     let t0 = Instant::now();
     let e = Session::connect(SessionConfig::new(&addr, Some(&addr)))
         .err()
@@ -140,4 +141,45 @@ fn live_session_guards_records_like_the_golden_trace_and_reports_a_dying_server(
         e.to_string().contains("no complete message within 2.0 s"),
         "{e}"
     );
+}
+
+/// A loopback TCP socket bound to a free port and never listening (closed on drop).
+fn bound_not_listening() -> (OwnedSocket, String) {
+    // SAFETY: plain socket calls on a socket this function owns; every result is checked.
+    unsafe {
+        let fd = libc::socket(libc::AF_INET, libc::SOCK_STREAM, 0);
+        assert!(fd >= 0, "socket");
+        let mut sa: libc::sockaddr_in = std::mem::zeroed();
+        sa.sin_family = libc::AF_INET as libc::sa_family_t;
+        sa.sin_addr.s_addr = u32::from_ne_bytes([127, 0, 0, 1]);
+        sa.sin_port = 0;
+        let len = std::mem::size_of::<libc::sockaddr_in>() as libc::socklen_t;
+        assert_eq!(
+            libc::bind(fd, &sa as *const _ as *const libc::sockaddr, len),
+            0,
+            "bind"
+        );
+        let mut got: libc::sockaddr_in = std::mem::zeroed();
+        let mut glen = len;
+        assert_eq!(
+            libc::getsockname(fd, &mut got as *mut _ as *mut libc::sockaddr, &mut glen),
+            0,
+            "getsockname"
+        );
+        (
+            OwnedSocket(fd),
+            format!("127.0.0.1:{}", u16::from_be(got.sin_port)),
+        )
+    }
+}
+
+struct OwnedSocket(libc::c_int);
+
+impl Drop for OwnedSocket {
+    fn drop(&mut self) {
+        // SAFETY: the descriptor is this value's own and closed once.
+        unsafe {
+            libc::close(self.0);
+        }
+    }
 }
