@@ -934,8 +934,16 @@ impl T1World {
             rb.set_linvel(Vector::ZERO, true);
             rb.set_angvel(Vector::ZERO, true);
         }
+        self.sync_colliders();
         self.prev_origin_vel = [0.0; 3];
         self.update_perception(true);
+    }
+
+    /// Moves the robot's colliders to where its bodies now are, after a teleport (see
+    /// `World::sync_colliders`: rapier moves colliders with their bodies only inside a step,
+    /// and its contact recycling would reuse the old pose's contacts).
+    fn sync_colliders(&mut self) {
+        crate::world::sync_colliders(&self.phys.bodies, &mut self.phys.colliders, &self.bodies);
     }
 
     /// One 20 ms cycle with one command per joint (effector order).
@@ -1082,12 +1090,23 @@ impl T1World {
         Ok(())
     }
 
+    /// The torso's velocity now, world: (its rapier frame origin's linear velocity, its
+    /// angular velocity), from the multibody's free-root generalized velocity. rapier writes
+    /// the links' velocities into their rigid bodies only at the start of the next step, so
+    /// after a step `rb.linvel()`/`angvel()` still hold the velocity of the last 5 ms step's
+    /// start: read there, GYR and ACC lagged MuJoCo's by one step (the Nao's one-cycle lag,
+    /// `World::update_perception`, was the same).
+    fn torso_velocity(&self) -> (Vector, Vector) {
+        let v = self.phys.multibody_joints[self.multibody].generalized_velocity();
+        (Vector::new(v[0], v[1], v[2]), Vector::new(v[3], v[4], v[5]))
+    }
+
     /// Velocity of the torso body origin (the `torso` site), world.
     fn origin_vel(&self) -> [f64; 3] {
         let rb = &self.phys.bodies[self.torso];
-        let w = rb.angvel();
-        let r = self.torso_origin() - rb.center_of_mass();
-        to_f64(rb.linvel() + w.cross(r))
+        let (lin, w) = self.torso_velocity();
+        let r = self.torso_origin() - rb.translation();
+        to_f64(lin + w.cross(r))
     }
 
     /// The torso body origin (MuJoCo's torso frame, the `torso` site), world.
@@ -1101,6 +1120,7 @@ impl T1World {
         let r = *rb.rotation();
         let inv = r.inverse();
         let vel = self.origin_vel();
+        let angvel = self.torso_velocity().1;
         let origin = self.torso_origin();
         let p = &mut self.perception;
         p.time_s = self.time_s;
@@ -1110,7 +1130,7 @@ impl T1World {
             p.joint_rad[j] = link.joint.coords()[3] as f64;
             p.joint_vel_rad_s[j] = mb.joint_velocity(link)[0] as f64;
         }
-        p.gyro_rad_s = to_f64(inv * rb.angvel());
+        p.gyro_rad_s = to_f64(inv * angvel);
         let dt = self.params.dt as f64;
         let acc = if at_rest {
             [0.0, 0.0, T1_GRAVITY_M_S2]
@@ -1208,7 +1228,7 @@ impl T1World {
             torso_pos_m: to_f64(self.torso_origin()),
             torso_quat_wxyz: [q.w as f64, q.x as f64, q.y as f64, q.z as f64],
             torso_linvel_m_s: self.origin_vel(),
-            torso_angvel_rad_s: to_f64(rb.angvel()),
+            torso_angvel_rad_s: to_f64(self.torso_velocity().1),
             joint_rad: self.true_joint_rad(),
             joint_vel_rad_s: self
                 .links
@@ -1263,6 +1283,12 @@ impl T1World {
         mb.apply_displacements(&disp);
         mb.forward_kinematics(&self.phys.bodies, true);
         mb.update_rigid_bodies(&mut self.phys.bodies, true);
+        self.sync_colliders();
+        let mb = self
+            .phys
+            .multibody_joints
+            .get_multibody_mut(self.multibody)
+            .expect("multibody");
         // Generalized velocity: the free root's first 3 DoFs are the velocity of the torso's
         // rapier frame origin (world), the next 3 its angular velocity (world); one DoF per
         // hinge.
