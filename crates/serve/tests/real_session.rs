@@ -283,11 +283,10 @@ fn replay(file: &str, robot_type: u8) {
 real: {text}
 ours: {ours}"
                     );
-                    // Distances within the real server's noise; angles relative to each other
-                    // (the h-angle between two landmarks does not depend on the head's yaw).
-                    // The absolute angles are off: skillopt's head is yawed 13-20 deg after the
-                    // beam where the real one's is at 0 (hj1 is the same on both; see
-                    // docs/serve.md), measured in `worst_see`.
+                    // Distances and angles within the real server's noise. (Until session 7
+                    // the absolute angles were 13-29 deg off: a beam after a step left the
+                    // robot's colliders at the old place for one step, and rapier's contact
+                    // recycling twisted the robot there; `sim/tests/teleport.rs`.)
                     let get = |v: &[(String, [f64; 3])], n: &str| {
                         v.iter().find(|(m, _)| m == n).map(|(_, p)| *p)
                     };
@@ -302,6 +301,12 @@ ours: {ours}"
                             for k in 0..3 {
                                 worst_see[k] = worst_see[k].max((r[k] - o[k]).abs());
                             }
+                            // Landmarks and ball 2-23 m away: the noise (0.15 deg, a
+                            // calibration error of up to 5 mm) is well under a degree.
+                            assert!(
+                                (r[1] - o[1]).abs() < 1.5 && (r[2] - o[2]).abs() < 1.5,
+                                "message {i}: {name}'s angles: real {r:?} ours {o:?}"
+                            );
                         }
                     }
                     for (a, b) in [("G1R", "G2R"), ("F1R", "F2R"), ("G1R", "B"), ("F1R", "B")] {

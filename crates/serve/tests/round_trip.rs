@@ -287,14 +287,16 @@ fn the_trainer_sets_the_balls_position_and_velocity_and_see_shows_it() {
     assert!((b1[0] - 2.06).abs() < 0.05, "{b1:?}");
     // (The robot sways a little after its beam: its head moves by millimetres.)
     assert!((b1b[0] - b1[0]).abs() < 0.04, "at rest: {b1:?} {b1b:?}");
-    // A velocity alone: it rolls from where it is, away from the robot.
+    // A velocity alone: it rolls from where it is, away from the robot. Over the ~0.54 s
+    // until the next See: sliding turns 1 m/s into rolling at 5/7 of it, which ball.rsg's
+    // linear and (stronger) angular drag slow further: about 0.3 m (0.29 measured).
     mon.send("(ball (vel 1 0 0))").unwrap();
     for _ in 0..25 {
         cycle(&mut a, &mut mon);
     }
     let b2 = see_ball(&mut a, &mut mon).unwrap();
     assert!(
-        b2[0] > b1[0] + 0.3 && b2[0] < b1[0] + 0.6,
+        b2[0] > b1[0] + 0.2 && b2[0] < b1[0] + 0.6,
         "rolled about 0.5 s at <= 1 m/s: {b1:?} -> {b2:?}"
     );
     // Position and velocity together, the position in the air: it falls and moves sideways

@@ -387,6 +387,29 @@ fn to_f64(v: Vector) -> [f64; 3] {
     [v.x as f64, v.y as f64, v.z as f64]
 }
 
+/// Moves the colliders of `bodies` to where those bodies now are. rapier moves a collider
+/// with its body only inside a step (after the solve), so after a teleport (a beam, a
+/// placement, `set_state`, new joint angles) the next step's collision detection would see
+/// the colliders at the old pose; their relative poses being unchanged there, rapier's contact
+/// recycling then reuses the old contacts with their world-space anchors, metres from the
+/// bodies. Found when a beam after a step yawed the Nao by 13 deg in its first cycle
+/// (`skillopt serve`; `tests/teleport.rs`).
+pub(crate) fn sync_colliders(
+    bodies: &RigidBodySet,
+    colliders: &mut ColliderSet,
+    handles: &[RigidBodyHandle],
+) {
+    for hb in handles {
+        let rb = &bodies[*hb];
+        let pose = *rb.position();
+        for c in rb.colliders() {
+            let col = &mut colliders[*c];
+            let rel = col.position_wrt_parent().copied().unwrap_or(Pose::IDENTITY);
+            col.set_position(pose * rel);
+        }
+    }
+}
+
 /// World rotation of the torso for a heading (robot forward along world +x at 0), SimSpark's
 /// Rz(rot - 90 deg).
 fn heading_rotation(yaw_deg: f64) -> Rotation {
@@ -1196,6 +1219,7 @@ impl World {
         mb.forward_kinematics(&self.phys.bodies, false);
         mb.update_rigid_bodies(&mut self.phys.bodies, true);
         self.zero_body_velocities(r);
+        self.sync_colliders(r);
     }
 
     /// Moves robot r rigidly so its torso has `pose`; zeroes all velocities.
@@ -1211,6 +1235,16 @@ impl World {
         mb.forward_kinematics(&self.phys.bodies, true);
         mb.update_rigid_bodies(&mut self.phys.bodies, true);
         self.zero_body_velocities(r);
+        self.sync_colliders(r);
+    }
+
+    /// Moves robot r's colliders to where its bodies now are ([`sync_colliders`]).
+    fn sync_colliders(&mut self, r: usize) {
+        sync_colliders(
+            &self.phys.bodies,
+            &mut self.phys.colliders,
+            &self.handles[r].bodies,
+        );
     }
 
     /// Lowest point of robot r's colliders, world z.
