@@ -385,12 +385,21 @@ pub fn closed_loop_fcp(
     })
 }
 
-/// FCPCodebase's slot files (GPL-3.0, not in this repository): `$FCP_SLOT_DIR` or
-/// /tmp/fcp-slots (README of tests/golden/simspark says how to extract them).
+/// FCPCodebase's slot directory, the one holding `r1/`, `r2/`, `r3/` (GPL-3.0, not in this
+/// repository): `$FCP_SLOT_DIR`, as the trial crate's tests read it, or
+/// /tmp/fcp-slots/behaviors/slot (README of tests/golden/simspark says how to extract them).
+/// A `$FCP_SLOT_DIR` that is the extraction root instead (holding `behaviors/slot/`) is
+/// taken too: the two meanings were both in use before session 7.
 pub fn fcp_dir() -> PathBuf {
-    std::env::var_os("FCP_SLOT_DIR")
+    let dir = std::env::var_os("FCP_SLOT_DIR")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("/tmp/fcp-slots"))
+        .unwrap_or_else(|| PathBuf::from("/tmp/fcp-slots/behaviors/slot"));
+    let nested = dir.join("behaviors/slot");
+    if !dir.join("r1").is_dir() && nested.is_dir() {
+        nested
+    } else {
+        dir
+    }
 }
 
 /// For an `fcp_getup_{back,front}_tN` trace: (robot type, back?, the get-up file's path).
@@ -404,11 +413,7 @@ pub fn fcp_getup_of(name: &str) -> Option<(u8, bool, PathBuf)> {
     } else {
         "Get_Up_Front.xml"
     };
-    Some((
-        ty,
-        back,
-        fcp_dir().join(format!("behaviors/slot/r{ty}/{file}")),
-    ))
+    Some((ty, back, fcp_dir().join(format!("r{ty}/{file}"))))
 }
 
 /// SimSpark's recorded up_time of an FCP trace (`# fcp_up_time_s:`).

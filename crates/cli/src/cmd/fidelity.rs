@@ -20,7 +20,8 @@ pub struct Args {
     #[arg(long, value_delimiter = ',')]
     pub only: Option<Vec<String>>,
     /// Noisy seeds per FC Portugal get-up played closed loop (0: none). Needs FCPCodebase's
-    /// slot files in $FCP_SLOT_DIR or /tmp/fcp-slots; without them those rows say skipped.
+    /// slot files in $FCP_SLOT_DIR (the directory holding r1/ r2/ r3/) or
+    /// /tmp/fcp-slots/behaviors/slot; without them those rows say skipped.
     #[arg(long, default_value_t = 20)]
     pub closed_loop: u64,
     /// Prints the report as JSON instead of Markdown.
