@@ -25,6 +25,9 @@ fn main() {
     if let Some(v) = envf("ARM") {
         physics.joint_armature = v;
     }
+    if let Some(v) = envf("PRED") {
+        physics.prediction_distance_m = v;
+    }
     if let Some(v) = envf("FRIC") {
         physics.friction = v;
     }

@@ -101,6 +101,11 @@ pub struct PhysicsSettings {
     /// SimSpark's hinges: [`SIMSPARK_JOINT_STOPS`]. With it on, a command is taken exactly as
     /// SimSpark's hinge effector takes it: only while the angle is strictly inside the range.
     pub ode_stops: Option<OdeJointStops>,
+    /// rapier's contact prediction distance, m (`normalized_prediction_distance`, default
+    /// rapier's 0.02): contacts are made this far before the shapes touch, so a landing foot
+    /// is caught within the step it reaches the ground. ODE (SimSpark) makes a contact only
+    /// once the shapes overlap at a step's start, so its feet land a step later and deeper.
+    pub prediction_distance_m: f32,
 }
 
 /// SimSpark's hinge stops (rcssserver3d `rsg/agent/nao/hingejoint.rsg`): stop ERP 0.8, stop
@@ -131,6 +136,7 @@ impl Default for PhysicsSettings {
             contact_slip_m_s_per_n: 0.0,
             exact_motors: false,
             ode_stops: None,
+            prediction_distance_m: 0.02,
         }
     }
 }
@@ -508,6 +514,7 @@ impl World {
             contact_slip: ps.contact_slip_m_s_per_n.max(0.0),
             exact_motors: ps.exact_motors,
             ode_joint_stops: ps.ode_stops,
+            normalized_prediction_distance: ps.prediction_distance_m,
             ..Default::default()
         };
 

@@ -101,6 +101,10 @@ pub struct PhysicsArgs {
     /// Damping of the floating root.
     #[arg(long)]
     pub root_damping: Option<f32>,
+    /// Contact prediction distance, m (rapier's default 0.02; ODE makes contacts only on
+    /// overlap, ~0).
+    #[arg(long)]
+    pub prediction_m: Option<f32>,
 }
 
 impl PhysicsArgs {
@@ -133,7 +137,7 @@ impl PhysicsArgs {
              root_damping => root_damping, slip => contact_slip_m_s_per_n,
              stab_iters => stabilization_iterations,
              friction_every_iteration => friction_every_iteration,
-             exact_motors => exact_motors);
+             exact_motors => exact_motors, prediction_m => prediction_distance_m);
         ps
     }
 }
