@@ -120,6 +120,21 @@ fn see_objects(text: &str) -> Option<Vec<(String, [f64; 3])>> {
     Some(out)
 }
 
+/// The field lines of `See`, in order: (begin, end), each (distance, h-angle, v-angle).
+fn see_lines(text: &str) -> Option<Vec<[[f64; 3]; 2]>> {
+    let items = sexp::parse(text, Limits::AGENT).unwrap();
+    let it = items.iter().find(|i| i.head() == Some("See"))?;
+    let lines = it.list().unwrap()[1..]
+        .iter()
+        .filter(|d| d.head() == Some("L"))
+        .map(|d| {
+            let pols = &d.list().unwrap()[1..];
+            [0, 1].map(|k| pols[k].numbers::<3>().unwrap())
+        })
+        .collect();
+    Some(lines)
+}
+
 fn replay(file: &str, robot_type: u8) {
     let log = load(file);
     let srv = Running::start(Options {
@@ -141,6 +156,8 @@ fn replay(file: &str, robot_type: u8) {
     let mut see_compared = 0;
     let mut last_real_see: Option<Vec<(String, [f64; 3])>> = None;
     let mut worst_see = [0.0f64; 3];
+    let mut worst_line = [0.0f64; 3];
+    let (mut last_real_lines, mut lines_compared) = (None, 0);
     let mut i = 0;
     while i < log.len() {
         let (who, text) = (&log[i].0, &log[i].1);
@@ -267,6 +284,34 @@ fn replay(file: &str, robot_type: u8) {
                 // one, from the server's start here: ours is compared with the real one's last.
                 if let Some(sr) = see_objects(text) {
                     last_real_see = Some(sr);
+                    last_real_lines = see_lines(text);
+                }
+                // Field lines: the same segments in the same order, end points within the
+                // noise (a clipped end point sits on the view's edge, where it moves along the
+                // line with the head's pose).
+                if !handshake
+                    && let (Some(lr), Some(lo)) = (last_real_lines.clone(), see_lines(&ours))
+                {
+                    assert_eq!(
+                        lo.len(),
+                        lr.len(),
+                        "message {i}: lines in view\nreal: {text}\nours: {ours}"
+                    );
+                    for (j, (r, o)) in lr.iter().zip(&lo).enumerate() {
+                        for end in 0..2 {
+                            let (r, o) = (r[end], o[end]);
+                            assert!(
+                                (r[0] - o[0]).abs() <= 0.02 * r[0] + 0.05
+                                    && (r[1] - o[1]).abs() < 1.5
+                                    && (r[2] - o[2]).abs() < 1.5,
+                                "message {i}: line {j} end {end}: real {r:?} ours {o:?}"
+                            );
+                            for k in 0..3 {
+                                worst_line[k] = worst_line[k].max((r[k] - o[k]).abs());
+                            }
+                        }
+                    }
+                    lines_compared += lo.len();
                 }
                 if !handshake
                     && let (Some(sr), Some(so)) = (last_real_see.clone(), see_objects(&ours))
@@ -332,10 +377,12 @@ ours: {ours}"
     assert!(!last_real_percept.is_empty());
     assert_eq!(compared, (15, 13), "percepts and monitor messages compared");
     assert!(see_compared >= 4, "See compared in {see_compared} percepts");
+    assert!(lines_compared >= 20, "{lines_compared} lines compared");
     eprintln!(
         "{file}: See in {see_compared} percepts, flags/goals/ball worst |d| {:.3} m, absolute |h| \
-         {:.2} deg, |v| {:.2} deg",
-        worst_see[0], worst_see[1], worst_see[2]
+         {:.2} deg, |v| {:.2} deg; {lines_compared} field lines, end points worst |d| {:.3} m, \
+         |h| {:.2} deg, |v| {:.2} deg",
+        worst_see[0], worst_see[1], worst_see[2], worst_line[0], worst_line[1], worst_line[2]
     );
     drop(agent);
     drop(mon);

@@ -184,6 +184,7 @@ pub struct Server {
     /// Per robot: its vision noise (calibration error and stream), when `see_noise`.
     noise: Vec<vision::Noise>,
     see: String,
+    see_lines: String,
 }
 
 fn world_config(robot_type: u8, robots: usize) -> WorldConfig {
@@ -271,6 +272,7 @@ impl Server {
             pollfds: Vec::new(),
             noise: Vec::new(),
             see: String::new(),
+            see_lines: String::new(),
             opts,
         };
         s.rebuild_scene();
@@ -703,6 +705,8 @@ impl Server {
             .flatten();
         let mut objects = std::mem::take(&mut self.see);
         objects.clear();
+        let mut lines = std::mem::take(&mut self.see_lines);
+        lines.clear();
         if self.opts.see_objects
             && see_cycle
             && let Some((pos_m, quat_xyzw)) = head
@@ -739,13 +743,16 @@ impl Server {
             } else {
                 None
             };
+            let head = vision::Head { pos_m, quat_xyzw };
+            let mut noise = noise;
             vision::push_objects(
                 &mut objects,
-                &vision::Head { pos_m, quat_xyzw },
+                &head,
                 self.world.perception().ball_pos_m,
                 &robots,
-                noise,
+                noise.as_deref_mut(),
             );
+            vision::push_lines(&mut lines, &head, noise);
         }
         let side_name = ["left", "right"];
         let ctx = PerceptContext {
@@ -760,9 +767,11 @@ impl Server {
             },
             see,
             see_objects: (self.opts.see_objects && see_cycle).then_some(objects.as_str()),
+            see_lines: (self.opts.see_objects && see_cycle).then_some(lines.as_str()),
         };
         write_percept(&mut self.text, self.world.perception_of(r), &ctx);
         self.see = objects;
+        self.see_lines = lines;
         if let Role::Agent(a) = &mut self.clients[k].role {
             a.announce = false;
         }

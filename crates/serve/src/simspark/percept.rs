@@ -66,6 +66,9 @@ pub struct PerceptContext<'a> {
     /// The objects of `See` on this cycle ([`super::vision::push_objects`]: each followed by a
     /// space), when vision is on: `See` is sent then even with nothing in view.
     pub see_objects: Option<&'a str>,
+    /// The field lines of `See` on this cycle ([`super::vision::push_lines`]), after
+    /// `mypos`/`myorien` as the real server sends them.
+    pub see_lines: Option<&'a str>,
 }
 
 /// Writes the percept of one robot into `out` (cleared first).
@@ -115,6 +118,10 @@ pub fn write_percept(out: &mut String, p: &Perception, ctx: &PerceptContext) {
                             "(mypos {:.2} {:.2} {:.2}) (myorien {:.2})",
                             pos[0], pos[1], pos[2], orien
                         );
+                        out.push(' ');
+                    }
+                    if let Some(l) = ctx.see_lines {
+                        out.push_str(l);
                     }
                     if out.ends_with(' ') {
                         out.pop();
