@@ -6,11 +6,12 @@
 #
 # BINARY: builds of `cargo build --release -p skillopt-sim --example cycles` to compare
 # (default: target/release/examples/cycles, built first). Per scenario (standing, getup-back,
-# T1 standing) the cycles example runs 100 and 600 cycles under callgrind; the difference of the
-# two instruction counts / 500 is the cost of one cycle without the set-up (world building,
+# T1 standing, T1 get-up-back) the cycles example runs 100 and 600 cycles under callgrind; the
+# difference of the two instruction counts / 500 is the cost of one cycle without the set-up (world building,
 # settling the start state). Also prints the final state hash of the 600-cycle run: equal hashes
 # mean bit-identical trajectories. BENCH_CYCLES_A / BENCH_CYCLES_B (default 100 / 600) change the
-# two cycle counts (fewer for a quicker comparison on a loaded machine).
+# two cycle counts (fewer for a quicker comparison on a loaded machine); BENCH_SCENARIOS (default
+# "standing getup-back t1 t1-getup-back") the scenarios.
 set -euo pipefail
 ca="${BENCH_CYCLES_A:-100}"
 cb="${BENCH_CYCLES_B:-600}"
@@ -21,12 +22,12 @@ if [ $# -eq 0 ]; then
 fi
 command -v valgrind >/dev/null || { echo "bench-instructions.sh: valgrind not found" >&2; exit 1; }
 ir() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" 2>&1 | awk '/I *refs:/ {gsub(",", "", $NF); print $NF}'; }
-printf '%-12s %16s %18s  %s\n' scenario "instr/cycle" "state hash ($cb)" binary
+printf '%-14s %16s %18s  %s\n' scenario "instr/cycle" "state hash ($cb)" binary
 for bin in "$@"; do
-    for scenario in standing getup-back t1; do
+    for scenario in ${BENCH_SCENARIOS:-standing getup-back t1 t1-getup-back}; do
         a=$(ir "$bin" "$scenario" "$ca")
         b=$(ir "$bin" "$scenario" "$cb")
         hash=$("$bin" "$scenario" "$cb" | awk '{print $NF}')
-        printf '%-12s %16d %18s  %s\n' "$scenario" $(( (b - a) / (cb - ca) )) "$hash" "$bin"
+        printf '%-14s %16d %18s  %s\n' "$scenario" $(( (b - a) / (cb - ca) )) "$hash" "$bin"
     done
 done

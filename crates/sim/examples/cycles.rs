@@ -3,7 +3,9 @@
 //! callgrind at two cycle counts and divides the difference) and for checking that a change
 //! keeps trajectories bit for bit (same hash).
 //!
-//! `cargo run --release -p skillopt-sim --example cycles -- standing|getup-back|random|t1 CYCLES [WORLDS]`
+//! `cargo run --release -p skillopt-sim --example cycles -- standing|getup-back|random|t1|t1-getup-back CYCLES [WORLDS]`
+//! (`t1`: the T1 holding the prepare stand; `t1-getup-back`: the T1's get-up-like loop from
+//! lying on its back, `bench::T1GetupDriver`, after its 50 cycles of settling)
 //! WORLDS (Nao scenarios, default 1): that many independent worlds stepped in turn on the one
 //! thread, as a worker running several trials per core would; CYCLES is per world, the hash is
 //! the last world's (all worlds run the same trajectory).
@@ -14,7 +16,7 @@
 //! the per-link mass-matrix sums of patches 1 and 6 instead of the CRBA assembly. With
 //! `SKILLOPT_EXACT_MOTORS=1` the Nao's motors are solved exactly (change 12) and with
 //! `SKILLOPT_ARMATURE=X` its hinges get armature X kg m^2 (default 0.005).
-use skillopt_sim::bench::{Driver, Scenario};
+use skillopt_sim::bench::{Driver, Scenario, T1GetupDriver};
 use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};
 use skillopt_sim::{PhysicsSettings, World, WorldConfig};
 
@@ -43,12 +45,21 @@ fn main() {
             w.step(&cmds).expect("T1 step");
         }
         w.state_hash()
+    } else if scenario == "t1-getup-back" {
+        let mut w = T1World::new(&T1Config::default()).expect("T1 world");
+        let mut d = T1GetupDriver::start(&mut w).expect("T1 lying on its back");
+        for _ in 0..cycles {
+            w.step(d.next()).expect("T1 step");
+        }
+        w.state_hash()
     } else {
         let scenario = match scenario.as_str() {
             "standing" => Scenario::Standing,
             "getup-back" => Scenario::GetupBack,
             "random" => Scenario::Random,
-            other => panic!("unknown scenario `{other}` (standing, getup-back, random, t1)"),
+            other => panic!(
+                "unknown scenario `{other}` (standing, getup-back, random, t1, t1-getup-back)"
+            ),
         };
         let env = |k: &str| std::env::var(k).ok();
         let mut physics = PhysicsSettings {

@@ -266,3 +266,117 @@ pub fn run_t1_standing(
         realtime_factor: cycles as f64 * crate::t1::T1_CYCLE_S / wall_s,
     })
 }
+
+/// The T1's get-up-back workload: the keyframes of `behaviors/t1/getup_back.xml`'s first three
+/// slots (sit up with straight legs, fold the knees with the hands behind, lift the hips), then
+/// back to lying flat, in a loop: (duration s, kp, kd, [(joint, deg, kp, kd)]); a move's gains of
+/// 0 take the slot's. Joints not named are held at 0 with kp 50, kd 1. As the Nao's
+/// [`Scenario::GetupBack`], a get-up-like motion whose contacts (back, hands, feet, hips) change
+/// all the time, for instruction counts and `bench sim`; not a get-up that succeeds.
+type T1Key = (f64, f64, f64, &'static [(&'static str, f64, f64, f64)]);
+const T1_GETUP_KEYS: [T1Key; 4] = [
+    (
+        0.475,
+        350.0,
+        6.0,
+        &[
+            ("Left_Hip_Pitch", -101.65, 0.0, 0.0),
+            ("Right_Hip_Pitch", -101.65, 0.0, 0.0),
+            ("Left_Knee_Pitch", 0.0, 0.0, 0.0),
+            ("Right_Knee_Pitch", 0.0, 0.0, 0.0),
+            ("Left_Ankle_Pitch", 0.0, 0.0, 0.0),
+            ("Right_Ankle_Pitch", 0.0, 0.0, 0.0),
+            ("Left_Shoulder_Pitch", -98.35, 80.0, 1.5),
+            ("Right_Shoulder_Pitch", -98.35, 80.0, 1.5),
+            ("Left_Shoulder_Roll", -80.0, 80.0, 1.5),
+            ("Right_Shoulder_Roll", 80.0, 80.0, 1.5),
+        ],
+    ),
+    (
+        0.296,
+        400.0,
+        6.0,
+        &[
+            ("Left_Hip_Pitch", 0.0, 0.0, 0.0),
+            ("Right_Hip_Pitch", 0.0, 0.0, 0.0),
+            ("Left_Knee_Pitch", 134.0, 0.0, 0.0),
+            ("Right_Knee_Pitch", 134.0, 0.0, 0.0),
+            ("Left_Ankle_Pitch", -49.52, 0.0, 0.0),
+            ("Right_Ankle_Pitch", -49.52, 0.0, 0.0),
+            ("Left_Shoulder_Pitch", 69.28, 80.0, 1.5),
+            ("Right_Shoulder_Pitch", 69.28, 80.0, 1.5),
+            ("Left_Shoulder_Roll", -63.21, 80.0, 1.5),
+            ("Right_Shoulder_Roll", 63.21, 80.0, 1.5),
+        ],
+    ),
+    (
+        0.362,
+        400.0,
+        6.0,
+        &[
+            ("Left_Hip_Pitch", 18.66, 0.0, 0.0),
+            ("Right_Hip_Pitch", 18.66, 0.0, 0.0),
+            ("Left_Knee_Pitch", 133.61, 0.0, 0.0),
+            ("Right_Knee_Pitch", 133.61, 0.0, 0.0),
+            ("Left_Ankle_Pitch", -50.0, 0.0, 0.0),
+            ("Right_Ankle_Pitch", -50.0, 0.0, 0.0),
+            ("Left_Shoulder_Pitch", 67.38, 80.0, 1.5),
+            ("Right_Shoulder_Pitch", 67.38, 80.0, 1.5),
+            ("Left_Shoulder_Roll", -63.21, 80.0, 1.5),
+            ("Right_Shoulder_Roll", 63.21, 80.0, 1.5),
+        ],
+    ),
+    (0.6, 100.0, 3.0, &[]),
+];
+
+/// Commands of the T1's get-up-back workload ([`T1_GETUP_KEYS`]), cycle by cycle.
+pub struct T1GetupDriver {
+    keys: Vec<Vec<crate::t1::MotorCommand>>,
+    cycle: usize,
+}
+
+impl T1GetupDriver {
+    /// Resets `world` and lays it on its back (torso origin 0.3 m up, front facing up, every
+    /// joint at 0), then holds every joint at 0 for 50 cycles (it drops and settles); the
+    /// driver's commands follow.
+    pub fn start(world: &mut crate::t1::T1World) -> Result<T1GetupDriver, SimError> {
+        use crate::t1::MotorCommand;
+        world.reset();
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        world.place([0.0, 0.0, 0.3], [h, 0.0, -h, 0.0]);
+        let n = world.num_joints();
+        let hold = vec![MotorCommand::pd(0.0, 50.0, 1.0); n];
+        for _ in 0..50 {
+            world.step(&hold)?;
+        }
+        let keys = T1_GETUP_KEYS
+            .iter()
+            .map(|(_, kp, kd, moves)| {
+                let mut cmds = vec![MotorCommand::pd(0.0, 50.0, 1.0); n];
+                if moves.is_empty() {
+                    cmds.fill(MotorCommand::pd(0.0, *kp, *kd));
+                }
+                for (name, deg, mkp, mkd) in moves.iter() {
+                    let j = world.model().joint_index(name).expect("T1 joint name");
+                    let (p, d) = if *mkp > 0.0 { (*mkp, *mkd) } else { (*kp, *kd) };
+                    cmds[j] = MotorCommand::pd(deg.to_radians(), p, d);
+                }
+                cmds
+            })
+            .collect();
+        Ok(T1GetupDriver { keys, cycle: 0 })
+    }
+
+    /// The command of the next cycle.
+    pub fn next(&mut self) -> &[crate::t1::MotorCommand] {
+        let period: f64 = T1_GETUP_KEYS.iter().map(|k| k.0).sum();
+        let mut t = (self.cycle as f64 * crate::t1::T1_CYCLE_S) % period;
+        let mut key = 0;
+        while t >= T1_GETUP_KEYS[key].0 && key + 1 < T1_GETUP_KEYS.len() {
+            t -= T1_GETUP_KEYS[key].0;
+            key += 1;
+        }
+        self.cycle += 1;
+        &self.keys[key]
+    }
+}
