@@ -4,7 +4,8 @@
 //! assembly of both mass matrices by composite rigid bodies (patch 13) against the per-link
 //! sums over support pairs it replaced, on the Nao (get-up-back) and the T1 (standing); and the
 //! solves without bounds checks (patch 15) against the checked ones, and the T1's step-start
-//! forward kinematics skipped (patch 14) against rapier's pass.
+//! forward kinematics skipped (patch 14) against rapier's pass; the batched solves of every unit
+//! vector (patch 16) against one solve each.
 use criterion::{Criterion, criterion_group, criterion_main};
 use rapier3d::dynamics::set_skillopt_reference_paths;
 use rapier3d::na::{DMatrix, DVector};
@@ -73,6 +74,30 @@ fn mass_matrix(c: &mut Criterion) {
     });
     c.bench_function(&format!("factorize/dense-lu/nao-{n}dof"), |b| {
         b.iter(|| black_box(m.clone()).lu())
+    });
+    // Patch 16: every unit vector's solve (what the motor, limit and friction rows need), in
+    // batches of 8 (`solve_many`) against one `solve_slice` each.
+    let mut units = vec![0.0f32; n * n];
+    let starts: Vec<usize> = (0..n).map(|k| k * n).collect();
+    let reset_units = |u: &mut Vec<f32>| {
+        u.fill(0.0);
+        for k in 0..n {
+            u[k * n + k] = 1.0;
+        }
+    };
+    c.bench_function(&format!("solve-all-units/batched/nao-{n}dof"), |b| {
+        b.iter(|| {
+            reset_units(&mut units);
+            tree.solve_many(black_box(&mut units), &starts)
+        })
+    });
+    c.bench_function(&format!("solve-all-units/one-by-one/nao-{n}dof"), |b| {
+        b.iter(|| {
+            reset_units(&mut units);
+            for &s in &starts {
+                tree.solve_slice(black_box(&mut units[s..s + n]));
+            }
+        })
     });
     for (name, rhs) in [("unit", &unit), ("dense", &dense)] {
         // Patch 15: the in-place slice solve without bounds checks (what the engine runs)

@@ -6,7 +6,7 @@
 //! trajectories are compared with those to a tolerance.
 
 use rapier3d::dynamics::{set_skillopt_crba, set_skillopt_reference_paths};
-use skillopt_sim::bench::{Driver, Scenario, bench_world};
+use skillopt_sim::bench::{Driver, Scenario, T1GetupDriver, bench_world};
 use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};
 use skillopt_sim::{PhysicsSettings, World, WorldConfig};
 
@@ -49,6 +49,19 @@ fn t1_hashes(cycles: usize) -> Vec<u64> {
         .collect()
 }
 
+/// The T1's get-up-back workload (`bench::T1GetupDriver`: contacts of the back, hands, feet
+/// and hips changing, self-contacts), from its start.
+fn t1_getup_hashes(cycles: usize) -> Vec<u64> {
+    let mut w = T1World::new(&T1Config::default()).unwrap();
+    let mut d = T1GetupDriver::start(&mut w).unwrap();
+    (0..cycles)
+        .map(|_| {
+            w.step(d.next()).unwrap();
+            w.state_hash()
+        })
+        .collect()
+}
+
 /// The exact motor solve (change 12) with armature 0, as SimSpark's joints.
 fn exact_motor_hashes(scenario: Scenario, cycles: usize) -> Vec<u64> {
     let physics = PhysicsSettings {
@@ -85,18 +98,21 @@ fn t1_angles(cycles: usize) -> Vec<f64> {
 /// Patch 5 (unit-Jacobian joint rows read one velocity instead of a dense dot; inactive limit
 /// rows are skipped) adds or multiplies nothing differently, so trajectories must agree bit for
 /// bit with rapier's dense rows, cycle by cycle: standing, the get-up-like motion (limits hit
-/// and left, contacts changing), random commands, and the T1 (friction-loss rows). Change 12
+/// and left, contacts changing), random commands, and the T1 (friction-loss rows) standing and
+/// in its get-up-like loop. Patches 16 and 17 (the unit rows' and the contact rows' solves
+/// batched) likewise. Change 12
 /// (exact motors) takes its rows' DoFs from the unit row kind or, on rapier's dense rows, from
 /// the Jacobian, and reads the same `M⁻¹Jᵀ`: the same trajectories on both paths too (and not
 /// those of PGS motors: the switch does something).
 #[test]
 fn patched_joint_rows_give_the_same_trajectories_bit_for_bit() {
     set_skillopt_crba(false);
-    let runs: [Run; 6] = [
+    let runs: [Run; 7] = [
         ("standing", || nao_hashes(Scenario::Standing, 100)),
         ("getup-back", || nao_hashes(Scenario::GetupBack, 150)),
         ("random", || nao_hashes(Scenario::Random, 150)),
         ("t1", || t1_hashes(60)),
+        ("t1 getup-back", || t1_getup_hashes(120)),
         ("exact motors, getup-back", || {
             exact_motor_hashes(Scenario::GetupBack, 150)
         }),

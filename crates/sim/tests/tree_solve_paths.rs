@@ -1,7 +1,9 @@
 //! The vendored rapier's change 15 (vendor/rapier3d/VENDORED.md): the tree-sparse solves without
 //! bounds checks against the bounds-checked solve of change 2 that they replace (selected by
 //! `set_skillopt_reference_paths(true)`, global to the process: this file holds one test).
-//! Same operations in the same order, so the solutions must agree bit for bit.
+//! Same operations in the same order, so the solutions must agree bit for bit. Change 16's
+//! batched solves (`TreeFactorization::solve_many`: the `L` pass on 8 right-hand sides at once)
+//! against one `solve_slice` per right-hand side, likewise bit for bit.
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -12,9 +14,10 @@ use rapier3d::prelude::TreeFactorization;
 const NO_PARENT: usize = usize::MAX;
 
 #[test]
-fn unchecked_tree_solves_equal_the_checked_ones_bit_for_bit() {
+fn unchecked_and_batched_tree_solves_equal_the_checked_ones_bit_for_bit() {
     let mut rng = ChaCha8Rng::seed_from_u64(15);
     let mut compared = 0;
+    let mut many = 0;
     for _ in 0..200 {
         let n = rng.random_range(1..40);
         // A random DoF tree (parents first) and a matrix on its pattern (ancestor pairs),
@@ -60,6 +63,48 @@ fn unchecked_tree_solves_equal_the_checked_ones_bit_for_bit() {
                     .collect(),
             );
         }
+        // Change 16: all right-hand sides in one buffer, in a random order, at gaps, solved in
+        // batches of 8 (the last one partial), against one `solve_slice` each.
+        let mut order: Vec<usize> = (0..rhs.len()).collect();
+        for i in (1..order.len()).rev() {
+            order.swap(i, rng.random_range(0..=i));
+        }
+        let take = rng.random_range(1..=order.len());
+        let mut buf = vec![f32::NAN; 3];
+        let mut starts = Vec::new();
+        for &i in &order[..take] {
+            starts.push(buf.len());
+            buf.extend_from_slice(&rhs[i]);
+            buf.extend(std::iter::repeat_n(f32::NAN, rng.random_range(0..3)));
+        }
+        let before = buf.clone();
+        f.solve_many(&mut buf, &starts);
+        for (&i, &s) in order[..take].iter().zip(&starts) {
+            let mut one = rhs[i].clone();
+            f.solve_slice(&mut one);
+            for (k, (p, c)) in buf[s..s + n].iter().zip(&one).enumerate() {
+                assert_eq!(
+                    p.to_bits(),
+                    c.to_bits(),
+                    "solve_many, n = {n}, DoF {k}: {p} vs {c}"
+                );
+            }
+            many += 1;
+        }
+        // Nothing outside the right-hand sides is written.
+        let mut outside = vec![true; buf.len()];
+        for &s in &starts {
+            outside[s..s + n].fill(false);
+        }
+        for (k, ((a, b), o)) in buf.iter().zip(&before).zip(&outside).enumerate() {
+            if *o {
+                assert_eq!(
+                    a.to_bits(),
+                    b.to_bits(),
+                    "solve_many wrote entry {k} outside"
+                );
+            }
+        }
         for b in &rhs {
             let mut patched = b.clone();
             f.solve_slice(&mut patched);
@@ -74,4 +119,5 @@ fn unchecked_tree_solves_equal_the_checked_ones_bit_for_bit() {
         }
     }
     assert!(compared > 4000);
+    assert!(many > 1000, "{many} batched solves");
 }
