@@ -3,7 +3,9 @@
 //! `set_skillopt_reference_paths(true)`, global to the process: this file holds one test).
 //! Same operations in the same order, so the solutions must agree bit for bit. Change 16's
 //! batched solves (`TreeFactorization::solve_many`: the `L` pass on 8 right-hand sides at once)
-//! against one `solve_slice` per right-hand side, likewise bit for bit.
+//! against one `solve_slice` per right-hand side, and change 18's elimination on slices against
+//! the indexed loops of change 2 (through the solves of both factorizations), likewise bit for
+//! bit.
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -45,6 +47,13 @@ fn unchecked_and_batched_tree_solves_equal_the_checked_ones_bit_for_bit() {
         let mut f = TreeFactorization::<f32>::new();
         f.set_tree(&parents);
         f.factorize(&m, |k| excluded[k]);
+        // Change 18: the elimination on slices (the default) against patch 2's indexed loops
+        // (the reference path): every solve below must then agree bit for bit too.
+        set_skillopt_reference_paths(true);
+        let mut f_ref = TreeFactorization::<f32>::new();
+        f_ref.set_tree(&parents);
+        f_ref.factorize(&m, |k| excluded[k]);
+        set_skillopt_reference_paths(false);
         // Unit right-hand sides (motor, limit rows), sparse and dense ones (contact rows).
         let mut rhs: Vec<Vec<f32>> = (0..n)
             .map(|i| (0..n).map(|k| if k == i { 1.0 } else { 0.0 }).collect())
@@ -108,6 +117,15 @@ fn unchecked_and_batched_tree_solves_equal_the_checked_ones_bit_for_bit() {
         for b in &rhs {
             let mut patched = b.clone();
             f.solve_slice(&mut patched);
+            let mut ref_factors = b.clone();
+            f_ref.solve_slice(&mut ref_factors);
+            for (k, (p, c)) in patched.iter().zip(&ref_factors).enumerate() {
+                assert_eq!(
+                    p.to_bits(),
+                    c.to_bits(),
+                    "factors, n = {n}, DoF {k}: {p} vs {c}"
+                );
+            }
             set_skillopt_reference_paths(true);
             let mut checked = b.clone();
             f.solve_slice(&mut checked);
