@@ -5,7 +5,8 @@
 //! sums over support pairs it replaced, on the Nao (get-up-back) and the T1 (standing); and the
 //! solves without bounds checks (patch 15) against the checked ones, and the T1's step-start
 //! forward kinematics skipped (patch 14) against rapier's pass; the batched solves of every unit
-//! vector (patch 16) against one solve each.
+//! vector (patch 16) against one solve each; the factorization without bounds checks (patch 18)
+//! against the checked one.
 use criterion::{Criterion, criterion_group, criterion_main};
 use rapier3d::dynamics::set_skillopt_reference_paths;
 use rapier3d::na::{DMatrix, DVector};
@@ -72,6 +73,14 @@ fn mass_matrix(c: &mut Criterion) {
     c.bench_function(&format!("factorize/tree/nao-{n}dof"), |b| {
         b.iter(|| tree.factorize(black_box(&m), |_| false))
     });
+    // Patch 18: the factorization without bounds checks (above) against patch 2's indexed
+    // loops (its reference path).
+    set_skillopt_reference_paths(true);
+    c.bench_function(&format!("factorize/tree-checked/nao-{n}dof"), |b| {
+        b.iter(|| tree.factorize(black_box(&m), |_| false))
+    });
+    set_skillopt_reference_paths(false);
+    tree.factorize(&m, |_| false);
     c.bench_function(&format!("factorize/dense-lu/nao-{n}dof"), |b| {
         b.iter(|| black_box(m.clone()).lu())
     });

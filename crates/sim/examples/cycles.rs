@@ -49,7 +49,7 @@ fn main() {
         let mut w = T1World::new(&T1Config::default()).expect("T1 world");
         let mut d = T1GetupDriver::start(&mut w).expect("T1 lying on its back");
         for _ in 0..cycles {
-            w.step(d.next()).expect("T1 step");
+            w.step(d.next_commands()).expect("T1 step");
         }
         w.state_hash()
     } else {

@@ -368,7 +368,7 @@ impl T1GetupDriver {
     }
 
     /// The command of the next cycle.
-    pub fn next(&mut self) -> &[crate::t1::MotorCommand] {
+    pub fn next_commands(&mut self) -> &[crate::t1::MotorCommand] {
         let period: f64 = T1_GETUP_KEYS.iter().map(|k| k.0).sum();
         let mut t = (self.cycle as f64 * crate::t1::T1_CYCLE_S) % period;
         let mut key = 0;

@@ -56,7 +56,7 @@ fn t1_getup_hashes(cycles: usize) -> Vec<u64> {
     let mut d = T1GetupDriver::start(&mut w).unwrap();
     (0..cycles)
         .map(|_| {
-            w.step(d.next()).unwrap();
+            w.step(d.next_commands()).unwrap();
             w.state_hash()
         })
         .collect()
