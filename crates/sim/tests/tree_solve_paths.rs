@@ -3,7 +3,8 @@
 //! `set_skillopt_reference_paths(true)`, global to the process: this file holds one test).
 //! Same operations in the same order, so the solutions must agree bit for bit. Change 16's
 //! batched solves (`TreeFactorization::solve_many`: the `L` pass on 8 right-hand sides at once)
-//! against one `solve_slice` per right-hand side, and change 18's elimination on slices against
+//! (and change 21's `U` pass on 8 right-hand sides at once) against one `solve_slice` per
+//! right-hand side, and change 18's elimination on slices against
 //! the indexed loops of change 2 (through the solves of both factorizations), likewise bit for
 //! bit.
 
@@ -58,6 +59,16 @@ fn unchecked_and_batched_tree_solves_equal_the_checked_ones_bit_for_bit() {
         let mut rhs: Vec<Vec<f32>> = (0..n)
             .map(|i| (0..n).map(|k| if k == i { 1.0 } else { 0.0 }).collect())
             .collect();
+        // Zeros of both signs (patch 21's lanes subtract +0 where a lane's entry is zero).
+        rhs.push(
+            (0..n)
+                .map(|_| match rng.random_range(0..3) {
+                    0 => -0.0,
+                    1 => 0.0,
+                    _ => rng.random_range(-1.0..1.0),
+                })
+                .collect(),
+        );
         for _ in 0..4 {
             rhs.push((0..n).map(|_| rng.random_range(-1.0..1.0)).collect());
             rhs.push(
