@@ -238,8 +238,7 @@ pub fn bench_world() -> Result<World, SimError> {
 }
 
 /// The T1 (`T1World`) holding Booster's "prepare" stand from the server's beam: `warmup_cycles`
-/// untimed, then `seconds` of simulated time timed. Only the standing scenario exists for the
-/// T1 so far.
+/// untimed, then `seconds` of simulated time timed.
 pub fn run_t1_standing(
     world: &mut crate::t1::T1World,
     warmup_cycles: usize,
@@ -247,14 +246,37 @@ pub fn run_t1_standing(
 ) -> Result<BenchResult, SimError> {
     world.reset();
     let cmds = crate::t1::prepare_stand_commands();
+    time_t1(world, warmup_cycles, seconds, |w| w.step(&cmds).map(|_| ()))
+}
+
+/// The T1's get-up-back workload ([`T1GetupDriver`]): laid on its back, then the get-up
+/// keyframes in a loop; `warmup_cycles` untimed, then `seconds` of simulated time timed.
+pub fn run_t1_getup_back(
+    world: &mut crate::t1::T1World,
+    warmup_cycles: usize,
+    seconds: f64,
+) -> Result<BenchResult, SimError> {
+    let mut driver = T1GetupDriver::start(world)?;
+    time_t1(world, warmup_cycles, seconds, |w| {
+        w.step(driver.next_commands()).map(|_| ())
+    })
+}
+
+/// `warmup_cycles` of `step` untimed, then `seconds` of simulated time of it timed.
+fn time_t1(
+    world: &mut crate::t1::T1World,
+    warmup_cycles: usize,
+    seconds: f64,
+    mut step: impl FnMut(&mut crate::t1::T1World) -> Result<(), SimError>,
+) -> Result<BenchResult, SimError> {
     for _ in 0..warmup_cycles {
-        world.step(&cmds)?;
+        step(world)?;
     }
     let cycles = (seconds / crate::t1::T1_CYCLE_S).round().max(1.0) as usize;
     let c0 = thread_cpu_s();
     let t0 = Instant::now();
     for _ in 0..cycles {
-        world.step(&cmds)?;
+        step(world)?;
     }
     let wall_s = t0.elapsed().as_secs_f64();
     let cpu_s = c0.zip(thread_cpu_s()).map(|(a, b)| b - a);

@@ -29,7 +29,8 @@ pub struct SimArgs {
     /// Simulated seconds to time (after a 1 s warm-up).
     #[arg(long, default_value_t = 20.0)]
     pub seconds: f64,
-    /// The Nao (SimSpark's rules) or the Booster T1 (RCSSServerMJ's rules; standing only).
+    /// The Nao (SimSpark's rules) or the Booster T1 (RCSSServerMJ's rules; standing or
+    /// getup-back).
     #[arg(long, value_enum, default_value = "nao")]
     pub robot: super::model::RobotArg,
     /// Heterogeneous robot type 0-4 (the Nao).
@@ -121,12 +122,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// `--robot t1`: the prepare stand (the only T1 scenario so far), 4 x 5 ms steps per cycle.
+/// `--robot t1`: the prepare stand or the get-up-back workload (`bench::T1GetupDriver`),
+/// 4 x 5 ms steps per cycle.
 fn run_t1(a: &SimArgs) -> anyhow::Result<()> {
-    anyhow::ensure!(
-        matches!(a.scenario, ScenarioArg::Standing),
-        "--robot t1 has only --scenario standing so far"
-    );
+    let scenario = match a.scenario {
+        ScenarioArg::Standing => "standing",
+        ScenarioArg::GetupBack => "getup-back",
+        ScenarioArg::Random => anyhow::bail!("--robot t1 has --scenario standing or getup-back"),
+    };
     let mut cfg = skillopt_sim::T1Config::default();
     if let Some(p) = a.pgs_iterations {
         cfg.physics.pgs_iterations = p;
@@ -135,12 +138,16 @@ fn run_t1(a: &SimArgs) -> anyhow::Result<()> {
         cfg.physics.substeps = s;
     }
     let mut world = skillopt_sim::T1World::new(&cfg)?;
-    let r = bench::run_t1_standing(&mut world, 50, a.seconds)?;
+    let r = if scenario == "standing" {
+        bench::run_t1_standing(&mut world, 50, a.seconds)?
+    } else {
+        bench::run_t1_getup_back(&mut world, 50, a.seconds)?
+    };
     let torso_z = world.perception().torso_pos_m[2];
     if a.json {
         let v = serde_json::json!({
             "robot": "t1",
-            "scenario": "standing",
+            "scenario": scenario,
             "seconds": a.seconds,
             "cycles": r.cycles,
             "wall_s": r.wall_s,
@@ -156,7 +163,7 @@ fn run_t1(a: &SimArgs) -> anyhow::Result<()> {
         println!("{v}");
     } else {
         println!(
-            "t1 standing: {} cycles in {:.3} s (CPU {:.3} s) = {:.0} cycles/s = {:.1}x real time; trunk at {:.4} m",
+            "t1 {scenario}: {} cycles in {:.3} s (CPU {:.3} s) = {:.0} cycles/s = {:.1}x real time; trunk at {:.4} m",
             r.cycles,
             r.wall_s,
             r.cpu_s.unwrap_or(f64::NAN),
