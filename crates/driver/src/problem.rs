@@ -19,7 +19,7 @@ pub fn scenario_for(objective: &Objective, behavior_file: &str) -> Scenario {
         .unwrap_or_default();
     let right = stem.contains("right");
     match objective {
-        Objective::GetUp(_) => {
+        Objective::GetUp(_) | Objective::GetUpShaped(_) => {
             if stem.contains("front") {
                 Scenario::GetUpFront
             } else {
@@ -50,7 +50,7 @@ pub fn scenario_for(objective: &Objective, behavior_file: &str) -> Scenario {
 /// Name (with unit) of the objective's main measure.
 pub fn measure_name(objective: &Objective) -> &'static str {
     match objective {
-        Objective::GetUp(_) => "time to get up (s)",
+        Objective::GetUp(_) | Objective::GetUpShaped(_) => "time to get up (s)",
         Objective::SideWalk(_) => "side speed (m/s)",
         Objective::RotateAround(_) => "rotation (deg)",
         Objective::KickDistance(_) => "kick distance (m)",
@@ -69,7 +69,7 @@ pub fn measure(objective: &Objective, experiments: &[ExperimentData]) -> Option<
     let per = |e: &ExperimentData| -> f64 {
         let speed = |d: f64| if e.time_s > 0.0 { d / e.time_s } else { 0.0 };
         match objective {
-            Objective::GetUp(_) => e.time_s,
+            Objective::GetUp(_) | Objective::GetUpShaped(_) => e.time_s,
             Objective::SideWalk(w) => speed(w.y_sign * e.ydist_m),
             Objective::RotateAround(_) => e.direction_deg,
             Objective::KickDistance(_) => e.bdistx_m,

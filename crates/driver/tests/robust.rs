@@ -43,6 +43,7 @@ impl TrialExecutor for WalkExecutor {
             direction_deg: -100.0 * (m * 0.03).sin() + 20.0 * (u - 0.5),
             bdistx_m: 0.0,
             bdisty_m: 0.0,
+            standing: None,
         };
         TrialOutcome {
             trial_id: trial.trial_id,

@@ -74,6 +74,7 @@ fn math_trial(job: &JobSpec, t: &TrialSpec) -> TrialOutcome {
         direction_deg: ((h >> 32) % 360) as f64,
         bdistx_m: 0.0,
         bdisty_m: 0.0,
+        standing: None,
     };
     TrialOutcome {
         trial_id: t.trial_id,

@@ -771,6 +771,16 @@ impl Config {
         };
         Ok(match objective {
             Objective::GetUp(_) => Objective::GetUp(table.try_into().map_err(bad)?),
+            Objective::GetUpShaped(_) => {
+                let w: crate::objective::GetUpShaped = table.try_into().map_err(bad)?;
+                w.check().map_err(|m| {
+                    ctx.err(
+                        raw.weights.as_ref().expect("weights given").span(),
+                        format!("[weights]: {m}"),
+                    )
+                })?;
+                Objective::GetUpShaped(w)
+            }
             Objective::SideWalk(_) => Objective::SideWalk(table.try_into().map_err(bad)?),
             Objective::RotateAround(_) => Objective::RotateAround(table.try_into().map_err(bad)?),
             Objective::KickDistance(_) => Objective::KickDistance(table.try_into().map_err(bad)?),

@@ -26,6 +26,51 @@ impl Default for GetUp {
     }
 }
 
+/// Ours (issue 11, session 7): eq. 6.3 with partial credit for falls,
+/// `f = 1000 - t w_t - s w_s + m w_m`, `m` = [`ExperimentData::standing`] in [0, 1] (how
+/// near to standing the robot came and how long it stayed there; 0 when not measured).
+///
+/// Eq. 6.3 ranks two falls only by the skill's length `t`, so while every trial of every
+/// candidate falls (the T1's throws on the session-6 physics) a search has no signal, or the
+/// wrong one (shorter skills). Here a fall that gets higher, or stays near standing for part
+/// of the hold, beats one that lies down at once, and an up beats any fall: the up's `m` is >= 0 and a fall's at
+/// most 1, so with `w_m < w_s` an up with time `t_up` beats every fall with time `t_fall`
+/// whenever `(t_up - t_fall) w_t < w_s - w_m` (defaults: 300, i.e. 30 s of skill-time
+/// difference, far beyond any get-up's length). Between ups `m` rewards the ones that end
+/// more upright (the marginal, leaning ups of docs/experiments.md). `w_m = 0` is eq. 6.3.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GetUpShaped {
+    pub w_t: f64,
+    pub w_s: f64,
+    /// Utility per unit of `standing` (must be >= 0 and below `w_s`).
+    pub w_m: f64,
+}
+
+impl Default for GetUpShaped {
+    fn default() -> Self {
+        Self {
+            w_t: 10.0,
+            w_s: 500.0,
+            w_m: 200.0,
+        }
+    }
+}
+
+impl GetUpShaped {
+    /// Why these weights cannot keep "an up beats any fall", if they cannot.
+    pub fn check(&self) -> Result<(), String> {
+        if !(self.w_m >= 0.0 && self.w_m < self.w_s && self.w_t.is_finite()) {
+            return Err(format!(
+                "get_up_shaped needs 0 <= w_m < w_s (and finite weights) so that any get-up \
+                 beats any fall; got w_m = {}, w_s = {}, w_t = {}",
+                self.w_m, self.w_s, self.w_t
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// Eq. 6.5-6.6 (SideWalk): `f = 1000 + (-dy / dt) w_y - |dx| w_x - s w_s - k w_k`,
 /// `k` = 1 if `-dy < min_step_m` (0.1 m). The thesis's `-dy` is written `y_sign * dy`: skillopt's
 /// trials measure in the robot's start frame with y to the robot's **left**, so SideWalkLeft is
@@ -146,6 +191,7 @@ impl Default for WalkSpeed {
 #[serde(tag = "objective", rename_all = "snake_case")]
 pub enum Objective {
     GetUp(GetUp),
+    GetUpShaped(GetUpShaped),
     SideWalk(SideWalk),
     RotateAround(RotateAround),
     KickDistance(KickDistance),
@@ -162,8 +208,9 @@ fn wrap_deg(a: f64) -> f64 {
 }
 
 impl Objective {
-    pub const NAMES: [&'static str; 5] = [
+    pub const NAMES: [&'static str; 6] = [
         "get_up",
+        "get_up_shaped",
         "side_walk",
         "rotate_around",
         "kick_distance",
@@ -174,6 +221,7 @@ impl Objective {
     pub fn default_for(name: &str) -> Option<Self> {
         Some(match name {
             "get_up" => Self::GetUp(GetUp::default()),
+            "get_up_shaped" => Self::GetUpShaped(GetUpShaped::default()),
             "side_walk" => Self::SideWalk(SideWalk::default()),
             "rotate_around" => Self::RotateAround(RotateAround::default()),
             "kick_distance" => Self::KickDistance(KickDistance::default()),
@@ -185,6 +233,7 @@ impl Objective {
     pub fn name(&self) -> &'static str {
         match self {
             Self::GetUp(_) => "get_up",
+            Self::GetUpShaped(_) => "get_up_shaped",
             Self::SideWalk(_) => "side_walk",
             Self::RotateAround(_) => "rotate_around",
             Self::KickDistance(_) => "kick_distance",
@@ -192,12 +241,17 @@ impl Objective {
         }
     }
 
-    /// The thesis's utility `f` of one experiment (higher = better).
+    /// The utility `f` of one experiment (higher = better): the thesis's, or for our
+    /// objectives (`get_up_shaped`, the side walk's heading term) our extension of it.
     pub fn thesis_utility(&self, e: &ExperimentData) -> f64 {
         let s = fell(e);
         let t = e.time_s;
         match self {
             Self::GetUp(w) => 1000.0 - t * w.w_t - s * w.w_s,
+            Self::GetUpShaped(w) => {
+                let m = e.standing.unwrap_or(0.0).clamp(0.0, 1.0);
+                1000.0 - t * w.w_t - s * w.w_s + m * w.w_m
+            }
             Self::SideWalk(w) => {
                 let lateral = w.y_sign * e.ydist_m;
                 let speed = if t > 0.0 { lateral / t } else { 0.0 };
@@ -288,6 +342,60 @@ mod tests {
         assert!((o.cost(&exp(1.95, true)) + 480.5).abs() < 1e-9);
         // a timeout is 1000 s and a fall: far worse than any real get-up
         assert!((o.cost(&ExperimentData::failed()) - 9500.0).abs() < 1e-9);
+    }
+
+    fn held(time_s: f64, fall: bool, hold: f64) -> ExperimentData {
+        ExperimentData {
+            standing: Some(hold),
+            ..exp(time_s, fall)
+        }
+    }
+
+    #[test]
+    fn get_up_shaped_ranks_a_near_stand_above_a_fall_and_any_up_above_both() {
+        let o = Objective::default_for("get_up_shaped").unwrap();
+        let lying = held(1.7, true, 0.0);
+        let near = held(1.7, true, 0.6);
+        let nearer = held(1.7, true, 0.95);
+        let up = held(1.7, false, 0.9);
+        let slow_leaning_up = held(3.1, false, 0.0);
+        // lower cost = better
+        assert!(o.cost(&near) < o.cost(&lying));
+        assert!(o.cost(&nearer) < o.cost(&near));
+        assert!(o.cost(&up) < o.cost(&nearer));
+        // an up that holds nothing and takes 1.4 s longer still beats the best fall
+        assert!(o.cost(&slow_leaning_up) < o.cost(&held(1.7, true, 1.0)));
+        // and a faster up beats a slower one that holds as well
+        assert!(o.cost(&held(1.5, false, 0.9)) < o.cost(&up));
+        // exact values: 1000 - 17 - 500 + 0.6 * 200 = 603
+        assert!((o.cost(&near) + 603.0).abs() < 1e-9);
+        // unmeasured (the Nao, old lines) = no credit: eq. 6.3 exactly
+        let thesis = Objective::default_for("get_up").unwrap();
+        assert_eq!(o.cost(&exp(1.7, true)), thesis.cost(&exp(1.7, true)));
+        assert_eq!(o.cost(&exp(1.7, false)), thesis.cost(&exp(1.7, false)));
+        // the thesis's get_up ignores the hold: no signal between falls
+        assert_eq!(thesis.cost(&near), thesis.cost(&lying));
+        // a failed trial stays the worst
+        assert!(o.cost(&ExperimentData::failed()) > o.cost(&lying));
+    }
+
+    #[test]
+    fn get_up_shaped_weights_that_could_rank_a_fall_above_an_up_are_refused() {
+        assert!(GetUpShaped::default().check().is_ok());
+        let bad = GetUpShaped {
+            w_m: 500.0,
+            ..GetUpShaped::default()
+        };
+        let e = bad.check().unwrap_err();
+        assert!(e.contains("w_m < w_s"), "{e}");
+        assert!(
+            GetUpShaped {
+                w_m: -1.0,
+                ..GetUpShaped::default()
+            }
+            .check()
+            .is_err()
+        );
     }
 
     #[test]
@@ -397,6 +505,7 @@ mod tests {
             direction_deg: 90.0,
             bdistx_m: 0.0,
             bdisty_m: 0.0,
+            standing: None,
         }
     }
 
@@ -452,6 +561,7 @@ mod tests {
             xdist_m: 0.0,
             ydist_m: 0.0,
             direction_deg: 0.0,
+            standing: None,
         };
         let e2 = ExperimentData { bdistx_m: 6.0, ..e };
         assert!(k.cost(&e2) < k.cost(&e));

@@ -272,6 +272,35 @@ fn unknown_names_and_misplaced_keys_are_errors() {
 }
 
 #[test]
+fn the_shaped_get_up_is_chosen_by_name_and_its_weights_are_checked() {
+    let shaped = base().replace("\"get_up\"", "\"get_up_shaped\"");
+    let c = Config::parse(&shaped, "x").unwrap();
+    assert!(
+        matches!(c.objective, Objective::GetUpShaped(w)
+            if w.w_t == 10.0 && w.w_s == 500.0 && w.w_m == 200.0),
+        "{:?}",
+        c.objective
+    );
+    let c = Config::parse(&(shaped.clone() + "\n[weights]\nw_m = 350.0\n"), "x").unwrap();
+    assert!(matches!(c.objective, Objective::GetUpShaped(w) if w.w_m == 350.0));
+    // the thesis's objective stays the default meaning of "get_up"
+    let c = Config::parse(&base(), "x").unwrap();
+    assert!(matches!(c.objective, Objective::GetUp(_)));
+    // a misspelt name lists the right one
+    let e = error(&base().replace("\"get_up\"", "\"get_up_shapd\""));
+    assert!(
+        e.contains("unknown `objective` \"get_up_shapd\"") && e.contains("get_up_shaped"),
+        "{e}"
+    );
+    // a hold weight that could rank a fall above a get-up
+    let e = error(&(shaped.clone() + "\n[weights]\nw_m = 600.0\n"));
+    assert!(e.contains("[weights]") && e.contains("w_m < w_s"), "{e}");
+    // the thesis's get_up has no w_m
+    let e = error(&(base() + "\n[weights]\nw_m = 100.0\n"));
+    assert!(e.contains("w_m"), "{e}");
+}
+
+#[test]
 fn thesis_syntax_errors_name_the_line() {
     let e = convert_config("numExp = 3;\nnMax = 5\nnumThread = 2;").unwrap_err();
     assert_eq!(e.line, 2, "{e}");

@@ -259,6 +259,7 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         direction_deg: wrap_deg(heading_deg(&end) - yaw0),
         bdistx_m: c * bdx + s * bdy,
         bdisty_m: -s * bdx + c * bdy,
+        standing: None,
     };
     Ok(ServerTrialReport {
         data,

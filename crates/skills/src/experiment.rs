@@ -1,5 +1,7 @@
 //! The experiment-data line an agent sends back after one experiment (thesis 5.7):
-//! `time fall xdist ydist direction bdistx bdisty`, space-delimited.
+//! `time fall xdist ydist direction bdistx bdisty`, space-delimited, and ours, an optional
+//! eighth field `standing` ([`ExperimentData::standing`], written only when measured: every
+//! seven-field line stays valid and the Nao's lines are the thesis's exactly).
 
 use serde::{Deserialize, Serialize};
 
@@ -27,6 +29,16 @@ pub struct ExperimentData {
     pub bdistx_m: f64,
     /// Ball displacement, to the left in the robot's start frame, m.
     pub bdisty_m: f64,
+    /// Ours, not the thesis's: how near to standing the robot came, in [0, 1] (1 = at the
+    /// stand's torso height and upright from the skill's peak through the whole hold after
+    /// it). Measured by the T1 trials (`skillopt_trial::t1::t1_standing_quality` per cycle,
+    /// `q = clamp((h - 0.30) / (0.664 - 0.30), 0, 1) * clamp(up_z, 0, 1)`; this field is
+    /// half the best `q` from the skill's start to the end of the hold plus half the mean
+    /// `q` over the hold); `None` when not measured (the Nao, a failed trial, a seven-field
+    /// line). The shaped get-up objective (`get_up_shaped`) gives partial credit for falls
+    /// with it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub standing: Option<f64>,
 }
 
 impl ExperimentData {
@@ -43,6 +55,7 @@ impl ExperimentData {
             direction_deg: 0.0,
             bdistx_m: 0.0,
             bdisty_m: 0.0,
+            standing: None,
         }
     }
 
@@ -71,10 +84,11 @@ impl ExperimentData {
         }
     }
 
-    /// `time fall xdist ydist direction bdistx bdisty`; floats in Rust's shortest
-    /// round-trip form so that decode(encode(d)) == d bit for bit.
+    /// `time fall xdist ydist direction bdistx bdisty`, and ` standing` when
+    /// [`ExperimentData::standing`] is measured; floats in Rust's shortest round-trip
+    /// form so that decode(encode(d)) == d bit for bit.
     pub fn to_line(&self) -> String {
-        format!(
+        let mut line = format!(
             "{} {} {} {} {} {} {}",
             self.time_s,
             u8::from(self.fall),
@@ -83,21 +97,27 @@ impl ExperimentData {
             self.direction_deg,
             self.bdistx_m,
             self.bdisty_m
-        )
+        );
+        if let Some(h) = self.standing {
+            line.push(' ');
+            line.push_str(&h.to_string());
+        }
+        line
     }
 
+    /// Parses a seven-field line (the thesis's) or an eight-field one (with `standing`).
     pub fn from_line(line: &str) -> Result<Self, ExperimentParseError> {
-        // At most 8 fields are looked at: a hostile line costs no memory beyond itself.
-        let mut fields = [""; 7];
+        // At most 9 fields are looked at: a hostile line costs no memory beyond itself.
+        let mut fields = [""; 8];
         let mut n = 0;
-        for f in line.split_whitespace().take(8) {
-            if n < 7 {
+        for f in line.split_whitespace().take(9) {
+            if n < 8 {
                 fields[n] = f;
             }
             n += 1;
         }
-        if n != 7 {
-            return Err(ExperimentParseError::FieldCount(if n > 7 {
+        if n != 7 && n != 8 {
+            return Err(ExperimentParseError::FieldCount(if n > 8 {
                 line.split_whitespace().count()
             } else {
                 n
@@ -130,6 +150,15 @@ impl ExperimentData {
             direction_deg: num(4, "direction")?,
             bdistx_m: num(5, "bdistx")?,
             bdisty_m: num(6, "bdisty")?,
+            standing: if n == 8 {
+                let h = num(7, "standing")?;
+                if !(0.0..=1.0).contains(&h) {
+                    return Err(ExperimentParseError::StandingOutOfRange(h));
+                }
+                Some(h)
+            } else {
+                None
+            },
         })
     }
 }
@@ -137,9 +166,11 @@ impl ExperimentData {
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum ExperimentParseError {
     #[error(
-        "experiment data: expected 7 space-separated fields (time fall xdist ydist direction bdistx bdisty), found {0}"
+        "experiment data: expected 7 space-separated fields (time fall xdist ydist direction bdistx bdisty) or 8 (and standing), found {0}"
     )]
     FieldCount(usize),
+    #[error("experiment data: field `standing` must be in [0, 1], found {0}")]
+    StandingOutOfRange(f64),
     #[error("experiment data: field `{field}` is not a finite number: {text:?}")]
     NotANumber { field: &'static str, text: String },
     #[error("experiment data: field `fall` must be 0 or 1, found {0:?}")]
@@ -160,8 +191,34 @@ mod tests {
             direction_deg: -179.99,
             bdistx_m: 3.0e-9,
             bdisty_m: 0.0,
+            standing: None,
         };
         assert_eq!(ExperimentData::from_line(&d.to_line()).unwrap(), d);
+        let h = ExperimentData {
+            standing: Some(0.123456789012345),
+            ..d
+        };
+        assert_eq!(h.to_line().split_whitespace().count(), 8);
+        assert_eq!(ExperimentData::from_line(&h.to_line()).unwrap(), h);
+    }
+
+    #[test]
+    fn seven_field_lines_stay_the_thesis_and_standing_is_checked() {
+        let d = ExperimentData::from_line("1.95 0 0.01 -0.4 90.5 0 0").unwrap();
+        assert_eq!(d.standing, None);
+        assert_eq!(d.to_line(), "1.95 0 0.01 -0.4 90.5 0 0");
+        let h = ExperimentData::from_line("1.95 1 0 0 0 0 0 0.25").unwrap();
+        assert_eq!(h.standing, Some(0.25));
+        assert_eq!(
+            ExperimentData::from_line("1 0 0 0 0 0 0 1.5"),
+            Err(ExperimentParseError::StandingOutOfRange(1.5))
+        );
+        let e = ExperimentData::from_line("1 0 0 0 0 0 0 x").unwrap_err();
+        assert!(e.to_string().contains("standing"), "{e}");
+        assert_eq!(
+            ExperimentData::from_line("1 0 0 0 0 0 0 0 0"),
+            Err(ExperimentParseError::FieldCount(9))
+        );
     }
 
     #[test]
@@ -174,6 +231,7 @@ mod tests {
             direction_deg: 3.0,
             bdistx_m: 3.0,
             bdisty_m: -3.0,
+            standing: None,
         };
         assert_eq!(d.forward_speed_m_s(), 0.5);
         assert!((d.ball_travel_m() - 18f64.sqrt()).abs() < 1e-12);

@@ -233,8 +233,9 @@ fn experiment_data() -> impl Strategy<Value = ExperimentData> {
         finite(),
         finite(),
         finite(),
+        prop::option::of(0.0f64..=1.0),
     )
-        .prop_map(|(t, fall, x, y, d, bx, by)| ExperimentData {
+        .prop_map(|(t, fall, x, y, d, bx, by, hold)| ExperimentData {
             time_s: t,
             fall,
             xdist_m: x,
@@ -242,6 +243,7 @@ fn experiment_data() -> impl Strategy<Value = ExperimentData> {
             direction_deg: d,
             bdistx_m: bx,
             bdisty_m: by,
+            standing: hold,
         })
 }
 

@@ -733,6 +733,7 @@ fn measure(
         direction_deg: wrap_deg(end.torso_yaw_deg - start.torso_yaw_deg),
         bdistx_m,
         bdisty_m,
+        standing: None,
     };
     let check = [
         data.xdist_m,

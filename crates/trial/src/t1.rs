@@ -139,6 +139,7 @@ pub type T1PreparedCache = PreparedStates<T1WorldState>;
 /// Runs T1 trials, reusing one world.
 pub struct T1TrialRunner {
     noise: Option<T1Noise>,
+    config: T1Config,
     world: Option<T1World>,
     fixtures: T1Fixtures,
     motor: Vec<MotorCommand>,
@@ -165,6 +166,23 @@ pub fn t1_yaw_deg(q: [f64; 4]) -> f64 {
 /// The T1's up rule (module doc).
 pub fn t1_is_up(p: &T1Perception) -> bool {
     p.torso_up_z >= UP_MIN_TORSO_UP_Z && p.torso_pos_m[2] >= T1_UP_MIN_TORSO_HEIGHT_M
+}
+
+/// Torso origin height at which [`t1_standing_quality`] starts above 0, m (sitting: the
+/// torso is at about 0.30-0.35 m).
+pub const T1_QUALITY_FLOOR_M: f64 = 0.30;
+
+/// How near to standing one perception is, in [0, 1]: the torso origin's height from
+/// [`T1_QUALITY_FLOOR_M`] (0) to the prepare stand's [`T1_PREPARE_TORSO_HEIGHT_M`] (1), times
+/// the up axis's world z (clamped to [0, 1]). Lying: 0; sitting upright: about 0-0.1; the deep
+/// squat (0.39 m): 0.25; the stand: 1. Half its best value from the skill's start plus half
+/// its mean over the hold after the skill is [`ExperimentData::standing`] (the
+/// `get_up_shaped` objective's partial credit).
+pub fn t1_standing_quality(p: &T1Perception) -> f64 {
+    let h = ((p.torso_pos_m[2] - T1_QUALITY_FLOOR_M)
+        / (T1_PREPARE_TORSO_HEIGHT_M - T1_QUALITY_FLOOR_M))
+        .clamp(0.0, 1.0);
+    h * p.torso_up_z.clamp(0.0, 1.0)
 }
 
 /// Magnitude of the torso's angular velocity, deg/s.
@@ -231,9 +249,16 @@ pub fn run_t1_trial<W: T1Env>(
 impl T1TrialRunner {
     /// `noise`: [`T1Noise::default`] seeded per trial.
     pub fn new(noise: bool) -> Result<T1TrialRunner, TrialError> {
+        Self::with_config(noise, T1Config::default())
+    }
+
+    /// [`T1TrialRunner::new`] on a world built with `config` (other physics settings, for
+    /// sensitivity studies: `examples/t1_physics.rs`).
+    pub fn with_config(noise: bool, config: T1Config) -> Result<T1TrialRunner, TrialError> {
         Ok(T1TrialRunner {
             noise: noise.then(T1Noise::default),
-            world: Some(T1World::new(&T1Config::default())?),
+            world: Some(T1World::new(&config)?),
+            config,
             fixtures: T1Fixtures::builtin()?,
             motor: vec![MotorCommand::default(); skillopt_skills::t1::T1_JOINT_COUNT],
             prepared: T1PreparedCache::default(),
@@ -306,7 +331,7 @@ impl T1TrialRunner {
         };
         let mut skill = t1_skill_player(input)?;
         if self.world.is_none() {
-            self.world = Some(T1World::new(&T1Config::default())?);
+            self.world = Some(T1World::new(&self.config)?);
         }
         let key = (use_prepared && input.prepare.is_none()).then(|| PrepKey::of(input));
         let world = self.world.as_mut().expect("just built");
@@ -386,18 +411,30 @@ pub fn t1_play_skill<W: T1Env>(
             up_since = Some(*n);
         }
     };
+    // The best standing quality from the skill's start (ExperimentData::standing).
+    let mut peak = 0.0f64;
     for _ in 0..cycles(spec.run_timeout_s) {
         drive(world, skill, motor, Phase::Skill, observer)?;
         track_up(world.perception(), &mut n);
+        peak = peak.max(t1_standing_quality(world.perception()));
         if skill.finished() {
             timed_out = false;
             break;
         }
     }
     let skill_time_s = skill.cycles() as f64 * T1_CYCLE_S;
+    let (mut hold_sum, mut hold_n) = (0.0, 0usize);
     for _ in 0..cycles(spec.wait_after_s) {
         drive(world, skill, motor, Phase::WaitAfter, observer)?;
         track_up(world.perception(), &mut n);
+        let q = t1_standing_quality(world.perception());
+        peak = peak.max(q);
+        hold_sum += q;
+        hold_n += 1;
+    }
+    if hold_n == 0 {
+        hold_sum = t1_standing_quality(world.perception());
+        hold_n = 1;
     }
     let time_s = if timed_out {
         ExperimentData::TIMEOUT_S
@@ -407,6 +444,11 @@ pub fn t1_play_skill<W: T1Env>(
     let mut report = t1_measure(world.perception(), &start, time_s, prepare_s, settled)?;
     if report.upright {
         report.up_time_s = up_since.map(|k| k as f64 * T1_CYCLE_S);
+    }
+    if report.failed.is_none() {
+        // Half the peak (how high it got), half the hold's mean (how long it stayed).
+        let m = 0.5 * peak + 0.5 * hold_sum / hold_n as f64;
+        report.data.standing = m.is_finite().then_some(m.clamp(0.0, 1.0));
     }
     Ok(report)
 }
@@ -532,6 +574,7 @@ pub fn t1_measure(
         direction_deg: wrap_deg(t1_yaw_deg(end.torso_quat_wxyz) - yaw0),
         bdistx_m: 0.0,
         bdisty_m: 0.0,
+        standing: None,
     };
     let check = [
         data.xdist_m,

@@ -65,6 +65,9 @@ fn the_stand_holds_the_prepare_height_and_the_falls_land_on_back_and_front() {
             r.torso_height_m
         );
         assert!(r.data.xdist_m.abs() < 0.02 && r.data.ydist_m.abs() < 0.02);
+        // The standing measure (get_up_shaped's partial credit): standing throughout is ~1.
+        let st = r.data.standing.expect("a T1 trial measures standing");
+        assert!(st > 0.95 && st <= 1.0, "seed {seed}: stand's standing {st}");
     }
     let noop = t1(NOOP);
     for seed in 0..3 {
@@ -81,6 +84,14 @@ fn the_stand_holds_the_prepare_height_and_the_falls_land_on_back_and_front() {
         );
         let r = runner.run(&TrialInput::new(&noop, Scenario::GetUpBack, seed));
         assert!(r.data.fall && !r.upright);
+        // Lying from the skill's start through the hold: no partial credit, and the line
+        // carries the measure.
+        let st = r.data.standing.expect("a T1 trial measures standing");
+        assert!(st < 0.01, "seed {seed}: lying's standing {st}");
+        assert_eq!(
+            ExperimentData::from_line(&r.data.to_line()).unwrap(),
+            r.data
+        );
     }
 }
 

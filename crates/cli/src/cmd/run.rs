@@ -8,7 +8,9 @@
 //! JSON then carries `up_time` (s from the first skill cycle, null when not up) and
 //! `fcp_getup` (side read, cycles, up). A T1 trial's JSON carries `up_time` too (s from the
 //! first skill cycle to the cycle from which it stayed up, null when it does not end up);
-//! it is null for every other trial.
+//! it is null for every other trial, and `standing` ([`ExperimentData::standing`]: how near
+//! to standing it came and stayed, 0-1, the `get_up_shaped` objective's credit; null for the
+//! Nao).
 
 use std::path::PathBuf;
 
@@ -317,6 +319,7 @@ pub(super) fn report_json(
         "settled": r.settled,
         "failed": r.failed,
         "up_time": up_time_s,
+        "standing": d.standing,
         "fcp_getup": r.fcp_getup,
     })
 }
