@@ -5,7 +5,7 @@
 //! and every process caches the parsed base behaviour per job, so a trial costs one world
 //! reset, not a model or XML parse.
 
-use super::physics::{job_physics, parse_variant, variant_of_experiment};
+use super::physics::{job_physics, parse_t1_variant, parse_variant, variant_of_experiment};
 use super::t1::{T1PreparedCache, T1TrialRunner};
 use super::{PreparedCache, Robot, Scenario, ScenarioSpec, TrialInput, TrialRunner};
 use skillopt_net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
@@ -27,7 +27,7 @@ pub struct SimExecutor {
     /// executor's thread-local runners: the threads play each seed's fall once between them.
     prepared: Mutex<HashMap<RunnerKey, PreparedCache>>,
     /// The T1's, per noise setting.
-    t1_prepared: Mutex<HashMap<bool, T1PreparedCache>>,
+    t1_prepared: Mutex<HashMap<(bool, Option<String>), T1PreparedCache>>,
 }
 
 /// What a Nao runner is built for: robot type, noise, physics variant text (None: default).
@@ -35,7 +35,8 @@ type RunnerKey = (u8, bool, Option<String>);
 
 thread_local! {
     static RUNNERS: RefCell<HashMap<RunnerKey, TrialRunner>> = RefCell::new(HashMap::new());
-    static T1_RUNNERS: RefCell<HashMap<bool, T1TrialRunner>> = RefCell::new(HashMap::new());
+    static T1_RUNNERS: RefCell<HashMap<(bool, Option<String>), T1TrialRunner>> =
+        RefCell::new(HashMap::new());
 }
 
 /// The robot a job asks for ([`EXT_ROBOT`]; the Nao when absent).
@@ -144,26 +145,32 @@ impl TrialExecutor for SimExecutor {
             Err(e) => return fail(e),
         };
         let variant = variant_of_experiment(&variants, trial.experiment).map(str::to_string);
-        if robot == Robot::T1 && variant.is_some() {
-            return fail(format!(
-                "job extension `{}`: physics variants are for the Nao's world only",
-                super::physics::EXT_PHYSICS
-            ));
-        }
         if robot == Robot::T1 {
             return T1_RUNNERS.with(|cell| {
                 let mut runners = cell.borrow_mut();
-                let runner = match runners.entry(noise) {
+                let key = (noise, variant);
+                let runner = match runners.entry(key.clone()) {
                     std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
                     std::collections::hash_map::Entry::Vacant(e) => {
+                        let physics = match key.1.as_deref().map(parse_t1_variant).transpose() {
+                            Ok(p) => p.unwrap_or_default(),
+                            Err(err) => return fail(err),
+                        };
                         let cache = self
                             .t1_prepared
                             .lock()
                             .unwrap_or_else(|p| p.into_inner())
-                            .entry(noise)
+                            .entry(key.clone())
                             .or_default()
                             .clone();
-                        match T1TrialRunner::with_prepared_cache(noise, cache) {
+                        let config = skillopt_sim::T1Config {
+                            physics,
+                            ..Default::default()
+                        };
+                        match T1TrialRunner::with_config(noise, config).map(|mut r| {
+                            r.set_prepared_cache(cache);
+                            r
+                        }) {
                             Ok(r) => e.insert(r),
                             Err(err) => return fail(err.to_string()),
                         }

@@ -16,7 +16,7 @@
 //! seed, physics variant) and a resumed run meets the same physics as an uninterrupted one.
 
 use skillopt_net::JobSpec;
-use skillopt_sim::PhysicsSettings;
+use skillopt_sim::{PhysicsSettings, T1Physics};
 
 /// `JobSpec::extension` key: the job's physics variants, a JSON array of variant texts
 /// (absent or empty: every trial on the default physics).
@@ -117,6 +117,50 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
     Ok(p)
 }
 
+/// The T1 world's settings of variant `text` (session 7): `default` and the knobs the T1's
+/// contacts have, `friction` (the ground's), `slip` (`T1Physics::contact_slip_m_s_per_n`),
+/// `contact_hz` and `damping_ratio`, applied left to right on `T1Physics::default()`, with
+/// the ranges of the Nao's knobs; any other term is an error naming it.
+pub fn parse_t1_variant(text: &str) -> Result<T1Physics, String> {
+    const T1_KNOBS: [&str; 4] = ["friction", "slip", "contact_hz", "damping_ratio"];
+    let mut p = T1Physics::default();
+    if text.trim().is_empty() {
+        return Err("empty physics variant".into());
+    }
+    for term in text.split('+') {
+        let term = term.trim();
+        if term == "default" {
+            p = T1Physics::default();
+            continue;
+        }
+        let not_t1 = || {
+            format!(
+                "physics variant term `{term}`: the T1's world takes `default` or KNOB_VALUE with KNOB one of {T1_KNOBS:?} (e.g. `slip_0.003`)"
+            )
+        };
+        let (knob, value) = term.rsplit_once('_').ok_or_else(not_t1)?;
+        if !T1_KNOBS.contains(&knob) {
+            return Err(not_t1());
+        }
+        let &(_, lo, hi, _) = KNOBS.iter().find(|k| k.0 == knob).ok_or_else(not_t1)?;
+        let v: f64 = value.parse().map_err(|_| not_t1())?;
+        if !(lo..=hi).contains(&v) {
+            return Err(format!(
+                "physics variant term `{term}`: {knob} must be in {lo}..={hi}, found {v}"
+            ));
+        }
+        let v = v as f32;
+        match knob {
+            "friction" => p.ground_friction = v,
+            "slip" => p.contact_slip_m_s_per_n = v,
+            "contact_hz" => p.contact_hz = v,
+            "damping_ratio" => p.contact_damping_ratio = v,
+            _ => unreachable!("every T1_KNOBS name has an arm"),
+        }
+    }
+    Ok(p)
+}
+
 fn bad_term(term: &str) -> String {
     let knobs: Vec<&str> = KNOBS.iter().map(|k| k.0).collect();
     format!(
@@ -155,6 +199,24 @@ pub fn variant_of_experiment(variants: &[String], experiment: u32) -> Option<&st
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn t1_variants_set_the_t1_contact_knobs_and_refuse_the_naos() {
+        let p = super::parse_t1_variant("slip_0.003+friction_0.7").unwrap();
+        assert_eq!(p.contact_slip_m_s_per_n, 0.003);
+        assert_eq!(p.ground_friction, 0.7);
+        assert_eq!(p.contact_hz, T1Physics::default().contact_hz);
+        assert_eq!(
+            super::parse_t1_variant("default").unwrap(),
+            T1Physics::default()
+        );
+        let e = super::parse_t1_variant("armature_0.01").unwrap_err();
+        assert!(e.contains("armature_0.01") && e.contains("slip"), "{e}");
+        let e = super::parse_t1_variant("simspark_slip").unwrap_err();
+        assert!(e.contains("T1"), "{e}");
+        let e = super::parse_t1_variant("slip_5").unwrap_err();
+        assert!(e.contains("0..=0.1"), "{e}");
+    }
+
     use super::*;
 
     #[test]

@@ -276,6 +276,11 @@ impl T1TrialRunner {
         Ok(r)
     }
 
+    /// Shares `cache` with other runners of the same noise setting and physics.
+    pub fn set_prepared_cache(&mut self, cache: T1PreparedCache) {
+        self.prepared = cache;
+    }
+
     pub fn noise(&self) -> bool {
         self.noise.is_some()
     }
