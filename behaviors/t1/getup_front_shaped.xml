@@ -1,8 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
 Optimized by skillopt: cmaes on configs/t1/getupfront_shaped_r2.toml (seed 74), iteration 81 candidate 0, score -1128.6218497601328 (lower is better), time to get up (s) 3.3200000000000003
+  round 1: skillopt optimize configs/t1/getupfront_shaped.toml --robot t1 --max-trials 40000 --local-workers 2 --no-motion (stopped by hand after iteration 57, 5,568 trials; best at iteration 20 = getup_front_shaped_r1.xml)
+  round 2: skillopt optimize configs/t1/getupfront_shaped_r2.toml ... (stopped by hand after iteration 173, 16,704 trials); kept: iteration 81's best, 46/50 on seeds 20000-20049 against iteration 101's 39/50.
+Validated: skillopt validate behaviors/t1/getup_front_shaped.xml --robot t1 --scenario getup-front --seeds 100: 90/100 up, 3.32 s (up from 2.80 s);
+on rcssservermj (rcsssmj 0.2.1, --start-server --server-batch 10, 20 seeds): 0/20.
 -->
-<behavior robot="T1" name="GetUpFront" description="T1 get-up from the front: roll onto the back (getup_front_optimized.xml's first four slots), then getup_back_shaped.xml's get-up (sit up, crab, lift, squat, rise, stand).">
+<behavior robot="T1" name="GetUpFront" description="T1 get-up from the front (session 7): roll onto the back (getup_front_optimized.xml's first four slots), then getup_back_shaped.xml's throw (sit up, crab, lift, squat, rise, stand), re-tuned to the state after the roll by CMA-ES with get_up_shaped (docs/experiments.md, T1 get-ups, session 7).">
   <slot name="push" delta="0.25">
     <move joint="Right_Hip_Pitch" angle="0" kp="350" kd="6"/>
     <move joint="Right_Knee_Pitch" angle="0" kp="350" kd="6"/>

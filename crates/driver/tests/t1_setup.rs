@@ -88,7 +88,14 @@ fn a_nao_run_is_stored_as_before() {
 #[test]
 fn the_t1_configs_load_with_both_algorithms() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    for name in ["getupback", "getupfront"] {
+    for name in [
+        "getupback",
+        "getupfront",
+        "getupback_shaped",
+        "getupback_shaped_slip",
+        "getupfront_shaped",
+        "getupfront_shaped_r2",
+    ] {
         let path = root.join(format!("configs/t1/{name}.toml"));
         let text = std::fs::read_to_string(&path).unwrap();
         for algorithm in [None, Some("hc")] {

@@ -219,10 +219,10 @@ fn the_executor_runs_t1_jobs_and_refuses_a_mismatched_robot() {
 /// committed (`skillopt run FILE --robot t1 --scenario S --seed 0 --repeat 8`).
 const GETUP_SEEDS: std::ops::Range<u64> = 0..8;
 // Session 7's get-ups (get_up_shaped, docs/experiments.md "T1 get-ups, session 7"): back 8/8
-// when committed (98/100 on fresh seeds), front MIN_FRONT_MEASURED/8 (FRONT_FRESH on fresh seeds). Session 5's
+// when committed (98/100 on fresh seeds), front 8/8 (90/100 on fresh seeds). Session 5's
 // (getup_back_optimized.xml, getup_front_optimized.xml) fall on the session-6 physics.
 const MIN_UP_BACK: usize = 8;
-const MIN_UP_FRONT: usize = 0;
+const MIN_UP_FRONT: usize = 8;
 
 #[test]
 fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
