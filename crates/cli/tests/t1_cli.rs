@@ -74,3 +74,35 @@ fn a_behaviour_for_the_other_robot_is_refused() {
     assert_eq!(code, Some(1), "{err}");
     assert!(err.contains("a Nao behaviour"), "{err}");
 }
+
+#[test]
+fn bench_sim_runs_the_t1s_stand_and_get_up_on_one_or_two_worlds() {
+    for (scenario, worlds, low_z, high_z) in
+        [("standing", "1", 0.65, 0.68), ("getup-back", "2", 0.0, 0.5)]
+    {
+        let (code, out, err) = run(&[
+            "bench",
+            "sim",
+            "--robot",
+            "t1",
+            "--scenario",
+            scenario,
+            "--seconds",
+            "0.4",
+            "--worlds",
+            worlds,
+            "--json",
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+        let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+        assert_eq!(v["scenario"], scenario, "{out}");
+        let n: u64 = worlds.parse().unwrap();
+        // 0.4 s of 20 ms cycles on each world.
+        assert_eq!(v["cycles"].as_u64(), Some(20 * n), "{out}");
+        let z = v["torso_z_m"].as_f64().unwrap();
+        assert!(z > low_z && z < high_z, "{scenario}: trunk at {z} m");
+    }
+    let (code, _, err) = run(&["bench", "sim", "--robot", "t1", "--scenario", "random"]);
+    assert_ne!(code, Some(0));
+    assert!(err.contains("standing or getup-back"), "{err}");
+}

@@ -237,6 +237,24 @@ pub fn bench_world() -> Result<World, SimError> {
     World::new(&WorldConfig::default())
 }
 
+/// The T1's bench workloads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum T1Scenario {
+    /// Booster's "prepare" stand from the server's beam.
+    Standing,
+    /// Laid on its back, then the get-up keyframe loop ([`T1GetupDriver`]).
+    GetupBack,
+}
+
+impl T1Scenario {
+    pub fn name(self) -> &'static str {
+        match self {
+            T1Scenario::Standing => "standing",
+            T1Scenario::GetupBack => "getup-back",
+        }
+    }
+}
+
 /// The T1 (`T1World`) holding Booster's "prepare" stand from the server's beam: `warmup_cycles`
 /// untimed, then `seconds` of simulated time timed.
 pub fn run_t1_standing(
@@ -244,48 +262,67 @@ pub fn run_t1_standing(
     warmup_cycles: usize,
     seconds: f64,
 ) -> Result<BenchResult, SimError> {
-    world.reset();
-    let cmds = crate::t1::prepare_stand_commands();
-    time_t1(world, warmup_cycles, seconds, |w| w.step(&cmds).map(|_| ()))
+    run_t1_worlds(
+        std::slice::from_mut(world),
+        T1Scenario::Standing,
+        warmup_cycles,
+        seconds,
+    )
 }
 
-/// The T1's get-up-back workload ([`T1GetupDriver`]): laid on its back, then the get-up
-/// keyframes in a loop; `warmup_cycles` untimed, then `seconds` of simulated time timed.
-pub fn run_t1_getup_back(
-    world: &mut crate::t1::T1World,
+/// As [`run_worlds`] for T1 worlds: each set up for `scenario`, then stepped in turn on this
+/// thread, `warmup_cycles` untimed and `seconds` of simulated time each timed; `cycles` counts
+/// the cycles of all worlds (`cycles_per_s` is the thread's total, `realtime_factor` each
+/// world's).
+pub fn run_t1_worlds(
+    worlds: &mut [crate::t1::T1World],
+    scenario: T1Scenario,
     warmup_cycles: usize,
     seconds: f64,
 ) -> Result<BenchResult, SimError> {
-    let mut driver = T1GetupDriver::start(world)?;
-    time_t1(world, warmup_cycles, seconds, |w| {
-        w.step(driver.next_commands()).map(|_| ())
-    })
-}
-
-/// `warmup_cycles` of `step` untimed, then `seconds` of simulated time of it timed.
-fn time_t1(
-    world: &mut crate::t1::T1World,
-    warmup_cycles: usize,
-    seconds: f64,
-    mut step: impl FnMut(&mut crate::t1::T1World) -> Result<(), SimError>,
-) -> Result<BenchResult, SimError> {
-    for _ in 0..warmup_cycles {
-        step(world)?;
+    assert!(!worlds.is_empty(), "run_t1_worlds: no world");
+    enum Commands {
+        Fixed(Vec<crate::t1::MotorCommand>),
+        Getup(T1GetupDriver),
     }
-    let cycles = (seconds / crate::t1::T1_CYCLE_S).round().max(1.0) as usize;
+    let mut drivers = Vec::with_capacity(worlds.len());
+    for world in worlds.iter_mut() {
+        drivers.push(match scenario {
+            T1Scenario::Standing => {
+                world.reset();
+                Commands::Fixed(crate::t1::prepare_stand_commands())
+            }
+            T1Scenario::GetupBack => Commands::Getup(T1GetupDriver::start(world)?),
+        });
+    }
+    let mut step_all = |worlds: &mut [crate::t1::T1World]| -> Result<(), SimError> {
+        for (world, d) in worlds.iter_mut().zip(&mut drivers) {
+            let cmds = match d {
+                Commands::Fixed(c) => &c[..],
+                Commands::Getup(g) => g.next_commands(),
+            };
+            world.step(cmds)?;
+        }
+        Ok(())
+    };
+    for _ in 0..warmup_cycles {
+        step_all(worlds)?;
+    }
+    let rounds = (seconds / crate::t1::T1_CYCLE_S).round().max(1.0) as usize;
     let c0 = thread_cpu_s();
     let t0 = Instant::now();
-    for _ in 0..cycles {
-        step(world)?;
+    for _ in 0..rounds {
+        step_all(worlds)?;
     }
     let wall_s = t0.elapsed().as_secs_f64();
     let cpu_s = c0.zip(thread_cpu_s()).map(|(a, b)| b - a);
+    let cycles = rounds * worlds.len();
     Ok(BenchResult {
         cycles,
         wall_s,
         cpu_s,
         cycles_per_s: cycles as f64 / wall_s,
-        realtime_factor: cycles as f64 * crate::t1::T1_CYCLE_S / wall_s,
+        realtime_factor: rounds as f64 * crate::t1::T1_CYCLE_S / wall_s,
     })
 }
 

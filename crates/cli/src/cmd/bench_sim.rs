@@ -57,6 +57,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "--seconds must be positive, got {}",
         a.seconds
     );
+    anyhow::ensure!(a.worlds >= 1, "--worlds must be at least 1, got 0");
     if a.robot == super::model::RobotArg::T1 {
         return run_t1(&a);
     }
@@ -126,8 +127,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// 4 x 5 ms steps per cycle.
 fn run_t1(a: &SimArgs) -> anyhow::Result<()> {
     let scenario = match a.scenario {
-        ScenarioArg::Standing => "standing",
-        ScenarioArg::GetupBack => "getup-back",
+        ScenarioArg::Standing => bench::T1Scenario::Standing,
+        ScenarioArg::GetupBack => bench::T1Scenario::GetupBack,
         ScenarioArg::Random => anyhow::bail!("--robot t1 has --scenario standing or getup-back"),
     };
     let mut cfg = skillopt_sim::T1Config::default();
@@ -137,22 +138,26 @@ fn run_t1(a: &SimArgs) -> anyhow::Result<()> {
     if let Some(s) = a.substeps {
         cfg.physics.substeps = s;
     }
-    let mut world = skillopt_sim::T1World::new(&cfg)?;
-    let r = if scenario == "standing" {
-        bench::run_t1_standing(&mut world, 50, a.seconds)?
-    } else {
-        bench::run_t1_getup_back(&mut world, 50, a.seconds)?
-    };
+    let mut worlds = (0..a.worlds)
+        .map(|_| skillopt_sim::T1World::new(&cfg))
+        .collect::<Result<Vec<_>, _>>()?;
+    let r = bench::run_t1_worlds(&mut worlds, scenario, 50, a.seconds)?;
+    let world = &worlds[0];
+    let scenario = scenario.name();
     let torso_z = world.perception().torso_pos_m[2];
     if a.json {
         let v = serde_json::json!({
             "robot": "t1",
             "scenario": scenario,
             "seconds": a.seconds,
+            "worlds": a.worlds,
             "cycles": r.cycles,
             "wall_s": r.wall_s,
             "cpu_s": r.cpu_s,
-            "realtime_factor_per_cpu_s": r.cpu_s.map(|c| r.cycles as f64 * 0.02 / c),
+            // Per world, like `realtime_factor`.
+            "realtime_factor_per_cpu_s": r
+                .cpu_s
+                .map(|c| r.cycles as f64 / a.worlds as f64 * 0.02 / c),
             "cycles_per_s": r.cycles_per_s,
             "realtime_factor": r.realtime_factor,
             "resident_mb": bench::resident_mb(),
