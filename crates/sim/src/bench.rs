@@ -388,7 +388,8 @@ const T1_GETUP_KEYS: [T1Key; 4] = [
     (0.6, 100.0, 3.0, &[]),
 ];
 
-/// Commands of the T1's get-up-back workload ([`T1_GETUP_KEYS`]), cycle by cycle.
+/// Commands of the T1's get-up-back workload (the keyframes above, `T1_GETUP_KEYS`), cycle by
+/// cycle.
 pub struct T1GetupDriver {
     keys: Vec<Vec<crate::t1::MotorCommand>>,
     cycle: usize,
