@@ -392,6 +392,8 @@ const T1_GETUP_KEYS: [T1Key; 4] = [
 /// cycle.
 pub struct T1GetupDriver {
     keys: Vec<Vec<crate::t1::MotorCommand>>,
+    /// The loop's length, s (the keys' durations summed once).
+    period_s: f64,
     cycle: usize,
 }
 
@@ -424,13 +426,16 @@ impl T1GetupDriver {
                 cmds
             })
             .collect();
-        Ok(T1GetupDriver { keys, cycle: 0 })
+        Ok(T1GetupDriver {
+            keys,
+            period_s: T1_GETUP_KEYS.iter().map(|k| k.0).sum(),
+            cycle: 0,
+        })
     }
 
     /// The command of the next cycle.
     pub fn next_commands(&mut self) -> &[crate::t1::MotorCommand] {
-        let period: f64 = T1_GETUP_KEYS.iter().map(|k| k.0).sum();
-        let mut t = (self.cycle as f64 * crate::t1::T1_CYCLE_S) % period;
+        let mut t = (self.cycle as f64 * crate::t1::T1_CYCLE_S) % self.period_s;
         let mut key = 0;
         while t >= T1_GETUP_KEYS[key].0 && key + 1 < T1_GETUP_KEYS.len() {
             t -= T1_GETUP_KEYS[key].0;

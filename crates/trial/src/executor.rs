@@ -167,10 +167,7 @@ impl TrialExecutor for SimExecutor {
                             physics,
                             ..Default::default()
                         };
-                        match T1TrialRunner::with_config(noise, config).map(|mut r| {
-                            r.set_prepared_cache(cache);
-                            r
-                        }) {
+                        match T1TrialRunner::with_prepared_cache(noise, config, cache) {
                             Ok(r) => e.insert(r),
                             Err(err) => return fail(err.to_string()),
                         }

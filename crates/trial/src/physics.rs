@@ -74,18 +74,7 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
             "default" => PhysicsSettings::default(),
             "simspark_slip" => p.with_simspark_slip(),
             _ => {
-                let (knob, value) = term.rsplit_once('_').ok_or_else(|| bad_term(term))?;
-                let &(_, lo, hi, _) = KNOBS
-                    .iter()
-                    .find(|k| k.0 == knob)
-                    .ok_or_else(|| bad_term(term))?;
-                let v: f64 = value.parse().map_err(|_| bad_term(term))?;
-                if !(lo..=hi).contains(&v) {
-                    return Err(format!(
-                        "physics variant term `{term}`: {knob} must be in {lo}..={hi}, found {v}"
-                    ));
-                }
-                let v = v as f32;
+                let (knob, v) = knob_term(term, |_| true, || bad_term(term))?;
                 match knob {
                     "friction" => PhysicsSettings { friction: v, ..p },
                     "slip" => PhysicsSettings {
@@ -138,18 +127,7 @@ pub fn parse_t1_variant(text: &str) -> Result<T1Physics, String> {
                 "physics variant term `{term}`: the T1's world takes `default` or KNOB_VALUE with KNOB one of {T1_KNOBS:?} (e.g. `slip_0.003`)"
             )
         };
-        let (knob, value) = term.rsplit_once('_').ok_or_else(not_t1)?;
-        if !T1_KNOBS.contains(&knob) {
-            return Err(not_t1());
-        }
-        let &(_, lo, hi, _) = KNOBS.iter().find(|k| k.0 == knob).ok_or_else(not_t1)?;
-        let v: f64 = value.parse().map_err(|_| not_t1())?;
-        if !(lo..=hi).contains(&v) {
-            return Err(format!(
-                "physics variant term `{term}`: {knob} must be in {lo}..={hi}, found {v}"
-            ));
-        }
-        let v = v as f32;
+        let (knob, v) = knob_term(term, |k| T1_KNOBS.contains(&k), not_t1)?;
         match knob {
             "friction" => p.ground_friction = v,
             "slip" => p.contact_slip_m_s_per_n = v,
@@ -159,6 +137,27 @@ pub fn parse_t1_variant(text: &str) -> Result<T1Physics, String> {
         }
     }
     Ok(p)
+}
+
+/// A `KNOB_VALUE` term: the knob (one of [`KNOBS`] that `allowed` takes) and its value,
+/// checked against the knob's range; `bad` says what is wrong with any other term.
+fn knob_term(
+    term: &str,
+    allowed: impl Fn(&str) -> bool,
+    bad: impl Fn() -> String,
+) -> Result<(&str, f32), String> {
+    let (knob, value) = term.rsplit_once('_').ok_or_else(&bad)?;
+    let &(_, lo, hi, _) = KNOBS
+        .iter()
+        .find(|k| k.0 == knob && allowed(knob))
+        .ok_or_else(&bad)?;
+    let v: f64 = value.parse().map_err(|_| bad())?;
+    if !(lo..=hi).contains(&v) {
+        return Err(format!(
+            "physics variant term `{term}`: {knob} must be in {lo}..={hi}, found {v}"
+        ));
+    }
+    Ok((knob, v as f32))
 }
 
 fn bad_term(term: &str) -> String {

@@ -266,19 +266,16 @@ impl T1TrialRunner {
         })
     }
 
-    /// [`T1TrialRunner::new`] sharing `cache` with other runners of the same noise setting.
+    /// [`T1TrialRunner::with_config`] sharing `cache` with other runners of the same noise
+    /// setting and physics (the executor's worker threads).
     pub fn with_prepared_cache(
         noise: bool,
+        config: T1Config,
         cache: T1PreparedCache,
     ) -> Result<T1TrialRunner, TrialError> {
-        let mut r = Self::new(noise)?;
+        let mut r = Self::with_config(noise, config)?;
         r.prepared = cache;
         Ok(r)
-    }
-
-    /// Shares `cache` with other runners of the same noise setting and physics.
-    pub fn set_prepared_cache(&mut self, cache: T1PreparedCache) {
-        self.prepared = cache;
     }
 
     pub fn noise(&self) -> bool {

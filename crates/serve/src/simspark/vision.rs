@@ -48,15 +48,18 @@ const PENALTY_X_M: f64 = 15.0 - 1.8;
 const PENALTY_HALF_WIDTH_M: f64 = (3.9 + 2.1) / 2.0;
 const CIRCLE_RADIUS_M: f64 = 2.0;
 
+/// How many field lines the Nao field has: 11 straight lines and the centre circle's 10 chords.
+pub const FIELD_LINE_COUNT: usize = 21;
+
 /// The field lines on the ground, (begin x, begin y, end x, end y), in `soccer.rsg`'s order.
-pub fn field_lines() -> Vec<[f64; 4]> {
+pub fn field_lines() -> [[f64; 4]; FIELD_LINE_COUNT] {
     let (hl, hw, px, pw) = (
         FIELD_HALF_LENGTH_M,
         FIELD_HALF_WIDTH_M,
         PENALTY_X_M,
         PENALTY_HALF_WIDTH_M,
     );
-    let mut lines = vec![
+    let straight = [
         [0.0, -hw, 0.0, hw],
         [hl, -hw, hl, hw],
         [-hl, -hw, -hl, hw],
@@ -74,11 +77,15 @@ pub fn field_lines() -> Vec<[f64; 4]> {
         let a = (36.0 * k as f64).to_radians();
         [CIRCLE_RADIUS_M * a.cos(), CIRCLE_RADIUS_M * a.sin()]
     };
-    for k in 0..10 {
-        let (b, e) = (point(k), point(k + 1));
-        lines.push([b[0], b[1], e[0], e[1]]);
-    }
-    lines
+    std::array::from_fn(|i| {
+        if i < straight.len() {
+            straight[i]
+        } else {
+            let k = i - straight.len();
+            let (b, e) = (point(k), point(k + 1));
+            [b[0], b[1], e[0], e[1]]
+        }
+    })
 }
 
 const HALF_CONE_DEG: f64 = 60.0;
@@ -249,9 +256,10 @@ fn clip_line(b: [f64; 3], e: [f64; 3]) -> Option<([f64; 3], [f64; 3])> {
     let ceb = ((be * be + ce * ce - cb * cb) / (2.0 * be * ce)).acos();
     let ef = [ei[0], FOCAL_M, ei[1]];
     let cef = len(ef);
-    let mut x: Vec<[f64; 3]> = Vec::with_capacity(2);
+    // At most two intersections (SimSpark stops at the second).
+    let (mut x, mut found) = ([[0.0; 3]; 2], 0);
     for (p, q) in edges {
-        if x.len() == 2 {
+        if found == 2 {
             break;
         }
         if let Some(ip) = segment_intersection(bi, ei, p, q) {
@@ -262,11 +270,12 @@ fn clip_line(b: [f64; 3], e: [f64; 3]) -> Option<([f64; 3], [f64; 3])> {
             let xfcef = cos.acos();
             let cxe = std::f64::consts::PI - ceb - xfcef;
             let ex = ce / cxe.sin() * xfcef.sin();
-            x.push(along(e3, b3, ex / be));
+            x[found] = along(e3, b3, ex / be);
+            found += 1;
         }
     }
     let (mut bp, mut b_seen, mut ep, mut e_seen) = (bp, b_seen, ep, e_seen);
-    match x.as_slice() {
+    match &x[..found] {
         [x0, x1] => {
             (bp, b_seen) = (polar_of(*x0).0, true);
             (ep, e_seen) = (polar_of(*x1).0, true);
