@@ -20,6 +20,7 @@ use skillopt_skills::fcp::{FcpGetUp, GetUpObservation};
 use skillopt_skills::{Behavior, JointLimits, Player, PlayerOptions};
 use std::path::{Path, PathBuf};
 
+pub mod feet;
 pub mod one_step;
 pub mod plot;
 pub mod report;
@@ -120,10 +121,7 @@ pub struct Replay {
 
 /// A world of the trace's robot type with `physics` and no action delay (the traces are
 /// aligned to the physics), settled in the zero-pose stand.
-pub(crate) fn trace_world(
-    nt: &NamedTrace,
-    physics: PhysicsSettings,
-) -> Result<World, FidelityError> {
+pub fn trace_world(nt: &NamedTrace, physics: PhysicsSettings) -> Result<World, FidelityError> {
     let cfg = WorldConfig {
         robot_type: nt.trace.robot_type,
         action_delay: false,

@@ -19,6 +19,6 @@ pub use t1::{
     T1World, T1WorldState,
 };
 pub use world::{
-    CYCLE_S, FootForce, KinematicState, NoiseConfig, Perception, PhysicsSettings,
+    CYCLE_S, FootBox, FootForce, KinematicState, NoiseConfig, Perception, PhysicsSettings,
     SIMSPARK_JOINT_STOPS, SimError, StartState, World, WorldConfig, WorldState,
 };

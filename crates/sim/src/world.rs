@@ -393,6 +393,14 @@ fn to_f64(v: Vector) -> [f64; 3] {
     [v.x as f64, v.y as f64, v.z as f64]
 }
 
+/// A foot's collision box in the world ([`World::foot_boxes_of`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FootBox {
+    pub center_m: [f64; 3],
+    pub quat_wxyz: [f64; 4],
+    pub half_extents_m: [f64; 3],
+}
+
 /// Moves the colliders of `bodies` to where those bodies now are. rapier moves a collider
 /// with its body only inside a step (after the solve), so after a teleport (a beam, a
 /// placement, `set_state`, new joint angles) the next step's collision detection would see
@@ -949,6 +957,28 @@ impl World {
     }
 
     /// Joint velocities of robot 0 by skill id, rad/s (ground truth).
+    /// Robot r's left and right foot boxes, computed from the foot bodies' current poses
+    /// (valid right after a placement too), as SimSpark's monitor reports its foot Transforms
+    /// (fidelity: geometry against the real server's).
+    pub fn foot_boxes_of(&self, robot: usize) -> [FootBox; 2] {
+        let h = &self.handles[robot];
+        [0, 1].map(|s| {
+            let col = &self.phys.colliders[h.feet[s]];
+            let pose = *self.phys.bodies[h.foot_bodies[s]].position()
+                * *col.position_wrt_parent().unwrap_or(&Pose::IDENTITY);
+            let q = pose.rotation;
+            let half = col
+                .shape()
+                .as_cuboid()
+                .map_or([f64::NAN; 3], |c| to_f64(c.half_extents));
+            FootBox {
+                center_m: to_f64(pose.translation),
+                quat_wxyz: [q.w as f64, q.x as f64, q.y as f64, q.z as f64],
+                half_extents_m: half,
+            }
+        })
+    }
+
     pub fn joint_velocities_rad_s(&self) -> Vec<f64> {
         let h = &self.handles[0];
         let mb = &self.phys.multibody_joints[h.multibody];

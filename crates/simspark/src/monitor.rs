@@ -92,14 +92,25 @@ pub enum MonitorError {
 pub const TORSO_MESH: &str = "models/naobody";
 pub const HEAD_MESH: &str = "models/naohead";
 pub const BALL_MESH: &str = "models/soccerball";
-const BODIES: [(&str, usize); 3] = [(TORSO_MESH, 3), (HEAD_MESH, 3), (BALL_MESH, 2)];
+/// The feet (`naoleg.rsg`, `naolegtoe.rsg`: the mesh is a direct child of the foot's
+/// Transform, whose origin is the foot box's centre).
+pub const LEFT_FOOT_MESH: &str = "models/lfoot";
+pub const RIGHT_FOOT_MESH: &str = "models/rfoot";
+const TRACKED: usize = 5;
+const BODIES: [(&str, usize); TRACKED] = [
+    (TORSO_MESH, 3),
+    (HEAD_MESH, 3),
+    (BALL_MESH, 2),
+    (LEFT_FOOT_MESH, 2),
+    (RIGHT_FOOT_MESH, 2),
+];
 
-/// Follows the torso and head of the first Nao in the scene, and the ball.
+/// Follows the torso, head and feet of the first Nao in the scene, and the ball.
 #[derive(Debug, Clone, Default)]
 pub struct SceneTracker {
     /// Pre-order `nd` index of each body's Transform (found in the last full state).
-    nodes: [Option<usize>; 3],
-    poses: [Option<BodyPose>; 3],
+    nodes: [Option<usize>; TRACKED],
+    poses: [Option<BodyPose>; TRACKED],
     /// Messages handled, full ones among them.
     pub messages: u64,
     pub full_messages: u64,
@@ -112,14 +123,17 @@ pub struct SceneUpdate {
     pub torso: Option<BodyPose>,
     pub head: Option<BodyPose>,
     pub ball: Option<BodyPose>,
+    /// Left and right foot box (centre and orientation; the monitor prints 6 significant
+    /// digits, so about 0.01 mm near the field's centre, 1 mm at |x| > 10 m).
+    pub feet: [Option<BodyPose>; 2],
 }
 
 struct Walk<'s, 'a> {
     index: usize,
     /// `nd` indices of the open nodes.
     path: Vec<usize>,
-    want: [Option<usize>; 3],
-    slt: [Option<&'s [Sexp<'a>]>; 3],
+    want: [Option<usize>; TRACKED],
+    slt: [Option<&'s [Sexp<'a>]>; TRACKED],
 }
 
 fn walk<'s, 'a>(node: &'s Sexp<'a>, w: &mut Walk<'s, 'a>, found: &mut [Option<usize>]) {
@@ -187,12 +201,12 @@ impl SceneTracker {
             .ok_or(MonitorError::NoScene)?;
         if full {
             // First pass: where the bodies are (a new robot changes the indices).
-            let mut found = [None; 3];
+            let mut found = [None; TRACKED];
             let mut w = Walk {
                 index: 0,
                 path: Vec::with_capacity(32),
-                want: [None; 3],
-                slt: [None; 3],
+                want: [None; TRACKED],
+                slt: [None; TRACKED],
             };
             walk(scene, &mut w, &mut found);
             self.nodes = found;
@@ -206,7 +220,7 @@ impl SceneTracker {
             index: 0,
             path: Vec::with_capacity(32),
             want: self.nodes,
-            slt: [None; 3],
+            slt: [None; TRACKED],
         };
         walk(scene, &mut w, &mut []);
         for (slot, target) in self.poses.iter_mut().enumerate() {
@@ -241,6 +255,7 @@ impl SceneTracker {
             torso: self.poses[0],
             head: self.poses[1],
             ball: self.poses[2],
+            feet: [self.poses[3], self.poses[4]],
         })
     }
 }
@@ -363,6 +378,37 @@ mod tests {
             "unchanged head kept"
         );
         assert_eq!((tr.messages, tr.full_messages), (2, 1));
+    }
+
+    /// The feet as SimSpark's scene has them (naoleg.rsg): the ankle's red sphere in its own
+    /// Transform, then the foot's Transform holding the foot mesh directly. The sphere's
+    /// Transform is not taken for the foot's.
+    #[test]
+    fn feet_are_the_transforms_holding_the_foot_meshes() {
+        let t0 = m_rot_x(0.0, [-5.0, 0.0, 0.385]);
+        let ankle = m_rot_x(0.0, [-5.03, 0.055, 0.0415]);
+        let lf = m_rot_x(10.0, [-5.0, 0.055, 0.01]);
+        let rf = m_rot_x(-10.0, [-5.0, -0.055, 0.012]);
+        let scene = format!(
+            "(RSG 0 1)((nd TRF {} (nd TRF {} (nd SMN (load models/naobody1.obj))))\
+             (nd TRF {} (nd SMN (load StdUnitSphere) (sSc 0.01 0.01 0.01)))\
+             (nd TRF {} (nd StaticMesh (setVisible 1) (load models/lfoot.obj) (sSc 0.08 0.08 0.08)))\
+             (nd TRF {} (nd StaticMesh (load models/rfoot.obj))))",
+            slt(&t0),
+            slt(&m_rot_x(0.0, [0.0; 3])),
+            slt(&ankle),
+            slt(&lf),
+            slt(&rf)
+        );
+        let mut tr = SceneTracker::new();
+        let u = tr.handle(&scene).unwrap();
+        let [l, r] = u.feet.map(Option::unwrap);
+        assert_eq!(l.pos_m, [-5.0, 0.055, 0.01]);
+        assert_eq!(r.pos_m, [-5.0, -0.055, 0.012]);
+        assert!((l.up_z - 10f64.to_radians().cos()).abs() < 1e-12);
+        assert!((l.quat_wxyz[1] - 5f64.to_radians().sin()).abs() < 1e-12);
+        assert!((r.quat_wxyz[1] + 5f64.to_radians().sin()).abs() < 1e-12);
+        assert_eq!(u.torso.unwrap().pos_m, [-5.0, 0.0, 0.385]);
     }
 
     #[test]

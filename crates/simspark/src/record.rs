@@ -119,6 +119,7 @@ impl Recorder {
                 &cmd,
                 self.session.percept(),
                 self.session.torso(),
+                self.session.scene().map(|u| u.feet),
                 n,
             );
             self.rows.push(row);

@@ -11,7 +11,9 @@
 //! * the state after this step: `<joint>_deg` (HJ), `torso_{x,y,z}_m`, `torso_q{w,x,y,z}`,
 //!   `torso_up_z` (monitor ground truth, `torso_exact` 1 when the message carried the
 //!   transform), `gyro_{x,y,z}_deg_s`, `acc_{x,y,z}_m_s2` (torso frame: x right, y forward,
-//!   z up), `<foot>_f{x,y,z}_n` (FRP force per foot/toe; 0 without contact).
+//!   z up), `<foot>_f{x,y,z}_n` (FRP force per foot/toe; 0 without contact);
+//! * optionally (traces recorded since session 8) the foot boxes' poses from the monitor:
+//!   `{lfoot,rfoot}_{x,y,z}_m`, `{lfoot,rfoot}_q{w,x,y,z}` (the box centre and orientation).
 //!
 //! Row 0 is the start state (its command: the last one of the setup before it). The
 //! command of row k was computed by the agent from the percept of row k-2's state: SimSpark
@@ -50,6 +52,24 @@ pub struct TraceRow {
     pub acc_m_s2: [f64; 3],
     /// Per foot of [`FOOT_NAMES`] the robot has (2, or 4 for type 4).
     pub foot_force_n: Vec<[f64; 3]>,
+    /// Left and right foot box pose (centre, orientation), when the trace has them.
+    pub foot_pose: Option<[FootPose; 2]>,
+}
+
+/// A foot box's pose in the world (monitor ground truth).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FootPose {
+    pub pos_m: [f64; 3],
+    pub quat_wxyz: [f64; 4],
+}
+
+/// The optional foot-pose columns, after the force columns.
+pub const FOOT_POSE_BODIES: [&str; 2] = ["lfoot", "rfoot"];
+
+fn foot_pose_header() -> impl Iterator<Item = String> {
+    FOOT_POSE_BODIES.iter().flat_map(|b| {
+        ["x_m", "y_m", "z_m", "qw", "qx", "qy", "qz"].map(move |c| format!("{b}_{c}"))
+    })
 }
 
 impl TraceRow {
@@ -60,6 +80,7 @@ impl TraceRow {
         cmd_rad_s: &[f64],
         percept: &Percept,
         torso: Option<BodyPose>,
+        foot_poses: Option<[Option<BodyPose>; 2]>,
         num_joints: usize,
     ) -> TraceRow {
         let nan3 = [f64::NAN; 3];
@@ -80,6 +101,12 @@ impl TraceRow {
                 .iter()
                 .map(|f| f.map_or([0.0; 3], |f| f.force_n))
                 .collect(),
+            foot_pose: foot_poses.map(|f| {
+                f.map(|p| FootPose {
+                    pos_m: p.map_or(nan3, |p| p.pos_m),
+                    quat_wxyz: p.map_or([f64::NAN; 4], |p| p.quat_wxyz),
+                })
+            }),
         }
     }
 
@@ -135,9 +162,20 @@ impl Trace {
         tracecsv::meta_value(&self.meta, key)
     }
 
+    /// Whether the rows carry the foot poses (all of them or none: [`Trace::to_csv`] writes
+    /// NaN for a row without).
+    pub fn has_foot_poses(&self) -> bool {
+        self.rows.iter().any(|r| r.foot_pose.is_some())
+    }
+
     pub fn to_csv(&self) -> String {
-        let mut out = String::with_capacity(self.rows.len() * 512);
-        tracecsv::write_head(&mut out, &self.meta, &header(self.num_joints));
+        let mut out = String::with_capacity(self.rows.len() * 640);
+        let poses = self.has_foot_poses();
+        let mut h = header(self.num_joints);
+        if poses {
+            h.extend(foot_pose_header());
+        }
+        tracecsv::write_head(&mut out, &self.meta, &h);
         for r in &self.rows {
             tracecsv::write_row_start(&mut out, r.cycle, r.time_s, &r.phase);
             for &v in &r.cmd_rad_s {
@@ -168,6 +206,18 @@ impl Trace {
                     num(&mut out, v, 2);
                 }
             }
+            if poses {
+                let nan = FootPose {
+                    pos_m: [f64::NAN; 3],
+                    quat_wxyz: [f64::NAN; 4],
+                };
+                for p in r.foot_pose.unwrap_or([nan; 2]) {
+                    for &v in p.pos_m.iter().chain(&p.quat_wxyz) {
+                        out.push(',');
+                        num(&mut out, v, 6);
+                    }
+                }
+            }
             out.push('\n');
         }
         out
@@ -187,8 +237,13 @@ impl Trace {
                 )
             })?;
         let num_joints = if robot_type == 4 { 24 } else { 22 };
-        let want = header(num_joints);
+        let mut want = header(num_joints);
         let got: Vec<&str> = r.header.split(',').collect();
+        let base = want.len();
+        let poses = got.len() > base;
+        if poses {
+            want.extend(foot_pose_header());
+        }
         if got != want {
             return Err(r.err(
                 hline,
@@ -200,7 +255,7 @@ impl Trace {
                 ),
             ));
         }
-        let feet = (want.len() - 3 - 2 * num_joints - 15) / 3;
+        let feet = (base - 3 - 2 * num_joints - 15) / 3;
         let meta = std::mem::take(&mut r.meta);
         let mut rows = Vec::new();
         for row in r.rows(&want) {
@@ -212,6 +267,16 @@ impl Trace {
             let exact = row.take(1)?[0] != 0.0;
             let ga = row.take(6)?;
             let ff = row.take(3 * feet)?;
+            let foot_pose = if poses {
+                let v = row.take(14)?;
+                let p = |k: usize| FootPose {
+                    pos_m: [v[k], v[k + 1], v[k + 2]],
+                    quat_wxyz: [v[k + 3], v[k + 4], v[k + 5], v[k + 6]],
+                };
+                Some([p(0), p(7)])
+            } else {
+                None
+            };
             rows.push(TraceRow {
                 cycle,
                 time_s: row.time_s()?,
@@ -225,6 +290,7 @@ impl Trace {
                 gyro_deg_s: [ga[0], ga[1], ga[2]],
                 acc_m_s2: [ga[3], ga[4], ga[5]],
                 foot_force_n: ff.chunks(3).map(|c| [c[0], c[1], c[2]]).collect(),
+                foot_pose,
             });
         }
         Ok(Trace {
@@ -256,6 +322,7 @@ mod tests {
             gyro_deg_s: [0.5, -0.25, 0.0],
             acc_m_s2: [0.0, 0.01, 9.81],
             foot_force_n: vec![[0.0, 0.5, 22.59]; if nj > 22 { 4 } else { 2 }],
+            foot_pose: None,
         }
     }
 
@@ -275,6 +342,26 @@ mod tests {
             let back = Trace::parse_csv(&csv, "t.csv").unwrap();
             assert_eq!(back, t);
             assert!(csv.contains(",-1,"), "compact numbers: {csv}");
+            // With the feet's poses (6 decimals: the monitor's precision near the centre).
+            let mut t = t;
+            for r in &mut t.rows {
+                r.foot_pose = Some([
+                    FootPose {
+                        pos_m: [-4.975123, 0.055, 0.009876],
+                        quat_wxyz: [0.999962, 0.0, -0.008727, 0.0],
+                    },
+                    FootPose {
+                        pos_m: [-4.975, -0.055, 0.01],
+                        quat_wxyz: [1.0, 0.0, 0.0, 0.0],
+                    },
+                ]);
+            }
+            let csv = t.to_csv();
+            assert!(csv.contains(",rfoot_qz\n"), "{csv}");
+            assert_eq!(Trace::parse_csv(&csv, "t.csv").unwrap(), t);
+            let cut = csv.replace(",rfoot_qz\n", "\n");
+            let e = Trace::parse_csv(&cut, "u.csv").unwrap_err();
+            assert!(e.what.contains("header"), "{e}");
         }
     }
 

@@ -17,7 +17,7 @@ use proptest::test_runner::TestCaseError;
 use skillopt_simspark::monitor::{BodyPose, SceneTracker};
 use skillopt_simspark::percept::{FootForce, Percept};
 use skillopt_simspark::sexp::{self, Limits, Sexp};
-use skillopt_simspark::trace::{Trace, TraceRow, header};
+use skillopt_simspark::trace::{FootPose, Trace, TraceRow, header};
 
 const SHORT: u32 = 512;
 const LONG: u32 = 20_000;
@@ -303,7 +303,12 @@ fn scene(before: usize, m: &[f64; 16], delta_m: &[f64; 16]) -> (String, String) 
     (full, delta)
 }
 
-fn row(nj: usize, feet: usize, v: &[f64], cycle: u32, phase: &str, exact: bool) -> TraceRow {
+fn row(
+    nj: usize,
+    feet: usize,
+    v: &[f64],
+    (cycle, phase, exact, poses): (u32, &str, bool, bool),
+) -> TraceRow {
     let mut it = v.iter().copied().cycle();
     let mut take = |n: usize| -> Vec<f64> { (0..n).map(|_| it.next().unwrap()).collect() };
     let t = take(8);
@@ -324,6 +329,14 @@ fn row(nj: usize, feet: usize, v: &[f64], cycle: u32, phase: &str, exact: bool) 
             .chunks(3)
             .map(|c| [c[0], c[1], c[2]])
             .collect(),
+        foot_pose: poses.then(|| {
+            let v = take(14);
+            let p = |k: usize| FootPose {
+                pos_m: [v[k], v[k + 1], v[k + 2]],
+                quat_wxyz: [v[k + 3], v[k + 4], v[k + 5], v[k + 6]],
+            };
+            [p(0), p(7)]
+        }),
     }
 }
 
@@ -340,8 +353,9 @@ fn trace() -> impl Strategy<Value = Trace> {
             ),
             0..4,
         ),
+        any::<bool>(),
     )
-        .prop_map(|(robot_type, extra, rows)| {
+        .prop_map(|(robot_type, extra, rows, poses)| {
             let nj = if robot_type == 4 { 24 } else { 22 };
             let feet = if nj > 22 { 4 } else { 2 };
             let mut meta = vec![("robot_type".to_string(), robot_type.to_string())];
@@ -352,7 +366,7 @@ fn trace() -> impl Strategy<Value = Trace> {
                 num_joints: nj,
                 rows: rows
                     .iter()
-                    .map(|(v, c, p, e)| row(nj, feet, v, *c, p, *e))
+                    .map(|(v, c, p, e)| row(nj, feet, v, (*c, p, *e, poses)))
                     .collect(),
             }
         })
