@@ -32,6 +32,59 @@ pub struct FootRow {
     pub simspark_fz_n: f64,
 }
 
+/// A trace's foot geometry in short (both feet, every row with poses).
+#[derive(Debug, Clone, Serialize)]
+pub struct FeetSummary {
+    pub name: String,
+    pub rows: usize,
+    /// RMS of the foot centre's distance from SimSpark's, mm.
+    pub centre_rms_mm: f64,
+    /// The largest one, mm, and its row.
+    pub centre_worst_mm: f64,
+    pub centre_worst_row: usize,
+    /// The largest orientation difference, deg.
+    pub rot_worst_deg: f64,
+}
+
+/// Summary of [`foot_geometry`]'s rows; `None` without foot poses.
+pub fn summary(name: &str, rows: &[FootRow]) -> Option<FeetSummary> {
+    if rows.is_empty() {
+        return None;
+    }
+    let d = |r: &FootRow| r.center_err_m.iter().map(|e| e * e).sum::<f64>().sqrt() * 1e3;
+    let worst = rows.iter().max_by(|a, b| d(a).total_cmp(&d(b)))?;
+    Some(FeetSummary {
+        name: name.to_string(),
+        rows: rows.len() / 2,
+        centre_rms_mm: (rows.iter().map(|r| d(r).powi(2)).sum::<f64>() / rows.len() as f64).sqrt(),
+        centre_worst_mm: d(worst),
+        centre_worst_row: worst.row,
+        rot_worst_deg: rows.iter().map(|r| r.rot_err_deg).fold(0.0, f64::max),
+    })
+}
+
+/// The feet table (Markdown).
+pub fn feet_table(rows: &[FeetSummary]) -> String {
+    let mut s = String::from(
+        "
+| trace | rows | foot centre RMS (mm) | worst (mm, row) | worst orientation (deg) |
+|---|---|---|---|---|
+",
+    );
+    for r in rows {
+        s.push_str(&format!(
+            "| {} | {} | {:.2} | {:.2} ({}) | {:.2} |
+",
+            r.name, r.rows, r.centre_rms_mm, r.centre_worst_mm, r.centre_worst_row, r.rot_worst_deg
+        ));
+    }
+    s.push_str(
+        "
+Feet: skillopt's foot boxes placed by its kinematics in each row's state against SimSpark's (docs/fidelity.md \"The feet\").\n",
+    );
+    s
+}
+
 /// Rotates `v` by the unit quaternion `q` (w, x, y, z).
 fn rotate(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
     let [w, x, y, z] = q;

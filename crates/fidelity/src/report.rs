@@ -58,6 +58,9 @@ pub struct Report {
     /// One-step errors of every trace ([`crate::one_step`]): row k's state, one step with row
     /// k+1's command, compared with row k+1.
     pub one_step: Vec<OneStepSummary>,
+    /// The feet's geometry against SimSpark's, for traces recorded with foot poses
+    /// ([`crate::feet`]).
+    pub feet: Vec<crate::feet::FeetSummary>,
 }
 
 impl Report {
@@ -66,6 +69,9 @@ impl Report {
         let mut s = markdown_table(&self.open_loop);
         if !self.one_step.is_empty() {
             s.push_str(&one_step_table(&self.one_step));
+        }
+        if !self.feet.is_empty() {
+            s.push_str(&crate::feet::feet_table(&self.feet));
         }
         if !self.closed_loop.is_empty() {
             s.push_str(
@@ -168,6 +174,7 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
     let _ = writeln!(log, "physics: {:?}", opts.physics);
     let mut open_loop = Vec::new();
     let mut one_step = Vec::new();
+    let mut feet = Vec::new();
     let mut replays = Vec::new();
     for t in &traces {
         let r = replay(t, opts.physics)?;
@@ -192,6 +199,10 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
         one_step.push(
             crate::one_step::one_step(t, opts.physics, 0..usize::MAX)?.summary(0..usize::MAX),
         );
+        feet.extend(crate::feet::summary(
+            &t.name,
+            &crate::feet::foot_geometry(t)?,
+        ));
     }
     let mut closed_loop = Vec::new();
     if opts.closed_loop_seeds > 0 {
@@ -257,6 +268,7 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
         open_loop,
         closed_loop,
         one_step,
+        feet,
     };
     if let Some(o) = &opts.out {
         write_file(&o.join("table.md"), &report.markdown())?;
