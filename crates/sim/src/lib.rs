@@ -15,8 +15,8 @@ pub use model::{
 /// ODE's joint-stop parameters (vendored rapier, VENDORED.md change 11).
 pub use rapier3d::dynamics::OdeJointStops;
 pub use t1::{
-    MotorCommand, T1BallState, T1Config, T1Env, T1MechState, T1Model, T1Perception, T1Physics,
-    T1World, T1WorldState,
+    MotorCommand, T1_MAX_ROBOTS, T1BallState, T1Config, T1Env, T1MechState, T1Model, T1Perception,
+    T1Physics, T1World, T1WorldState,
 };
 pub use world::{
     CYCLE_S, FootForce, KinematicState, NoiseConfig, Perception, PhysicsSettings,

@@ -579,18 +579,54 @@ pub struct T1MechState {
     pub joint_vel_rad_s: Vec<f64>,
 }
 
+/// One robot's part of a saved world state.
+#[derive(Clone)]
+struct RobotSaved {
+    commands: Vec<MotorCommand>,
+    pending: Vec<MotorCommand>,
+    perception: T1Perception,
+    prev_origin_vel: [f64; 3],
+}
+
 /// A saved T1 world state ([`T1World::save_state`]); opaque.
 #[derive(Clone)]
 pub struct T1WorldState {
     phys: Physics,
-    pending: Vec<MotorCommand>,
-    perception: T1Perception,
-    prev_origin_vel: [f64; 3],
+    robots: Vec<RobotSaved>,
     time_s: f64,
     diverged: bool,
 }
 
-/// One T1 on a flat ground, stepped in the server's 20 ms cycle.
+/// The most robots one world holds: the collision groups give each robot one bit beside the
+/// bits of the model's excluded bodies (6 for the T1), 32 bits in all.
+pub const T1_MAX_ROBOTS: usize = 26;
+
+/// One T1 of a world: its rapier handles, its commands and its perception.
+struct Robot {
+    bodies: Vec<RigidBodyHandle>,
+    torso: RigidBodyHandle,
+    multibody: MultibodyIndex,
+    /// Multibody link id per joint.
+    links: Vec<usize>,
+    /// Per joint: (parent body handle, child body handle).
+    joint_bodies: Vec<(RigidBodyHandle, RigidBodyHandle)>,
+    /// The last commands given ([`T1World::set_robot_commands`]); sticky.
+    commands: Vec<MotorCommand>,
+    /// With the action delay: the commands that act in the next step.
+    pending: Vec<MotorCommand>,
+    perception: T1Perception,
+    prev_origin_vel: [f64; 3],
+    /// Scratch (no allocation in `step`).
+    applied: Vec<MotorCommand>,
+    torque: Vec<f64>,
+}
+
+/// One T1, or a team of N T1s, on a flat ground, stepped in the server's 20 ms cycle. A team
+/// is one rapier world ([`T1World::with_robots`]): the robots collide with each other (every
+/// part with every part of another robot, as rcsssmj's MuJoCo world, where all collision geoms
+/// have `contype`/`conaffinity` 1) and with the ball; each has its own commands, perception and
+/// placement. The one-robot methods (`step`, `beam`, `perception`, ...) act on robot 0; the
+/// `robot_*` ones take a robot index.
 pub struct T1World {
     cfg: T1Config,
     model: T1Model,
@@ -600,26 +636,337 @@ pub struct T1World {
     phys: Physics,
     /// The world as built (zero pose, at the beam height, at rest).
     fresh: Physics,
-    bodies: Vec<RigidBodyHandle>,
-    torso: RigidBodyHandle,
-    multibody: MultibodyIndex,
-    /// Multibody link id per joint.
-    links: Vec<usize>,
+    robots: Vec<Robot>,
     /// Where the torso's rapier frame sits in MuJoCo's torso frame (its centre of mass, or 0:
     /// `T1Physics::root_frame_at_com`); the rapier frame has MuJoCo's orientation.
     root_offset: Vector,
-    /// Per joint: (parent body handle, child body handle).
-    joint_bodies: Vec<(RigidBodyHandle, RigidBodyHandle)>,
-    pending: Vec<MotorCommand>,
-    perception: T1Perception,
-    prev_origin_vel: [f64; 3],
     time_s: f64,
     diverged: bool,
-    /// Scratch (no allocation in `step`).
-    applied: Vec<MotorCommand>,
-    torque: Vec<f64>,
     /// RCSSServerMJ's ball, after [`T1World::add_ball`] (`t1/ball.rs`).
     ball: Option<ball::Ball>,
+}
+
+/// The collision groups of the model's excluded bodies (MuJoCo `<contact><exclude>`), per
+/// robot: each excluded body kind has a bit, each robot a bit. An excluded body of robot `r`
+/// is a member of its kind's bit and of `r`'s bit, and filters out its partners' kind bits
+/// and `r`'s bit: so two partners of one robot share no (member, filter) bit and never touch,
+/// while a pair across robots always has the other robot's bit in common, and non-partners of
+/// one robot their kind bits. With one robot these decide every pair as the kind bits alone
+/// did (sessions 1-7).
+struct ExcludeGroups {
+    /// Per body: its kind's bit.
+    kind_bit: Vec<Option<u32>>,
+    /// The first robot bit.
+    robot_bit0: u32,
+}
+
+impl ExcludeGroups {
+    fn new(model: &T1Model) -> ExcludeGroups {
+        let mut kind_bit = vec![None; model.bodies().len()];
+        let mut next_bit = 0u32;
+        for pair in model.contact_exclude() {
+            for b in pair {
+                if kind_bit[*b].is_none() && next_bit < 32 {
+                    kind_bit[*b] = Some(1u32 << next_bit);
+                    next_bit += 1;
+                }
+            }
+        }
+        ExcludeGroups {
+            kind_bit,
+            robot_bit0: next_bit,
+        }
+    }
+
+    fn max_robots(&self) -> usize {
+        (32 - self.robot_bit0) as usize
+    }
+
+    /// The groups of a collider of `body` on robot `r`.
+    fn groups(&self, model: &T1Model, body: usize, r: usize) -> InteractionGroups {
+        let mut filter = Group::ALL;
+        let mut member = Group::ALL;
+        if let Some(bit) = self.kind_bit[body] {
+            let robot = 1u32 << (self.robot_bit0 + r as u32);
+            member = Group::from_bits_truncate(bit | robot);
+            filter &= !Group::from_bits_truncate(robot);
+            for [a, b] in model.contact_exclude() {
+                let other = if *a == body {
+                    Some(*b)
+                } else if *b == body {
+                    Some(*a)
+                } else {
+                    None
+                };
+                if let Some(bit) = other.and_then(|o| self.kind_bit[o]) {
+                    filter &= !Group::from_bits_truncate(bit);
+                }
+            }
+        }
+        InteractionGroups::new(member, filter, InteractionTestMode::And)
+    }
+}
+
+/// Inserts robot `r` into `phys`, its torso origin at (x, y, beam height), upright, facing +x,
+/// all joints at 0, at rest.
+fn build_robot(
+    phys: &mut Physics,
+    model: &T1Model,
+    ps: &T1Physics,
+    groups: &ExcludeGroups,
+    root_offset: Vector,
+    r: usize,
+    at: [f64; 2],
+) -> Result<Robot, SimError> {
+    let frames = model.body_frames(&[]);
+    // Body i's frame offset in its MuJoCo frame (only the torso's moves).
+    let offset = |i: usize| if i == 0 { root_offset } else { Vector::ZERO };
+    let mut bodies = Vec::with_capacity(model.bodies().len());
+    for (i, b) in model.bodies().iter().enumerate() {
+        let (p, q) = frames[i];
+        let pos = v3([p[0] + at[0], p[1] + at[1], p[2] + T1_BEAM_HEIGHT_M]) + rot(q) * offset(i);
+        let mprops = MassProperties::with_principal_inertia_frame(
+            v3(b.com_m) - offset(i),
+            b.mass_kg as f32,
+            v3(b.inertia_principal_kg_m2),
+            rot(b.inertia_quat_wxyz),
+        );
+        let h = phys.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .pose(Pose::from_parts(pos, rot(q)))
+                .additional_mass_properties(mprops)
+                .can_sleep(false),
+        );
+        bodies.push(h);
+    }
+    for c in model.colliders() {
+        let builder = match c.shape {
+            T1Shape::Box { half_extents_m: h } => {
+                ColliderBuilder::cuboid(h[0] as f32, h[1] as f32, h[2] as f32)
+            }
+            T1Shape::Sphere { radius_m } => ColliderBuilder::ball(radius_m as f32),
+            T1Shape::Capsule {
+                radius_m,
+                half_length_m,
+            } => ColliderBuilder::capsule_z(half_length_m as f32, radius_m as f32),
+        };
+        let col = builder
+            .position(Pose::from_parts(
+                v3(c.pos_m) - offset(c.body),
+                rot(c.quat_wxyz),
+            ))
+            .density(0.0)
+            .friction(c.friction[0] as f32)
+            .friction_combine_rule(CoefficientCombineRule::Max)
+            .collision_groups(groups.groups(model, c.body, r));
+        phys.colliders
+            .insert_with_parent(col, bodies[c.body], &mut phys.bodies);
+    }
+    // Each body's mass properties now (rapier would derive them from the colliders and the
+    // additional ones at the first step only; `set_mech_state` reads them before that).
+    for h in &bodies {
+        phys.bodies[*h].recompute_mass_properties_from_colliders(&phys.colliders);
+    }
+    // Joints in body order (parents first).
+    let mut joint_handles = Vec::with_capacity(model.joints().len());
+    let mut joint_bodies = Vec::with_capacity(model.joints().len());
+    let mut order: Vec<usize> = (0..model.joints().len()).collect();
+    order.sort_by_key(|&j| model.joints()[j].body);
+    let mut handle_of = vec![None; model.joints().len()];
+    for j in order {
+        let s = &model.joints()[j];
+        let child = &model.bodies()[s.body];
+        let parent = child
+            .parent
+            .expect("validated: jointed bodies have parents");
+        // rapier's free axis is the joint frame's x: frames that map x to the hinge axis.
+        let f = Rotation::from_rotation_arc(Vector::X, v3(s.axis).normalize());
+        // Parent side: the child's frame at the zero angle, then the joint position.
+        let cq = rot(child.quat_wxyz);
+        let frame1 = Pose::from_parts(v3(child.pos_m) + cq * v3(s.pos_m) - offset(parent), cq * f);
+        let frame2 = Pose::from_parts(v3(s.pos_m), f);
+        let joint = GenericJointBuilder::new(JointAxesMask::LOCKED_REVOLUTE_AXES)
+            .local_frame1(frame1)
+            .local_frame2(frame2)
+            .limits(
+                JointAxis::AngX,
+                [s.range_rad[0] as f32, s.range_rad[1] as f32],
+            )
+            .motor_model(JointAxis::AngX, MotorModel::AccelerationBased)
+            .motor_velocity(JointAxis::AngX, 0.0, ps.frictionloss_gain)
+            .motor_max_force(JointAxis::AngX, s.frictionloss_nm as f32)
+            .contacts_enabled(false)
+            .build();
+        let h = phys
+            .multibody_joints
+            .insert(bodies[parent], bodies[s.body], joint, true)
+            .ok_or_else(|| ModelError::Invalid {
+                source_name: T1_SOURCE.into(),
+                message: format!("joint `{}` would close a loop", s.name),
+            })?;
+        handle_of[j] = Some(h);
+    }
+    for (j, s) in model.joints().iter().enumerate() {
+        let parent = model.bodies()[s.body].parent.expect("validated");
+        joint_bodies.push((bodies[parent], bodies[s.body]));
+        joint_handles.push(handle_of[j].expect("inserted"));
+    }
+    let torso = bodies[0];
+    let multibody = phys
+        .multibody_joints
+        .rigid_body_link(torso)
+        .expect("torso in the multibody")
+        .multibody;
+    let links: Vec<usize> = joint_handles
+        .iter()
+        .map(|h| phys.multibody_joints.get(*h).expect("joint").1)
+        .collect();
+    let mb = phys
+        .multibody_joints
+        .get_multibody_mut(multibody)
+        .expect("multibody");
+    mb.set_self_contacts_enabled(ps.self_contacts);
+    // MuJoCo's per-DoF damping (implicit in rapier as in MuJoCo's Euler integrator) and
+    // armature (added to the mass matrix diagonal, as MuJoCo does). The free root has none
+    // (rapier's default is 0.1 on every angular DoF).
+    mb.damping_mut().fill(0.0);
+    mb.armature_mut().fill(0.0);
+    for (j, s) in model.joints().iter().enumerate() {
+        let dof = mb.link(links[j]).expect("link").assembly_id();
+        mb.damping_mut()[dof] = s.damping_nm_s_rad as f32;
+        mb.armature_mut()[dof] = s.armature_kg_m2 as f32;
+    }
+    mb.forward_kinematics(&phys.bodies, true);
+    mb.update_rigid_bodies(&mut phys.bodies, true);
+    let n = model.joints().len();
+    Ok(Robot {
+        bodies,
+        torso,
+        multibody,
+        links,
+        joint_bodies,
+        commands: vec![MotorCommand::default(); n],
+        pending: vec![MotorCommand::default(); n],
+        perception: T1Perception::new(n),
+        prev_origin_vel: [0.0; 3],
+        applied: vec![MotorCommand::default(); n],
+        torque: vec![0.0; n],
+    })
+}
+
+impl Robot {
+    /// The torso's velocity now, world: (its rapier frame origin's linear velocity, its
+    /// angular velocity), from the multibody's free-root generalized velocity. rapier writes
+    /// the links' velocities into their rigid bodies only at the start of the next step, so
+    /// after a step `rb.linvel()`/`angvel()` still hold the velocity of the last 5 ms step's
+    /// start: read there, GYR and ACC lagged MuJoCo's by one step (the Nao's one-cycle lag,
+    /// `World::update_perception`, was the same).
+    fn torso_velocity(&self, phys: &Physics) -> (Vector, Vector) {
+        let v = phys.multibody_joints[self.multibody].generalized_velocity();
+        (Vector::new(v[0], v[1], v[2]), Vector::new(v[3], v[4], v[5]))
+    }
+
+    /// Velocity of the torso body origin (the `torso` site), world.
+    fn origin_vel(&self, phys: &Physics, root_offset: Vector) -> [f64; 3] {
+        let rb = &phys.bodies[self.torso];
+        let (lin, w) = self.torso_velocity(phys);
+        let r = self.torso_origin(phys, root_offset) - rb.translation();
+        to_f64(lin + w.cross(r))
+    }
+
+    /// The torso body origin (MuJoCo's torso frame, the `torso` site), world.
+    fn torso_origin(&self, phys: &Physics, root_offset: Vector) -> Vector {
+        let rb = &phys.bodies[self.torso];
+        rb.translation() - *rb.rotation() * root_offset
+    }
+
+    fn update_perception(
+        &mut self,
+        phys: &Physics,
+        root_offset: Vector,
+        dt: f64,
+        time_s: f64,
+        at_rest: bool,
+    ) {
+        let rb = &phys.bodies[self.torso];
+        let r = *rb.rotation();
+        let inv = r.inverse();
+        let vel = self.origin_vel(phys, root_offset);
+        let angvel = self.torso_velocity(phys).1;
+        let origin = self.torso_origin(phys, root_offset);
+        let p = &mut self.perception;
+        p.time_s = time_s;
+        let mb = &phys.multibody_joints[self.multibody];
+        for (j, l) in self.links.iter().enumerate() {
+            let link = mb.link(*l).expect("link");
+            p.joint_rad[j] = link.joint.coords()[3] as f64;
+            p.joint_vel_rad_s[j] = mb.joint_velocity(link)[0] as f64;
+        }
+        p.gyro_rad_s = to_f64(inv * angvel);
+        let acc = if at_rest {
+            [0.0, 0.0, T1_GRAVITY_M_S2]
+        } else {
+            let pv = self.prev_origin_vel;
+            [
+                (vel[0] - pv[0]) / dt,
+                (vel[1] - pv[1]) / dt,
+                (vel[2] - pv[2]) / dt + T1_GRAVITY_M_S2,
+            ]
+        };
+        p.accel_m_s2 = to_f64(inv * v3(acc));
+        p.torso_pos_m = to_f64(origin);
+        p.torso_quat_wxyz = [r.w as f64, r.x as f64, r.y as f64, r.z as f64];
+        p.torso_up_z = (r * Vector::Z).z as f64;
+        self.prev_origin_vel = vel;
+    }
+
+    /// PD torques from the current state, clamped, applied as equal and opposite torques on
+    /// the joint's child and parent bodies (a pure generalized force on the hinge DoF).
+    fn apply_pd_torques(&mut self, phys: &mut Physics, model: &T1Model) {
+        let mb = &phys.multibody_joints[self.multibody];
+        for (j, spec) in model.joints().iter().enumerate() {
+            let link = mb.link(self.links[j]).expect("link");
+            let q = link.joint.coords()[3] as f64;
+            let dq = mb.joint_velocity(link)[0] as f64;
+            let c = &self.applied[j];
+            let t = c.kp * (c.q_rad - q) + c.kd * (c.dq_rad_s - dq) + c.tau_nm;
+            self.torque[j] = t.clamp(-spec.force_limit_nm, spec.force_limit_nm);
+        }
+        for h in &self.bodies {
+            phys.bodies[*h].reset_torques(false);
+        }
+        for (j, spec) in model.joints().iter().enumerate() {
+            let (parent, child) = self.joint_bodies[j];
+            let axis = *phys.bodies[child].rotation() * v3(spec.axis);
+            let t = axis * self.torque[j] as f32;
+            phys.bodies[child].add_torque(t, false);
+            phys.bodies[parent].add_torque(-t, false);
+        }
+    }
+
+    fn joint_rad(&self, phys: &Physics) -> Vec<f64> {
+        let mb = &phys.multibody_joints[self.multibody];
+        self.links
+            .iter()
+            .map(|l| mb.link(*l).expect("link").joint.coords()[3] as f64)
+            .collect()
+    }
+
+    fn saved(&self) -> RobotSaved {
+        RobotSaved {
+            commands: self.commands.clone(),
+            pending: self.pending.clone(),
+            perception: self.perception.clone(),
+            prev_origin_vel: self.prev_origin_vel,
+        }
+    }
+
+    fn restore(&mut self, s: &RobotSaved) {
+        self.commands.clone_from(&s.commands);
+        self.pending.clone_from(&s.pending);
+        self.perception.clone_from(&s.perception);
+        self.prev_origin_vel = s.prev_origin_vel;
+    }
 }
 
 impl T1World {
@@ -627,7 +974,17 @@ impl T1World {
         Self::with_model(T1Model::builtin()?, cfg)
     }
 
+    /// One T1.
     pub fn with_model(model: T1Model, cfg: &T1Config) -> Result<T1World, SimError> {
+        Self::with_robots(model, cfg, 1)
+    }
+
+    /// A team of `n` T1s (1 to [`T1_MAX_ROBOTS`]) in one world, the ball's world when
+    /// [`T1World::add_ball`] is called. Robot `r` starts (and [`T1World::reset`] returns it)
+    /// at (0, `r` m), upright at the beam height, facing +x; place them where they belong with
+    /// [`T1World::beam_robot`] or [`T1World::place_robot`]. With `n` = 1 this is the one-robot
+    /// world of [`T1World::with_model`], bit for bit.
+    pub fn with_robots(model: T1Model, cfg: &T1Config, n: usize) -> Result<T1World, SimError> {
         let ps = cfg.physics;
         let mut phys = Physics {
             islands: IslandManager::new(),
@@ -651,165 +1008,31 @@ impl T1World {
             ground,
             &mut phys.bodies,
         );
-        let frames = model.body_frames(&[]);
-        // Excluded pairs by collision groups: each excluded body gets its own group bit and
-        // filters out its partners' bits (every other collider is in, and sees, all groups).
-        let mut group_of = vec![None; model.bodies().len()];
-        let mut next_bit = 0u32;
-        for pair in model.contact_exclude() {
-            for b in pair {
-                if group_of[*b].is_none() && next_bit < 32 {
-                    group_of[*b] = Some(1u32 << next_bit);
-                    next_bit += 1;
-                }
-            }
+        let groups = ExcludeGroups::new(&model);
+        let max = groups.max_robots().min(T1_MAX_ROBOTS);
+        if n == 0 || n > max {
+            return Err(SimError::from(ModelError::Invalid {
+                source_name: T1_SOURCE.into(),
+                message: format!("a T1 world holds 1 to {max} robots, asked for {n}"),
+            }));
         }
         let root_offset = if ps.root_frame_at_com {
             v3(model.bodies()[0].com_m)
         } else {
             Vector::ZERO
         };
-        // Body i's frame offset in its MuJoCo frame (only the torso's moves).
-        let offset = |i: usize| if i == 0 { root_offset } else { Vector::ZERO };
-        let mut bodies = Vec::with_capacity(model.bodies().len());
-        for (i, b) in model.bodies().iter().enumerate() {
-            let (p, q) = frames[i];
-            let pos = v3([p[0], p[1], p[2] + T1_BEAM_HEIGHT_M]) + rot(q) * offset(i);
-            let mprops = MassProperties::with_principal_inertia_frame(
-                v3(b.com_m) - offset(i),
-                b.mass_kg as f32,
-                v3(b.inertia_principal_kg_m2),
-                rot(b.inertia_quat_wxyz),
-            );
-            let h = phys.bodies.insert(
-                RigidBodyBuilder::dynamic()
-                    .pose(Pose::from_parts(pos, rot(q)))
-                    .additional_mass_properties(mprops)
-                    .can_sleep(false),
-            );
-            bodies.push(h);
+        let mut robots = Vec::with_capacity(n);
+        for r in 0..n {
+            robots.push(build_robot(
+                &mut phys,
+                &model,
+                &ps,
+                &groups,
+                root_offset,
+                r,
+                [0.0, r as f64],
+            )?);
         }
-        for c in model.colliders() {
-            let builder = match c.shape {
-                T1Shape::Box { half_extents_m: h } => {
-                    ColliderBuilder::cuboid(h[0] as f32, h[1] as f32, h[2] as f32)
-                }
-                T1Shape::Sphere { radius_m } => ColliderBuilder::ball(radius_m as f32),
-                T1Shape::Capsule {
-                    radius_m,
-                    half_length_m,
-                } => ColliderBuilder::capsule_z(half_length_m as f32, radius_m as f32),
-            };
-            let mut filter = Group::ALL;
-            let mut member = Group::ALL;
-            if let Some(bit) = group_of[c.body] {
-                member = Group::from_bits_truncate(bit);
-                for [a, b] in model.contact_exclude() {
-                    let other = if *a == c.body {
-                        Some(*b)
-                    } else if *b == c.body {
-                        Some(*a)
-                    } else {
-                        None
-                    };
-                    if let Some(bit) = other.and_then(|o| group_of[o]) {
-                        filter &= !Group::from_bits_truncate(bit);
-                    }
-                }
-            }
-            let col = builder
-                .position(Pose::from_parts(
-                    v3(c.pos_m) - offset(c.body),
-                    rot(c.quat_wxyz),
-                ))
-                .density(0.0)
-                .friction(c.friction[0] as f32)
-                .friction_combine_rule(CoefficientCombineRule::Max)
-                .collision_groups(InteractionGroups::new(
-                    member,
-                    filter,
-                    InteractionTestMode::And,
-                ));
-            phys.colliders
-                .insert_with_parent(col, bodies[c.body], &mut phys.bodies);
-        }
-        // Each body's mass properties now (rapier would derive them from the colliders and the
-        // additional ones at the first step only; `set_mech_state` reads them before that).
-        for h in &bodies {
-            phys.bodies[*h].recompute_mass_properties_from_colliders(&phys.colliders);
-        }
-        // Joints in body order (parents first).
-        let mut joint_handles = Vec::with_capacity(model.joints().len());
-        let mut joint_bodies = Vec::with_capacity(model.joints().len());
-        let mut order: Vec<usize> = (0..model.joints().len()).collect();
-        order.sort_by_key(|&j| model.joints()[j].body);
-        let mut handle_of = vec![None; model.joints().len()];
-        for j in order {
-            let s = &model.joints()[j];
-            let child = &model.bodies()[s.body];
-            let parent = child
-                .parent
-                .expect("validated: jointed bodies have parents");
-            // rapier's free axis is the joint frame's x: frames that map x to the hinge axis.
-            let f = Rotation::from_rotation_arc(Vector::X, v3(s.axis).normalize());
-            // Parent side: the child's frame at the zero angle, then the joint position.
-            let cq = rot(child.quat_wxyz);
-            let frame1 =
-                Pose::from_parts(v3(child.pos_m) + cq * v3(s.pos_m) - offset(parent), cq * f);
-            let frame2 = Pose::from_parts(v3(s.pos_m), f);
-            let joint = GenericJointBuilder::new(JointAxesMask::LOCKED_REVOLUTE_AXES)
-                .local_frame1(frame1)
-                .local_frame2(frame2)
-                .limits(
-                    JointAxis::AngX,
-                    [s.range_rad[0] as f32, s.range_rad[1] as f32],
-                )
-                .motor_model(JointAxis::AngX, MotorModel::AccelerationBased)
-                .motor_velocity(JointAxis::AngX, 0.0, ps.frictionloss_gain)
-                .motor_max_force(JointAxis::AngX, s.frictionloss_nm as f32)
-                .contacts_enabled(false)
-                .build();
-            let h = phys
-                .multibody_joints
-                .insert(bodies[parent], bodies[s.body], joint, true)
-                .ok_or_else(|| ModelError::Invalid {
-                    source_name: T1_SOURCE.into(),
-                    message: format!("joint `{}` would close a loop", s.name),
-                })?;
-            handle_of[j] = Some(h);
-        }
-        for (j, s) in model.joints().iter().enumerate() {
-            let parent = model.bodies()[s.body].parent.expect("validated");
-            joint_bodies.push((bodies[parent], bodies[s.body]));
-            joint_handles.push(handle_of[j].expect("inserted"));
-        }
-        let torso = bodies[0];
-        let multibody = phys
-            .multibody_joints
-            .rigid_body_link(torso)
-            .expect("torso in the multibody")
-            .multibody;
-        let links: Vec<usize> = joint_handles
-            .iter()
-            .map(|h| phys.multibody_joints.get(*h).expect("joint").1)
-            .collect();
-        let mb = phys
-            .multibody_joints
-            .get_multibody_mut(multibody)
-            .expect("multibody");
-        mb.set_self_contacts_enabled(ps.self_contacts);
-        // MuJoCo's per-DoF damping (implicit in rapier as in MuJoCo's Euler integrator) and
-        // armature (added to the mass matrix diagonal, as MuJoCo does). The free root has none
-        // (rapier's default is 0.1 on every angular DoF).
-        mb.damping_mut().fill(0.0);
-        mb.armature_mut().fill(0.0);
-        for (j, s) in model.joints().iter().enumerate() {
-            let dof = mb.link(links[j]).expect("link").assembly_id();
-            mb.damping_mut()[dof] = s.damping_nm_s_rad as f32;
-            mb.armature_mut()[dof] = s.armature_kg_m2 as f32;
-        }
-        mb.forward_kinematics(&phys.bodies, true);
-        mb.update_rigid_bodies(&mut phys.bodies, true);
 
         let mut params = IntegrationParameters {
             dt: (T1_CYCLE_S / ps.substeps.max(1) as f64) as f32,
@@ -826,7 +1049,6 @@ impl T1World {
             soft.damping_ratio = ps.contact_damping_ratio;
         }
 
-        let n = model.joints().len();
         let mut w = T1World {
             cfg: cfg.clone(),
             params,
@@ -834,19 +1056,10 @@ impl T1World {
             ccd: CCDSolver::new(),
             fresh: phys.clone(),
             phys,
-            bodies,
-            torso,
-            multibody,
-            links,
+            robots,
             root_offset,
-            joint_bodies,
-            pending: vec![MotorCommand::default(); n],
-            perception: T1Perception::new(n),
-            prev_origin_vel: [0.0; 3],
             time_s: 0.0,
             diverged: false,
-            applied: vec![MotorCommand::default(); n],
-            torque: vec![0.0; n],
             ball: None,
             model,
         };
@@ -863,36 +1076,58 @@ impl T1World {
     pub fn num_joints(&self) -> usize {
         self.model.joints().len()
     }
+    /// The robots in this world.
+    pub fn num_robots(&self) -> usize {
+        self.robots.len()
+    }
     pub fn time_s(&self) -> f64 {
         self.time_s
     }
+    /// Robot 0's perception.
     pub fn perception(&self) -> &T1Perception {
-        &self.perception
+        &self.robots[0].perception
+    }
+    /// Robot `r`'s perception (after the last step or placement). Panics if `r` is not a robot
+    /// of this world, as every `robot_*` method.
+    pub fn robot_perception(&self, r: usize) -> &T1Perception {
+        &self.robots[r].perception
     }
 
     /// The start of a trial: the server's beam to (0, 0) facing +x (all joints 0, torso origin
     /// at 0.6735 m, everything at rest), no command pending (limp joints until the first one
-    /// acts), time 0.
+    /// acts), time 0. A team: every robot back to its start (robot `r` at (0, `r` m)).
     pub fn reset(&mut self) {
         self.phys.clone_from(&self.fresh);
         self.pipeline = PhysicsPipeline::new();
-        self.pending.fill(MotorCommand::default());
         self.time_s = 0.0;
         self.diverged = false;
-        self.prev_origin_vel = [0.0; 3];
         if let Some(b) = self.ball.as_mut() {
             b.reset_sensed();
         }
-        self.update_perception(true);
+        let dt = self.params.dt as f64;
+        for robot in &mut self.robots {
+            robot.commands.fill(MotorCommand::default());
+            robot.pending.fill(MotorCommand::default());
+            robot.prev_origin_vel = [0.0; 3];
+            robot.update_perception(&self.phys, self.root_offset, dt, 0.0, true);
+        }
     }
 
     /// The server's beam: torso origin at (x, y, 0.6735 m), upright, facing `yaw_deg`
     /// (0 = +x); all joint angles and every velocity zeroed. The pending command is kept.
     pub fn beam(&mut self, x_m: f64, y_m: f64, yaw_deg: f64) {
-        self.place_pose(Pose::from_parts(
-            Vector::new(x_m as f32, y_m as f32, T1_BEAM_HEIGHT_M as f32),
-            Rotation::from_rotation_z((yaw_deg as f32).to_radians()),
-        ));
+        self.beam_robot(0, x_m, y_m, yaw_deg);
+    }
+
+    /// [`T1World::beam`] for robot `r`.
+    pub fn beam_robot(&mut self, r: usize, x_m: f64, y_m: f64, yaw_deg: f64) {
+        self.place_pose(
+            r,
+            Pose::from_parts(
+                Vector::new(x_m as f32, y_m as f32, T1_BEAM_HEIGHT_M as f32),
+                Rotation::from_rotation_z((yaw_deg as f32).to_radians()),
+            ),
+        );
     }
 
     /// The monitor's placement (rcsssmj's `place_at` + `init_joints`): torso origin at `pos_m`
@@ -900,28 +1135,34 @@ impl T1World {
     /// lying for a get-up; all joint angles and every velocity zeroed. The pending command is
     /// kept. Non-finite numbers: nothing happens.
     pub fn place(&mut self, pos_m: [f64; 3], quat_wxyz: [f64; 4]) {
+        self.place_robot(0, pos_m, quat_wxyz);
+    }
+
+    /// [`T1World::place`] for robot `r`.
+    pub fn place_robot(&mut self, r: usize, pos_m: [f64; 3], quat_wxyz: [f64; 4]) {
         if !pos_m.iter().chain(&quat_wxyz).all(|v| v.is_finite()) {
             return;
         }
         let q = unit_quat(quat_wxyz).unwrap_or([1.0, 0.0, 0.0, 0.0]);
-        self.place_pose(Pose::from_parts(v3(pos_m), rot(q)));
+        self.place_pose(r, Pose::from_parts(v3(pos_m), rot(q)));
     }
 
     /// `pose` is the torso origin's (MuJoCo's torso frame); the rapier body sits at the
     /// torso's centre of mass (`root_offset`, see `T1Physics::root_frame_at_com`).
-    fn place_pose(&mut self, origin: Pose) {
+    fn place_pose(&mut self, r: usize, origin: Pose) {
         let pose = Pose::from_parts(
             origin.translation + origin.rotation * self.root_offset,
             origin.rotation,
         );
-        self.phys.bodies[self.torso].set_position(pose, true);
+        let robot = &mut self.robots[r];
+        self.phys.bodies[robot.torso].set_position(pose, true);
         let mb = self
             .phys
             .multibody_joints
-            .get_multibody_mut(self.multibody)
+            .get_multibody_mut(robot.multibody)
             .expect("multibody");
         let mut disp = vec![0.0f32; mb.ndofs()];
-        for l in &self.links {
+        for l in &robot.links {
             let link = mb.link(*l).expect("link");
             disp[link.assembly_id()] = -link.joint.coords()[3];
         }
@@ -929,25 +1170,50 @@ impl T1World {
         mb.generalized_velocity_mut().fill(0.0);
         mb.forward_kinematics(&self.phys.bodies, true);
         mb.update_rigid_bodies(&mut self.phys.bodies, true);
-        for h in &self.bodies {
+        for h in &robot.bodies {
             let rb = &mut self.phys.bodies[*h];
             rb.set_linvel(Vector::ZERO, true);
             rb.set_angvel(Vector::ZERO, true);
         }
-        self.sync_colliders();
-        self.prev_origin_vel = [0.0; 3];
-        self.update_perception(true);
+        self.sync_colliders(r);
+        let robot = &mut self.robots[r];
+        robot.prev_origin_vel = [0.0; 3];
+        robot.update_perception(
+            &self.phys,
+            self.root_offset,
+            self.params.dt as f64,
+            self.time_s,
+            true,
+        );
     }
 
-    /// Moves the robot's colliders to where its bodies now are, after a teleport (see
+    /// Moves robot `r`'s colliders to where its bodies now are, after a teleport (see
     /// `World::sync_colliders`: rapier moves colliders with their bodies only inside a step,
     /// and its contact recycling would reuse the old pose's contacts).
-    fn sync_colliders(&mut self) {
-        crate::world::sync_colliders(&self.phys.bodies, &mut self.phys.colliders, &self.bodies);
+    fn sync_colliders(&mut self, r: usize) {
+        crate::world::sync_colliders(
+            &self.phys.bodies,
+            &mut self.phys.colliders,
+            &self.robots[r].bodies,
+        );
     }
 
-    /// One 20 ms cycle with one command per joint (effector order).
+    /// One 20 ms cycle with one command per joint (effector order) for robot 0; the other
+    /// robots of a team keep their last commands ([`T1World::set_robot_commands`]).
     pub fn step(&mut self, commands: &[MotorCommand]) -> Result<&T1Perception, SimError> {
+        self.set_robot_commands(0, commands)?;
+        self.step_team()?;
+        Ok(&self.robots[0].perception)
+    }
+
+    /// Robot `r`'s commands from the next [`T1World::step_team`] on (sticky: they stay until
+    /// the next call; with the action delay they act one step later). One per joint; non-finite
+    /// fields count as 0.
+    pub fn set_robot_commands(
+        &mut self,
+        r: usize,
+        commands: &[MotorCommand],
+    ) -> Result<(), SimError> {
         let n = self.num_joints();
         if commands.len() != n {
             return Err(SimError::CommandCount {
@@ -955,58 +1221,50 @@ impl T1World {
                 got: commands.len(),
             });
         }
+        for (p, c) in self.robots[r].commands.iter_mut().zip(commands) {
+            *p = c.sanitized();
+        }
+        Ok(())
+    }
+
+    /// One 20 ms cycle of the whole world, every robot on its commands
+    /// ([`T1World::set_robot_commands`]); the perceptions are then
+    /// [`T1World::robot_perception`].
+    pub fn step_team(&mut self) -> Result<(), SimError> {
         if self.diverged {
             return Err(SimError::Diverged {
                 time_s: self.time_s,
                 what: "stepped after an error; reset first".into(),
             });
         }
-        if self.cfg.action_delay {
-            self.applied.copy_from_slice(&self.pending);
-            for (p, c) in self.pending.iter_mut().zip(commands) {
-                *p = c.sanitized();
-            }
-        } else {
-            for (a, c) in self.applied.iter_mut().zip(commands) {
-                *a = c.sanitized();
+        let delay = self.cfg.action_delay;
+        for robot in &mut self.robots {
+            if delay {
+                robot.applied.copy_from_slice(&robot.pending);
+                robot.pending.copy_from_slice(&robot.commands);
+            } else {
+                robot.applied.copy_from_slice(&robot.commands);
             }
         }
         let substeps = self.cfg.physics.substeps.max(1);
+        let dt = self.params.dt as f64;
         for s in 0..substeps {
             if s + 1 == substeps {
                 // The server's sensors are evaluated at the start of the last step.
-                self.update_perception(false);
+                for robot in &mut self.robots {
+                    robot.update_perception(&self.phys, self.root_offset, dt, self.time_s, false);
+                }
             }
             self.ball_substep(s + 1 == substeps);
-            self.apply_pd_torques();
+            for robot in &mut self.robots {
+                robot.apply_pd_torques(&mut self.phys, &self.model);
+            }
             self.advance()?;
         }
-        self.perception.time_s = self.time_s;
-        Ok(&self.perception)
-    }
-
-    /// PD torques from the current state, clamped, applied as equal and opposite torques on
-    /// the joint's child and parent bodies (a pure generalized force on the hinge DoF).
-    fn apply_pd_torques(&mut self) {
-        let mb = &self.phys.multibody_joints[self.multibody];
-        for (j, spec) in self.model.joints().iter().enumerate() {
-            let link = mb.link(self.links[j]).expect("link");
-            let q = link.joint.coords()[3] as f64;
-            let dq = mb.joint_velocity(link)[0] as f64;
-            let c = &self.applied[j];
-            let t = c.kp * (c.q_rad - q) + c.kd * (c.dq_rad_s - dq) + c.tau_nm;
-            self.torque[j] = t.clamp(-spec.force_limit_nm, spec.force_limit_nm);
+        for robot in &mut self.robots {
+            robot.perception.time_s = self.time_s;
         }
-        for h in &self.bodies {
-            self.phys.bodies[*h].reset_torques(false);
-        }
-        for (j, spec) in self.model.joints().iter().enumerate() {
-            let (parent, child) = self.joint_bodies[j];
-            let axis = *self.phys.bodies[child].rotation() * v3(spec.axis);
-            let t = axis * self.torque[j] as f32;
-            self.phys.bodies[child].add_torque(t, false);
-            self.phys.bodies[parent].add_torque(-t, false);
-        }
+        Ok(())
     }
 
     /// Mutable rapier integration parameters, for experiments (contact softness, solver).
@@ -1014,9 +1272,14 @@ impl T1World {
         &mut self.params
     }
 
-    /// The last PD torques applied, N m, effector order.
+    /// The last PD torques applied to robot 0, N m, effector order.
     pub fn joint_torques_nm(&self) -> &[f64] {
-        &self.torque
+        &self.robots[0].torque
+    }
+
+    /// The last PD torques applied to robot `r`, N m, effector order.
+    pub fn robot_joint_torques_nm(&self, r: usize) -> &[f64] {
+        &self.robots[r].torque
     }
 
     fn advance(&mut self) -> Result<(), SimError> {
@@ -1065,124 +1328,90 @@ impl T1World {
                 message,
             });
         }
-        for h in &self.bodies {
-            let rb = &self.phys.bodies[*h];
-            let p = rb.translation();
-            if !(p.is_finite()
-                && rb.linvel().is_finite()
-                && rb.rotation().is_finite()
-                && rb.angvel().is_finite())
-            {
-                self.diverged = true;
-                return Err(SimError::Diverged {
-                    time_s: self.time_s,
-                    what: "non-finite body state".into(),
-                });
-            }
-            if p.length() > 1.0e3 {
-                self.diverged = true;
-                return Err(SimError::Diverged {
-                    time_s: self.time_s,
-                    what: format!("a body flew to {p:?}"),
-                });
+        for (r, robot) in self.robots.iter().enumerate() {
+            for h in &robot.bodies {
+                let rb = &self.phys.bodies[*h];
+                let p = rb.translation();
+                if !(p.is_finite()
+                    && rb.linvel().is_finite()
+                    && rb.rotation().is_finite()
+                    && rb.angvel().is_finite())
+                {
+                    self.diverged = true;
+                    return Err(SimError::Diverged {
+                        time_s: self.time_s,
+                        what: Self::whose(r, "non-finite body state"),
+                    });
+                }
+                if p.length() > 1.0e3 {
+                    self.diverged = true;
+                    return Err(SimError::Diverged {
+                        time_s: self.time_s,
+                        what: Self::whose(r, &format!("a body flew to {p:?}")),
+                    });
+                }
             }
         }
         Ok(())
     }
 
-    /// The torso's velocity now, world: (its rapier frame origin's linear velocity, its
-    /// angular velocity), from the multibody's free-root generalized velocity. rapier writes
-    /// the links' velocities into their rigid bodies only at the start of the next step, so
-    /// after a step `rb.linvel()`/`angvel()` still hold the velocity of the last 5 ms step's
-    /// start: read there, GYR and ACC lagged MuJoCo's by one step (the Nao's one-cycle lag,
-    /// `World::update_perception`, was the same).
-    fn torso_velocity(&self) -> (Vector, Vector) {
-        let v = self.phys.multibody_joints[self.multibody].generalized_velocity();
-        (Vector::new(v[0], v[1], v[2]), Vector::new(v[3], v[4], v[5]))
-    }
-
-    /// Velocity of the torso body origin (the `torso` site), world.
-    fn origin_vel(&self) -> [f64; 3] {
-        let rb = &self.phys.bodies[self.torso];
-        let (lin, w) = self.torso_velocity();
-        let r = self.torso_origin() - rb.translation();
-        to_f64(lin + w.cross(r))
-    }
-
-    /// The torso body origin (MuJoCo's torso frame, the `torso` site), world.
-    fn torso_origin(&self) -> Vector {
-        let rb = &self.phys.bodies[self.torso];
-        rb.translation() - *rb.rotation() * self.root_offset
-    }
-
-    fn update_perception(&mut self, at_rest: bool) {
-        let rb = &self.phys.bodies[self.torso];
-        let r = *rb.rotation();
-        let inv = r.inverse();
-        let vel = self.origin_vel();
-        let angvel = self.torso_velocity().1;
-        let origin = self.torso_origin();
-        let p = &mut self.perception;
-        p.time_s = self.time_s;
-        let mb = &self.phys.multibody_joints[self.multibody];
-        for (j, l) in self.links.iter().enumerate() {
-            let link = mb.link(*l).expect("link");
-            p.joint_rad[j] = link.joint.coords()[3] as f64;
-            p.joint_vel_rad_s[j] = mb.joint_velocity(link)[0] as f64;
-        }
-        p.gyro_rad_s = to_f64(inv * angvel);
-        let dt = self.params.dt as f64;
-        let acc = if at_rest {
-            [0.0, 0.0, T1_GRAVITY_M_S2]
+    /// A divergence message, naming the robot in a team.
+    fn whose(r: usize, what: &str) -> String {
+        if r == 0 {
+            what.to_string()
         } else {
-            let pv = self.prev_origin_vel;
-            [
-                (vel[0] - pv[0]) / dt,
-                (vel[1] - pv[1]) / dt,
-                (vel[2] - pv[2]) / dt + T1_GRAVITY_M_S2,
-            ]
-        };
-        p.accel_m_s2 = to_f64(inv * v3(acc));
-        p.torso_pos_m = to_f64(origin);
-        p.torso_quat_wxyz = [r.w as f64, r.x as f64, r.y as f64, r.z as f64];
-        p.torso_up_z = (r * Vector::Z).z as f64;
-        self.prev_origin_vel = vel;
+            format!("robot {r}: {what}")
+        }
     }
 
     /// Joint angles now (ground truth, not 5 ms old), rad.
     pub fn true_joint_rad(&self) -> Vec<f64> {
-        let mb = &self.phys.multibody_joints[self.multibody];
-        self.links
-            .iter()
-            .map(|l| mb.link(*l).expect("link").joint.coords()[3] as f64)
-            .collect()
+        self.robots[0].joint_rad(&self.phys)
+    }
+
+    /// Robot `r`'s joint angles now (ground truth), rad.
+    pub fn robot_true_joint_rad(&self, r: usize) -> Vec<f64> {
+        self.robots[r].joint_rad(&self.phys)
     }
 
     /// Torso origin now (ground truth), world, m.
     pub fn true_torso_pos_m(&self) -> [f64; 3] {
-        to_f64(self.torso_origin())
+        self.robot_true_torso_pos_m(0)
+    }
+
+    /// Robot `r`'s torso origin now (ground truth), world, m.
+    pub fn robot_true_torso_pos_m(&self, r: usize) -> [f64; 3] {
+        to_f64(self.robots[r].torso_origin(&self.phys, self.root_offset))
     }
 
     /// World pose of every body frame now: (name, origin, quaternion w x y z).
     pub fn body_poses(&self) -> impl Iterator<Item = (&str, [f64; 3], [f64; 4])> {
-        self.model
-            .bodies()
-            .iter()
-            .zip(&self.bodies)
-            .map(move |(b, h)| {
-                let rb = &self.phys.bodies[*h];
-                let q = rb.rotation();
-                let origin = if *h == self.torso {
-                    self.torso_origin()
-                } else {
-                    rb.translation()
-                };
-                (
-                    b.name.as_str(),
-                    to_f64(origin),
-                    [q.w as f64, q.x as f64, q.y as f64, q.z as f64],
-                )
-            })
+        self.robot_body_poses(0)
+    }
+
+    /// [`T1World::body_poses`] of robot `r`.
+    pub fn robot_body_poses(&self, r: usize) -> impl Iterator<Item = (&str, [f64; 3], [f64; 4])> {
+        self.model.bodies().iter().enumerate().map(move |(i, b)| {
+            let (p, q) = self.robot_body_pose(r, i);
+            (b.name.as_str(), p, q)
+        })
+    }
+
+    /// World pose of body `body` (model index) of robot `r` now: (origin, w x y z).
+    pub fn robot_body_pose(&self, r: usize, body: usize) -> ([f64; 3], [f64; 4]) {
+        let robot = &self.robots[r];
+        let h = robot.bodies[body];
+        let rb = &self.phys.bodies[h];
+        let q = rb.rotation();
+        let origin = if h == robot.torso {
+            robot.torso_origin(&self.phys, self.root_offset)
+        } else {
+            rb.translation()
+        };
+        (
+            to_f64(origin),
+            [q.w as f64, q.x as f64, q.y as f64, q.z as f64],
+        )
     }
 
     /// Everything that decides how the world goes on; [`T1World::restore_state`] continues
@@ -1190,19 +1419,18 @@ impl T1World {
     pub fn save_state(&self) -> T1WorldState {
         T1WorldState {
             phys: self.phys.clone(),
-            pending: self.pending.clone(),
-            perception: self.perception.clone(),
-            prev_origin_vel: self.prev_origin_vel,
+            robots: self.robots.iter().map(Robot::saved).collect(),
             time_s: self.time_s,
             diverged: self.diverged,
         }
     }
 
+    /// Continues from `s`, a state saved from this world (the same robots).
     pub fn restore_state(&mut self, s: &T1WorldState) {
         self.phys.clone_from(&s.phys);
-        self.pending.clone_from(&s.pending);
-        self.perception.clone_from(&s.perception);
-        self.prev_origin_vel = s.prev_origin_vel;
+        for (robot, saved) in self.robots.iter_mut().zip(&s.robots) {
+            robot.restore(saved);
+        }
         self.time_s = s.time_s;
         self.diverged = s.diverged;
     }
@@ -1214,23 +1442,29 @@ impl T1World {
         let mb = self
             .phys
             .multibody_joints
-            .get_multibody(self.multibody)
+            .get_multibody(self.robots[0].multibody)
             .expect("the T1's multibody");
         (mb, &self.phys.bodies)
     }
 
     /// The mechanical state now, in MuJoCo's coordinates (the free joint and the 23 hinges).
     pub fn mech_state(&self) -> T1MechState {
-        let rb = &self.phys.bodies[self.torso];
+        self.robot_mech_state(0)
+    }
+
+    /// [`T1World::mech_state`] of robot `r`.
+    pub fn robot_mech_state(&self, r: usize) -> T1MechState {
+        let robot = &self.robots[r];
+        let rb = &self.phys.bodies[robot.torso];
         let q = rb.rotation();
-        let mb = &self.phys.multibody_joints[self.multibody];
+        let mb = &self.phys.multibody_joints[robot.multibody];
         T1MechState {
-            torso_pos_m: to_f64(self.torso_origin()),
+            torso_pos_m: to_f64(robot.torso_origin(&self.phys, self.root_offset)),
             torso_quat_wxyz: [q.w as f64, q.x as f64, q.y as f64, q.z as f64],
-            torso_linvel_m_s: self.origin_vel(),
-            torso_angvel_rad_s: to_f64(self.torso_velocity().1),
-            joint_rad: self.true_joint_rad(),
-            joint_vel_rad_s: self
+            torso_linvel_m_s: robot.origin_vel(&self.phys, self.root_offset),
+            torso_angvel_rad_s: to_f64(robot.torso_velocity(&self.phys).1),
+            joint_rad: robot.joint_rad(&self.phys),
+            joint_vel_rad_s: robot
                 .links
                 .iter()
                 .map(|l| mb.joint_velocity(mb.link(*l).expect("link"))[0] as f64)
@@ -1244,6 +1478,11 @@ impl T1World {
     /// command, the time and the perception's accelerometer history are kept; the perception
     /// is refreshed (accelerometer at rest). Fails on a wrong joint count or a non-finite value.
     pub fn set_mech_state(&mut self, s: &T1MechState) -> Result<(), SimError> {
+        self.set_robot_mech_state(0, s)
+    }
+
+    /// [`T1World::set_mech_state`] for robot `r`.
+    pub fn set_robot_mech_state(&mut self, r: usize, s: &T1MechState) -> Result<(), SimError> {
         let n = self.num_joints();
         if s.joint_rad.len() != n || s.joint_vel_rad_s.len() != n {
             return Err(SimError::CommandCount {
@@ -1264,18 +1503,19 @@ impl T1World {
                 what: "set_mech_state: a non-finite value or a zero quaternion".into(),
             });
         };
-        let r = rot(quat);
-        self.phys.bodies[self.torso].set_position(
-            Pose::from_parts(v3(s.torso_pos_m) + r * self.root_offset, r),
+        let r_q = rot(quat);
+        let robot = &self.robots[r];
+        self.phys.bodies[robot.torso].set_position(
+            Pose::from_parts(v3(s.torso_pos_m) + r_q * self.root_offset, r_q),
             true,
         );
         let mb = self
             .phys
             .multibody_joints
-            .get_multibody_mut(self.multibody)
+            .get_multibody_mut(robot.multibody)
             .expect("multibody");
         let mut disp = vec![0.0f32; mb.ndofs()];
-        for (j, l) in self.links.iter().enumerate() {
+        for (j, l) in robot.links.iter().enumerate() {
             let link = mb.link(*l).expect("link");
             let [lo, hi] = self.model.joints()[j].range_rad;
             disp[link.assembly_id()] = s.joint_rad[j].clamp(lo, hi) as f32 - link.joint.coords()[3];
@@ -1283,21 +1523,22 @@ impl T1World {
         mb.apply_displacements(&disp);
         mb.forward_kinematics(&self.phys.bodies, true);
         mb.update_rigid_bodies(&mut self.phys.bodies, true);
-        self.sync_colliders();
+        self.sync_colliders(r);
+        let robot = &self.robots[r];
         let mb = self
             .phys
             .multibody_joints
-            .get_multibody_mut(self.multibody)
+            .get_multibody_mut(robot.multibody)
             .expect("multibody");
         // Generalized velocity: the free root's first 3 DoFs are the velocity of the torso's
         // rapier frame origin (world), the next 3 its angular velocity (world); one DoF per
         // hinge.
         let mut v = vec![0.0f32; mb.ndofs()];
         let w = v3(s.torso_angvel_rad_s);
-        let lin = v3(s.torso_linvel_m_s) + w.cross(r * self.root_offset);
+        let lin = v3(s.torso_linvel_m_s) + w.cross(r_q * self.root_offset);
         v[..3].copy_from_slice(&[lin.x, lin.y, lin.z]);
         v[3..6].copy_from_slice(&[w.x, w.y, w.z]);
-        for (j, l) in self.links.iter().enumerate() {
+        for (j, l) in robot.links.iter().enumerate() {
             v[mb.link(*l).expect("link").assembly_id()] = s.joint_vel_rad_s[j] as f32;
         }
         mb.generalized_velocity_mut()
@@ -1321,28 +1562,47 @@ impl T1World {
             rb.set_linvel(lin, true);
             rb.set_angvel(ang, true);
         }
-        self.prev_origin_vel = self.origin_vel();
-        self.update_perception(true);
+        let robot = &mut self.robots[r];
+        robot.prev_origin_vel = robot.origin_vel(&self.phys, self.root_offset);
+        robot.update_perception(
+            &self.phys,
+            self.root_offset,
+            self.params.dt as f64,
+            self.time_s,
+            true,
+        );
         Ok(())
     }
 
-    /// Normal force of every contact pair touching the robot now, N, as (body, body or
-    /// `ground`, force): the impulses of the last 5 ms step over its length.
+    /// Which robot and body a collider belongs to (`None`: the ground or the ball).
+    fn owner(&self, c: ColliderHandle) -> Option<(usize, usize)> {
+        let parent = self.phys.colliders.get(c).and_then(|c| c.parent())?;
+        self.robots.iter().enumerate().find_map(|(r, robot)| {
+            robot
+                .bodies
+                .iter()
+                .position(|h| *h == parent)
+                .map(|b| (r, b))
+        })
+    }
+
+    /// Normal force of every contact pair touching a robot now, N, as (body, body or
+    /// `ground`/`ball`, force): the impulses of the last 5 ms step over its length. Robot 0's
+    /// bodies by their names, another robot's as `r<index>/<name>` (`r1/Trunk`).
     pub fn contact_normal_forces(&self) -> Vec<(String, String, f64)> {
-        let name = |c: ColliderHandle| {
-            let parent = self.phys.colliders.get(c).and_then(|c| c.parent());
-            parent
-                .and_then(|p| self.bodies.iter().position(|h| *h == p))
-                .map_or_else(
-                    || "ground".to_string(),
-                    |i| self.model.bodies()[i].name.clone(),
-                )
+        let ball = self.ball.map(|b| b.collider_handle());
+        let name = |c: ColliderHandle| match self.owner(c) {
+            Some((0, b)) => self.model.bodies()[b].name.clone(),
+            Some((r, b)) => format!("r{r}/{}", self.model.bodies()[b].name),
+            None if Some(c) == ball => "ball".to_string(),
+            None => "ground".to_string(),
         };
         let dt = self.params.dt as f64;
         self.phys
             .narrow_phase
             .contact_pairs()
             .filter(|p| p.has_any_active_contact())
+            .filter(|p| self.owner(p.collider1).is_some() || self.owner(p.collider2).is_some())
             .map(|p| {
                 let f = p.total_impulse_magnitude() as f64 / dt;
                 (name(p.collider1), name(p.collider2), f)
@@ -1350,7 +1610,24 @@ impl T1World {
             .collect()
     }
 
-    /// FNV-1a over the bits of every body's pose and velocity.
+    /// The total normal force between robots `a` and `b` (a != b) over the last 5 ms step, N:
+    /// the sum over the contact pairs of a part of one with a part of the other.
+    pub fn robot_contact_force_n(&self, a: usize, b: usize) -> f64 {
+        let dt = self.params.dt as f64;
+        self.phys
+            .narrow_phase
+            .contact_pairs()
+            .filter(|p| p.has_any_active_contact())
+            .filter(|p| {
+                let (o1, o2) = (self.owner(p.collider1), self.owner(p.collider2));
+                matches!((o1, o2), (Some((r1, _)), Some((r2, _)))
+                    if (r1 == a && r2 == b) || (r1 == b && r2 == a))
+            })
+            .map(|p| p.total_impulse_magnitude() as f64 / dt)
+            .sum()
+    }
+
+    /// FNV-1a over the bits of every body's pose and velocity (every robot's and the ball's).
     pub fn state_hash(&self) -> u64 {
         let mut h: u64 = 0xcbf2_9ce4_8422_2325;
         let mut eat = |x: f32| {

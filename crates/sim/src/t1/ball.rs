@@ -77,6 +77,10 @@ fn insert(phys: &mut Physics, ground_friction: f32) -> (RigidBodyHandle, Collide
 }
 
 impl Ball {
+    pub(super) fn collider_handle(&self) -> ColliderHandle {
+        self.collider
+    }
+
     pub(super) fn reset_sensed(&mut self) {
         self.sensed_pos_m = [0.0, 0.0, T1_BALL_RADIUS_M];
         self.sensed_quat_wxyz = [1.0, 0.0, 0.0, 0.0];

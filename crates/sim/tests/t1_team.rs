@@ -1,0 +1,230 @@
+//! A team of T1s in one world (`T1World::with_robots`): the robots touch each other and the
+//! ball, each on its own commands, deterministically.
+
+use skillopt_sim::t1::{T1_MAX_ROBOTS, prepare_stand_commands};
+use skillopt_sim::{MotorCommand, T1Config, T1Model, T1World};
+
+fn team(n: usize) -> T1World {
+    T1World::with_robots(T1Model::builtin().unwrap(), &T1Config::default(), n).unwrap()
+}
+
+fn dist_xy(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
+}
+
+/// Both robots on the prepare stand.
+fn stand_all(w: &mut T1World) {
+    let stand = prepare_stand_commands();
+    for r in 0..w.num_robots() {
+        w.set_robot_commands(r, &stand).unwrap();
+    }
+}
+
+#[test]
+fn a_team_world_holds_its_robots_apart_at_the_start_and_refuses_too_many() {
+    let w = team(3);
+    assert_eq!(w.num_robots(), 3);
+    for r in 0..3 {
+        let p = w.robot_perception(r).torso_pos_m;
+        assert!(
+            (p[0]).abs() < 1e-6 && (p[1] - r as f64).abs() < 1e-6,
+            "{r}: {p:?}"
+        );
+    }
+    assert!(T1World::with_robots(T1Model::builtin().unwrap(), &T1Config::default(), 0).is_err());
+    assert!(
+        T1World::with_robots(
+            T1Model::builtin().unwrap(),
+            &T1Config::default(),
+            T1_MAX_ROBOTS + 1
+        )
+        .is_err()
+    );
+}
+
+/// Two standing T1s placed 0.2 m apart side by side (each one's arm inside the other's torso)
+/// are pushed apart by contact forces between them (kN while inside each other: rapier's soft
+/// contacts take about 1.5 s to separate them); in a world where they do not touch (the second
+/// one beamed far away) the first does not move.
+#[test]
+fn overlapping_t1s_are_pushed_apart() {
+    let mut w = team(2);
+    w.beam_robot(0, 0.0, 0.0, 0.0);
+    w.beam_robot(1, 0.0, 0.2, 0.0);
+    stand_all(&mut w);
+    let mut peak = 0.0f64;
+    for _ in 0..100 {
+        w.step_team().unwrap();
+        peak = peak.max(w.robot_contact_force_n(0, 1));
+    }
+    let d = dist_xy(w.robot_true_torso_pos_m(0), w.robot_true_torso_pos_m(1));
+    assert!(
+        peak > 50.0,
+        "peak contact force between the robots {peak:.1} N"
+    );
+    assert!(
+        d > 0.26,
+        "torsos {d:.3} m apart after 2 s (placed 0.2 m apart)"
+    );
+    let m = w.contact_normal_forces();
+    assert!(
+        m.iter()
+            .any(|(a, b, _)| a.starts_with("r1/") || b.starts_with("r1/")),
+        "robot 1's contacts are named r1/..: {m:?}"
+    );
+
+    // The same without the other robot near: robot 0 stays where it was.
+    let mut alone = team(2);
+    alone.beam_robot(1, 20.0, 20.0, 0.0);
+    stand_all(&mut alone);
+    for _ in 0..100 {
+        alone.step_team().unwrap();
+    }
+    let p = alone.robot_true_torso_pos_m(0);
+    assert!(p[0].abs() < 0.05 && p[1].abs() < 0.05, "alone: {p:?}");
+    assert_eq!(alone.robot_contact_force_n(0, 1), 0.0);
+}
+
+/// Robot 1 thrown at a standing robot 0 (2 m/s along -x, facing it): its torso stops short
+/// of robot 0's and pushes robot 0 back, where without robot 0 in its way it flies past
+/// robot 0's spot.
+#[test]
+fn a_t1_thrown_at_another_stops_at_it_and_pushes_it() {
+    let throw = |other_there: bool| {
+        let mut w = team(2);
+        let y0 = if other_there { 0.0 } else { 10.0 };
+        w.beam_robot(0, 0.0, y0, 0.0);
+        w.beam_robot(1, 0.7, 0.0, 180.0);
+        stand_all(&mut w);
+        let mut s = w.robot_mech_state(1);
+        s.torso_linvel_m_s = [-2.0, 0.0, 0.0];
+        w.set_robot_mech_state(1, &s).unwrap();
+        let mut min_x1 = f64::MAX;
+        for _ in 0..50 {
+            w.step_team().unwrap();
+            min_x1 = min_x1.min(w.robot_true_torso_pos_m(1)[0]);
+        }
+        (min_x1, w.robot_true_torso_pos_m(0))
+    };
+    let (min_x1, p0) = throw(true);
+    let (min_x1_alone, _) = throw(false);
+    assert!(
+        min_x1_alone < 0.0,
+        "alone, the thrown robot's torso reached x = {min_x1_alone:.3} m"
+    );
+    assert!(
+        min_x1 > p0[0].min(0.0) + 0.12,
+        "the thrown robot's torso came to x = {min_x1:.3} m, robot 0's is at {:.3} m",
+        p0[0]
+    );
+    assert!(p0[0] < -0.02, "robot 0 was not pushed back: {p0:?}");
+}
+
+/// The ball rolled at robot 1 (robot 0 far away) bounces off it; with robot 1 away it rolls
+/// on through robot 1's spot.
+#[test]
+fn robot_1_moves_the_ball() {
+    let roll = |robot_there: bool| {
+        let mut w = team(2);
+        w.add_ball();
+        w.beam_robot(0, -20.0, -20.0, 0.0);
+        let y1 = if robot_there { 0.0 } else { 10.0 };
+        w.beam_robot(1, 0.0, y1, 0.0);
+        stand_all(&mut w);
+        w.place_ball([1.0, 0.0, 0.11], [-2.5, 0.0, 0.0]);
+        let mut min_x = f64::MAX;
+        let mut touched = false;
+        for _ in 0..50 {
+            w.step_team().unwrap();
+            min_x = min_x.min(w.ball().unwrap().pos_m[0]);
+            touched |= w.contact_normal_forces().iter().any(|(a, b, f)| {
+                *f > 0.0 && a.starts_with("r1/") && b == "ball"
+                    || *f > 0.0 && b.starts_with("r1/") && a == "ball"
+            });
+        }
+        (min_x, w.ball().unwrap().vel_m_s[0], touched)
+    };
+    let (min_x, vx, touched) = roll(true);
+    let (min_x_alone, _, touched_alone) = roll(false);
+    assert!(touched && !touched_alone);
+    assert!(
+        min_x_alone < -0.5,
+        "without robot 1 the ball got to {min_x_alone:.3} m"
+    );
+    assert!(
+        min_x > 0.05,
+        "the ball got to x = {min_x:.3} m through robot 1"
+    );
+    assert!(
+        vx > 0.0,
+        "the ball did not bounce back off robot 1: vx {vx:.3}"
+    );
+}
+
+/// A team world is deterministic: the same commands give the same states, twice, and a
+/// saved state continues bit for bit.
+#[test]
+fn a_team_world_is_deterministic() {
+    let run = || {
+        let mut w = team(3);
+        w.add_ball();
+        w.beam_robot(0, 0.0, 0.0, 0.0);
+        w.beam_robot(1, 0.35, 0.05, 180.0);
+        w.beam_robot(2, -0.3, 0.3, 90.0);
+        w.place_ball([0.2, -0.3, 0.11], [0.0, 1.0, 0.0]);
+        let stand = prepare_stand_commands();
+        let limp = vec![MotorCommand::default(); w.num_joints()];
+        let mut hashes = Vec::new();
+        let mut saved = None;
+        for k in 0..80 {
+            w.set_robot_commands(0, &stand).unwrap();
+            w.set_robot_commands(1, if k % 20 < 10 { &stand } else { &limp })
+                .unwrap();
+            w.set_robot_commands(2, &stand).unwrap();
+            w.step_team().unwrap();
+            hashes.push(w.state_hash());
+            if k == 39 {
+                saved = Some(w.save_state());
+            }
+        }
+        // Continue from the saved state.
+        w.restore_state(saved.as_ref().unwrap());
+        let mut again = Vec::new();
+        for k in 40..80 {
+            w.set_robot_commands(1, if k % 20 < 10 { &stand } else { &limp })
+                .unwrap();
+            w.step_team().unwrap();
+            again.push(w.state_hash());
+        }
+        assert_eq!(
+            &hashes[40..],
+            &again[..],
+            "restored state continued differently"
+        );
+        hashes
+    };
+    let a = run();
+    let b = run();
+    assert_eq!(a, b);
+    assert_ne!(a[0], a[79], "the state did not change");
+}
+
+/// A team robot's perception is its own: robot 1 beamed lying on its side senses that, robot
+/// 0 upright senses upright.
+#[test]
+fn each_robot_has_its_own_perception_and_torques() {
+    let mut w = team(2);
+    w.place_robot(1, [0.0, 3.0, 0.2], [0.7071, 0.7071, 0.0, 0.0]);
+    stand_all(&mut w);
+    w.set_robot_commands(1, &vec![MotorCommand::default(); w.num_joints()])
+        .unwrap();
+    for _ in 0..10 {
+        w.step_team().unwrap();
+    }
+    assert!(w.robot_perception(0).torso_up_z > 0.95);
+    assert!(w.robot_perception(1).torso_up_z.abs() < 0.3);
+    assert!(w.robot_joint_torques_nm(0).iter().any(|t| t.abs() > 1.0));
+    assert!(w.robot_joint_torques_nm(1).iter().all(|t| *t == 0.0));
+    let (p, _) = w.robot_body_pose(1, 0);
+    assert_eq!(p, w.robot_true_torso_pos_m(1));
+}
