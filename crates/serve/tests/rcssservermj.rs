@@ -943,3 +943,80 @@ fn the_monitor_places_the_ball_and_drops_it_and_players_see_each_other() {
     drop((a, b));
     srv.stop();
 }
+
+/// The torso position of `(agent team unum)` in a monitor state message (its `SLT`'s
+/// translation), if the message has the node.
+fn monitor_torso(m: &str, team: &str, unum: u32) -> Option<[f64; 3]> {
+    let key = format!("(nd DSC(agent {team} {unum})(nd TRF(SLT ");
+    let rest = &m[m.find(&key)? + key.len()..];
+    let v: Vec<f64> = rest[..rest.find(')')?]
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    Some([v[12], v[13], v[14]])
+}
+
+/// Two agents on one server are robots of one world: beamed onto the same spot they are
+/// pushed apart: their perceived torsos and the monitor's nodes separate (in separate worlds
+/// they stood 5 cm apart).
+#[test]
+fn two_agents_robots_collide_in_one_world() {
+    let srv = Running::start(Options {
+        robots: 2,
+        ..options()
+    });
+    let mut mon = Raw::connect(&srv.monitor);
+    mon.recv().unwrap();
+    let mut a = Raw::connect(&srv.agent);
+    a.send("(init T1 Blue 1)").unwrap();
+    a.recv().unwrap();
+    let mut b = Raw::connect(&srv.agent);
+    b.send("(init T1 Blue 2)").unwrap();
+    let stand = stand_msg();
+    // Both beamed to (-1, 0) (the left team's beam keeps x = -|x|): the same spot.
+    a.send(&format!("(beam -1 0 0){stand}")).unwrap();
+    a.recv().unwrap();
+    b.recv().unwrap();
+    a.send(&stand).unwrap();
+    b.send(&format!("(beam -1 0.05 0){stand}")).unwrap();
+    a.recv().unwrap();
+    b.recv().unwrap();
+    // The beam acted in that cycle's step: this perception shows it.
+    a.send(&stand).unwrap();
+    b.send(&stand).unwrap();
+    let (mut pa, mut pb) = (a.recv().unwrap(), b.recv().unwrap());
+    let start = (num(&pa, "pos", "p"), num(&pb, "pos", "p"));
+    let mut last_monitor = None;
+    for _ in 0..100 {
+        a.send(&stand).unwrap();
+        b.send(&stand).unwrap();
+        pa = a.recv().unwrap();
+        pb = b.recv().unwrap();
+    }
+    // The monitor's latest state message (one every 2nd cycle, 50 of them).
+    mon.s
+        .set_read_timeout(Some(Duration::from_millis(200)))
+        .unwrap();
+    while let Ok(m) = mon.recv() {
+        if m.contains("(agent Blue 2)") {
+            last_monitor = Some(m);
+        }
+    }
+    let (sa, sb) = start;
+    let d0 = ((sa[0] - sb[0]).powi(2) + (sa[1] - sb[1]).powi(2)).sqrt();
+    assert!(d0 < 0.1, "beamed onto (about) the same spot: {sa:?} {sb:?}");
+    let (ta, tb) = (num(&pa, "pos", "p"), num(&pb, "pos", "p"));
+    let d = ((ta[0] - tb[0]).powi(2) + (ta[1] - tb[1]).powi(2)).sqrt();
+    // (Deep inside each other, rapier's soft contacts part them over seconds: 0.18 m after
+    // 2 s measured.)
+    assert!(d > 0.12, "perceived torsos {d:.3} m apart after 2 s: {ta:?} {tb:?}");
+    let m = last_monitor.expect("monitor state messages with both players");
+    let (ma, mb) = (
+        monitor_torso(&m, "Blue", 1).unwrap(),
+        monitor_torso(&m, "Blue", 2).unwrap(),
+    );
+    let dm = ((ma[0] - mb[0]).powi(2) + (ma[1] - mb[1]).powi(2)).sqrt();
+    assert!(dm > 0.12, "monitor torsos {dm:.3} m apart: {ma:?} {mb:?}");
+    drop((a, b, mon));
+    srv.stop();
+}

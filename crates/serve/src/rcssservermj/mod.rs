@@ -18,17 +18,24 @@
 //! So a reply to perception k acts in the step after perception k+1, as on the real server
 //! (its "one cycle late").
 //!
-//! Each robot is its own `T1World` (one T1 on a flat ground): the robots of a team share the
-//! clock and the game but do not touch each other. The ball (rcsssmj's: `T1World::add_ball`)
-//! lives in robot 0's world: every player sees it (`See`, [`vision`]) and the monitor shows it,
-//! only robot 0 touches it.
+//! The team is one world: one `T1World` with `--robots N` T1s and rcsssmj's ball
+//! (`T1World::with_robots`, `T1World::add_ball`), so the robots collide with each other (every
+//! collision part with every part of another robot, as in rcsssmj's MuJoCo world where all
+//! collision geoms have `contype`/`conaffinity` 1) and every robot touches the ball. Each
+//! player's perception, `See` ([`vision`]) and its node in the monitor stream are read from
+//! that one world. rcsssmj attaches a robot to its MuJoCo model when its agent joins and
+//! detaches it when it leaves; here the N robots are always in the world, and a robot no agent
+//! holds is parked lying limp outside the field (`PARK_Y_M`, 1.5 m apart), out of everyone's
+//! way, and not shown or seen. When nobody plays, the world is reset (the ball stays where it
+//! is), so the next session starts from the same state as the first. One world also means one
+//! fate: if it diverges, every player is dropped and the world reset.
 //!
 //! Faults stay with the peer that made them (the real server dies on an unknown effector name
 //! and on an `init` before its first step): a malformed, oversized or non-text message, an
 //! unknown effector, a non-finite number, a first message that is not `(init T1 team unum)`, a
 //! taken player number or a full server, a peer that does not read, an agent that stays
-//! silent longer than the agent timeout, a robot whose world diverges: logged, that connection
-//! closed, its robot freed; the server and the other agents go on.
+//! silent longer than the agent timeout: logged, that connection closed, its robot freed
+//! (parked); the server and the other agents go on.
 
 pub mod vision;
 pub mod wire;
@@ -52,6 +59,8 @@ const SUBSTEPS: usize = 4;
 const SUBSTEP_S: f64 = 0.005;
 /// The spawn line: half the field width (18 m) plus the border (3 m).
 const SPAWN_Y_M: f64 = 21.0;
+/// Where robots no agent holds lie: beyond the spawn line, robot `r` at x = -16 + 1.5 r.
+const PARK_Y_M: f64 = 28.0;
 /// rcsssmj's `PlayMode` values, in its order (the monitor's `play_mode` is an index).
 pub const PLAY_MODES: [&str; 22] = [
     "BeforeKickOff",
@@ -183,7 +192,8 @@ pub struct Server {
     agent_listener: TcpListener,
     monitor_listener: TcpListener,
     clients: Vec<Client>,
-    worlds: Vec<T1World>,
+    /// The one world of every robot and the ball.
+    world: T1World,
     /// Which robots agents hold.
     claimed: Vec<bool>,
     effectors: Vec<String>,
@@ -211,6 +221,8 @@ pub struct Server {
     pollfds: Vec<libc::pollfd>,
     /// Scratch: the players' markers for `See` (side, number, head, left foot, right foot).
     players: Vec<Markers>,
+    /// One limp command per joint (parked robots).
+    limp: Vec<MotorCommand>,
 }
 
 fn t1_config() -> T1Config {
@@ -240,7 +252,8 @@ impl Server {
         };
         let agent_listener = listen(opts.agent_port, "agent")?;
         let monitor_listener = listen(opts.monitor_port, "monitor")?;
-        let first = T1World::new(&t1_config())?;
+        let model = skillopt_sim::T1Model::builtin().map_err(skillopt_sim::SimError::from)?;
+        let first = T1World::with_robots(model, &t1_config(), opts.robots)?;
         let effectors = first
             .model()
             .joints()
@@ -266,21 +279,14 @@ impl Server {
             body("left_foot_link")?,
             body("right_foot_link")?,
         );
-        let mut worlds = vec![first];
-        // The ball: in robot 0's world.
-        worlds[0].add_ball();
-        for _ in 1..opts.robots {
-            worlds.push(T1World::with_model(
-                worlds[0].model().clone(),
-                &t1_config(),
-            )?);
-        }
-        Ok(Server {
+        let mut world = first;
+        world.add_ball();
+        let mut server = Server {
             agent_listener,
             monitor_listener,
             clients: Vec::new(),
             claimed: vec![false; opts.robots],
-            worlds,
+            world,
             effectors,
             perceptors,
             head_body,
@@ -298,8 +304,27 @@ impl Server {
             text: String::with_capacity(8 * 1024),
             pollfds: Vec::new(),
             players: Vec::new(),
+            limp: Vec::new(),
             opts,
-        })
+        };
+        server.limp = vec![MotorCommand::default(); server.effectors.len()];
+        for r in 0..server.opts.robots {
+            server.park(r);
+        }
+        Ok(server)
+    }
+
+    /// Robot `r` out of play: lying on its back, limp, at its place beyond the spawn line.
+    fn park(&mut self, r: usize) {
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        self.world.place_robot(
+            r,
+            [-16.0 + 1.5 * r as f64, PARK_Y_M, 0.25],
+            [h, 0.0, -h, 0.0],
+        );
+        self.world
+            .set_robot_commands(r, &self.limp)
+            .expect("one command per joint");
     }
 
     pub fn agent_addr(&self) -> SocketAddr {
@@ -593,6 +618,7 @@ impl Server {
                 && let Some(r) = a.robot.take()
             {
                 self.claimed[r] = false;
+                self.park(r);
             }
         }
     }
@@ -654,7 +680,7 @@ impl Server {
                 };
                 // The server's place_at + init_joints: the torso at that pose (lying, if so
                 // given), joints zeroed, at rest.
-                self.worlds[r].place(pos_m, quat_wxyz);
+                self.world.place_robot(r, pos_m, quat_wxyz);
             }
             MonitorCommand::KickOff { left } => {
                 self.play_mode = if left.unwrap_or(true) { 1 } else { 2 };
@@ -667,15 +693,16 @@ impl Server {
             }
             MonitorCommand::Ball { pos_m, vel_m_s } => match pos_m {
                 // rcsssmj's place_at: identity orientation, that velocity or none, no spin.
-                Some(p) => self.worlds[0].place_ball(p, vel_m_s.unwrap_or([0.0; 3])),
+                Some(p) => self.world.place_ball(p, vel_m_s.unwrap_or([0.0; 3])),
                 None => log(format_args!(
                     "monitor: (ball ..) without (pos x y z) ignored, as rcsssmj does"
                 )),
             },
             MonitorCommand::DropBall => {
                 // The referee's drop_ball: where it is, on the ground, at rest; play on.
-                if let Some(b) = self.worlds[0].ball() {
-                    self.worlds[0].place_ball([b.pos_m[0], b.pos_m[1], T1_BALL_RADIUS_M], [0.0; 3]);
+                if let Some(b) = self.world.ball() {
+                    self.world
+                        .place_ball([b.pos_m[0], b.pos_m[1], T1_BALL_RADIUS_M], [0.0; 3]);
                 }
                 self.play_mode = 3;
             }
@@ -714,14 +741,8 @@ impl Server {
             if !a.active {
                 a.active = true;
                 let x = if a.side == 0 { -1.0 } else { 1.0 } * (2 * a.unum + 1) as f64;
-                let w = &mut self.worlds[r];
-                // The ball stays where it is when a player joins.
-                let ball = w.ball();
-                w.reset();
-                if let Some(b) = ball {
-                    w.set_ball(&b);
-                }
-                w.beam(x, SPAWN_Y_M, -90.0);
+                // From its parking place to the spawn line (the others and the ball stay).
+                self.world.beam_robot(r, x, SPAWN_Y_M, -90.0);
                 a.commands.fill(MotorCommand::default());
             }
             a.replied = false;
@@ -750,13 +771,21 @@ impl Server {
                 } else {
                     (x.abs(), yaw + 180.0)
                 };
-                self.worlds[r].beam(x, y, yaw);
+                self.world.beam_robot(r, x, y, yaw);
             }
-            if let Err(e) = self.worlds[r].step(&a.commands) {
-                let reason = format!("its robot's simulation diverged ({e})");
-                self.worlds[r].reset();
-                self.mark(k, reason);
+            self.world
+                .set_robot_commands(r, &a.commands)
+                .expect("one command per joint");
+        }
+        if let Err(e) = self.world.step_team() {
+            // One world, one fate: every player's robot was in it.
+            let reason = format!("the team's simulation diverged ({e})");
+            for k in 0..self.clients.len() {
+                if matches!(&self.clients[k].role, Role::Agent(a) if a.robot.is_some()) {
+                    self.mark(k, reason.clone());
+                }
             }
+            self.reset_world();
         }
         for _ in 0..SUBSTEPS {
             self.sim_time_s += SUBSTEP_S;
@@ -802,7 +831,7 @@ impl Server {
         };
         wire::write_perception(
             &mut self.text,
-            self.worlds[r].perception(),
+            self.world.robot_perception(r),
             &self.perceptors,
             &ctx,
         );
@@ -813,7 +842,7 @@ impl Server {
                 pos_m: vision::point_in(head, vision::CAMERA_IN_H2),
                 quat_wxyz: head.1,
             };
-            let ball = self.worlds[0].ball_sensed_pos_m();
+            let ball = self.world.ball_sensed_pos_m();
             let mut markers = std::mem::take(&mut self.players);
             markers.clear();
             for c in &self.clients {
@@ -861,9 +890,10 @@ impl Server {
     /// 4 decimals, as the real one prints transforms), no geometry; no goals or field.
     fn send_monitor(&mut self, k: usize) {
         use std::fmt::Write;
-        let ball = self.worlds[0]
+        let ball = self
+            .world
             .ball_sensed_pos_m()
-            .zip(self.worlds[0].ball_sensed_quat_wxyz())
+            .zip(self.world.ball_sensed_quat_wxyz())
             .map(|(p, q)| slt(q, p));
         let Role::Monitor(m) = &mut self.clients[k].role else {
             return;
@@ -914,7 +944,7 @@ impl Server {
                 continue;
             };
             let team = self.teams[a.side].as_deref().unwrap_or("");
-            let p = self.worlds[r].perception();
+            let p = self.world.robot_perception(r);
             let _ = write!(t, "(nd DSC(agent {team} {})(nd TRF", a.unum);
             push_slt(t, &slt(p.torso_quat_wxyz, p.torso_pos_m));
             t.push_str("))");
@@ -942,13 +972,9 @@ impl Server {
         }
     }
 
-    /// A body's world frame (origin, w x y z) in robot `r`'s world.
+    /// A body's world frame (origin, w x y z) of robot `r`.
     fn body_frame(&self, r: usize, body: usize) -> ([f64; 3], [f64; 4]) {
-        self.worlds[r]
-            .body_poses()
-            .nth(body)
-            .map(|(_, p, q)| (p, q))
-            .expect("a body of the model")
+        self.world.robot_body_pose(r, body)
     }
 
     fn check_timeouts(&mut self) {
@@ -998,6 +1024,8 @@ impl Server {
                 Role::Agent(a) => {
                     if let Some(r) = a.robot {
                         self.claimed[r] = false;
+                        // rcsssmj detaches a leaving player's robot: out of the others' way.
+                        self.park(r);
                     }
                     if a.robot.is_some() || a.unum != 0 {
                         freed = true;
@@ -1034,9 +1062,22 @@ impl Server {
         }
     }
 
-    /// Nobody plays: the next session starts from the same state as the first (each robot's
-    /// world is reset when its next player joins).
+    /// The world back to its start, every robot parked; the ball stays where it is.
+    fn reset_world(&mut self) {
+        let ball = self.world.ball();
+        self.world.reset();
+        if let Some(b) = ball.filter(|b| b.pos_m.iter().chain(&b.vel_m_s).all(|x| x.is_finite())) {
+            self.world.set_ball(&b);
+        }
+        for r in 0..self.opts.robots {
+            self.park(r);
+        }
+    }
+
+    /// Nobody plays: the next session starts from the same state as the first (the world is
+    /// reset, the ball stays where it is).
     fn reset_game(&mut self) {
+        self.reset_world();
         self.play_mode = 0;
         self.play_time_ms = 0;
         self.sim_time_s = 0.0;
