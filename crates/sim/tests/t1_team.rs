@@ -214,7 +214,7 @@ fn a_team_world_is_deterministic() {
 #[test]
 fn each_robot_has_its_own_perception_and_torques() {
     let mut w = team(2);
-    w.place_robot(1, [0.0, 3.0, 0.2], [0.7071, 0.7071, 0.0, 0.0]);
+    w.place_robot(1, [0.0, 3.0, 0.2], [1.0, 1.0, 0.0, 0.0]);
     stand_all(&mut w);
     w.set_robot_commands(1, &vec![MotorCommand::default(); w.num_joints()])
         .unwrap();
