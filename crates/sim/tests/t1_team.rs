@@ -228,3 +228,72 @@ fn each_robot_has_its_own_perception_and_torques() {
     let (p, _) = w.robot_body_pose(1, 0);
     assert_eq!(p, w.robot_true_torso_pos_m(1));
 }
+
+/// What touches what across robots is MuJoCo's: every collision part of one robot with every
+/// part of another, the model's `<exclude>` pairs only within a robot (MuJoCo's compiled model
+/// has 4 exclusions per robot, none across). rcsssmj 0.2.1's world with two T1s attached as its
+/// `_attach_agent` does, at the zero pose 0.3 m apart side by side (`mj_forward`, MuJoCo
+/// 3.5.0), has these robot-robot contacts (robot 0's body first), among them excluded kinds
+/// across robots (shank with shank, foot with foot, hip with hip):
+const MUJOCO_PAIRS_0_3_M: [(&str, &str); 9] = [
+    ("AL3", "torso"),
+    ("AR3", "right_hand_link"),
+    ("Hip_Roll_Left", "Hip_Roll_Right"),
+    ("Shank_Left", "Shank_Right"),
+    ("left_foot_link", "right_foot_link"),
+    ("left_hand_link", "AL3"),
+    ("left_hand_link", "torso"),
+    ("torso", "AR3"),
+    ("torso", "right_hand_link"),
+];
+
+#[test]
+fn robots_touch_where_mujocos_do_excluded_pairs_only_within_a_robot() {
+    let mut w = team(2);
+    w.beam_robot(1, 0.0, 0.3, 0.0);
+    w.step_team().unwrap();
+    let mut ours: Vec<(String, String)> = w
+        .contact_normal_forces()
+        .into_iter()
+        .filter_map(
+            |(a, b, _)| match (a.strip_prefix("r1/"), b.strip_prefix("r1/")) {
+                (None, Some(b1)) if a != "ground" && a != "ball" => {
+                    Some((a.clone(), b1.to_string()))
+                }
+                (Some(a1), None) if b != "ground" && b != "ball" => {
+                    Some((b.clone(), a1.to_string()))
+                }
+                _ => None,
+            },
+        )
+        .collect();
+    ours.sort();
+    ours.dedup();
+    for (a, b) in MUJOCO_PAIRS_0_3_M {
+        assert!(
+            ours.iter().any(|(x, y)| x == a && y == b),
+            "MuJoCo's contact {a} / r1 {b} is missing: {ours:?}"
+        );
+    }
+    // rapier has one more: the two forearms (robot 0's left, robot 1's right), which meet there.
+    assert!(ours.len() <= MUJOCO_PAIRS_0_3_M.len() + 1, "{ours:?}");
+    // An excluded kind pair does touch across robots: robot 1 right above robot 0 (its feet
+    // in robot 0's shanks).
+    let mut w2 = team(2);
+    w2.place_robot(1, [0.0, 0.0, 0.6735 + 0.25], [1.0, 0.0, 0.0, 0.0]);
+    w2.step_team().unwrap();
+    let pairs = w2.contact_normal_forces();
+    let touch = |x: &str, y: &str| {
+        pairs
+            .iter()
+            .any(|(a, b, _)| (a == x && b == y) || (a == y && b == x))
+    };
+    assert!(
+        touch("Shank_Left", "r1/left_foot_link") && touch("Shank_Right", "r1/right_foot_link"),
+        "robot 1's feet in robot 0's shanks: {pairs:?}"
+    );
+    // Within a robot an excluded pair never touches (its own shank and foot).
+    assert!(!w.contact_normal_forces().iter().any(|(a, b, _)| {
+        (a == "Shank_Left" && b == "left_foot_link") || (b == "Shank_Left" && a == "left_foot_link")
+    }));
+}
