@@ -1009,7 +1009,10 @@ fn two_agents_robots_collide_in_one_world() {
     let d = ((ta[0] - tb[0]).powi(2) + (ta[1] - tb[1]).powi(2)).sqrt();
     // (Deep inside each other, rapier's soft contacts part them over seconds: 0.18 m after
     // 2 s measured.)
-    assert!(d > 0.12, "perceived torsos {d:.3} m apart after 2 s: {ta:?} {tb:?}");
+    assert!(
+        d > 0.12,
+        "perceived torsos {d:.3} m apart after 2 s: {ta:?} {tb:?}"
+    );
     let m = last_monitor.expect("monitor state messages with both players");
     let (ma, mb) = (
         monitor_torso(&m, "Blue", 1).unwrap(),

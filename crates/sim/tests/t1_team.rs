@@ -297,3 +297,23 @@ fn robots_touch_where_mujocos_do_excluded_pairs_only_within_a_robot() {
         (a == "Shank_Left" && b == "left_foot_link") || (b == "Shank_Left" && a == "left_foot_link")
     }));
 }
+
+/// The teleport invariant for a team robot: beamed away from a robot it was pushing against,
+/// its colliders go with it (`sync_colliders`), so the next step has no contact between them
+/// (rapier's recycled contacts of the old place would push the first robot still).
+#[test]
+fn a_team_robot_beamed_away_leaves_no_contact_behind() {
+    let mut w = team(2);
+    w.beam_robot(1, 0.0, 0.2, 0.0);
+    stand_all(&mut w);
+    w.step_team().unwrap();
+    assert!(w.robot_contact_force_n(0, 1) > 50.0);
+    w.beam_robot(1, 10.0, 10.0, 0.0);
+    w.step_team().unwrap();
+    assert_eq!(w.robot_contact_force_n(0, 1), 0.0);
+    let p = w.robot_true_torso_pos_m(1);
+    assert!(
+        (p[0] - 10.0).abs() < 0.01 && (p[1] - 10.0).abs() < 0.01,
+        "{p:?}"
+    );
+}
