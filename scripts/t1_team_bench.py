@@ -17,8 +17,14 @@ import statistics
 import sys
 import time
 
-sys.path.insert(0, os.environ.get('RCSSSMJ_HARNESS_DIR', os.path.join(os.path.dirname(__file__), '..', '..', '..', 'shared', 'rcssservermj')))
-sys.path.insert(0, '/work/shared/rcssservermj')
+# agent.py: RCSSSMJ_HARNESS_DIR, else ../shared/rcssservermj beside the repository (a git
+# worktree one level deeper: ../../shared).
+_here = os.path.dirname(os.path.abspath(__file__))
+for _d in [os.path.join(_here, '..', '..', '..', 'shared', 'rcssservermj'),
+           os.path.join(_here, '..', '..', 'shared', 'rcssservermj'),
+           os.environ.get('RCSSSMJ_HARNESS_DIR', '')]:
+    if _d and os.path.exists(os.path.join(_d, 'agent.py')):
+        sys.path.insert(0, _d)
 import agent  # noqa: E402
 
 
