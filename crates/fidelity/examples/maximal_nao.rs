@@ -17,7 +17,7 @@
 
 use rapier3d::prelude::*;
 use skillopt_fidelity::{fcp_dir, limits_of, repo_root};
-use skillopt_sim::model::{Geometry, RobotModel};
+use skillopt_sim::model::RobotModel;
 use skillopt_sim::{StartState, World, WorldConfig};
 use skillopt_skills::fcp::{FcpGetUp, GetUpObservation};
 use skillopt_skills::{Behavior, Player, PlayerOptions};
@@ -86,17 +86,7 @@ impl Nao {
                     .can_sleep(false),
             );
             let c = b.collider.then(|| {
-                let shape = match b.geometry {
-                    Geometry::Box { size_m } => ColliderBuilder::cuboid(
-                        size_m[0] as f32 / 2.0,
-                        size_m[1] as f32 / 2.0,
-                        size_m[2] as f32 / 2.0,
-                    ),
-                    Geometry::Sphere { radius_m } => ColliderBuilder::ball(radius_m as f32),
-                    Geometry::Capsule { radius_m, length_m } => {
-                        ColliderBuilder::capsule_z(length_m as f32 / 2.0, radius_m as f32)
-                    }
-                };
+                let shape = skillopt_sim::world::collider_builder(&b.geometry);
                 colliders.insert_with_parent(
                     shape
                         .density(0.0)

@@ -1449,6 +1449,22 @@ fn contact_force(
 }
 
 /// Inserts one robot (bodies, colliders, multibody) with its torso at `torso_pos` and heading 0.
+/// A Nao body's collision shape as rapier's builder (ODE's capsule convention: `length_m` is
+/// the cylinder part, along the body's z axis).
+pub fn collider_builder(geometry: &Geometry) -> ColliderBuilder {
+    match *geometry {
+        Geometry::Box { size_m } => ColliderBuilder::cuboid(
+            size_m[0] as f32 / 2.0,
+            size_m[1] as f32 / 2.0,
+            size_m[2] as f32 / 2.0,
+        ),
+        Geometry::Sphere { radius_m } => ColliderBuilder::ball(radius_m as f32),
+        Geometry::Capsule { radius_m, length_m } => {
+            ColliderBuilder::capsule_z(length_m as f32 / 2.0, radius_m as f32)
+        }
+    }
+}
+
 fn build_robot(
     phys: &mut Physics,
     model: &RobotModel,
@@ -1469,18 +1485,7 @@ fn build_robot(
                 .can_sleep(false),
         );
         let col = b.collider.then(|| {
-            let shape = match b.geometry {
-                Geometry::Box { size_m } => ColliderBuilder::cuboid(
-                    size_m[0] as f32 / 2.0,
-                    size_m[1] as f32 / 2.0,
-                    size_m[2] as f32 / 2.0,
-                ),
-                Geometry::Sphere { radius_m } => ColliderBuilder::ball(radius_m as f32),
-                Geometry::Capsule { radius_m, length_m } => {
-                    ColliderBuilder::capsule_z(length_m as f32 / 2.0, radius_m as f32)
-                }
-            };
-            let c = shape
+            let c = collider_builder(&b.geometry)
                 .density(0.0)
                 .friction(ps.friction)
                 .friction_combine_rule(CoefficientCombineRule::Max);
