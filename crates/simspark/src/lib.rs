@@ -27,4 +27,4 @@ pub mod trial;
 pub use client::{ClientError, Session, SessionConfig};
 pub use monitor::{BodyPose, SceneTracker};
 pub use percept::Percept;
-pub use server::{LocalServer, ServerOptions};
+pub use server::{LocalServer, RsgEdit, ServerOptions};

@@ -35,6 +35,27 @@ pub struct ServerOptions {
     pub keep_run_dir: bool,
     /// Tag in the run directory's name.
     pub tag: String,
+    /// ODE's world ERP (`World::setERP` after the scene is built; ODE's default, which
+    /// SimSpark keeps: 0.2). For measuring what SimSpark's results depend on.
+    pub world_erp: Option<f64>,
+    /// Changes to the Nao's scene files, applied in order (see [`RsgEdit`]).
+    pub rsg_edits: Vec<RsgEdit>,
+}
+
+/// A change to one of the Nao's scene files (`rsg/agent/nao/FILE`), written to the run
+/// directory (SimSpark reads the run directory's copy before the installed one): for
+/// measuring what SimSpark's results depend on (docs/fidelity.md, "Perturbing the oracle").
+#[derive(Debug, Clone, PartialEq)]
+pub struct RsgEdit {
+    /// The file read: the run directory's copy if an earlier edit (or the server's own
+    /// configuration) wrote one, else the installed file.
+    pub file: String,
+    /// The name written (`None`: `file` itself), e.g. a variant of `hingejoint.rsg` that
+    /// some joints then import instead.
+    pub save_as: Option<String>,
+    /// Replaced exactly once (an error names the file otherwise).
+    pub from: String,
+    pub to: String,
 }
 
 impl Default for ServerOptions {
@@ -44,6 +65,8 @@ impl Default for ServerOptions {
             self_collision_fouls: true,
             keep_run_dir: false,
             tag: "run".into(),
+            world_erp: None,
+            rsg_edits: Vec::new(),
         }
     }
 }
@@ -399,7 +422,13 @@ impl LocalServer {
                 })
         };
         write("home/.keep", "")?;
-        write("anchor.rb", &main_script())?;
+        let mut anchor = main_script();
+        if let Some(erp) = opts.world_erp {
+            anchor.push_str(&format!(
+                "get($scenePath+'world').setERP({erp})  # skillopt: world ERP\n"
+            ));
+        }
+        write("anchor.rb", &anchor)?;
 
         let mut sim = read(share.join("naosoccersim.rb"))?;
         let mut vars: Vec<(&str, &str)> = vec![
@@ -454,6 +483,17 @@ impl LocalServer {
             )
             .map_err(install)?;
             write("rsg/agent/nao/hingejoint.rsg", &hinge)?;
+        }
+        for e in &opts.rsg_edits {
+            let own = run_dir.join("rsg/agent/nao").join(&e.file);
+            let text = if own.is_file() {
+                read(own)?
+            } else {
+                read(nao.join(&e.file))?
+            };
+            let text = replace_once(&text, &e.from, &e.to, &e.file).map_err(install)?;
+            let name = e.save_as.as_deref().unwrap_or(&e.file);
+            write(&format!("rsg/agent/nao/{name}"), &text)?;
         }
 
         let agent_port = free_port()?;

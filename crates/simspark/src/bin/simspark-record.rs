@@ -8,7 +8,7 @@
 use clap::Parser;
 use skillopt_simspark::record::{CYCLE_S, Recorder};
 use skillopt_simspark::trace::Trace;
-use skillopt_simspark::{LocalServer, ServerOptions, Session, SessionConfig};
+use skillopt_simspark::{LocalServer, RsgEdit, ServerOptions, Session, SessionConfig};
 use skillopt_skills::{Behavior, PlayerOptions};
 use std::path::{Path, PathBuf};
 
@@ -37,6 +37,114 @@ struct Args {
     /// P gain per cycle of skillopt's 2010 player for the thesis skills and the falls.
     #[arg(long, default_value_t = skillopt_skills::player::DEFAULT_GAIN_PER_CYCLE)]
     player_gain: f64,
+    /// Perturbing the oracle (docs/fidelity.md): ODE's world ERP (SimSpark's: ODE's 0.2).
+    #[arg(long)]
+    world_erp: Option<f64>,
+    /// Perturbing the oracle: the hinge stops' bounce (hingejoint.rsg `$Bounce`, installed 1),
+    /// for every hinge, or with --stop-bounce-joints for those only.
+    #[arg(long)]
+    stop_bounce: Option<f64>,
+    /// The hinges --stop-bounce applies to, by their template's joint number, both sides:
+    /// `leg1`..`leg6` (naoleg.rsg's Joint1-6: hip yaw-pitch, hip roll, hip pitch, knee, ankle
+    /// pitch, ankle roll), `arm1`..`arm4` (naoarm.rsg). Types 0-3 (type 4's legs are
+    /// naolegtoe.rsg).
+    #[arg(long, value_delimiter = ',')]
+    stop_bounce_joints: Vec<String>,
+    /// Perturbing the oracle: `FILE:FROM=>TO`, a text replaced once in rsg/agent/nao/FILE
+    /// (repeatable; after the --stop-bounce edits).
+    #[arg(long)]
+    rsg_edit: Vec<String>,
+}
+
+/// The server's scene edits for the perturbation flags.
+fn perturbation(args: &Args) -> Result<Vec<RsgEdit>, String> {
+    let mut edits = Vec::new();
+    let bounce_line = "(def $Bounce        1)";
+    if let Some(b) = args.stop_bounce {
+        let to = format!("(def $Bounce        {b})");
+        if args.stop_bounce_joints.is_empty() {
+            edits.push(RsgEdit {
+                file: "hingejoint.rsg".into(),
+                save_as: None,
+                from: bounce_line.into(),
+                to,
+            });
+        } else {
+            // A variant of the hinge template that the chosen joints import instead.
+            edits.push(RsgEdit {
+                file: "hingejoint.rsg".into(),
+                save_as: Some("hingejoint_bounce.rsg".into()),
+                from: bounce_line.into(),
+                to,
+            });
+            for j in &args.stop_bounce_joints {
+                let (file, n) = if let Some(n) = j.strip_prefix("leg") {
+                    ("naoleg.rsg", n)
+                } else if let Some(n) = j.strip_prefix("arm") {
+                    ("naoarm.rsg", n)
+                } else {
+                    return Err(format!(
+                        "--stop-bounce-joints: `{j}` is not leg1-6 or arm1-4"
+                    ));
+                };
+                let import = "(importScene rsg/agent/nao/hingejoint.rsg";
+                let name = format!("$Joint{n}PerName");
+                // The import line and the joint's perceptor name after it, as the file has
+                // them (whitespace included): read from the install.
+                let text = find_rsg(file)?;
+                let from = text
+                    .match_indices(import)
+                    .find_map(|(start, _)| {
+                        let after = &text[start + import.len()..];
+                        let gap = after.len() - after.trim_start().len();
+                        after
+                            .trim_start()
+                            .starts_with(&format!("{name} "))
+                            .then(|| {
+                                text[start..start + import.len() + gap + name.len()].to_string()
+                            })
+                    })
+                    .ok_or_else(|| format!("{file}: no hinge import of {name}"))?;
+                let to = from.replacen("hingejoint.rsg", "hingejoint_bounce.rsg", 1);
+                edits.push(RsgEdit {
+                    file: file.into(),
+                    save_as: None,
+                    from,
+                    to,
+                });
+            }
+        }
+    } else if !args.stop_bounce_joints.is_empty() {
+        return Err("--stop-bounce-joints needs --stop-bounce".into());
+    }
+    for e in &args.rsg_edit {
+        let (file, rest) = e
+            .split_once(':')
+            .ok_or_else(|| format!("--rsg-edit `{e}`: expected FILE:FROM=>TO"))?;
+        let (from, to) = rest
+            .split_once("=>")
+            .ok_or_else(|| format!("--rsg-edit `{e}`: expected FILE:FROM=>TO"))?;
+        edits.push(RsgEdit {
+            file: file.into(),
+            save_as: None,
+            from: from.into(),
+            to: to.into(),
+        });
+    }
+    Ok(edits)
+}
+
+/// An installed Nao scene file's text.
+fn find_rsg(file: &str) -> Result<String, String> {
+    let exe =
+        skillopt_simspark::server::find_rcssserver3d().ok_or("rcssserver3d is not on PATH")?;
+    let p = exe
+        .parent()
+        .and_then(Path::parent)
+        .ok_or("no install prefix")?
+        .join("share/rcssserver3d/rsg/agent/nao")
+        .join(file);
+    std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()))
 }
 
 #[derive(Clone, Copy)]
@@ -410,6 +518,14 @@ fn main() {
             std::process::exit(2);
         }
     }
+    let edits = match perturbation(&args) {
+        Ok(e) => e,
+        Err(e) => {
+            eprintln!("{e}");
+            std::process::exit(2);
+        }
+    };
+    let perturbed = args.world_erp.is_some() || !edits.is_empty();
     if let Err(e) = std::fs::create_dir_all(&args.out) {
         eprintln!("{}: {e}", args.out.display());
         std::process::exit(1);
@@ -437,6 +553,8 @@ fn main() {
             let mut srv = LocalServer::start(&ServerOptions {
                 motor_max_torque_nm: limp.then_some(args.limp_torque_nm),
                 tag: spec.name.into(),
+                world_erp: args.world_erp,
+                rsg_edits: edits.clone(),
                 ..ServerOptions::default()
             })
             .map_err(|e| e.to_string())?;
@@ -483,6 +601,24 @@ fn main() {
                 ("monitor_slip".into(), slip.to_string()),
             ];
             meta.extend(notes);
+            if perturbed {
+                meta.push((
+                    "perturbation".into(),
+                    format!(
+                        "NOT SimSpark as installed: world ERP {:?}, scene edits {:?}",
+                        args.world_erp,
+                        edits
+                            .iter()
+                            .map(|e| format!(
+                                "{}: {:?} -> {:?}",
+                                e.save_as.as_deref().unwrap_or(&e.file),
+                                e.from,
+                                e.to
+                            ))
+                            .collect::<Vec<_>>()
+                    ),
+                ));
+            }
             let nj = if spec.robot_type == 4 { 24 } else { 22 };
             let t = Trace {
                 meta,
