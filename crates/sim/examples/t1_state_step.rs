@@ -13,7 +13,8 @@
 //! Physics knobs for experiments (environment): `T1_HZ`, `T1_ZETA` (contact softness),
 //! `T1_PGS`, `T1_SUBSTEPS`, `T1_FRICTION` (ground), `T1_FLGAIN` (friction-loss gain),
 //! `T1_SLIP` (contact slip, m/s per N), `T1_ROOT_COM` (0: the torso's rapier frame at its
-//! MuJoCo origin, not its centre of mass).
+//! MuJoCo origin, not its centre of mass), `T1_SOFT` (1: MuJoCo's soft normal contact,
+//! `T1Physics::soft_normal`; 0: rapier's rigid rows).
 
 use serde_json::{Value, json};
 use skillopt_sim::{MotorCommand, T1Config, T1MechState, T1World};
@@ -79,6 +80,9 @@ fn config() -> T1Config {
     }
     if let Some(x) = env("T1_ROOT_COM") {
         p.root_frame_at_com = x != 0.0;
+    }
+    if let Some(x) = env("T1_SOFT") {
+        p.soft_normal = x != 0.0;
     }
     if let Some(x) = env("T1_FLGAIN") {
         p.frictionloss_gain = x as f32;

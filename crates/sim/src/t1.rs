@@ -99,6 +99,10 @@ pub struct T1Collider {
     pub quat_wxyz: [f64; 4],
     /// MuJoCo's (sliding, torsional, rolling); only sliding is used.
     pub friction: [f64; 3],
+    /// MuJoCo's `solref` (time constant s, damping ratio); MuJoCo's default `0.02 1`.
+    pub solref: [f64; 2],
+    /// MuJoCo's `solimp` (d_min, d_max, width m, midpoint, power); default `0.9 0.95 0.001 0.5 2`.
+    pub solimp: [f64; 5],
 }
 
 #[derive(Deserialize)]
@@ -113,9 +117,7 @@ struct RawCollider {
     pos_m: [f64; 3],
     quat_wxyz: [f64; 4],
     friction: [f64; 3],
-    #[allow(dead_code)]
     solimp: Option<Vec<f64>>,
-    #[allow(dead_code)]
     solref: Option<Vec<f64>>,
 }
 
@@ -289,8 +291,33 @@ impl T1Model {
                     )));
                 }
             };
+            // MuJoCo's defaults where the file has none; a given one must be complete.
+            let solref = match c.solref.as_deref() {
+                None => [0.02, 1.0],
+                Some(&[t, z]) if positive(t) && positive(z) => [t, z],
+                Some(_) => return Err(missing("solref [timeconst > 0, dampratio > 0]")),
+            };
+            let solimp = match c.solimp.as_deref() {
+                None => [0.9, 0.95, 0.001, 0.5, 2.0],
+                Some(&[d0, d1, w, m, p])
+                    if (0.0..=1.0).contains(&d0)
+                        && (0.0..=1.0).contains(&d1)
+                        && non_negative(w)
+                        && (0.0..=1.0).contains(&m)
+                        && p >= 1.0 =>
+                {
+                    [d0, d1, w, m, p]
+                }
+                Some(_) => {
+                    return Err(missing(
+                        "solimp [d_min, d_max in 0..1, width >= 0, midpoint in 0..1, power >= 1]",
+                    ));
+                }
+            };
             colliders.push(T1Collider {
                 quat_wxyz: unit_quat(c.quat_wxyz).ok_or_else(|| missing("a unit quat_wxyz"))?,
+                solref,
+                solimp,
                 name: c.name,
                 body: c.body,
                 shape,
@@ -480,6 +507,12 @@ pub struct T1Physics {
     /// per 0.5 s at 4 rad/s, `tests/t1.rs`); with them together the two agree. Off: the
     /// frames of sessions 4-5.
     pub root_frame_at_com: bool,
+    /// MuJoCo's soft normal contact (vendored rapier patch 24, `SoftNormalContact`): each
+    /// robot collider's normal rows follow MuJoCo's regularised constraint with its `solref`
+    /// and `solimp` (the robot's geoms have priority over the floor on the server, so theirs
+    /// apply), instead of rapier's rigid rows with their position bias and softness
+    /// (`contact_hz`, `contact_damping_ratio` then act on no robot contact).
+    pub soft_normal: bool,
 }
 
 impl Default for T1Physics {
@@ -494,6 +527,7 @@ impl Default for T1Physics {
             contact_damping_ratio: 10.0,
             contact_slip_m_s_per_n: 1e-3,
             root_frame_at_com: true,
+            soft_normal: false,
         }
     }
 }
@@ -717,7 +751,7 @@ impl T1World {
                     }
                 }
             }
-            let col = builder
+            let mut col = builder
                 .position(Pose::from_parts(
                     v3(c.pos_m) - offset(c.body),
                     rot(c.quat_wxyz),
@@ -729,7 +763,15 @@ impl T1World {
                     member,
                     filter,
                     InteractionTestMode::And,
-                ));
+                ))
+                .build();
+            if ps.soft_normal {
+                col.set_soft_normal(Some(SoftNormalContact {
+                    timeconst: c.solref[0] as f32,
+                    dampratio: c.solref[1] as f32,
+                    solimp: c.solimp.map(|x| x as f32),
+                }));
+            }
             phys.colliders
                 .insert_with_parent(col, bodies[c.body], &mut phys.bodies);
         }
