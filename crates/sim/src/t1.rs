@@ -527,7 +527,7 @@ impl Default for T1Physics {
             contact_damping_ratio: 10.0,
             contact_slip_m_s_per_n: 1e-3,
             root_frame_at_com: true,
-            soft_normal: false,
+            soft_normal: true,
         }
     }
 }
