@@ -591,3 +591,106 @@ fn in_free_flight_a_tumbling_robots_centre_of_mass_keeps_its_horizontal_velocity
         "the centre of mass's horizontal velocity changed by {worst:.3} m/s in free flight"
     );
 }
+
+#[test]
+fn the_soft_normal_contact_has_mujocos_impedance_and_reference_gains() {
+    use rapier3d::prelude::SoftNormalContact;
+    // MuJoCo's default solimp 0.9 0.95 0.001 0.5 2: d_min at contact, d_max from the width on,
+    // the mean at the midpoint (power sigmoid), symmetric in the sign of the separation.
+    let s = SoftNormalContact::default();
+    assert!((s.impedance(0.0) - 0.9).abs() < 1e-6);
+    assert!((s.impedance(-0.002) - 0.95).abs() < 1e-6);
+    assert!((s.impedance(-0.0005) - 0.925).abs() < 1e-6);
+    assert!((s.impedance(-0.00025) - (0.9 + 0.05 * 0.125)).abs() < 1e-6);
+    assert!((s.impedance(0.0005) - s.impedance(-0.0005)).abs() < 1e-7);
+    // The T1's feet (0.015 1 0.015): d_max clamped to MuJoCo's 0.9999.
+    let feet = SoftNormalContact {
+        solimp: [0.015, 1.0, 0.015, 0.5, 2.0],
+        ..s
+    };
+    assert!((feet.impedance(-0.1) - 0.9999).abs() < 1e-6);
+    assert!((feet.impedance(-0.0075) - 0.5 * (0.015 + 0.9999)).abs() < 1e-5);
+    // solref 0.02 1 at 5 ms steps: k = 1 / (d_max² τ² ζ²), b = 2 / (d_max τ); refsafe makes
+    // τ at least two steps.
+    let (k, b) = s.stiffness_damping(0.005);
+    assert!(
+        (k - 1.0 / (0.95f32 * 0.95 * 0.0004)).abs() / k < 1e-5,
+        "k {k}"
+    );
+    assert!((b - 2.0 / (0.95f32 * 0.02)).abs() / b < 1e-5, "b {b}");
+    let (k2, _) = s.stiffness_damping(0.02);
+    assert!((k2 - 1.0 / (0.95f32 * 0.95 * 0.04 * 0.04)).abs() / k2 < 1e-5);
+    // Two colliders: the mean; one alone: its own.
+    let m = SoftNormalContact::combine(Some(s), Some(feet)).unwrap();
+    assert!((m.solimp[0] - 0.4575).abs() < 1e-6 && (m.solimp[2] - 0.008).abs() < 1e-6);
+    assert_eq!(SoftNormalContact::combine(None, Some(feet)), Some(feet));
+    assert_eq!(SoftNormalContact::combine(None, None), None);
+}
+
+fn soft_or_rigid(soft: bool) -> T1World {
+    let mut cfg = T1Config::default();
+    cfg.physics.soft_normal = soft;
+    T1World::new(&cfg).expect("T1 world")
+}
+
+#[test]
+fn with_the_soft_normal_contact_the_soles_sink_to_the_servers_stand_height() {
+    // The server holds the prepare stand's trunk at 0.6638 m (t1-facts.json); MuJoCo's soft
+    // feet (solimp 0.015 1 0.015) sink several mm, rapier's rigid rows barely.
+    let cmds = prepare_stand_commands();
+    let z_soft = *hold(&mut soft_or_rigid(true), &cmds, 250).last().unwrap();
+    let z_rigid = *hold(&mut soft_or_rigid(false), &cmds, 250).last().unwrap();
+    assert!(
+        (z_soft - 0.6638).abs() < 0.003,
+        "soft: trunk at {z_soft:.4} m"
+    );
+    assert!(
+        z_rigid - z_soft > 0.003,
+        "rigid {z_rigid:.4} m, soft {z_soft:.4} m"
+    );
+}
+
+#[test]
+fn dropped_on_its_back_the_soft_contact_takes_the_landing_over_cycles_and_rigid_in_one_step() {
+    // Lying on the back (torso turned -90 deg about y: its front up), 0.3 m above the ground,
+    // at rest, limp joints; it lands at about 2.4 m/s. MuJoCo (scripts/t1_drop.py, the same
+    // drop from fall_back's lying pose): the torso rebounds at 0.18 and 0.12 m/s in the two
+    // cycles after the landing's (soft here: 0.19, 0.13); rapier's rigid rows stop it dead.
+    let run = |soft: bool| {
+        let mut w = soft_or_rigid(soft);
+        let c = std::f64::consts::FRAC_1_SQRT_2;
+        let mut s = mech_state_at(&w, 0.315, [0.0; 3], [0.0; 3]);
+        s.torso_quat_wxyz = [c, 0.0, -c, 0.0];
+        w.set_mech_state(&s).expect("set state");
+        let limp = vec![MotorCommand::pd(0.0, 0.0, 0.5); w.num_joints()];
+        let mut vz = vec![0.0];
+        for _ in 0..40 {
+            w.step(&limp).expect("step");
+            vz.push(w.mech_state().torso_linvel_m_s[2]);
+        }
+        let landing = (1..vz.len())
+            .max_by(|&a, &b| {
+                let da = (vz[a] - vz[a - 1]).abs();
+                da.partial_cmp(&(vz[b] - vz[b - 1]).abs()).unwrap()
+            })
+            .unwrap();
+        (
+            vz[landing - 1],
+            vz[landing + 1].abs().max(vz[landing + 2].abs()),
+        )
+    };
+    let (before_soft, after_soft) = run(true);
+    let (before_rigid, after_rigid) = run(false);
+    assert!(
+        before_soft < -2.0 && before_rigid < -2.0,
+        "{before_soft} {before_rigid}"
+    );
+    assert!(
+        after_rigid < 0.05,
+        "rigid: {after_rigid} m/s after the landing"
+    );
+    assert!(
+        after_soft > 0.08,
+        "soft: {after_soft} m/s after the landing"
+    );
+}
