@@ -3,8 +3,8 @@
 //! bad skills scored as failures, and the executor's robot dispatch.
 
 use skillopt_net::{JobSpec, TrialExecutor, TrialSpec};
-use skillopt_sim::T1Model;
 use skillopt_sim::t1::PREPARE_STAND;
+use skillopt_sim::{T1Config, T1Model};
 use skillopt_skills::t1::{T1_JOINTS, t1_joint_index};
 use skillopt_skills::{Behavior, ExperimentData, wire};
 use skillopt_trial::t1::{T1_PREPARE_TORSO_HEIGHT_M, t1_is_up, t1_yaw_deg};
@@ -219,26 +219,46 @@ fn the_executor_runs_t1_jobs_and_refuses_a_mismatched_robot() {
 /// committed (`skillopt run FILE --robot t1 --scenario S --seed 0 --repeat 8`).
 const GETUP_SEEDS: std::ops::Range<u64> = 0..8;
 // Session 7's get-ups (get_up_shaped, docs/experiments.md "T1 get-ups, session 7"): back 8/8
-// when committed (98/100 on fresh seeds), front 8/8 (90/100 on fresh seeds). Session 5's
-// (getup_back_optimized.xml, getup_front_optimized.xml) fall on the session-6 physics.
+// when committed (98/100 on fresh seeds), front 8/8 (90/100 on fresh seeds), on the rigid
+// normal contacts of sessions 6-7 (`T1Physics::soft_normal` off; on the soft default they get
+// up on 19/100 and 0/100). Session 8's back get-up on the soft default: 7/8 (95/100 on fresh
+// seeds). Session 5's (getup_back_optimized.xml, getup_front_optimized.xml) fall on the
+// session-6 physics.
 const MIN_UP_BACK: usize = 8;
 const MIN_UP_FRONT: usize = 8;
+const MIN_UP_BACK_SOFT: usize = 7;
 
 #[test]
 fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
-    let mut runner = T1TrialRunner::new(true).unwrap();
-    for (path, scenario, min_up) in [
+    let mut rigid = T1Config::default();
+    rigid.physics.soft_normal = false;
+    let mut runner_rigid = T1TrialRunner::with_config(true, rigid).unwrap();
+    let mut runner_soft = T1TrialRunner::new(true).unwrap();
+    for (path, scenario, min_up, soft) in [
         (
             "behaviors/t1/getup_back_shaped.xml",
             Scenario::GetUpBack,
             MIN_UP_BACK,
+            false,
         ),
         (
             "behaviors/t1/getup_front_shaped.xml",
             Scenario::GetUpFront,
             MIN_UP_FRONT,
+            false,
+        ),
+        (
+            "behaviors/t1/getup_back_soft.xml",
+            Scenario::GetUpBack,
+            MIN_UP_BACK_SOFT,
+            true,
         ),
     ] {
+        let runner = if soft {
+            &mut runner_soft
+        } else {
+            &mut runner_rigid
+        };
         let b = t1(&repo_file(path));
         let mut up = Vec::new();
         for seed in GETUP_SEEDS.clone() {
