@@ -8,6 +8,17 @@ fn team(n: usize) -> T1World {
     T1World::with_robots(T1Model::builtin().unwrap(), &T1Config::default(), n).unwrap()
 }
 
+/// rapier's rigid normal contact rows instead of the T1's default soft ones.
+fn rigid() -> T1Config {
+    T1Config {
+        physics: skillopt_sim::T1Physics {
+            soft_normal: false,
+            ..Default::default()
+        },
+        ..T1Config::default()
+    }
+}
+
 fn dist_xy(a: [f64; 3], b: [f64; 3]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
@@ -213,7 +224,10 @@ fn a_team_world_is_deterministic() {
 /// 0 upright senses upright.
 #[test]
 fn each_robot_has_its_own_perception_and_torques() {
-    let mut w = team(2);
+    // On rapier's rigid normal rows: placed at 0.2 m, part of robot 1 starts in the
+    // ground (rigid rows push it out: it rises to 0.21 m), and the soft rows (the T1's default,
+    // MuJoCo's law) throw it out hard (to 1.07 m in 0.5 s): the contact law's business, not this test's.
+    let mut w = T1World::with_robots(T1Model::builtin().unwrap(), &rigid(), 2).unwrap();
     w.place_robot(1, [0.0, 3.0, 0.2], [1.0, 1.0, 0.0, 0.0]);
     stand_all(&mut w);
     w.set_robot_commands(1, &vec![MotorCommand::default(); w.num_joints()])
@@ -222,7 +236,8 @@ fn each_robot_has_its_own_perception_and_torques() {
         w.step_team().unwrap();
     }
     assert!(w.robot_perception(0).torso_up_z > 0.95);
-    assert!(w.robot_perception(1).torso_up_z.abs() < 0.3);
+    let up1 = w.robot_perception(1).torso_up_z;
+    assert!(up1.abs() < 0.3, "robot 1 up_z {up1}");
     assert!(w.robot_joint_torques_nm(0).iter().any(|t| t.abs() > 1.0));
     assert!(w.robot_joint_torques_nm(1).iter().all(|t| *t == 0.0));
     let (p, _) = w.robot_body_pose(1, 0);
@@ -249,7 +264,10 @@ const MUJOCO_PAIRS_0_3_M: [(&str, &str); 9] = [
 
 #[test]
 fn robots_touch_where_mujocos_do_excluded_pairs_only_within_a_robot() {
-    let mut w = team(2);
+    // Which pairs collide is the collision filter's business, measured on rapier's rigid
+    // normal rows: the soft ones (the T1's default) give a predicted, not yet penetrating
+    // contact no force, so a listing by force after one step depends on the contact law.
+    let mut w = T1World::with_robots(T1Model::builtin().unwrap(), &rigid(), 2).unwrap();
     w.beam_robot(1, 0.0, 0.3, 0.0);
     w.step_team().unwrap();
     let mut ours: Vec<(String, String)> = w
