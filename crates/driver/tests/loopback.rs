@@ -196,10 +196,15 @@ fn same_result_with_a_worker_killed_mid_trial_and_a_remote_joining_and_leaving()
         let killer = {
             let local = local.clone();
             tokio::spawn(async move {
-                // Both local workers hold a trial now: kill one of them.
+                // Both local workers hold a trial now: kill one of them. Early (after the first
+                // result), while they are the only workers: once the remote joins (iteration 2)
+                // two trials in flight may be local-1's and the remote's, and the killed worker
+                // idle (seen under load: workers_lost_mid_trial 0).
                 let _ = stats
                     .wait_for(|s| {
-                        s.trials_completed >= 10 && s.trials_dispatched >= s.trials_completed + 2
+                        s.trials_completed >= 1
+                            && s.workers_authenticated == 2
+                            && s.trials_dispatched >= s.trials_completed + 2
                     })
                     .await;
                 local.abort(0);
