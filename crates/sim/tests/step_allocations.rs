@@ -2,31 +2,12 @@
 //! no allocation in the per-step physics loop). A counting global allocator in its own test
 //! binary, so no other test's allocations are counted.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
 use skillopt_sim::bench::{Driver, Scenario, bench_world};
 
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
+use skillopt_testkit::alloc::{CountingAllocator, allocations};
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 /// Allocations per cycle over `cycles` cycles of `scenario`, after a 100-cycle warm-up.
 fn allocations_per_cycle(scenario: Scenario, cycles: usize) -> f64 {
@@ -38,12 +19,12 @@ fn allocations_per_cycle(scenario: Scenario, cycles: usize) -> f64 {
         let cmd = d.next(&angles);
         angles.copy_from_slice(&w.step(cmd).unwrap().joint_deg);
     }
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let before = allocations();
     for _ in 0..cycles {
         let cmd = d.next(&angles);
         angles.copy_from_slice(&w.step(cmd).unwrap().joint_deg);
     }
-    (ALLOCATIONS.load(Ordering::Relaxed) - before) as f64 / cycles as f64
+    (allocations() - before) as f64 / cycles as f64
 }
 
 /// Not yet zero: measured 4.0 per cycle standing and 11.1 in getup-back with `cargo test`

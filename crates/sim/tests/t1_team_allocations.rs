@@ -3,29 +3,10 @@
 //! allocator in its own test binary with a single test, so no other test's allocations are
 //! counted (`step_allocations.rs` is the Nao's).
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
+use skillopt_testkit::alloc::{CountingAllocator, allocations};
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 /// Allocations per cycle of a T1 world of `n` robots standing side by side 1 m apart
 /// (`T1World::with_robots`), after a 100-cycle warm-up.
@@ -41,11 +22,11 @@ fn t1_allocations_per_cycle(n: usize, cycles: usize) -> f64 {
     for _ in 0..100 {
         w.step_team().unwrap();
     }
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let before = allocations();
     for _ in 0..cycles {
         w.step_team().unwrap();
     }
-    (ALLOCATIONS.load(Ordering::Relaxed) - before) as f64 / cycles as f64
+    (allocations() - before) as f64 / cycles as f64
 }
 
 /// A team's step allocates no more per robot than one robot's: the per-robot loops of

@@ -6,6 +6,7 @@
 //! A dev-dependency only: no production crate or binary depends on it, so a test executor
 //! cannot be reached from the `skillopt` or `skillopt-worker` binaries.
 
+pub mod alloc;
 pub mod fuzz;
 pub mod math;
 pub mod stall;
