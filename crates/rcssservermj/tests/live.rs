@@ -135,7 +135,16 @@ fn live_session_guards_records_like_the_golden_trace_and_reports_a_dying_server(
     s.step(Some(&stand), None).unwrap();
     srv.pause(true);
     let t0 = Instant::now();
-    let e = s.step(Some(&stand), None).err().unwrap();
+    // A perception the server sent before it stopped may still be in the socket (the parallel
+    // loop answers as soon as every agent has spoken): the step after it hits the deadline.
+    let mut err = None;
+    for _ in 0..3 {
+        if let Err(e) = s.step(Some(&stand), None) {
+            err = Some(e);
+            break;
+        }
+    }
+    let e = err.expect("a stopped server is an error");
     assert!(t0.elapsed() < Duration::from_secs(10), "{:?}", t0.elapsed());
     assert!(
         e.to_string().contains("no complete message within 2.0 s"),
