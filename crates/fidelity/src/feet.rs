@@ -12,6 +12,7 @@
 
 use crate::{FidelityError, NamedTrace};
 use serde::Serialize;
+use skillopt_sim::quat::box_lowest_z;
 use skillopt_sim::{FootBox, PhysicsSettings};
 use skillopt_simspark::trace::FootPose;
 
@@ -85,41 +86,6 @@ Feet: skillopt's foot boxes placed by its kinematics in each row's state against
     s
 }
 
-/// Rotates `v` by the unit quaternion `q` (w, x, y, z).
-fn rotate(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
-    let [w, x, y, z] = q;
-    // v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z)
-    let c = [
-        y * v[2] - z * v[1],
-        z * v[0] - x * v[2],
-        x * v[1] - y * v[0],
-    ];
-    let cc = [
-        y * c[2] - z * c[1],
-        z * c[0] - x * c[2],
-        x * c[1] - y * c[0],
-    ];
-    [
-        v[0] + 2.0 * (w * c[0] + cc[0]),
-        v[1] + 2.0 * (w * c[1] + cc[1]),
-        v[2] + 2.0 * (w * c[2] + cc[2]),
-    ]
-}
-
-/// World z of the lowest corner of a box with `half` extents at (`center`, `q`).
-pub fn lowest_corner_z(center: [f64; 3], q: [f64; 4], half: [f64; 3]) -> f64 {
-    let mut lo = f64::INFINITY;
-    for sx in [-1.0, 1.0] {
-        for sy in [-1.0, 1.0] {
-            for sz in [-1.0, 1.0] {
-                let c = rotate(q, [sx * half[0], sy * half[1], sz * half[2]]);
-                lo = lo.min(center[2] + c[2]);
-            }
-        }
-    }
-    lo
-}
-
 /// Every row of `nt` that carries foot poses (rows 1.., both feet); empty for a trace
 /// recorded without them.
 pub fn foot_geometry(nt: &NamedTrace) -> Result<Vec<FootRow>, FidelityError> {
@@ -140,31 +106,12 @@ pub fn foot_geometry(nt: &NamedTrace) -> Result<Vec<FootRow>, FidelityError> {
                 center_err_m: [0, 1, 2].map(|i| o.center_m[i] - pos_m[i]),
                 rot_err_deg: crate::one_step::rotation_between_deg(o.quat_wxyz, quat_wxyz),
                 lowest_z_m: [
-                    lowest_corner_z(o.center_m, o.quat_wxyz, o.half_extents_m),
-                    lowest_corner_z(pos_m, quat_wxyz, o.half_extents_m),
+                    box_lowest_z(o.center_m, o.quat_wxyz, o.half_extents_m),
+                    box_lowest_z(pos_m, quat_wxyz, o.half_extents_m),
                 ],
                 simspark_fz_n: row.foot_force_n.get(s).map_or(0.0, |f| f[2]),
             });
         }
     }
     Ok(out)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn lowest_corner_of_a_flat_and_a_tilted_box() {
-        let id = [1.0, 0.0, 0.0, 0.0];
-        let z = lowest_corner_z([0.0, 0.0, 0.01], id, [0.04, 0.08, 0.01]);
-        assert!(z.abs() < 1e-15, "{z}");
-        // Rolled 30 deg about y (the foot's long axis): a long edge goes down by
-        // 0.04 sin 30 + 0.01 cos 30.
-        let h = 15f64.to_radians();
-        let q = [h.cos(), 0.0, h.sin(), 0.0];
-        let z = lowest_corner_z([0.0, 0.0, 0.0], q, [0.04, 0.08, 0.01]);
-        let want = -(0.04 * 0.5 + 0.01 * 30f64.to_radians().cos());
-        assert!((z - want).abs() < 1e-12, "{z} vs {want}");
-    }
 }

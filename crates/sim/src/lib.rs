@@ -6,6 +6,7 @@
 
 pub mod bench;
 pub mod model;
+pub mod quat;
 pub mod t1;
 pub mod world;
 

@@ -12,6 +12,7 @@
 //! perception is taken at the start of the last step, 5 ms before the end of the cycle, like
 //! the server's sensors. Approximations are listed in `crates/sim/README.md` ("The Booster T1").
 
+use crate::quat::{box_lowest_z, qmul, qrot};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use rapier3d::prelude::*;
@@ -138,25 +139,6 @@ pub struct T1Model {
     colliders: Vec<T1Collider>,
     /// Body pairs that never collide (MuJoCo `<contact><exclude>`).
     contact_exclude: Vec<[usize; 2]>,
-}
-
-fn qmul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
-    let [aw, ax, ay, az] = a;
-    let [bw, bx, by, bz] = b;
-    [
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    ]
-}
-
-fn qrot(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
-    let p = qmul(
-        qmul(q, [0.0, v[0], v[1], v[2]]),
-        [q[0], -q[1], -q[2], -q[3]],
-    );
-    [p[1], p[2], p[3]]
 }
 
 /// `x > 0`, false for NaN.
@@ -412,18 +394,7 @@ impl T1Model {
                     radius_m,
                     half_length_m,
                 } => centre[2] - qrot(q, [0.0, 0.0, half_length_m])[2].abs() - radius_m,
-                T1Shape::Box { half_extents_m: h } => {
-                    let mut m = f64::MAX;
-                    for sx in [-1.0, 1.0] {
-                        for sy in [-1.0, 1.0] {
-                            for sz in [-1.0, 1.0] {
-                                let p = qrot(q, [sx * h[0], sy * h[1], sz * h[2]]);
-                                m = m.min(centre[2] + p[2]);
-                            }
-                        }
-                    }
-                    m
-                }
+                T1Shape::Box { half_extents_m: h } => box_lowest_z(centre, q, h),
             };
             low = low.min(z);
         }
@@ -1218,8 +1189,14 @@ impl T1World {
             rb.set_angvel(Vector::ZERO, true);
         }
         self.sync_colliders(r);
+        self.sense_placed(r, [0.0; 3]);
+    }
+
+    /// Robot `r`'s perception of a state just placed (no step taken), `prev_origin_vel` being
+    /// the velocity its accelerometer differences against.
+    fn sense_placed(&mut self, r: usize, prev_origin_vel: [f64; 3]) {
         let robot = &mut self.robots[r];
-        robot.prev_origin_vel = [0.0; 3];
+        robot.prev_origin_vel = prev_origin_vel;
         robot.update_perception(
             &self.phys,
             self.root_offset,
@@ -1604,15 +1581,8 @@ impl T1World {
             rb.set_linvel(lin, true);
             rb.set_angvel(ang, true);
         }
-        let robot = &mut self.robots[r];
-        robot.prev_origin_vel = robot.origin_vel(&self.phys, self.root_offset);
-        robot.update_perception(
-            &self.phys,
-            self.root_offset,
-            self.params.dt as f64,
-            self.time_s,
-            true,
-        );
+        let v = self.robots[r].origin_vel(&self.phys, self.root_offset);
+        self.sense_placed(r, v);
         Ok(())
     }
 
