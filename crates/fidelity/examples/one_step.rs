@@ -15,6 +15,9 @@ fn main() {
     if std::env::var("SLIP").is_ok() {
         physics = physics.with_simspark_slip();
     }
+    if std::env::var("DRAG").is_ok() {
+        physics = physics.with_simspark_drag();
+    }
     if std::env::var("STOPS").is_ok() {
         physics = physics.with_ode_stops();
     }
@@ -24,6 +27,12 @@ fn main() {
     let envf = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f32>().ok());
     if let Some(v) = envf("ARM") {
         physics.joint_armature = v;
+    }
+    if let Some(v) = envf("ROOTD") {
+        physics.root_damping = v;
+    }
+    if let Some(v) = envf("JD") {
+        physics.joint_damping = v;
     }
     if let Some(v) = envf("PRED") {
         physics.prediction_distance_m = v;

@@ -106,6 +106,12 @@ pub struct PhysicsSettings {
     /// is caught within the step it reaches the ground. ODE (SimSpark) makes a contact only
     /// once the shapes overlap at a step's start, so its feet land a step later and deeper.
     pub prediction_distance_m: f32,
+    /// SimSpark's `DragController` on every robot body (rcssserver3d's
+    /// `dragcontroller.rsg`: linear 0.01 N per m/s, angular 0.01 N m per rad/s), applied as
+    /// it is there: each cycle, before the step, a force `-c v` at the body's centre and a
+    /// torque `-c w` from the body's own (absolute) velocity. 0 = off, and then
+    /// `root_damping` / `joint_damping` stand in for it.
+    pub body_drag: f32,
 }
 
 /// SimSpark's hinge stops (rcssserver3d `rsg/agent/nao/hingejoint.rsg`): stop ERP 0.8, stop
@@ -137,6 +143,7 @@ impl Default for PhysicsSettings {
             exact_motors: false,
             ode_stops: None,
             prediction_distance_m: 0.02,
+            body_drag: 0.0,
         }
     }
 }
@@ -165,6 +172,20 @@ impl PhysicsSettings {
     pub fn with_ode_stops(self) -> Self {
         PhysicsSettings {
             ode_stops: Some(SIMSPARK_JOINT_STOPS),
+            ..self
+        }
+    }
+
+    /// SimSpark's per-body drag ([`PhysicsSettings::body_drag`] 0.01) in place of the root
+    /// and hinge damping that stood in for it. Those act on generalized velocities: the
+    /// root's 0.23 (23 bodies x 0.01) is right only while the whole robot turns as one, and
+    /// decelerated a sitting-up torso whose legs and arms barely turn by about 1.3 N m more
+    /// than SimSpark's drag does (docs/fidelity.md, "The drag").
+    pub fn with_simspark_drag(self) -> Self {
+        PhysicsSettings {
+            body_drag: 0.01,
+            root_damping: 0.0,
+            joint_damping: 0.0,
             ..self
         }
     }
@@ -713,6 +734,9 @@ impl World {
 
     /// Steps the physics once, checks it, updates time and perceptions.
     fn advance(&mut self) -> Result<(), SimError> {
+        if self.cfg.physics.body_drag > 0.0 {
+            self.apply_body_drag();
+        }
         let g = if self.gravity_on {
             GRAVITY_M_S2 as f32
         } else {
@@ -790,6 +814,43 @@ impl World {
             self.update_perception(r, false);
         }
         Ok(())
+    }
+
+    /// SimSpark's DragController ([`PhysicsSettings::body_drag`]): each robot body's own
+    /// velocity (its body Jacobian times the multibody's generalized velocity, current after
+    /// the last step, a placement or `set_state`; the rigid bodies' velocity fields lag a
+    /// step) sets this step's force and torque on it.
+    fn apply_body_drag(&mut self) {
+        let c = self.cfg.physics.body_drag;
+        let Physics {
+            bodies,
+            multibody_joints,
+            ..
+        } = &mut self.phys;
+        for h in &self.handles {
+            let Some(mb) = multibody_joints.get_multibody(h.multibody) else {
+                continue;
+            };
+            let qdot = mb.generalized_velocity();
+            let n = qdot.len();
+            for (i, link) in mb.links().enumerate() {
+                let j = mb.body_jacobian(i);
+                let mut v = [0.0f32; 6];
+                for (col, qd) in qdot.iter().enumerate().take(n) {
+                    if *qd == 0.0 {
+                        continue;
+                    }
+                    for (r, vr) in v.iter_mut().enumerate() {
+                        *vr += j[(r, col)] * qd;
+                    }
+                }
+                let rb = &mut bodies[link.rigid_body_handle()];
+                rb.reset_forces(false);
+                rb.reset_torques(false);
+                rb.add_force(Vector::new(v[0], v[1], v[2]) * -c, false);
+                rb.add_torque(Vector::new(v[3], v[4], v[5]) * -c, false);
+            }
+        }
     }
 
     fn update_perception(&mut self, r: usize, at_reset: bool) {

@@ -71,6 +71,10 @@ pub struct PhysicsArgs {
     /// (vendored rapier change 11; applied before the other knobs).
     #[arg(long)]
     pub ode_stops: bool,
+    /// SimSpark's per-body drag (0.01 N per m/s and N m per rad/s on every body's own
+    /// velocity) instead of the root and hinge damping (applied before the other knobs).
+    #[arg(long)]
+    pub simspark_drag: bool,
     /// ODE's stop ERP (implies --ode-stops).
     #[arg(long)]
     pub stop_erp: Option<f32>,
@@ -112,6 +116,9 @@ impl PhysicsArgs {
         let mut ps = PhysicsSettings::default();
         if self.simspark_slip {
             ps = ps.with_simspark_slip();
+        }
+        if self.simspark_drag {
+            ps = ps.with_simspark_drag();
         }
         let stop_knob =
             self.stop_erp.is_some() || self.stop_cfm.is_some() || self.stop_bounce.is_some();
