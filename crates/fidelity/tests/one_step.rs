@@ -64,3 +64,45 @@ fn the_gyro_reports_the_step_it_follows() {
         s.gyro_rms_deg_s
     );
 }
+
+/// Gyro x after one step, skillopt minus SimSpark, in rows `from..to` of `name`.
+fn gyro_x_errors(name: &str, physics: PhysicsSettings, from: usize, to: usize) -> Vec<f64> {
+    let nt = load_trace(&golden_dir().join(format!("{name}.csv"))).expect("golden trace");
+    let os = one_step(&nt, physics, from - 1..to).expect("one step");
+    os.steps
+        .iter()
+        .filter(|s| (from..to).contains(&s.row))
+        .map(|s| s.gyro_deg_s[0][0] - s.gyro_deg_s[1][0])
+        .collect()
+}
+
+#[test]
+fn the_sitting_up_torso_is_braked_by_simspark_s_drag_not_by_root_damping() {
+    // Rows 119-126 of FCP's type-1 back get-up: lying on its back with the feet in the air,
+    // the robot swings its torso up at 100-370 deg/s while its legs and arms, driven at full
+    // speed the other way, barely turn in the world. SimSpark's DragController brakes every
+    // body by its own velocity (0.01 N m per rad/s), so here mostly the torso's and head's;
+    // the root damping of 0.23 that stood in for 23 such bodies brakes the root's rate, i.e.
+    // the whole robot as if it all turned with the torso (1.5 N m at 6 rad/s). Measured (slip,
+    // ODE stops, 1 mm prediction): root damping 11-16 deg/s slow in every row 121-126, drag
+    // within 2-6 deg/s in rows 119-126.
+    let base = PhysicsSettings {
+        prediction_distance_m: 0.001,
+        ..PhysicsSettings::default()
+            .with_simspark_slip()
+            .with_ode_stops()
+    };
+    let damped = gyro_x_errors("fcp_getup_back_t1", base, 121, 127);
+    assert_eq!(damped.len(), 6);
+    // The torso turns up at negative gyro x: skillopt's is slower, i.e. larger.
+    assert!(
+        damped.iter().all(|e| *e > 9.0),
+        "root damping: gyro x errors {damped:?} deg/s"
+    );
+    let drag = gyro_x_errors("fcp_getup_back_t1", base.with_simspark_drag(), 119, 127);
+    assert_eq!(drag.len(), 8);
+    assert!(
+        drag.iter().all(|e| e.abs() < 7.0),
+        "SimSpark's drag: gyro x errors {drag:?} deg/s"
+    );
+}

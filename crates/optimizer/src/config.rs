@@ -303,12 +303,12 @@ impl Default for Robust {
 }
 
 /// Whole-settings terms of a physics variant (see [`Robust::physics`]).
-pub const PHYSICS_PRESETS: [&str; 2] = ["default", "simspark_slip"];
+pub const PHYSICS_PRESETS: [&str; 3] = ["default", "simspark_slip", "simspark_drag"];
 
 /// The numeric terms `KNOB_VALUE` of a physics variant: name and allowed range (the same
 /// table as `skillopt_trial::physics::KNOBS`, which applies them; the driver's tests check
 /// that the two agree, since this crate may not depend on the trial crate).
-pub const PHYSICS_KNOBS: [(&str, f64, f64); 7] = [
+pub const PHYSICS_KNOBS: [(&str, f64, f64); 8] = [
     ("friction", 0.05, 100.0),
     ("slip", 0.0, 0.1),
     ("armature", 0.0, 0.1),
@@ -316,6 +316,7 @@ pub const PHYSICS_KNOBS: [(&str, f64, f64); 7] = [
     ("damping_ratio", 0.1, 100.0),
     ("joint_damping", 0.0, 10.0),
     ("motor_gain", 1e2, 1e9),
+    ("prediction", 0.0, 0.05),
 ];
 
 /// Most physics variants in `[robust] physics`.

@@ -8,7 +8,8 @@
 //! config (`[robust] physics`) unchanged:
 //!
 //! `term(+term)*`, each term `default`, `simspark_slip` (ODE's force-dependent slip,
-//! [`PhysicsSettings::with_simspark_slip`]) or `KNOB_VALUE` with KNOB one of [`KNOBS`], e.g.
+//! [`PhysicsSettings::with_simspark_slip`]), `simspark_drag` (SimSpark's per-body drag,
+//! [`PhysicsSettings::with_simspark_drag`]) or `KNOB_VALUE` with KNOB one of [`KNOBS`], e.g.
 //! `simspark_slip+armature_0.003`. Terms apply left to right on [`PhysicsSettings::default`].
 //!
 //! Experiment `e` of a candidate plays variant `e mod n` of the job's `n` variants
@@ -23,11 +24,11 @@ use skillopt_sim::{PhysicsSettings, T1Physics};
 pub const EXT_PHYSICS: &str = "physics";
 
 /// Presets: whole-settings terms.
-pub const PRESETS: [&str; 2] = ["default", "simspark_slip"];
+pub const PRESETS: [&str; 3] = ["default", "simspark_slip", "simspark_drag"];
 
 /// The numeric knobs of a variant: (name, allowed range, what it sets). The ranges are
 /// sanity bounds (far outside them rapier's solver is not the question any more).
-pub const KNOBS: [(&str, f64, f64, &str); 7] = [
+pub const KNOBS: [(&str, f64, f64, &str); 8] = [
     (
         "friction",
         0.05,
@@ -60,6 +61,12 @@ pub const KNOBS: [(&str, f64, f64, &str); 7] = [
         1e9,
         "velocity-motor gain (stiffness of the motor row)",
     ),
+    (
+        "prediction",
+        0.0,
+        0.05,
+        "contact prediction distance, m (rapier's 0.02; ODE's contacts start on overlap)",
+    ),
 ];
 
 /// The settings of variant `text`, or what is wrong with it.
@@ -73,6 +80,7 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
         p = match term {
             "default" => PhysicsSettings::default(),
             "simspark_slip" => p.with_simspark_slip(),
+            "simspark_drag" => p.with_simspark_drag(),
             _ => {
                 let (knob, v) = knob_term(term, |_| true, || bad_term(term))?;
                 match knob {
@@ -98,6 +106,10 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
                         ..p
                     },
                     "motor_gain" => PhysicsSettings { motor_gain: v, ..p },
+                    "prediction" => PhysicsSettings {
+                        prediction_distance_m: v,
+                        ..p
+                    },
                     _ => unreachable!("every KNOBS name has an arm"),
                 }
             }
@@ -227,6 +239,21 @@ mod tests {
         assert_eq!(
             parse_variant("simspark_slip").unwrap(),
             PhysicsSettings::default().with_simspark_slip()
+        );
+        // Session 9's most SimSpark-like physics (docs/fidelity.md, "The drag").
+        let s = parse_variant("simspark_slip+simspark_drag+prediction_0.001").unwrap();
+        assert_eq!(
+            s,
+            PhysicsSettings {
+                prediction_distance_m: 0.001,
+                ..PhysicsSettings::default()
+                    .with_simspark_slip()
+                    .with_simspark_drag()
+            }
+        );
+        assert_eq!(
+            (s.body_drag, s.root_damping, s.joint_damping),
+            (0.01, 0.0, 0.0)
         );
         let p = parse_variant("simspark_slip+armature_0.003").unwrap();
         assert_eq!(p.joint_armature, 0.003);
