@@ -147,6 +147,9 @@ pub struct ValidationReport {
     pub trials_per_s: f64,
     /// Every experiment's data line, in seed order.
     pub data: Vec<String>,
+    /// The physics variants the seeds played (empty: the default physics).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub physics: Vec<String>,
 }
 
 /// Validation seed `i` of a range.
@@ -184,17 +187,48 @@ pub fn validate(
     noise: bool,
     threads: usize,
 ) -> ValidationReport {
+    validate_on_physics(
+        executor,
+        behavior,
+        behavior_name,
+        scenario,
+        seeds,
+        seed_base,
+        noise,
+        threads,
+        &[],
+    )
+}
+
+/// [`validate`] on physics variants (`skillopt_trial::physics`: seed `i` plays variant
+/// `i mod n`; empty = the default physics), e.g. `["simspark_slip+simspark_drag"]`.
+#[allow(clippy::too_many_arguments)]
+pub fn validate_on_physics(
+    executor: Arc<dyn TrialExecutor>,
+    behavior: &Behavior,
+    behavior_name: &str,
+    scenario: Scenario,
+    seeds: u32,
+    seed_base: u64,
+    noise: bool,
+    threads: usize,
+    physics: &[String],
+) -> ValidationReport {
+    let mut extension = serde_json::json!({
+        skillopt_trial::executor::EXT_NOISE: noise,
+        // The robot the behaviour is written for (a T1-dialect file: the T1).
+        skillopt_trial::executor::EXT_ROBOT: skillopt_trial::Robot::of(behavior).name(),
+    });
+    if !physics.is_empty() {
+        extension[skillopt_trial::physics::EXT_PHYSICS] = serde_json::json!(physics);
+    }
     let job = JobSpec {
         job_id: format!("validate {behavior_name}"),
         behavior_xml: behavior.to_xml(),
         robot_type: 0,
         scenario: scenario.name().to_string(),
         options: Default::default(),
-        extension: serde_json::json!({
-            skillopt_trial::executor::EXT_NOISE: noise,
-            // The robot the behaviour is written for (a T1-dialect file: the T1).
-            skillopt_trial::executor::EXT_ROBOT: skillopt_trial::Robot::of(behavior).name(),
-        }),
+        extension,
     };
     let skill_wire = wire::encode(behavior);
     let started = std::time::Instant::now();
@@ -296,6 +330,7 @@ pub fn validate(
         wall_s,
         trials_per_s: f64::from(seeds) / wall_s.max(1e-9),
         data,
+        physics: physics.to_vec(),
     }
 }
 
@@ -355,6 +390,34 @@ mod tests {
         let bad = validate(Arc::new(ex), &b, "b", Scenario::GetUpBack, 40, 5, true, 2);
         assert!(bad.failed > 0 && bad.failed < 40, "{}", bad.failed);
         assert_eq!(bad.successes + bad.failed, 40);
+    }
+
+    #[test]
+    fn seeds_play_the_physics_variant_asked_for() {
+        // The real sim: the same seeds on SimSpark's drag and slip end elsewhere than on the
+        // default physics, the same again when repeated, and the report says which physics.
+        let b = behavior();
+        let ex: Arc<dyn TrialExecutor> = Arc::new(skillopt_trial::SimExecutor::new());
+        let run = |physics: &[String]| {
+            validate_on_physics(
+                ex.clone(),
+                &b,
+                "b",
+                Scenario::GetUpBack,
+                2,
+                5,
+                true,
+                2,
+                physics,
+            )
+        };
+        let default = run(&[]);
+        let variant = vec!["simspark_slip+simspark_drag+prediction_0.001".to_string()];
+        let simspark = run(&variant);
+        assert!(default.physics.is_empty());
+        assert_eq!(simspark.physics, variant);
+        assert_ne!(default.data, simspark.data);
+        assert_eq!(simspark.data, run(&variant).data);
     }
 
     #[test]

@@ -122,3 +122,34 @@ fn simspark_only_options_are_refused_for_rcssservermj() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("SimSpark options"), "{err}");
 }
+
+#[test]
+fn a_physics_variant_serves_and_a_bad_one_is_named() {
+    // SimSpark's drag and slip behind the protocol: the robot stands as on the default.
+    let srv = serve(&[
+        "--protocol",
+        "simspark",
+        "--physics",
+        "simspark_slip+simspark_drag+prediction_0.001",
+    ]);
+    let cfg = skillopt_simspark::SessionConfig::new(&srv.agent, Some(&srv.monitor), 0);
+    let mut s = skillopt_simspark::Session::connect(cfg).expect("joins");
+    s.step(&[], "(beam -5 0 0)", false).unwrap();
+    for _ in 0..50 {
+        s.step(&[0.0; 22], "", false).unwrap();
+    }
+    let t = s.torso().expect("the monitor's torso");
+    assert!((t.pos_m[0] + 5.0).abs() < 0.1 && t.up_z > 0.95, "{t:?}");
+    drop(s);
+    srv.interrupt();
+    let out = Command::new(env!("CARGO_BIN_EXE_skillopt"))
+        .args(["serve", "--physics", "simspark_drag+drag_2"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--physics simspark_drag+drag_2") && err.contains("simspark_drag"),
+        "{err}"
+    );
+}

@@ -44,15 +44,21 @@ fn main() {
         let mut w = World::new(&cfg).unwrap();
         w.reset(StartState::StandingZero, 0);
         if let Some(v) = std::env::var("ALLOWED").ok().and_then(|v| v.parse().ok()) {
-            w.integration_parameters_mut().normalized_allowed_linear_error = v;
+            w.integration_parameters_mut()
+                .normalized_allowed_linear_error = v;
         }
         if let Some(v) = std::env::var("MAXCORR").ok().and_then(|v| v.parse().ok()) {
-            w.integration_parameters_mut().normalized_max_corrective_velocity = v;
+            w.integration_parameters_mut()
+                .normalized_max_corrective_velocity = v;
         }
         w.set_state(&state_of_rows(&t.rows[k - 1], &t.rows[k]));
         let mut n = 0;
         let mut best = (0.0f64, 0.0f64);
-        let skill_row = t.rows.iter().position(|r| r.phase == "fcp_skill").unwrap_or(0);
+        let skill_row = t
+            .rows
+            .iter()
+            .position(|r| r.phase == "fcp_skill")
+            .unwrap_or(0);
         let mut skill_start: Option<usize> = None;
         let rows = std::env::var("ROWS").is_ok();
         for _ in 0..2000 {
@@ -81,9 +87,16 @@ fn main() {
                     let p = w.perception();
                     println!(
                         "row {r}: z {:.3}/{:.3} up {:.2}/{:.2} gyro x {:+.0}/{:+.0} llj3 {:.1}/{:.1} llj5 {:.1}/{:.1} fz {:.0}/{:.0}",
-                        p.torso_pos_m[2], tr.torso_pos_m[2], p.torso_up_z, tr.torso_up_z,
-                        p.gyro_deg_s[0], tr.gyro_deg_s[0], p.joint_deg[7], tr.joint_deg[7],
-                        p.joint_deg[11], tr.joint_deg[11],
+                        p.torso_pos_m[2],
+                        tr.torso_pos_m[2],
+                        p.torso_up_z,
+                        tr.torso_up_z,
+                        p.gyro_deg_s[0],
+                        tr.gyro_deg_s[0],
+                        p.joint_deg[7],
+                        tr.joint_deg[7],
+                        p.joint_deg[11],
+                        tr.joint_deg[11],
                         p.foot_force[0].map_or(0.0, |f| f.force_n[2]),
                         tr.foot_force_n.first().map_or(0.0, |f| f[2])
                     );

@@ -51,6 +51,12 @@ pub struct Args {
     /// Drop an agent that has a robot and sends no (syn) for this long, s.
     #[arg(long, default_value_t = 10.0)]
     pub agent_timeout_s: f64,
+    /// skillopt's physics for the Nao (simspark only): a physics variant text
+    /// (docs/optimizers.md, "Physics-robust scoring"), e.g.
+    /// `simspark_slip+simspark_drag+prediction_0.001`, the most SimSpark-like (docs/fidelity.md,
+    /// "The drag").
+    #[arg(long, value_name = "VARIANT")]
+    pub physics: Option<String>,
 }
 
 pub fn run(a: Args) -> anyhow::Result<()> {
@@ -59,8 +65,16 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     }
     let (ap, mp) = a.protocol.default_ports();
     if a.protocol == Protocol::Rcssservermj {
+        if a.physics.is_some() {
+            anyhow::bail!("--physics: the Nao's physics (simspark only)");
+        }
         return run_rcssservermj(&a, ap, mp);
     }
+    let physics = match &a.physics {
+        Some(v) => skillopt_trial::physics::parse_variant(v)
+            .map_err(|e| anyhow::anyhow!("--physics {v}: {e}"))?,
+        None => skillopt_sim::PhysicsSettings::default(),
+    };
     let opts = Options {
         bind: a.bind,
         agent_port: a.agent_port.unwrap_or(ap),
@@ -73,6 +87,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         see_noise: a.see_noise,
         see_noise_seed: a.see_noise_seed,
         agent_timeout: Duration::from_secs_f64(a.agent_timeout_s),
+        physics,
         ..Options::default()
     };
     let mut server = Server::bind(opts)?;

@@ -16,7 +16,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use skillopt_campaign::validate::{VALIDATION_SEED_BASE, validate};
+use skillopt_campaign::validate::{VALIDATION_SEED_BASE, validate, validate_on_physics};
 use skillopt_skills::Behavior;
 use skillopt_trial::{Scenario, SimExecutor};
 
@@ -45,6 +45,12 @@ pub struct Args {
     /// Print the report as one JSON object.
     #[arg(long)]
     pub json: bool,
+    /// Play every seed on this physics variant of skillopt's sim (docs/optimizers.md,
+    /// "Physics-robust scoring"), e.g. `simspark_slip+simspark_drag+prediction_0.001`, the
+    /// most SimSpark-like Nao (docs/fidelity.md, "The drag"); repeat to spread the seeds over
+    /// several.
+    #[arg(long, value_name = "VARIANT", conflicts_with = "server")]
+    pub physics: Vec<String>,
     /// The robot (a T1-dialect behaviour plays the T1 either way; checked against the file).
     #[arg(long, value_enum)]
     pub robot: Option<super::model::RobotArg>,
@@ -88,6 +94,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             if is_t1 { "nao" } else { "t1" }
         );
     }
+    for v in &args.physics {
+        let checked = if is_t1 {
+            skillopt_trial::physics::parse_t1_variant(v).map(|_| ())
+        } else {
+            skillopt_trial::physics::parse_variant(v).map(|_| ())
+        };
+        checked.map_err(|e| anyhow::anyhow!("--physics {v}: {e}"))?;
+    }
     let report = if let Some(server) = &args.server {
         if args.protocol != Some(super::run::Protocol::Rcssservermj) || !is_t1 {
             anyhow::bail!(
@@ -108,7 +122,7 @@ fn validate_on_sim(
     let threads = args
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    validate(
+    validate_on_physics(
         Arc::new(SimExecutor::new()),
         behavior,
         &args.behavior.display().to_string(),
@@ -117,6 +131,7 @@ fn validate_on_sim(
         args.seed_base,
         args.noise == OnOff::On,
         threads,
+        &args.physics,
     )
 }
 
@@ -273,6 +288,9 @@ fn print_report(
         report.seed_base,
         if report.noise { "on" } else { "off" }
     );
+    if !report.physics.is_empty() {
+        println!("  physics: {}", report.physics.join(", "));
+    }
     println!(
         "  success (no fall, no timeout): {}/{} = {:.1} %  (falls {}, timeouts {}, failed trials {})",
         report.successes,

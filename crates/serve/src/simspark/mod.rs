@@ -25,7 +25,7 @@ use crate::conn::{self, Conn, ConnError, log};
 use command::{AgentCommand, TrainerCommand};
 use percept::{PerceptContext, write_percept};
 use scene::{PLAY_MODES, Scene, SceneRobot, matrix, write_delta_header, write_full_header};
-use skillopt_sim::{CYCLE_S, SimError, StartState, World, WorldConfig};
+use skillopt_sim::{CYCLE_S, PhysicsSettings, SimError, StartState, World, WorldConfig};
 use std::net::{IpAddr, Ipv4Addr, SocketAddr, TcpListener};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -67,6 +67,9 @@ pub struct Options {
     /// Output a peer may leave unread before it is dropped.
     pub max_agent_backlog_bytes: usize,
     pub max_monitor_backlog_bytes: usize,
+    /// skillopt's physics behind the protocol (default: `PhysicsSettings::default()`; the
+    /// most SimSpark-like is slip + drag + 1 mm prediction, docs/fidelity.md "The drag").
+    pub physics: PhysicsSettings,
 }
 
 impl Default for Options {
@@ -87,6 +90,7 @@ impl Default for Options {
             max_connections: 1024,
             max_agent_backlog_bytes: 1 << 20,
             max_monitor_backlog_bytes: 16 << 20,
+            physics: PhysicsSettings::default(),
         }
     }
 }
@@ -187,10 +191,11 @@ pub struct Server {
     see_lines: String,
 }
 
-fn world_config(robot_type: u8, robots: usize) -> WorldConfig {
+fn world_config(robot_type: u8, robots: usize, physics: PhysicsSettings) -> WorldConfig {
     WorldConfig {
         robot_type,
         robots,
+        physics,
         ball: true,
         noise: None,
         // The server realises a cycle's commands after sending that cycle's percepts, which
@@ -205,9 +210,9 @@ fn park(world: &mut World, robot: usize) {
     world.beam_robot(robot, -13.0 + robot as f64, 12.0, 0.0, false);
 }
 
-fn fresh_world(robot_type: u8, robots: usize) -> Result<World, SimError> {
+fn fresh_world(robot_type: u8, robots: usize, physics: PhysicsSettings) -> Result<World, SimError> {
     // World::new leaves the world in the settled standing start state.
-    let mut w = World::new(&world_config(robot_type, robots))?;
+    let mut w = World::new(&world_config(robot_type, robots, physics))?;
     for r in 0..robots {
         park(&mut w, r);
     }
@@ -246,7 +251,7 @@ impl Server {
         };
         let agent_listener = listen(opts.agent_port, "agent")?;
         let monitor_listener = listen(opts.monitor_port, "monitor")?;
-        let world = fresh_world(opts.robot_type, opts.robots)?;
+        let world = fresh_world(opts.robot_type, opts.robots, opts.physics)?;
         let n = world.num_joints();
         let mut s = Server {
             world_type: opts.robot_type,
@@ -533,7 +538,7 @@ impl Server {
                     self.world_type
                 ));
             }
-            self.world = fresh_world(robot_type, self.opts.robots)
+            self.world = fresh_world(robot_type, self.opts.robots, self.opts.physics)
                 .map_err(|e| format!("cannot build a type {robot_type} world: {e}"))?;
             self.world_type = robot_type;
             self.cmds = vec![vec![0.0; self.world.num_joints()]; self.opts.robots];
