@@ -35,6 +35,40 @@ fn an_unknown_robot_type_is_reported_once() {
     assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
 }
 
+#[test]
+fn run_plays_the_physics_variant_asked_for_and_names_a_bad_one() {
+    let run = |extra: &[&str]| {
+        let out = skillopt()
+            .args(["run"])
+            .arg(behavior_path("optimized/GetUpBack.xml"))
+            .args(["--scenario", "getup-back", "--seed", "1", "--json"])
+            .args(extra)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stdout).to_string(),
+            stderr,
+        )
+    };
+    let (code, default, err) = run(&[]);
+    assert_eq!(code, Some(0), "{err}");
+    // Measured: up on the default physics, fallen on SimSpark's drag + slip + 1 mm
+    // (docs/experiments.md, "Re-validation on SimSpark's drag").
+    let (code, simspark, err) = run(&["--physics", "simspark_slip+simspark_drag+prediction_0.001"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert_ne!(default, simspark);
+    let up = |json: &str| json.contains("\"fall\":false");
+    assert!(up(&default) && !up(&simspark), "{default}\n{simspark}");
+    let (code, _, err) = run(&["--physics", "drag_0.01"]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("--physics drag_0.01") && err.contains("simspark_drag"),
+        "{err}"
+    );
+}
+
 #[cfg(unix)]
 #[test]
 fn a_closed_pipe_ends_every_binary_quietly() {

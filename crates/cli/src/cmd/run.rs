@@ -78,6 +78,11 @@ pub struct Args {
     /// trial's cycles as a golden-trace CSV (tests/golden/rcssservermj/ format).
     #[arg(long, value_name = "FILE.csv", requires = "server")]
     pub record_trace: Option<PathBuf>,
+    /// The Nao's physics on skillopt's sim: a physics variant text (docs/optimizers.md,
+    /// "Physics-robust scoring"), e.g. `simspark_slip+simspark_drag+prediction_0.001`, the
+    /// most SimSpark-like (docs/fidelity.md, "The drag").
+    #[arg(long, value_name = "VARIANT", conflicts_with = "server")]
+    pub physics: Option<String>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -151,10 +156,18 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         );
     }
     if is_t1 {
+        if args.physics.is_some() {
+            bail!("--physics: the Nao's physics variants (the T1's are not offered here)");
+        }
         return run_t1(&args, &behavior, prepare.as_ref());
     }
     let noise = args.noise == OnOff::On;
-    let mut runner = TrialRunner::new(args.robot_type, noise)?;
+    let physics = match &args.physics {
+        Some(v) => skillopt_trial::physics::parse_variant(v)
+            .map_err(|e| anyhow::anyhow!("--physics {v}: {e}"))?,
+        None => skillopt_sim::PhysicsSettings::default(),
+    };
+    let mut runner = TrialRunner::with_physics(args.robot_type, noise, physics)?;
     let model = skillopt_sim::RobotModel::nao(args.robot_type)?;
     let shapes = skillopt_trial::link_shapes(&model);
     let mut mcap = match &args.mcap {
