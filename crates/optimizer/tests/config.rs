@@ -423,7 +423,9 @@ fn physics_variants_parse_and_bad_ones_are_reported_at_their_line() {
     let e = error(&text);
     assert!(
         e.starts_with(&format!("bad.toml:{line}:"))
-            && e.contains("expected one of [\"default\", \"simspark_slip\"] or KNOB_VALUE"),
+            && e.contains(
+                "expected one of [\"default\", \"simspark_slip\", \"simspark_drag\"] or KNOB_VALUE"
+            ),
         "{e}"
     );
     let e = error(&with("physics = [\"\"]"));
