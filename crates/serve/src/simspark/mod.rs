@@ -201,7 +201,6 @@ fn world_config(robot_type: u8, robots: usize, physics: PhysicsSettings) -> Worl
         // The server realises a cycle's commands after sending that cycle's percepts, which
         // is SimSpark's one-cycle delay already.
         action_delay: false,
-        ..Default::default()
     }
 }
 
