@@ -97,9 +97,9 @@ fn rcssservermj_protocol_serves_the_projects_client_and_stops_on_sigint() {
     srv.interrupt();
 }
 
-#[test]
-fn simspark_protocol_serves_the_projects_client_and_stops_on_sigint() {
-    let srv = serve(&["--protocol", "simspark"]);
+/// The project's SimSpark client joins, beams to (-5, 0) and holds the zero pose for 1 s:
+/// the monitor shows the robot there, upright.
+fn stands_after_a_beam(srv: &Served) {
     let cfg = skillopt_simspark::SessionConfig::new(&srv.agent, Some(&srv.monitor), 0);
     let mut s = skillopt_simspark::Session::connect(cfg).expect("joins");
     s.step(&[], "(beam -5 0 0)", false).unwrap();
@@ -108,7 +108,12 @@ fn simspark_protocol_serves_the_projects_client_and_stops_on_sigint() {
     }
     let t = s.torso().expect("the monitor's torso");
     assert!((t.pos_m[0] + 5.0).abs() < 0.1 && t.up_z > 0.95, "{t:?}");
-    drop(s);
+}
+
+#[test]
+fn simspark_protocol_serves_the_projects_client_and_stops_on_sigint() {
+    let srv = serve(&["--protocol", "simspark"]);
+    stands_after_a_beam(&srv);
     srv.interrupt();
 }
 
@@ -132,15 +137,7 @@ fn a_physics_variant_serves_and_a_bad_one_is_named() {
         "--physics",
         "simspark_slip+simspark_drag+prediction_0.001",
     ]);
-    let cfg = skillopt_simspark::SessionConfig::new(&srv.agent, Some(&srv.monitor), 0);
-    let mut s = skillopt_simspark::Session::connect(cfg).expect("joins");
-    s.step(&[], "(beam -5 0 0)", false).unwrap();
-    for _ in 0..50 {
-        s.step(&[0.0; 22], "", false).unwrap();
-    }
-    let t = s.torso().expect("the monitor's torso");
-    assert!((t.pos_m[0] + 5.0).abs() < 0.1 && t.up_z > 0.95, "{t:?}");
-    drop(s);
+    stands_after_a_beam(&srv);
     srv.interrupt();
     let out = Command::new(env!("CARGO_BIN_EXE_skillopt"))
         .args(["serve", "--physics", "simspark_drag+drag_2"])

@@ -2,7 +2,7 @@
 //! lying, still rows before the skill), then FCP's get-up procedure closed loop on skillopt.
 //! `cargo run --release -p skillopt-fidelity --example closed_from_row -- TRACE K1,K2,...`
 use skillopt_fidelity::{fcp_getup_of, golden_dir, limits_of, load_trace, one_step::state_of_rows};
-use skillopt_sim::{PhysicsSettings, StartState, World, WorldConfig};
+use skillopt_sim::{StartState, World, WorldConfig};
 use skillopt_skills::Behavior;
 use skillopt_skills::fcp::{FcpGetUp, GetUpObservation};
 
@@ -10,19 +10,7 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let name = args[1].as_str();
     let ks: Vec<usize> = args[2].split(',').map(|s| s.parse().unwrap()).collect();
-    let mut physics = PhysicsSettings::default();
-    if std::env::var("SLIP").is_ok() {
-        physics = physics.with_simspark_slip();
-    }
-    if std::env::var("DRAG").is_ok() {
-        physics = physics.with_simspark_drag();
-    }
-    if std::env::var("STOPS").is_ok() {
-        physics = physics.with_ode_stops();
-    }
-    if let Some(v) = std::env::var("PRED").ok().and_then(|v| v.parse().ok()) {
-        physics.prediction_distance_m = v;
-    }
+    let physics = skillopt_fidelity::physics_from_env();
     let nt = load_trace(&golden_dir().join(format!("{name}.csv"))).unwrap();
     let t = &nt.trace;
     let (ty, back, file) = fcp_getup_of(name).unwrap();

@@ -2,25 +2,12 @@
 //! loop to the trace's end; torso height / up-z every 10 rows against SimSpark's.
 //! `cargo run --release -p skillopt-fidelity --example from_row -- TRACE K1,K2,...`
 use skillopt_fidelity::{golden_dir, load_trace, one_step::state_of_rows, trace_world};
-use skillopt_sim::PhysicsSettings;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let name = args[1].as_str();
     let ks: Vec<usize> = args[2].split(',').map(|s| s.parse().unwrap()).collect();
-    let mut physics = PhysicsSettings::default();
-    if std::env::var("SLIP").is_ok() {
-        physics = physics.with_simspark_slip();
-    }
-    if std::env::var("DRAG").is_ok() {
-        physics = physics.with_simspark_drag();
-    }
-    if std::env::var("STOPS").is_ok() {
-        physics = physics.with_ode_stops();
-    }
-    if let Some(v) = std::env::var("PRED").ok().and_then(|v| v.parse().ok()) {
-        physics.prediction_distance_m = v;
-    }
+    let physics = skillopt_fidelity::physics_from_env();
     let nt = load_trace(&golden_dir().join(format!("{name}.csv"))).unwrap();
     let t = &nt.trace;
     for k in ks {

@@ -1,7 +1,6 @@
 //! Exploration: one-step errors of a trace, per row and per joint.
 //! `cargo run --release -p skillopt-fidelity --example one_step -- TRACE [FROM TO]`
-use skillopt_fidelity::{golden_dir, load_trace, one_step::one_step};
-use skillopt_sim::PhysicsSettings;
+use skillopt_fidelity::{golden_dir, load_trace, one_step::one_step, physics_from_env};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -11,53 +10,7 @@ fn main() {
         .unwrap_or("fcp_getup_back_t1");
     let from: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
     let to: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(100000);
-    let mut physics = PhysicsSettings::default();
-    if std::env::var("SLIP").is_ok() {
-        physics = physics.with_simspark_slip();
-    }
-    if std::env::var("DRAG").is_ok() {
-        physics = physics.with_simspark_drag();
-    }
-    if std::env::var("STOPS").is_ok() {
-        physics = physics.with_ode_stops();
-    }
-    if std::env::var("EXACT").is_ok() {
-        physics.exact_motors = true;
-    }
-    let envf = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f32>().ok());
-    if let Some(v) = envf("ARM") {
-        physics.joint_armature = v;
-    }
-    if let Some(v) = envf("ROOTD") {
-        physics.root_damping = v;
-    }
-    if let Some(v) = envf("JD") {
-        physics.joint_damping = v;
-    }
-    if let Some(v) = envf("PRED") {
-        physics.prediction_distance_m = v;
-    }
-    if let Some(v) = envf("FRIC") {
-        physics.friction = v;
-    }
-    if let Some(v) = envf("PGS") {
-        physics.pgs_iterations = v as usize;
-    }
-    if let Some(v) = envf("SUB") {
-        physics.substeps = v as usize;
-    }
-    if let Some(v) = envf("HZ") {
-        physics.contact_hz = v;
-    }
-    if let Some(v) = envf("ZETA") {
-        physics.contact_damping_ratio = v;
-    }
-    if let Some(v) = envf("STAB") {
-        physics.stabilization_iterations = v as usize;
-    }
-    if std::env::var("FEVERY").is_ok() {
-        physics.friction_every_iteration = true;
-    }
+    let physics = physics_from_env();
     let nt = load_trace(&golden_dir().join(format!("{name}.csv"))).unwrap();
     let os = one_step(&nt, physics, from.saturating_sub(1)..to).unwrap();
     let s = os.summary(from..to);

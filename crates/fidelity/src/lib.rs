@@ -383,6 +383,55 @@ pub fn closed_loop_fcp(
     })
 }
 
+/// The physics the exploration examples (`examples/one_step.rs`, `from_row.rs`,
+/// `closed_from_row.rs`) play on, from environment variables applied on the default: `SLIP`,
+/// `DRAG`, `STOPS`, `EXACT`, `FEVERY` (set = on: `with_simspark_slip`, `with_simspark_drag`,
+/// `with_ode_stops`, exact motors, friction in every iteration), then the numbers `ARM`,
+/// `ROOTD`, `JD`, `PRED`, `FRIC`, `PGS`, `SUB`, `HZ`, `ZETA`, `STAB` (armature, root and hinge
+/// damping, prediction distance, friction, PGS iterations, sub-steps, contact Hz and zeta,
+/// stabilization iterations).
+pub fn physics_from_env() -> PhysicsSettings {
+    let on = |k: &str| std::env::var_os(k).is_some();
+    let num = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f32>().ok());
+    let mut p = PhysicsSettings::default();
+    if on("SLIP") {
+        p = p.with_simspark_slip();
+    }
+    if on("DRAG") {
+        p = p.with_simspark_drag();
+    }
+    if on("STOPS") {
+        p = p.with_ode_stops();
+    }
+    p.exact_motors |= on("EXACT");
+    p.friction_every_iteration |= on("FEVERY");
+    let fields: [(&str, &mut f32); 7] = [
+        ("ARM", &mut p.joint_armature),
+        ("ROOTD", &mut p.root_damping),
+        ("JD", &mut p.joint_damping),
+        ("PRED", &mut p.prediction_distance_m),
+        ("FRIC", &mut p.friction),
+        ("HZ", &mut p.contact_hz),
+        ("ZETA", &mut p.contact_damping_ratio),
+    ];
+    for (k, f) in fields {
+        if let Some(v) = num(k) {
+            *f = v;
+        }
+    }
+    let counts: [(&str, &mut usize); 3] = [
+        ("PGS", &mut p.pgs_iterations),
+        ("SUB", &mut p.substeps),
+        ("STAB", &mut p.stabilization_iterations),
+    ];
+    for (k, f) in counts {
+        if let Some(v) = num(k) {
+            *f = v as usize;
+        }
+    }
+    p
+}
+
 /// FCPCodebase's slot directory, the one holding `r1/`, `r2/`, `r3/` (GPL-3.0, not in this
 /// repository): `$FCP_SLOT_DIR`, as the trial crate's tests read it, or
 /// /tmp/fcp-slots/behaviors/slot (README of tests/golden/simspark says how to extract them).
