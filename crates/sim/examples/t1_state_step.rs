@@ -14,7 +14,8 @@
 //! `T1_PGS`, `T1_SUBSTEPS`, `T1_FRICTION` (ground), `T1_FLGAIN` (friction-loss gain),
 //! `T1_SLIP` (contact slip, m/s per N), `T1_ROOT_COM` (0: the torso's rapier frame at its
 //! MuJoCo origin, not its centre of mass), `T1_SOFT` (1: MuJoCo's soft normal contact,
-//! `T1Physics::soft_normal`; 0: rapier's rigid rows).
+//! `T1Physics::soft_normal`; 0: rapier's rigid rows), `T1_FRIC` (1: MuJoCo's soft pyramidal
+//! friction on those rows, `T1Physics::soft_friction`; 0: rapier's friction with the slip).
 
 use serde_json::{Value, json};
 use skillopt_sim::{MotorCommand, T1Config, T1MechState, T1World};
@@ -83,6 +84,9 @@ fn config() -> T1Config {
     }
     if let Some(x) = env("T1_SOFT") {
         p.soft_normal = x != 0.0;
+    }
+    if let Some(x) = env("T1_FRIC") {
+        p.soft_friction = x != 0.0;
     }
     if let Some(x) = env("T1_FLGAIN") {
         p.frictionloss_gain = x as f32;

@@ -484,6 +484,14 @@ pub struct T1Physics {
     /// apply), instead of rapier's rigid rows with their position bias and softness
     /// (`contact_hz`, `contact_damping_ratio` then act on no robot contact).
     pub soft_normal: bool,
+    /// MuJoCo's soft friction (vendored rapier patch 25, `SoftNormalContact::
+    /// pyramidal_friction`; needs `soft_normal`): each robot collider's contact points are
+    /// MuJoCo's pyramidal cone (rcsssmj's `cone`, condim 3, `impratio` 1), four soft edge rows
+    /// `J_n ± μ J_t` with the point's impedance, reference `-b J_e v - k d r`, regularisation
+    /// `2 μ² (1 - d) / d · (1 + μ²) A_n` and the pyramid's Coulomb cap, in place of rapier's
+    /// friction rows and their constant slip (`contact_slip_m_s_per_n` then acts on no robot
+    /// contact).
+    pub soft_friction: bool,
 }
 
 impl Default for T1Physics {
@@ -499,6 +507,7 @@ impl Default for T1Physics {
             contact_slip_m_s_per_n: 1e-3,
             root_frame_at_com: true,
             soft_normal: true,
+            soft_friction: true,
         }
     }
 }
@@ -770,6 +779,7 @@ fn build_robot(
                 timeconst: c.solref[0] as f32,
                 dampratio: c.solref[1] as f32,
                 solimp: c.solimp.map(|x| x as f32),
+                pyramidal_friction: ps.soft_friction,
             }));
         }
         phys.colliders

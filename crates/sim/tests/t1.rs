@@ -625,6 +625,26 @@ fn the_soft_normal_contact_has_mujocos_impedance_and_reference_gains() {
     assert!((m.solimp[0] - 0.4575).abs() < 1e-6 && (m.solimp[2] - 0.008).abs() < 1e-6);
     assert_eq!(SoftNormalContact::combine(None, Some(feet)), Some(feet));
     assert_eq!(SoftNormalContact::combine(None, None), None);
+    // Patch 25's pyramidal friction: two colliders' pair has it only if both have it.
+    let pyr = SoftNormalContact {
+        pyramidal_friction: true,
+        ..s
+    };
+    assert!(
+        SoftNormalContact::combine(Some(pyr), Some(pyr))
+            .unwrap()
+            .pyramidal_friction
+    );
+    assert!(
+        !SoftNormalContact::combine(Some(pyr), Some(feet))
+            .unwrap()
+            .pyramidal_friction
+    );
+    assert!(
+        SoftNormalContact::combine(None, Some(pyr))
+            .unwrap()
+            .pyramidal_friction
+    );
 }
 
 fn soft_or_rigid(soft: bool) -> T1World {
@@ -693,4 +713,46 @@ fn dropped_on_its_back_the_soft_contact_takes_the_landing_over_cycles_and_rigid_
         after_soft > 0.08,
         "soft: {after_soft} m/s after the landing"
     );
+}
+
+/// The T1 lying on its back on the ground, settled (limp, 1.5 s), then pushed to slide at
+/// `v0` m/s along x; the torso's x velocity after `cycles` more cycles and the centre of
+/// mass's height drop over them.
+fn slide_on_the_back(soft_friction: bool, v0: f64, cycles: usize) -> f64 {
+    let mut cfg = T1Config::default();
+    cfg.physics.soft_friction = soft_friction;
+    let mut w = T1World::new(&cfg).expect("T1 world");
+    let c = std::f64::consts::FRAC_1_SQRT_2;
+    let mut s = mech_state_at(&w, 0.12, [0.0; 3], [0.0; 3]);
+    s.torso_quat_wxyz = [c, 0.0, -c, 0.0];
+    w.set_mech_state(&s).expect("set state");
+    let limp = vec![MotorCommand::pd(0.0, 0.0, 0.5); w.num_joints()];
+    for _ in 0..75 {
+        w.step(&limp).expect("step");
+    }
+    let mut s = w.mech_state();
+    assert!(s.torso_linvel_m_s[0].abs() < 0.05, "not settled: {s:?}");
+    s.torso_linvel_m_s[0] += v0;
+    w.set_mech_state(&s).expect("set state");
+    for _ in 0..cycles {
+        w.step(&limp).expect("step");
+    }
+    w.mech_state().torso_linvel_m_s[0]
+}
+
+#[test]
+fn sliding_on_its_back_the_soft_pyramidal_friction_brakes_within_the_coulomb_cap() {
+    // Friction coefficient 1 (the robot's geoms and the ground): sliding, the friction force is
+    // at most mu N = m g, so in 0.1 s (5 cycles) the robot loses at most g t = 0.98 m/s; the
+    // pyramid's cap (normal force the sum of its edges, friction mu (f+ - f-)) keeps it there,
+    // and the soft rows still brake it (MuJoCo's soft friction is not frictionless).
+    let v0 = 3.0;
+    for soft in [true, false] {
+        let v = slide_on_the_back(soft, v0, 5);
+        let lost = v0 - v;
+        assert!(
+            lost > 0.3 && lost < 0.98 * 1.15,
+            "soft friction {soft}: {v0} m/s -> {v:.3} m/s in 0.1 s"
+        );
+    }
 }
