@@ -101,52 +101,25 @@ const STATUS: &[(&str, Status)] = &[
     (
         "fall_back",
         Bounded {
-            z_m: 0.0182,
-            joints_deg: 12.1,
+            z_m: 0.0075,
+            joints_deg: 2.81,
             same_outcome: true,
-            why: "measured 0.0158 m / 10.50 deg since session 6's torso frame at the centre of \
-                  mass (`root_frame_at_com`; before it 0.0126 m / 8.84 deg, bound + 15 %): lands on the back like the server (end z 0.015 vs \
-                  0.014 m), but once lying, the server's limp legs (kp 0, kd 0.5) sink slowly for 3 s \
-                  pivoting on the soles' edges (both ankle pitches creep from +9 to -50 deg, rows \
-                  140-250; MuJoCo's soft contacts and friction-loss constraints give way under a \
-                  sustained load), while rapier's hold them where they landed; the ankles are most of \
-                  the RMS (28 deg each; the landing itself differs by up to 20 deg in knees and \
-                  shoulders for a few cycles). Not changed by the \
-                  friction-loss gain (1e6..10) or the ground friction",
+            why: "measured 0.0065 m / 2.44 deg (worst rlj5 8.1 deg) since session 9's soft \
+                  pyramidal friction (`T1Physics::soft_friction`, rapier patch 25; bound + 15 %); \
+                  before it 0.0158 m / 10.50 deg (session 6) and 8.52 deg (session 8): once lying, \
+                  the server's limp legs (kp 0, kd 0.5) sink slowly for 3 s pivoting on the soles' \
+                  edges (the ankle pitches creep from +9 to -50 deg, rows 140-250), which rapier's \
+                  constant slip held; the soft friction rows let them slide as MuJoCo's do, what is \
+                  left is the landing's few cycles",
         },
     ),
     ("fall_front", Meets),
-    (
-        "getup_back",
-        Bounded {
-            z_m: 0.072,
-            joints_deg: 2.45,
-            same_outcome: true,
-            why: "measured 0.0623 m / 2.10 deg since session 6's torso frame at the centre of \
-                  mass (`root_frame_at_com`): skillopt now rolls over backwards and ends lying like \
-                  the server (bound + 15 %). Before it 0.3589 m / 2.12 deg: the closed-loop trial of \
-                  the session-4 getup_back_optimized.xml (now getup_back_optimized_s4.xml) \
-                  recorded on the server (fall, settle, get-up, 2 s), its commands replayed open \
-                  loop. On the server the get-up rolls the robot over backwards (ends lying, \
-                  0.017 m); on skillopt the same commands get it up (0.667 m) since the CRBA \
-                  mass matrices (rapier change 13) changed the rounding: before it, skillopt \
-                  also ended lying (0.3122 m / 2.08 deg). The motion is a throw at a knife edge \
-                  (35/100 up on fresh seeds), so the outcome flips with rounding; bounded at its \
-                  figures + 15 %",
-        },
-    ),
-    (
-        "getup_front",
-        Bounded {
-            z_m: 0.035,
-            joints_deg: 6.1,
-            same_outcome: true,
-            why: "measured 0.0300 m / 5.26 deg (worst hj2 24.7 deg): the closed-loop trial of \
-                  getup_front.xml recorded on the server, its commands replayed open loop; both end \
-                  on the front (0.134 m); the head pitch (kp 5) and the lying pose after the fall \
-                  differ most. Not investigated further yet; bounded at its figures + 15 %",
-        },
-    ),
+    // Session 9 (soft pyramidal friction, rapier patch 25): the get-ups meet the thresholds
+    // (getup_back 0.0079 m / 0.87 deg, session 6 0.0623 m / 2.10 deg, session 8 1.44 deg;
+    // getup_front 0.0074 m / 1.31 deg, session 6 0.0300 m / 5.26 deg, session 8 2.94 deg); both
+    // end on the server's side.
+    ("getup_back", Meets),
+    ("getup_front", Meets),
 ];
 
 #[test]
