@@ -227,6 +227,19 @@ const GETUP_SEEDS: std::ops::Range<u64> = 0..8;
 const MIN_UP_BACK: usize = 8;
 const MIN_UP_FRONT: usize = 8;
 const MIN_UP_BACK_SOFT: usize = 7;
+// Session 9's back get-up on the default physics (soft normal contact and soft pyramidal
+// friction): 4/8 when committed (79/100 on fresh seeds).
+const MIN_UP_BACK_FRIC: usize = 4;
+
+/// The physics a committed get-up was optimized on.
+enum Physics {
+    /// Sessions 6-7: rapier's rigid normal rows.
+    Rigid,
+    /// Session 8: patch 24's soft normal rows, rapier's friction.
+    SoftNormal,
+    /// Session 9's default: soft normal rows and soft pyramidal friction.
+    Default,
+}
 
 #[test]
 fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
@@ -239,30 +252,37 @@ fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
     let mut soft = T1Config::default();
     soft.physics.soft_friction = false;
     let mut runner_soft = T1TrialRunner::with_config(true, soft).unwrap();
-    for (path, scenario, min_up, soft) in [
+    let mut runner_default = T1TrialRunner::new(true).unwrap();
+    for (path, scenario, min_up, physics) in [
         (
             "behaviors/t1/getup_back_shaped.xml",
             Scenario::GetUpBack,
             MIN_UP_BACK,
-            false,
+            Physics::Rigid,
         ),
         (
             "behaviors/t1/getup_front_shaped.xml",
             Scenario::GetUpFront,
             MIN_UP_FRONT,
-            false,
+            Physics::Rigid,
         ),
         (
             "behaviors/t1/getup_back_soft.xml",
             Scenario::GetUpBack,
             MIN_UP_BACK_SOFT,
-            true,
+            Physics::SoftNormal,
+        ),
+        (
+            "behaviors/t1/getup_back_fric.xml",
+            Scenario::GetUpBack,
+            MIN_UP_BACK_FRIC,
+            Physics::Default,
         ),
     ] {
-        let runner = if soft {
-            &mut runner_soft
-        } else {
-            &mut runner_rigid
+        let runner = match physics {
+            Physics::Rigid => &mut runner_rigid,
+            Physics::SoftNormal => &mut runner_soft,
+            Physics::Default => &mut runner_default,
         };
         let b = t1(&repo_file(path));
         let mut up = Vec::new();
