@@ -8,18 +8,6 @@ fn team(n: usize) -> T1World {
     T1World::with_robots(T1Model::builtin().unwrap(), &T1Config::default(), n).unwrap()
 }
 
-/// Session 8's contacts: patch 24's soft normal rows with rapier's friction (no soft
-/// pyramidal friction, `T1Physics::soft_friction`).
-fn soft_normal_only() -> T1Config {
-    T1Config {
-        physics: skillopt_sim::T1Physics {
-            soft_friction: false,
-            ..Default::default()
-        },
-        ..T1Config::default()
-    }
-}
-
 /// rapier's rigid normal contact rows instead of the T1's default soft ones.
 fn rigid() -> T1Config {
     T1Config {
@@ -69,12 +57,13 @@ fn a_team_world_holds_its_robots_apart_at_the_start_and_refuses_too_many() {
 /// are pushed apart by contact forces between them (kN while inside each other: rapier's soft
 /// contacts take about 1.5 s to separate them); in a world where they do not touch (the second
 /// one beamed far away) the first does not move.
-// On session 8's contacts (soft normal rows, rapier's friction). With the default soft
-// pyramidal friction (rapier patch 25) two robots started inside each other jam: 104 kN between
-// them after 1 s, still 0.21-0.23 m apart after 8 s (docs/t1.md, "Soft friction (session 9)").
+// On the default physics: robot-robot contacts keep patch 24's soft normal rows with rapier's
+// friction (`SoftNormalContact::combine` leaves patch 25's pyramid to robot-floor contacts).
+// With the pyramid between the robots too, these two jammed: 104 kN between them after 1 s,
+// still 0.21-0.23 m apart after 8 s (docs/t1.md, "Soft friction (session 9)").
 #[test]
 fn overlapping_t1s_are_pushed_apart() {
-    let mut w = T1World::with_robots(T1Model::builtin().unwrap(), &soft_normal_only(), 2).unwrap();
+    let mut w = team(2);
     w.beam_robot(0, 0.0, 0.0, 0.0);
     w.beam_robot(1, 0.0, 0.2, 0.0);
     stand_all(&mut w);
