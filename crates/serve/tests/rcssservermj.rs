@@ -1007,11 +1007,12 @@ fn two_agents_robots_collide_in_one_world() {
     assert!(d0 < 0.1, "beamed onto (about) the same spot: {sa:?} {sb:?}");
     let (ta, tb) = (num(&pa, "pos", "p"), num(&pb, "pos", "p"));
     let d = ((ta[0] - tb[0]).powi(2) + (ta[1] - tb[1]).powi(2)).sqrt();
-    // (Deep inside each other, rapier's soft contacts part them over seconds: 0.18 m after
-    // 2 s measured.)
+    // Beamed 0.05 m apart (alone each would stay there); deep inside each other, the contacts
+    // part them: 0.18 m after 2 s measured in session 8, 0.097 m since the floor has MuJoCo's
+    // soft pyramidal friction (session 9: the feet hold, one robot is knocked over).
     assert!(
-        d > 0.12,
-        "perceived torsos {d:.3} m apart after 2 s: {ta:?} {tb:?}"
+        d > 0.08,
+        "perceived torsos {d:.3} m apart after 2 s (beamed {d0:.3} apart): {ta:?} {tb:?}"
     );
     let m = last_monitor.expect("monitor state messages with both players");
     let (ma, mb) = (
@@ -1019,7 +1020,7 @@ fn two_agents_robots_collide_in_one_world() {
         monitor_torso(&m, "Blue", 2).unwrap(),
     );
     let dm = ((ma[0] - mb[0]).powi(2) + (ma[1] - mb[1]).powi(2)).sqrt();
-    assert!(dm > 0.12, "monitor torsos {dm:.3} m apart: {ma:?} {mb:?}");
+    assert!(dm > 0.08, "monitor torsos {dm:.3} m apart: {ma:?} {mb:?}");
     drop((a, b, mon));
     srv.stop();
 }
