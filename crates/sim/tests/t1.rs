@@ -625,13 +625,20 @@ fn the_soft_normal_contact_has_mujocos_impedance_and_reference_gains() {
     assert!((m.solimp[0] - 0.4575).abs() < 1e-6 && (m.solimp[2] - 0.008).abs() < 1e-6);
     assert_eq!(SoftNormalContact::combine(None, Some(feet)), Some(feet));
     assert_eq!(SoftNormalContact::combine(None, None), None);
-    // Patch 25's pyramidal friction: two colliders' pair has it only if both have it.
+    // Patch 25's pyramidal friction: a soft collider against the floor (no soft parameters)
+    // keeps its own; two soft colliders (robot against robot) never have it (the pyramid
+    // jammed two overlapping T1s, `t1_team.rs`), even when both ask for it.
     let pyr = SoftNormalContact {
         pyramidal_friction: true,
         ..s
     };
     assert!(
-        SoftNormalContact::combine(Some(pyr), Some(pyr))
+        SoftNormalContact::combine(Some(pyr), None)
+            .unwrap()
+            .pyramidal_friction
+    );
+    assert!(
+        !SoftNormalContact::combine(Some(pyr), Some(pyr))
             .unwrap()
             .pyramidal_friction
     );
