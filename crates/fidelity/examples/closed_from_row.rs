@@ -4,7 +4,7 @@
 use skillopt_fidelity::{fcp_getup_of, golden_dir, limits_of, load_trace, one_step::state_of_rows};
 use skillopt_sim::{StartState, World, WorldConfig};
 use skillopt_skills::Behavior;
-use skillopt_skills::fcp::{FcpGetUp, GetUpObservation};
+use skillopt_skills::fcp::FcpGetUp;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -54,14 +54,9 @@ fn main() {
             if p.torso_pos_m[2] > best.0 {
                 best = (p.torso_pos_m[2], p.torso_up_z);
             }
-            let obs = GetUpObservation {
-                joint_deg: &p.joint_deg,
-                gyro_deg_s: p.gyro_deg_s,
-                accel_m_s2: p.accel_m_s2,
-                torso_height_m: p.torso_pos_m[2],
-                torso_up_z: p.torso_up_z,
+            let Some(cmd) = fcp.cycle(&skillopt_fidelity::fcp_observation(p)) else {
+                break;
             };
-            let Some(cmd) = fcp.cycle(&obs) else { break };
             let cmd = cmd.to_vec();
             if skill_start.is_none() && cmd.iter().any(|c| c.abs() > 5.0) {
                 skill_start = Some(n);

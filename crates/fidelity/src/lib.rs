@@ -357,15 +357,9 @@ pub fn closed_loop_fcp(
         k += 1;
     }
     for _ in 0..2000 {
-        let p = w.perception();
-        let obs = GetUpObservation {
-            joint_deg: &p.joint_deg,
-            gyro_deg_s: p.gyro_deg_s,
-            accel_m_s2: p.accel_m_s2,
-            torso_height_m: p.torso_pos_m[2],
-            torso_up_z: p.torso_up_z,
+        let Some(cmd) = fcp.cycle(&fcp_observation(w.perception())) else {
+            break;
         };
-        let Some(cmd) = fcp.cycle(&obs) else { break };
         let cmd = cmd.to_vec();
         w.step(&cmd).map_err(sim_err)?;
         states.push(state_of(&w));
@@ -430,6 +424,17 @@ pub fn physics_from_env() -> PhysicsSettings {
         }
     }
     p
+}
+
+/// What FCP's get-up procedure reads of a cycle's perception.
+pub fn fcp_observation(p: &skillopt_sim::Perception) -> GetUpObservation<'_> {
+    GetUpObservation {
+        joint_deg: &p.joint_deg,
+        gyro_deg_s: p.gyro_deg_s,
+        accel_m_s2: p.accel_m_s2,
+        torso_height_m: p.torso_pos_m[2],
+        torso_up_z: p.torso_up_z,
+    }
 }
 
 /// FCPCodebase's slot directory, the one holding `r1/`, `r2/`, `r3/` (GPL-3.0, not in this

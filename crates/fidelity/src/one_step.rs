@@ -13,6 +13,7 @@
 
 use crate::{FidelityError, NamedTrace};
 use serde::Serialize;
+use skillopt_sim::quat::qmul;
 use skillopt_sim::{KinematicState, PhysicsSettings, World};
 use skillopt_simspark::trace::TraceRow;
 
@@ -64,17 +65,6 @@ pub struct OneStepSummary {
     pub gyro_rms_deg_s: f64,
 }
 
-fn quat_mul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
-    let [aw, ax, ay, az] = a;
-    let [bw, bx, by, bz] = b;
-    [
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    ]
-}
-
 fn quat_conj(q: [f64; 4]) -> [f64; 4] {
     [q[0], -q[1], -q[2], -q[3]]
 }
@@ -96,7 +86,7 @@ fn quat_log(q: [f64; 4]) -> [f64; 3] {
 
 /// Angle between two orientations, deg.
 pub fn rotation_between_deg(a: [f64; 4], b: [f64; 4]) -> f64 {
-    let d = quat_log(quat_mul(a, quat_conj(b)));
+    let d = quat_log(qmul(a, quat_conj(b)));
     (d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
         .sqrt()
         .to_degrees()
@@ -109,10 +99,7 @@ pub fn state_of_rows(prev: &TraceRow, row: &TraceRow) -> KinematicState {
     let p0 = prev.torso_pos_m;
     // ODE integrates q_k = q_{k-1} + h/2 w_k q_{k-1} (then normalizes): the world-axes
     // angular velocity is the rotation from q_{k-1} to q_k over h.
-    let w = quat_log(quat_mul(
-        row.torso_quat_wxyz,
-        quat_conj(prev.torso_quat_wxyz),
-    ));
+    let w = quat_log(qmul(row.torso_quat_wxyz, quat_conj(prev.torso_quat_wxyz)));
     KinematicState {
         torso_pos_m: p,
         torso_quat_wxyz: row.torso_quat_wxyz,

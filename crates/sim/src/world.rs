@@ -832,11 +832,10 @@ impl World {
                 continue;
             };
             let qdot = mb.generalized_velocity();
-            let n = qdot.len();
             for (i, link) in mb.links().enumerate() {
                 let j = mb.body_jacobian(i);
                 let mut v = [0.0f32; 6];
-                for (col, qd) in qdot.iter().enumerate().take(n) {
+                for (col, qd) in qdot.iter().enumerate() {
                     if *qd == 0.0 {
                         continue;
                     }
