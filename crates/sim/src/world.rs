@@ -816,6 +816,7 @@ impl World {
         Ok(())
     }
 
+
     /// SimSpark's DragController ([`PhysicsSettings::body_drag`]): each robot body's own
     /// velocity (its body Jacobian times the multibody's generalized velocity, current after
     /// the last step, a placement or `set_state`; the rigid bodies' velocity fields lag a
@@ -1014,6 +1015,73 @@ impl World {
                     [q.x as f64, q.y as f64, q.z as f64, q.w as f64],
                 )
             })
+    }
+
+    /// The ground's contact force on each body of robot r after the last step: (body name,
+    /// force in the world frame, N), bodies without contact left out (diagnostics: which
+    /// body carries the robot; fidelity examples).
+    pub fn ground_contact_forces_of(&self, robot: usize) -> Vec<(&str, [f64; 3])> {
+        let h = &self.handles[robot];
+        let dt = self.params.dt;
+        let mut out = Vec::new();
+        for (b, hb) in self.model.bodies().iter().zip(h.bodies.iter()) {
+            let mut total = Vector::ZERO;
+            for c in self.phys.bodies[*hb].colliders() {
+                for pair in self.phys.narrow_phase.contact_pairs_with(*c) {
+                    let other = if pair.collider1 == *c {
+                        pair.collider2
+                    } else {
+                        pair.collider1
+                    };
+                    // Only the ground (the one fixed body's collider).
+                    let ground = self.phys.colliders[other]
+                        .parent()
+                        .is_some_and(|p| self.phys.bodies[p].is_fixed());
+                    if !ground {
+                        continue;
+                    }
+                    let sign = if pair.collider1 == *c { -1.0 } else { 1.0 };
+                    for m in pair.solver_manifolds() {
+                        for pt in &m.points {
+                            total += m.data.normal * (sign * pt.data.impulse);
+                        }
+                    }
+                }
+            }
+            if total != Vector::ZERO {
+                out.push((b.name.as_str(), to_f64(total / dt)));
+            }
+        }
+        out
+    }
+
+    /// Every ground contact point of robot r after the last step: (body name, the point on
+    /// the body in the world, signed distance m, normal force N), in the narrow phase's order
+    /// (diagnostics: a mirror-symmetric pose should give mirrored points).
+    pub fn ground_contact_points_of(&self, robot: usize) -> Vec<(&str, [f64; 3], f64, f64)> {
+        let h = &self.handles[robot];
+        let dt = self.params.dt;
+        let mut out = Vec::new();
+        for (b, hb) in self.model.bodies().iter().zip(h.bodies.iter()) {
+            for c in self.phys.bodies[*hb].colliders() {
+                let col_pose = *self.phys.colliders[*c].position();
+                for pair in self.phys.narrow_phase.contact_pairs_with(*c) {
+                    let is_1 = pair.collider1 == *c;
+                    for m in pair.manifolds() {
+                        for pt in &m.points {
+                            let local = if is_1 { pt.local_p1 } else { pt.local_p2 };
+                            out.push((
+                                b.name.as_str(),
+                                to_f64(col_pose.transform_point(local)),
+                                pt.dist as f64,
+                                (pt.data.impulse / dt) as f64,
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+        out
     }
 
     /// Joint velocities of robot 0 by skill id, rad/s (ground truth).
@@ -1466,7 +1534,11 @@ impl World {
     }
 }
 
-/// Sum of the normal contact forces on one foot collider and their centre, foot frame.
+/// Sum of the contact forces on one foot collider (normal and friction, as SimSpark's
+/// `ForceResistancePerceptor` sums its contact joints' feedback) and their centre weighted by
+/// each point's force magnitude, foot frame. With the normal alone (before session 10) a foot
+/// on its edge in FCP's get-up read (-3, 0, 13) N where SimSpark's read (-40, -1, 8): the legs
+/// closing against friction.
 fn contact_force(
     phys: &Physics,
     collider: ColliderHandle,
@@ -1475,36 +1547,34 @@ fn contact_force(
 ) -> Option<FootForce> {
     let mut total = Vector::ZERO;
     let mut moment = Vector::ZERO;
-    let mut sum_imp = 0.0f32;
+    let mut sum_mag = 0.0f32;
     for pair in phys.narrow_phase.contact_pairs_with(collider) {
         let foot_is_1 = pair.collider1 == collider;
         for m in pair.solver_manifolds() {
-            // The normal points from collider 1 to collider 2; the impulse pushes them apart.
-            let n_world = if foot_is_1 {
-                -m.data.normal
-            } else {
-                m.data.normal
-            };
             for pt in &m.points {
-                let imp = pt.data.impulse;
-                if imp <= 0.0 {
+                // The normal points from collider 1 to collider 2; the normal impulse pushes
+                // them apart, the friction impulse (patch 26) is the one on collider 1's body.
+                let on_1 = -m.data.normal * pt.data.impulse + pt.data.tangent_impulse_world;
+                let imp = if foot_is_1 { on_1 } else { -on_1 };
+                let mag = imp.length();
+                if pt.data.impulse <= 0.0 && mag == 0.0 {
                     continue;
                 }
                 let local = if foot_is_1 { pt.local_p1 } else { pt.local_p2 };
-                total += n_world * imp;
-                moment += local * imp;
-                sum_imp += imp;
+                total += imp;
+                moment += local * mag;
+                sum_mag += mag;
             }
         }
     }
-    if sum_imp <= 0.0 {
+    if sum_mag <= 0.0 {
         return None;
     }
     let rot = *phys.bodies[body].rotation();
     let f_local = rot.inverse() * (total / dt);
     Some(FootForce {
         force_n: to_f64(f_local),
-        centre_m: to_f64(moment / sum_imp),
+        centre_m: to_f64(moment / sum_mag),
     })
 }
 
