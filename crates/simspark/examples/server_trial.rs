@@ -55,6 +55,7 @@ fn main() {
         ball_rel_m: None,
         stop_heading_deg: None,
         player: PlayerOptions::default(),
+        noise: None,
     };
     let cfg = SessionConfig::new(&a.agent, Some(&a.monitor), a.robot_type);
     match run_trial_fresh_agent(cfg, &t) {

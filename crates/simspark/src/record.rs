@@ -13,6 +13,8 @@ use crate::client::{ClientError, Session};
 use crate::percept::Percept;
 use crate::trace::{TraceRow, quantize_cmd};
 use skillopt_skills::fcp::{FcpGetUp, GetUpObservation, GetUpOutcome, GetUpPhase};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 use skillopt_skills::{Behavior, JointLimits, Player, PlayerOptions};
 
 pub const CYCLE_S: f64 = 0.02;
@@ -27,6 +29,9 @@ pub struct Recorder {
     pub full_state: bool,
     limits: Vec<JointLimits>,
     cmd: Vec<f64>,
+    /// Uniform noise added to every sensed joint angle the controllers read, deg, and its
+    /// generator ([`Recorder::set_sensing_noise`]); the trace keeps the server's angles.
+    sensing_noise: Option<(ChaCha8Rng, f64)>,
 }
 
 /// The sensed angles of the first `n` joints (0 where absent).
@@ -63,7 +68,29 @@ impl Recorder {
             pending: None,
             full_state: true,
             limits,
+            sensing_noise: None,
         })
+    }
+
+    /// From now on the angles the controllers read ([`Recorder::sensed`]) carry uniform
+    /// noise of +-`deg` per joint and cycle, drawn from `seed`, as skillopt's
+    /// `NoiseConfig::joint_sensing_deg` adds it (SimSpark's own hinge perceptors have none);
+    /// `deg <= 0` turns it off.
+    pub fn set_sensing_noise(&mut self, seed: u64, deg: f64) {
+        self.sensing_noise = (deg > 0.0).then(|| (ChaCha8Rng::seed_from_u64(seed), deg));
+    }
+
+    /// The sensed angles of the robot's joints, as its controllers read them: the newest
+    /// percept's, plus the sensing noise when it is on.
+    pub fn sensed(&mut self) -> Vec<f64> {
+        let n = self.num_joints();
+        let mut s = sensed_deg(self.session.percept(), n);
+        if let Some((rng, deg)) = self.sensing_noise.as_mut() {
+            for v in &mut s {
+                *v += rng.random_range(-1.0..=1.0) * *deg;
+            }
+        }
+        s
     }
 
     pub fn session(&mut self) -> &mut Session {
@@ -200,10 +227,9 @@ impl Recorder {
         max_cycles: usize,
         phase: &str,
     ) -> Result<usize, ClientError> {
-        let n = self.num_joints();
         let mut k = 0;
         while k < max_cycles && !player.finished() {
-            let s = sensed_deg(self.session.percept(), n);
+            let s = self.sensed();
             let v = player.step(&s).velocities_rad_s.clone();
             self.step(&v, "", phase)?;
             k += 1;
@@ -221,7 +247,6 @@ impl Recorder {
         max_cycles: usize,
         phase: &str,
     ) -> Result<bool, ClientError> {
-        let n = self.num_joints();
         let mut still = 0;
         for _ in 0..max_cycles {
             let g = self
@@ -237,7 +262,7 @@ impl Recorder {
             } else {
                 still = 0;
             }
-            let s = sensed_deg(self.session.percept(), n);
+            let s = self.sensed();
             let v = player.step(&s).velocities_rad_s.clone();
             self.step(&v, "", phase)?;
         }
@@ -251,10 +276,9 @@ impl Recorder {
     /// paired with it: the way FCP's agent and ../shared/simspark/agent.py see the robot, so
     /// `up_time_s` includes SimSpark's command latency as theirs does.
     pub fn fcp_getup(&mut self, getup: &mut FcpGetUp) -> Result<GetUpOutcome, ClientError> {
-        let n = self.num_joints();
         for _ in 0..2000 {
+            let joints = self.sensed();
             let p = self.session.percept();
-            let joints = sensed_deg(p, n);
             let torso = self
                 .session
                 .torso()

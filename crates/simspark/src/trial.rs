@@ -27,6 +27,22 @@ use skillopt_skills::{Behavior, BehaviorKind, ExperimentData, PlayerOptions};
 pub const UP_MIN_TORSO_HEIGHT_M: f64 = 0.3;
 pub const UP_MIN_TORSO_UP_Z: f64 = 0.707;
 
+/// Asymmetric perturbations skillopt's noisy trials have and SimSpark lacks, played on the
+/// agent's side: SimSpark in sync mode is deterministic and keeps a mirror-symmetric robot
+/// mirror-symmetric (one exact LCP per step), so its seeds alone only shift the fall's timing.
+/// The same numbers as skillopt's `NoiseConfig` (uniform, +-).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AgentNoise {
+    /// Each joint's start-pose target offset, deg (skillopt adds it to the start state).
+    pub initial_joint_deg: f64,
+    /// Added to every sensed joint angle the controllers read, every cycle, deg.
+    pub joint_sensing_deg: f64,
+}
+
+/// Cycles the start pose with its offsets is held before the preparation (the P hold at
+/// gain 0.5 closes 1 - 0.5^10 of the offset).
+const NOISY_START_CYCLES: usize = 10;
+
 /// SimSpark's ball radius (naosoccersim.rb `BallRadius`).
 pub const BALL_RADIUS_M: f64 = 0.042;
 
@@ -55,6 +71,9 @@ pub struct ServerTrial<'a> {
     pub stop_heading_deg: Option<f64>,
     /// The 2010 player's options (gain etc.).
     pub player: PlayerOptions,
+    /// skillopt's start-pose and sensing noise on the agent's side, seeded by `seed`
+    /// (`None`: SimSpark as it is).
+    pub noise: Option<AgentNoise>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -123,6 +142,19 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
     let t_beam = rec.percept().time_s;
     rec.beam_and_settle(BEAM_X_M, 0.0, 0.0, 45)?;
     rec.hold(&zero, 0.5, (t.seed % 11) as usize, "reset")?;
+    rec.set_sensing_noise(t.seed, 0.0);
+    if let Some(noise) = t.noise {
+        use rand::{RngExt, SeedableRng};
+        // Its own stream for the offsets, another for the sensing (seed + 1), both from the
+        // trial's seed.
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(t.seed);
+        let start: Vec<f64> = zero
+            .iter()
+            .map(|z| z + rng.random_range(-1.0..=1.0) * noise.initial_joint_deg)
+            .collect();
+        rec.hold(&start, 0.5, NOISY_START_CYCLES, "reset")?;
+        rec.set_sensing_noise(t.seed.wrapping_add(1), noise.joint_sensing_deg);
+    }
     let max_cycles = cycles(t.run_timeout_s);
     let mut opts = t.player;
     let mut settled = true;
@@ -181,7 +213,7 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         // The move happens in the next step; the paired monitor state shows it one later.
         let p = prep.as_mut().unwrap_or(&mut hold);
         for _ in 0..2 {
-            let s = crate::record::sensed_deg(rec.percept(), n);
+            let s = rec.sensed();
             let v = p.step(&s).velocities_rad_s.clone();
             rec.step(&v, "", "ball")?;
         }
@@ -210,7 +242,7 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         let mut p = rec.player(t.skill, opts)?;
         let mut k = 0;
         while k < max_cycles {
-            let s = crate::record::sensed_deg(rec.percept(), n);
+            let s = rec.sensed();
             let v = p.step(&s).velocities_rad_s.clone();
             rec.step(&v, "", "skill")?;
             k += 1;
@@ -234,7 +266,7 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         }
         skill_cycles = k;
         for _ in 0..cycles(t.wait_after_s) {
-            let s = crate::record::sensed_deg(rec.percept(), n);
+            let s = rec.sensed();
             let v = p.step(&s).velocities_rad_s.clone();
             rec.step(&v, "", "wait")?;
         }

@@ -50,6 +50,7 @@ fn trial<'a>(
         ball_rel_m: None,
         stop_heading_deg: None,
         player: PlayerOptions::default(),
+        noise: None,
     }
 }
 
@@ -133,5 +134,40 @@ fn a_fresh_agent_per_trial_on_one_server_repeats_it() {
     assert!(
         (a.direction_deg - b.direction_deg).abs() < 1e-3,
         "{a:?} {b:?}"
+    );
+}
+
+#[test]
+fn agent_noise_is_seeded_and_breaks_simspark_s_mirror_symmetry() {
+    // Without noise SimSpark ends a trial where every seed ends it (the seeds shift only the
+    // fall's timing). skillopt's noise on the agent's side (start-pose offsets, sensing noise)
+    // must give the same trial for the same seed and different trials for different seeds.
+    if find_rcssserver3d().is_none() {
+        eprintln!("SKIPPED: rcssserver3d is not on PATH");
+        return;
+    }
+    let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
+    let skill = Behavior::load(repo("behaviors/thesis/original/GetUpBack.xml")).unwrap();
+    let fall = Behavior::load(repo("behaviors/common/FallBack.xml")).unwrap();
+    let noise = skillopt_simspark::trial::AgentNoise {
+        initial_joint_deg: 0.5,
+        joint_sensing_deg: 0.05,
+    };
+    let run = |seed: u64, noise| {
+        let mut t = trial(&skill, None, Some(&fall));
+        t.seed = seed;
+        t.noise = noise;
+        let cfg = SessionConfig::new(&srv.agent_addr(), Some(&srv.monitor_addr()), 0);
+        run_trial_fresh_agent(cfg, &t).unwrap().data
+    };
+    let (a, b, c) = (run(3, Some(noise)), run(3, Some(noise)), run(4, Some(noise)));
+    eprintln!("seed 3 {a:?}\nseed 3 {b:?}\nseed 4 {c:?}");
+    assert!(
+        (a.xdist_m - b.xdist_m).abs() < 1e-6 && (a.direction_deg - b.direction_deg).abs() < 1e-3,
+        "the same seed must repeat: {a:?} {b:?}"
+    );
+    assert!(
+        (a.direction_deg - c.direction_deg).abs() > 0.01 || (a.ydist_m - c.ydist_m).abs() > 1e-4,
+        "two seeds gave the same trial: {a:?} {c:?}"
     );
 }

@@ -66,6 +66,12 @@ pub struct Args {
     /// of skillopt's sim (needs --monitor); same output.
     #[arg(long, value_name = "HOST:PORT")]
     pub server: Option<String>,
+    /// With --server (SimSpark): play skillopt's noise on the agent's side too: each joint's
+    /// start-pose offset (+-0.5 deg) and sensing noise (+-0.05 deg per cycle), seeded. The
+    /// real SimSpark is deterministic and mirror-symmetric, so without it its seeds only
+    /// shift the fall's timing; with it both simulators see the same perturbations.
+    #[arg(long, requires = "server")]
+    pub agent_noise: bool,
     /// SimSpark's monitor address (ground truth and trainer commands), with --server;
     /// with --protocol rcssservermj its monitor (placement; default: the agent port + 1).
     #[arg(long, value_name = "HOST:PORT", requires = "server")]

@@ -14,7 +14,7 @@
 use anyhow::{Context, bail};
 use skillopt_sim::StartState;
 use skillopt_simspark::SessionConfig;
-use skillopt_simspark::trial::{ServerTrial, ServerTrialReport, run_trial_fresh_agent};
+use skillopt_simspark::trial::{AgentNoise, ServerTrial, ServerTrialReport, run_trial_fresh_agent};
 use skillopt_skills::{Behavior, ExperimentData};
 use skillopt_trial::{ScenarioSpec, StopRule, TrialReport};
 
@@ -58,6 +58,7 @@ pub fn server_trial_for<'a>(
     skill: &'a Behavior,
     setup: &'a ServerSetup,
     seed: u64,
+    noise: Option<AgentNoise>,
 ) -> ServerTrial<'a> {
     ServerTrial {
         skill,
@@ -77,6 +78,16 @@ pub fn server_trial_for<'a>(
         },
         // cpg_periods: run_trial derives them from cpg_duration_s itself
         player: skillopt_trial::player_options(spec, skill),
+        noise,
+    }
+}
+
+/// skillopt's own noise (`NoiseConfig::default()`, the trial's) as agent-side noise.
+pub fn skillopt_agent_noise() -> AgentNoise {
+    let n = skillopt_sim::NoiseConfig::default();
+    AgentNoise {
+        initial_joint_deg: n.initial_joint_deg,
+        joint_sensing_deg: n.joint_sensing_deg,
     }
 }
 
@@ -94,7 +105,7 @@ pub fn run(args: &Args, behavior: &Behavior, prepare: Option<Behavior>) -> anyho
     }
     if args.noise == super::run::OnOff::Off {
         eprintln!(
-            "skillopt run: --noise off has no effect with --server (the server's own configuration decides)"
+            "skillopt run: --noise off has no effect with --server (the server's own configuration decides; --agent-noise adds skillopt's on the agent's side)"
         );
     }
     // The session's connect retries a refused connection for its start-up deadline (a
@@ -109,7 +120,8 @@ pub fn run(args: &Args, behavior: &Behavior, prepare: Option<Behavior>) -> anyho
     let mut reports = Vec::new();
     for k in 0..args.repeat.max(1) {
         let seed = args.seed + k;
-        let t = server_trial_for(&spec, behavior, &setup, seed);
+        let noise = args.agent_noise.then(skillopt_agent_noise);
+        let t = server_trial_for(&spec, behavior, &setup, seed, noise);
         let mut cfg = SessionConfig::new(server, Some(monitor), args.robot_type);
         // A server that accepts but never builds the robot: an error well within 10 s
         // (a running rcssserver3d answers in well under a second).
