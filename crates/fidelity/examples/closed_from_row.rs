@@ -68,8 +68,10 @@ fn main() {
                 let r = skill_row + (n - 1 - s0);
                 if let Some(tr) = t.rows.get(r) {
                     let p = w.perception();
+                    let fb = w.foot_boxes_of(0);
+                    let sf = tr.foot_pose;
                     println!(
-                        "row {r}: z {:.3}/{:.3} up {:.2}/{:.2} gyro x {:+.0}/{:+.0} llj3 {:.1}/{:.1} llj5 {:.1}/{:.1} fz {:.0}/{:.0}",
+                        "row {r}: z {:.3}/{:.3} up {:.2}/{:.2} gyro x {:+.0}/{:+.0} llj3 {:.1}/{:.1} llj5 {:.1}/{:.1} fz {:.0}/{:.0} llj2 {:.1}/{:.1} lfoot y {:.3}/{:.3} z {:.3}/{:.3}",
                         p.torso_pos_m[2],
                         tr.torso_pos_m[2],
                         p.torso_up_z,
@@ -81,8 +83,71 @@ fn main() {
                         p.joint_deg[11],
                         tr.joint_deg[11],
                         p.foot_force[0].map_or(0.0, |f| f.force_n[2]),
-                        tr.foot_force_n.first().map_or(0.0, |f| f[2])
+                        tr.foot_force_n.first().map_or(0.0, |f| f[2]),
+                        p.joint_deg[4],
+                        tr.joint_deg[4],
+                        fb[0].center_m[1],
+                        sf.map_or(f64::NAN, |f| f[0].pos_m[1]),
+                        fb[0].center_m[2],
+                        sf.map_or(f64::NAN, |f| f[0].pos_m[2]),
                     );
+                    if std::env::var("LEG").is_ok() {
+                        for j in [2, 4, 6, 8, 10, 12] {
+                            print!(" {:.1}/{:.1}", p.joint_deg[j], tr.joint_deg[j]);
+                        }
+                        println!();
+                    }
+                    if std::env::var("POSE").is_ok() {
+                        let v = |a: [f64; 3]| format!("({:.3} {:.3} {:.3})", a[0], a[1], a[2]);
+                        print!(" torso {} / {}", v(p.torso_pos_m), v(tr.torso_pos_m));
+                        for s in 0..2 {
+                            print!(
+                                " foot{s} {} / {}",
+                                v(fb[s].center_m),
+                                sf.map_or("-".into(), |f| v(f[s].pos_m))
+                            );
+                        }
+                        println!();
+                    }
+                    if std::env::var("SYM").is_ok() {
+                        // Left minus right of each joint pair (skill ids 2..21 in L/R pairs):
+                        // skillopt's, then the trace's.
+                        for j in (2..p.joint_deg.len()).step_by(2) {
+                            print!(
+                                " {:.2}/{:.2}",
+                                p.joint_deg[j] - p.joint_deg[j + 1],
+                                tr.joint_deg[j] - tr.joint_deg[j + 1]
+                            );
+                        }
+                        print!(" | cmd");
+                        for j in (2..cmd.len()).step_by(2) {
+                            print!(" {:.2}", cmd[j] - cmd[j + 1]);
+                        }
+                        println!();
+                    }
+                    if std::env::var("ASYM").is_ok() {
+                        println!(
+                            "  asym: torso y {:+.5} feet y sum {:+.5} feet x diff {:+.5} yaw {:+.3}",
+                            p.torso_pos_m[1],
+                            fb[0].center_m[1] + fb[1].center_m[1],
+                            fb[0].center_m[0] - fb[1].center_m[0],
+                            p.torso_yaw_deg
+                        );
+                    }
+                    if std::env::var("POINTS").is_ok() {
+                        for (name, at, d, f) in w.ground_contact_points_of(0) {
+                            println!(
+                                "    {name} ({:.4} {:.4} {:.4}) d {:.4} f {:.1}",
+                                at[0], at[1], at[2], d, f
+                            );
+                        }
+                    }
+                    if std::env::var("CONTACTS").is_ok() {
+                        for (name, f) in w.ground_contact_forces_of(0) {
+                            print!("  {name} {:.0}", f[2]);
+                        }
+                        println!();
+                    }
                 }
             }
         }

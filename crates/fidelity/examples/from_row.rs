@@ -16,6 +16,31 @@ fn main() {
         print!("K={k}:");
         for j in k + 1..t.rows.len() {
             w.step(&t.rows[j].cmd_rad_s).unwrap();
+            if std::env::var("ROWS").is_ok() {
+                // Row by row: torso z, hip roll (llj2), left foot y and z, left foot's FRP z,
+                // skillopt / SimSpark.
+                let (p, r) = (w.perception(), &t.rows[j]);
+                let fb = w.foot_boxes_of(0);
+                let sf = r.foot_pose.map(|f| f[0].pos_m);
+                println!(
+                    "  row {j}: z {:.3}/{:.3} up {:.3}/{:.3} llj2 {:.1}/{:.1} llj6 {:.1}/{:.1} lfoot y {:.3}/{:.3} z {:.4}/{:.4} fz {:.0}/{:.0} f {:?}",
+                    p.torso_pos_m[2],
+                    r.torso_pos_m[2],
+                    p.torso_up_z,
+                    r.torso_up_z,
+                    p.joint_deg[4],
+                    r.joint_deg[4],
+                    p.joint_deg[12],
+                    r.joint_deg[12],
+                    fb[0].center_m[1],
+                    sf.map_or(f64::NAN, |f| f[1]),
+                    fb[0].center_m[2],
+                    sf.map_or(f64::NAN, |f| f[2]),
+                    p.foot_force[0].map_or(0.0, |f| f.force_n[2]),
+                    r.foot_force_n.first().map_or(0.0, |f| f[2]),
+                    p.foot_force[0].map(|f| f.force_n.map(|v| v.round())),
+                );
+            }
             if (j - k) % 10 == 0 || j + 1 == t.rows.len() {
                 let p = w.perception();
                 print!(

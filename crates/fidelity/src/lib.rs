@@ -381,9 +381,9 @@ pub fn closed_loop_fcp(
 /// `closed_from_row.rs`) play on, from environment variables applied on the default: `SLIP`,
 /// `DRAG`, `STOPS`, `EXACT`, `FEVERY` (set = on: `with_simspark_slip`, `with_simspark_drag`,
 /// `with_ode_stops`, exact motors, friction in every iteration), then the numbers `ARM`,
-/// `ROOTD`, `JD`, `PRED`, `FRIC`, `PGS`, `SUB`, `HZ`, `ZETA`, `STAB` (armature, root and hinge
-/// damping, prediction distance, friction, PGS iterations, sub-steps, contact Hz and zeta,
-/// stabilization iterations).
+/// `ROOTD`, `JD`, `PRED`, `FRIC`, `SLIPV`, `PGS`, `SUB`, `HZ`, `ZETA`, `STAB` (armature, root
+/// and hinge damping, prediction distance, friction, slip m/s per N, PGS iterations,
+/// sub-steps, contact Hz and zeta, stabilization iterations).
 pub fn physics_from_env() -> PhysicsSettings {
     let on = |k: &str| std::env::var_os(k).is_some();
     let num = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f32>().ok());
@@ -399,7 +399,8 @@ pub fn physics_from_env() -> PhysicsSettings {
     }
     p.exact_motors |= on("EXACT");
     p.friction_every_iteration |= on("FEVERY");
-    let fields: [(&str, &mut f32); 7] = [
+    let fields: [(&str, &mut f32); 8] = [
+        ("SLIPV", &mut p.contact_slip_m_s_per_n),
         ("ARM", &mut p.joint_armature),
         ("ROOTD", &mut p.root_damping),
         ("JD", &mut p.joint_damping),
