@@ -45,6 +45,9 @@ pub struct ClosedLoopRow {
     pub seeds_up: u64,
     /// Seeds whose up_time is within [`UP_TIME_TOLERANCE_S`] of SimSpark's.
     pub seeds_within_tolerance: u64,
+    /// Seeds whose physics diverged: counted as fallen, the run goes on (a diverging trial
+    /// fails, it does not end the measurement).
+    pub seeds_diverged: u64,
 }
 
 /// The up-time tolerance against SimSpark's, s.
@@ -88,8 +91,13 @@ impl Report {
                     ));
                     continue;
                 }
+                let diverged = if r.seeds_diverged > 0 {
+                    format!(" ({} diverged)", r.seeds_diverged)
+                } else {
+                    String::new()
+                };
                 s.push_str(&format!(
-                    "| {} | {ss} | {} {} | {}/{} | {}/{} |\n",
+                    "| {} | {ss} | {} {} | {}/{}{diverged} | {}/{} |\n",
                     r.trace,
                     if r.noiseless_up { "up" } else { "fallen" },
                     r.noiseless_up_time_s
@@ -222,6 +230,7 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
                     seeds: 0,
                     seeds_up: 0,
                     seeds_within_tolerance: 0,
+                    seeds_diverged: 0,
                 });
                 continue;
             };
@@ -238,10 +247,24 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
             if let Some(d) = &opts.dump {
                 write_file(&d.join(format!("{}_closed.json", t.name)), &json(&c0)?)?;
             }
-            let (mut up, mut near) = (0, 0);
+            let (mut up, mut near, mut diverged) = (0, 0, 0);
             for s in 1..=opts.closed_loop_seeds {
-                let c: ClosedLoop =
-                    closed_loop_fcp(ty, back, &b, opts.physics, Some(NoiseConfig::default()), s)?;
+                let c: ClosedLoop = match closed_loop_fcp(
+                    ty,
+                    back,
+                    &b,
+                    opts.physics,
+                    Some(NoiseConfig::default()),
+                    s,
+                ) {
+                    Ok(c) => c,
+                    Err(e @ FidelityError::Sim { .. }) => {
+                        let _ = writeln!(log, "{}: seed {s}: {e}", t.name);
+                        diverged += 1;
+                        continue;
+                    }
+                    Err(e) => return Err(e),
+                };
                 up += c.up as u64;
                 if let (Some(a), Some(b)) = (c.up_time_s, simspark_up_time_s) {
                     near += ((a - b).abs() <= UP_TIME_TOLERANCE_S) as u64;
@@ -261,6 +284,7 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
                 seeds: opts.closed_loop_seeds,
                 seeds_up: up,
                 seeds_within_tolerance: near,
+                seeds_diverged: diverged,
             });
         }
     }
