@@ -102,7 +102,10 @@ fn main() {
             off[0] * 1000.0,
             off[1] * 1000.0,
             off[2] * 1000.0,
-            measured.map_or("-".into(), |m| format!("{:+.1} {:+.1} {:+.1} mm", m[0], m[1], m[2]))
+            measured.map_or("-".into(), |m| format!(
+                "{:+.1} {:+.1} {:+.1} mm",
+                m[0], m[1], m[2]
+            ))
         );
     }
 }

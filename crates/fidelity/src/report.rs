@@ -48,6 +48,77 @@ pub struct ClosedLoopRow {
     /// Seeds whose physics diverged: counted as fallen, the run goes on (a diverging trial
     /// fails, it does not end the measurement).
     pub seeds_diverged: u64,
+    /// The real SimSpark under skillopt's noise (`tests/golden/simspark/oracle/noisy_getups.csv`):
+    /// seeds up, seeds.
+    pub simspark_noisy: Option<(u64, u64)>,
+}
+
+/// One row of `tests/golden/simspark/oracle/noisy_getups.csv`: an FCP get-up on the real SimSpark
+/// with skillopt's noise on the agent's side (`skillopt run --server --agent-noise`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NoisyOracle {
+    pub trace: String,
+    pub seeds: u64,
+    pub seeds_up: u64,
+    pub up_time_min_s: f64,
+    pub up_time_max_s: f64,
+}
+
+/// The oracle's own closed-loop rates under skillopt's noise, from `dir/oracle/noisy_getups.csv`
+/// (`#` lines are comments, then a header). A malformed line is an error naming it.
+pub fn noisy_oracle(dir: &Path) -> Result<Vec<NoisyOracle>, FidelityError> {
+    let path = dir.join("oracle").join("noisy_getups.csv");
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| FidelityError::Io(format!("{}: {e}", path.display())))?;
+    let bad = |line: usize, what: &str| {
+        FidelityError::Skill(format!("{}:{line}: {what}", path.display()))
+    };
+    let mut out = Vec::new();
+    let mut header = false;
+    for (i, l) in text.lines().enumerate() {
+        let l = l.trim();
+        if l.is_empty() || l.starts_with('#') {
+            continue;
+        }
+        if !header {
+            if l != "trace,seeds,seeds_up,up_time_min_s,up_time_max_s" {
+                return Err(bad(
+                    i + 1,
+                    "expected the header trace,seeds,seeds_up,up_time_min_s,up_time_max_s",
+                ));
+            }
+            header = true;
+            continue;
+        }
+        let f: Vec<&str> = l.split(',').collect();
+        if f.len() != 5 {
+            return Err(bad(i + 1, &format!("expected 5 fields, found {}", f.len())));
+        }
+        let int = |k: usize| {
+            f[k].parse::<u64>()
+                .map_err(|_| bad(i + 1, &format!("field {} `{}` is not a count", k + 1, f[k])))
+        };
+        let num = |k: usize| {
+            f[k].parse::<f64>().map_err(|_| {
+                bad(
+                    i + 1,
+                    &format!("field {} `{}` is not a number", k + 1, f[k]),
+                )
+            })
+        };
+        let row = NoisyOracle {
+            trace: f[0].to_string(),
+            seeds: int(1)?,
+            seeds_up: int(2)?,
+            up_time_min_s: num(3)?,
+            up_time_max_s: num(4)?,
+        };
+        if row.seeds_up > row.seeds {
+            return Err(bad(i + 1, "more seeds up than seeds"));
+        }
+        out.push(row);
+    }
+    Ok(out)
 }
 
 /// The up-time tolerance against SimSpark's, s.
@@ -78,7 +149,7 @@ impl Report {
         }
         if !self.closed_loop.is_empty() {
             s.push_str(
-                "\n| FCP trace | SimSpark up_time (s) | skillopt noiseless: up, up_time | noisy seeds up | up_time within 0.06 s |\n|---|---|---|---|---|\n",
+                "\n| FCP trace | SimSpark up_time (s) | skillopt noiseless: up, up_time | noisy seeds up | up_time within 0.06 s | real SimSpark, skillopt's noise |\n|---|---|---|---|---|---|\n",
             );
             for r in &self.closed_loop {
                 let ss = r
@@ -96,8 +167,11 @@ impl Report {
                 } else {
                     String::new()
                 };
+                let oracle = r
+                    .simspark_noisy
+                    .map_or("-".into(), |(up, n)| format!("{up}/{n}"));
                 s.push_str(&format!(
-                    "| {} | {ss} | {} {} | {}/{}{diverged} | {}/{} |\n",
+                    "| {} | {ss} | {} {} | {}/{}{diverged} | {}/{} | {oracle} |\n",
                     r.trace,
                     if r.noiseless_up { "up" } else { "fallen" },
                     r.noiseless_up_time_s
@@ -214,6 +288,12 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
     }
     let mut closed_loop = Vec::new();
     if opts.closed_loop_seeds > 0 {
+        // The oracle's own noisy rates, when the trace directory has them.
+        let oracle = if opts.dir.join("oracle").join("noisy_getups.csv").is_file() {
+            noisy_oracle(&opts.dir)?
+        } else {
+            Vec::new()
+        };
         for (t, base) in traces.iter().zip(replays) {
             let Some((ty, back, path)) = fcp_getup_of(&t.name) else {
                 continue;
@@ -231,6 +311,7 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
                     seeds_up: 0,
                     seeds_within_tolerance: 0,
                     seeds_diverged: 0,
+                    simspark_noisy: None,
                 });
                 continue;
             };
@@ -285,6 +366,10 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
                 seeds_up: up,
                 seeds_within_tolerance: near,
                 seeds_diverged: diverged,
+                simspark_noisy: oracle
+                    .iter()
+                    .find(|o| o.trace == t.name)
+                    .map(|o| (o.seeds_up, o.seeds)),
             });
         }
     }
@@ -299,4 +384,41 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
         write_file(&o.join("table.json"), &json(&report)?)?;
     }
     Ok(report)
+}
+
+#[cfg(test)]
+mod noisy_oracle_tests {
+    use super::*;
+
+    #[test]
+    fn the_committed_oracle_rates_cover_the_six_fcp_get_ups() {
+        let rows = noisy_oracle(&crate::golden_dir()).expect("oracle/noisy_getups.csv");
+        let names: Vec<&str> = rows.iter().map(|r| r.trace.as_str()).collect();
+        for t in 1..=3 {
+            for side in ["back", "front"] {
+                let name = format!("fcp_getup_{side}_t{t}");
+                assert!(names.contains(&name.as_str()), "{name} missing: {names:?}");
+            }
+        }
+        for r in &rows {
+            assert!(r.seeds >= 20 && r.up_time_min_s <= r.up_time_max_s, "{r:?}");
+        }
+    }
+
+    #[test]
+    fn a_malformed_oracle_line_is_named() {
+        let dir = std::env::temp_dir().join(format!("skillopt-oracle-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("oracle")).unwrap();
+        std::fs::write(
+            dir.join("oracle").join("noisy_getups.csv"),
+            "# c\ntrace,seeds,seeds_up,up_time_min_s,up_time_max_s\nfcp_getup_back_t1,20,x,0.8,0.9\n",
+        )
+        .unwrap();
+        let e = noisy_oracle(&dir).unwrap_err().to_string();
+        std::fs::remove_dir_all(&dir).ok();
+        assert!(
+            e.contains("noisy_getups.csv:3") && e.contains("`x` is not a count"),
+            "{e}"
+        );
+    }
 }
