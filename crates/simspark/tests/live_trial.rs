@@ -31,6 +31,18 @@ fn recorder(robot_type: u8) -> Option<(LocalServer, Recorder)> {
     Some((srv, Recorder::new(s).unwrap()))
 }
 
+/// A server, the thesis's GetUpBack and FallBack (None, with a message, without rcssserver3d).
+fn server_with_thesis_getup_back() -> Option<(LocalServer, Behavior, Behavior)> {
+    if find_rcssserver3d().is_none() {
+        eprintln!("SKIPPED: rcssserver3d is not on PATH");
+        return None;
+    }
+    let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
+    let skill = Behavior::load(repo("behaviors/thesis/original/GetUpBack.xml")).unwrap();
+    let fall = Behavior::load(repo("behaviors/common/FallBack.xml")).unwrap();
+    Some((srv, skill, fall))
+}
+
 fn trial<'a>(
     skill: &'a Behavior,
     start: Option<&'a Behavior>,
@@ -109,13 +121,9 @@ fn fcp_getup_reports_up_time() {
 
 #[test]
 fn a_fresh_agent_per_trial_on_one_server_repeats_it() {
-    if find_rcssserver3d().is_none() {
-        eprintln!("SKIPPED: rcssserver3d is not on PATH");
+    let Some((srv, skill, fall)) = server_with_thesis_getup_back() else {
         return;
-    }
-    let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
-    let skill = Behavior::load(repo("behaviors/thesis/original/GetUpBack.xml")).unwrap();
-    let fall = Behavior::load(repo("behaviors/common/FallBack.xml")).unwrap();
+    };
     let t = trial(&skill, None, Some(&fall));
     let mut out = Vec::new();
     for _ in 0..2 {
@@ -142,13 +150,9 @@ fn agent_noise_is_seeded_and_breaks_simspark_s_mirror_symmetry() {
     // Without noise SimSpark ends a trial where every seed ends it (the seeds shift only the
     // fall's timing). skillopt's noise on the agent's side (start-pose offsets, sensing noise)
     // must give the same trial for the same seed and different trials for different seeds.
-    if find_rcssserver3d().is_none() {
-        eprintln!("SKIPPED: rcssserver3d is not on PATH");
+    let Some((srv, skill, fall)) = server_with_thesis_getup_back() else {
         return;
-    }
-    let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
-    let skill = Behavior::load(repo("behaviors/thesis/original/GetUpBack.xml")).unwrap();
-    let fall = Behavior::load(repo("behaviors/common/FallBack.xml")).unwrap();
+    };
     let noise = skillopt_simspark::trial::AgentNoise {
         initial_joint_deg: 0.5,
         joint_sensing_deg: 0.05,
