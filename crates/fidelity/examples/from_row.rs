@@ -40,6 +40,12 @@ fn main() {
                     r.foot_force_n.first().map_or(0.0, |f| f[2]),
                     p.foot_force[0].map(|f| f.force_n.map(|v| v.round())),
                 );
+                if std::env::var("CONTACTS").is_ok() {
+                    for (name, f) in w.ground_contact_forces_of(0) {
+                        print!("    {name} ({:.0} {:.0} {:.0})", f[0], f[1], f[2]);
+                    }
+                    println!();
+                }
             }
             if (j - k) % 10 == 0 || j + 1 == t.rows.len() {
                 let p = w.perception();

@@ -381,8 +381,8 @@ pub fn closed_loop_fcp(
 /// `closed_from_row.rs`) play on, from environment variables applied on the default: `SLIP`,
 /// `DRAG`, `STOPS`, `EXACT`, `FEVERY` (set = on: `with_simspark_slip`, `with_simspark_drag`,
 /// `with_ode_stops`, exact motors, friction in every iteration), then the numbers `ARM`,
-/// `ROOTD`, `JD`, `PRED`, `FRIC`, `SLIPV`, `PGS`, `SUB`, `HZ`, `ZETA`, `STAB` (armature, root
-/// and hinge damping, prediction distance, friction, slip m/s per N, PGS iterations,
+/// `ROOTD`, `JD`, `PRED`, `FRIC`, `SLIPV`, `GIVE`, `PGS`, `SUB`, `HZ`, `ZETA`, `STAB` (armature, root
+/// and hinge damping, prediction distance, friction, slip m/s per N, joint-give ERP, PGS iterations,
 /// sub-steps, contact Hz and zeta, stabilization iterations).
 pub fn physics_from_env() -> PhysicsSettings {
     let on = |k: &str| std::env::var_os(k).is_some();
@@ -399,8 +399,9 @@ pub fn physics_from_env() -> PhysicsSettings {
     }
     p.exact_motors |= on("EXACT");
     p.friction_every_iteration |= on("FEVERY");
-    let fields: [(&str, &mut f32); 8] = [
+    let fields: [(&str, &mut f32); 9] = [
         ("SLIPV", &mut p.contact_slip_m_s_per_n),
+        ("GIVE", &mut p.ode_joint_erp),
         ("ARM", &mut p.joint_armature),
         ("ROOTD", &mut p.root_damping),
         ("JD", &mut p.joint_damping),

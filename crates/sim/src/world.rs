@@ -112,7 +112,25 @@ pub struct PhysicsSettings {
     /// torque `-c w` from the body's own (absolute) velocity. 0 = off, and then
     /// `root_damping` / `joint_damping` stand in for it.
     pub body_drag: f32,
+    /// ODE's joint give emulated at this ERP (SimSpark's world ERP is 0.2; 0 = off, the
+    /// default). ODE keeps each body in maximal coordinates, integrates its position linearly
+    /// and its rotation by a finite turn, so a joint's two anchor points part by the
+    /// centripetal term `h^2/2 (w_c x (w_c x r_c) - w_p x (w_p x r_p))` every step, of which
+    /// the next step corrects this fraction (the correction is a velocity of the body away
+    /// from where it parted to): a fast-turning chain stretches by millimetres (SimSpark's
+    /// feet sit 7-9 mm below where its joint angles put them while FCP's back get-up rises,
+    /// predicted by this model: `examples/give.rs`). skillopt's multibody joints are exact,
+    /// so the world carries each joint's parting as state and lets it reach the contacts: a
+    /// body parted by `e` towards the other shape is `(1 - ERP) e.n` closer to it in the
+    /// solver (its place `e.n` closer, its correction velocity `ERP e.n / h` away), through a
+    /// contact hook. Contacts are then made `GIVE_REACH_M` further out and kept only within
+    /// `prediction_distance_m` of the shifted separation.
+    pub ode_joint_erp: f32,
 }
+
+/// How much further out contacts are made with the joint give on
+/// ([`PhysicsSettings::ode_joint_erp`]): the largest parting met (about 1 cm in FCP's get-ups).
+pub const GIVE_REACH_M: f32 = 0.015;
 
 /// SimSpark's hinge stops (rcssserver3d `rsg/agent/nao/hingejoint.rsg`): stop ERP 0.8, stop
 /// CFM 1e-8, bounce 1, fudge factor 1e-5, played by ODE 0.16 (the system `libode`) with one
@@ -144,6 +162,7 @@ impl Default for PhysicsSettings {
             ode_stops: None,
             prediction_distance_m: 0.02,
             body_drag: 0.0,
+            ode_joint_erp: 0.0,
         }
     }
 }
@@ -334,6 +353,12 @@ struct RobotHandles {
     toes: Option<[ColliderHandle; 2]>,
     foot_bodies: [RigidBodyHandle; 2],
     toe_bodies: Option<[RigidBodyHandle; 2]>,
+    /// Per model body: its multibody link id.
+    body_links: Vec<usize>,
+    /// Per model body: the joints from the torso down to it (model order).
+    chains: Vec<Vec<usize>>,
+    /// Per model body: its collider, if any.
+    body_colliders: Vec<Option<ColliderHandle>>,
 }
 
 /// Per-robot control state (part of a snapshot).
@@ -344,6 +369,11 @@ struct RobotControl {
     /// The command received last cycle, applied this cycle when the action delay is on.
     pending: Vec<f64>,
     prev_torso_vel: [f64; 3],
+    /// Per joint (model order): how far its child's anchor point has parted from its
+    /// parent's, world axes, m ([`PhysicsSettings::ode_joint_erp`]; zero when off).
+    joint_give_m: Vec<Vector>,
+    /// Per model body: the partings of the joints from the torso down to it, summed.
+    body_give_m: Vec<Vector>,
 }
 
 #[derive(Clone)]
@@ -543,7 +573,12 @@ impl World {
             contact_slip: ps.contact_slip_m_s_per_n.max(0.0),
             exact_motors: ps.exact_motors,
             ode_joint_stops: ps.ode_stops,
-            normalized_prediction_distance: ps.prediction_distance_m,
+            normalized_prediction_distance: ps.prediction_distance_m
+                + if ps.ode_joint_erp > 0.0 {
+                    GIVE_REACH_M
+                } else {
+                    0.0
+                },
             ..Default::default()
         };
 
@@ -552,6 +587,8 @@ impl World {
                 motor_vel: vec![0.0; n],
                 pending: vec![0.0; n],
                 prev_torso_vel: [0.0; 3],
+                joint_give_m: vec![Vector::ZERO; model.joints().len()],
+                body_give_m: vec![Vector::ZERO; model.bodies().len()],
             })
             .collect();
         let fresh = Snapshot {
@@ -756,6 +793,13 @@ impl World {
         let pipeline = &mut self.pipeline;
         let ccd = &mut self.ccd;
         let params = &self.params;
+        let give = GiveHooks {
+            handles: &self.handles,
+            control: &self.control,
+            erp: self.cfg.physics.ode_joint_erp,
+            keep_m: self.cfg.physics.prediction_distance_m,
+        };
+        let hooks: &dyn PhysicsHooks = if give.erp > 0.0 { &give } else { &() };
         let res = catch_unwind(AssertUnwindSafe(|| {
             pipeline.step(
                 gravity,
@@ -769,7 +813,7 @@ impl World {
                 multibody_joints,
                 soft_bodies,
                 ccd,
-                &(),
+                hooks,
                 &(),
             )
         }));
@@ -810,10 +854,78 @@ impl World {
                 });
             }
         }
+        if self.cfg.physics.ode_joint_erp > 0.0 {
+            self.update_joint_give();
+        }
         for r in 0..self.handles.len() {
             self.update_perception(r, false);
         }
         Ok(())
+    }
+
+    /// ODE's joint give ([`PhysicsSettings::ode_joint_erp`]), after a step: each joint's
+    /// anchor parting decays by the ERP and grows by this step's centripetal drift (from the
+    /// links' angular velocities now, body Jacobian times the generalized velocity: the rigid
+    /// bodies' own lag a step); each body's is the sum down its chain.
+    fn update_joint_give(&mut self) {
+        let erp = self.cfg.physics.ode_joint_erp;
+        let h2 = 0.5 * self.params.dt * self.params.dt;
+        let Physics {
+            bodies,
+            multibody_joints,
+            ..
+        } = &self.phys;
+        for (h, ctl) in self.handles.iter().zip(self.control.iter_mut()) {
+            let Some(mb) = multibody_joints.get_multibody(h.multibody) else {
+                continue;
+            };
+            let qdot = mb.generalized_velocity();
+            let omega = |link: usize| {
+                let j = mb.body_jacobian(link);
+                let mut w = Vector::ZERO;
+                for (col, qd) in qdot.iter().enumerate() {
+                    w += Vector::new(j[(3, col)], j[(4, col)], j[(5, col)]) * *qd;
+                }
+                w
+            };
+            for (spec, e) in self.model.joints().iter().zip(ctl.joint_give_m.iter_mut()) {
+                let (pb, cb) = (spec.parent_body, spec.child_body);
+                let ca = self.model.bodies()[cb].pos_m;
+                let a = spec.anchor_m;
+                let child = bodies[h.bodies[cb]].position();
+                let parent_x = bodies[h.bodies[pb]].translation();
+                let local = Vector::new(
+                    (a[0] - ca[0]) as f32,
+                    (a[1] - ca[1]) as f32,
+                    (a[2] - ca[2]) as f32,
+                );
+                let anchor = child.transform_point(local);
+                let (rc, rp) = (anchor - child.translation, anchor - parent_x);
+                let (wc, wp) = (omega(h.body_links[cb]), omega(h.body_links[pb]));
+                let drift = (wc.cross(wc.cross(rc)) - wp.cross(wp.cross(rp))) * h2;
+                *e = *e * (1.0 - erp) + drift;
+            }
+            for (b, chain) in h.chains.iter().enumerate() {
+                ctl.body_give_m[b] = chain.iter().map(|&j| ctl.joint_give_m[j]).sum();
+            }
+        }
+    }
+
+    /// Robot r's joint give per model body ([`PhysicsSettings::ode_joint_erp`]): how far
+    /// each body has parted from where its joint angles put it, world axes, m (zero with
+    /// the give off; diagnostics and tests).
+    pub fn joint_give_of(&self, robot: usize) -> Vec<[f64; 3]> {
+        self.control[robot]
+            .body_give_m
+            .iter()
+            .map(|v| to_f64(*v))
+            .collect()
+    }
+
+    /// Robot r's joint give back to none.
+    fn clear_joint_give(&mut self, r: usize) {
+        self.control[r].joint_give_m.fill(Vector::ZERO);
+        self.control[r].body_give_m.fill(Vector::ZERO);
     }
 
     /// SimSpark's DragController ([`PhysicsSettings::body_drag`]): each robot body's own
@@ -1277,6 +1389,8 @@ impl World {
     /// cycle to the next. The motors keep their velocity targets; rapier's contact warm start
     /// is whatever the last step left (the one thing this cannot reproduce).
     pub fn set_state(&mut self, state: &KinematicState) {
+        // A placed state carries no joint give (PhysicsSettings::ode_joint_erp).
+        self.clear_joint_give(0);
         let q = &state.joint_rad;
         let n = self.num_joints();
         assert_eq!(q.len(), n, "joint_rad: one angle per joint");
@@ -1533,6 +1647,41 @@ impl World {
     }
 }
 
+/// The joint give's contact hook ([`PhysicsSettings::ode_joint_erp`]): a robot body parted by
+/// `e` is `(1 - ERP) e.n` closer to the other shape in the solver; contacts then further than
+/// `keep_m` apart are dropped (the narrow phase made them `GIVE_REACH_M` further out).
+struct GiveHooks<'a> {
+    handles: &'a [RobotHandles],
+    control: &'a [RobotControl],
+    erp: f32,
+    keep_m: f32,
+}
+
+impl GiveHooks<'_> {
+    fn give_of(&self, c: ColliderHandle) -> Vector {
+        for (h, ctl) in self.handles.iter().zip(self.control) {
+            if let Some(b) = h.body_colliders.iter().position(|x| *x == Some(c)) {
+                return ctl.body_give_m[b];
+            }
+        }
+        Vector::ZERO
+    }
+}
+
+impl PhysicsHooks for GiveHooks<'_> {
+    fn modify_solver_contacts(&self, ctx: &mut ContactModificationContext) {
+        let (g1, g2) = (self.give_of(ctx.collider1), self.give_of(ctx.collider2));
+        let Some(m) = ctx.rigid_mut() else { return };
+        // The normal points from collider 1 to collider 2.
+        let closer = (g1 - g2).dot(*m.normal) * (1.0 - self.erp);
+        let keep = self.keep_m;
+        m.solver_contacts.retain_mut(|c| {
+            c.dist -= closer;
+            c.dist <= keep
+        });
+    }
+}
+
 /// Sum of the contact forces on one foot collider (normal and friction, as SimSpark's
 /// `ForceResistancePerceptor` sums its contact joints' feedback) and their centre weighted by
 /// each point's force magnitude, foot frame. With the normal alone (before session 10) a foot
@@ -1706,6 +1855,30 @@ fn build_robot(
     let foot_bodies = [body("lfoot").expect("lfoot"), body("rfoot").expect("rfoot")];
     let toes = coll("ltoe").zip(coll("rtoe")).map(|(a, b)| [a, b]);
     let toe_bodies = body("ltoe").zip(body("rtoe")).map(|(a, b)| [a, b]);
+    let body_links = bodies
+        .iter()
+        .map(|b| {
+            phys.multibody_joints
+                .rigid_body_link(*b)
+                .expect("every robot body is a link")
+                .id
+        })
+        .collect();
+    let chains = (0..model.bodies().len())
+        .map(|mut b| {
+            let mut chain = Vec::new();
+            while let Some(j) = model.joints().iter().position(|s| s.child_body == b) {
+                chain.push(j);
+                b = model.joints()[j].parent_body;
+            }
+            chain
+        })
+        .collect();
+    if ps.ode_joint_erp > 0.0 {
+        for c in colliders.iter().flatten() {
+            phys.colliders[*c].set_active_hooks(ActiveHooks::MODIFY_SOLVER_CONTACTS);
+        }
+    }
     Ok(RobotHandles {
         bodies,
         torso,
@@ -1715,5 +1888,8 @@ fn build_robot(
         toes,
         foot_bodies,
         toe_bodies,
+        body_links,
+        chains,
+        body_colliders: colliders,
     })
 }

@@ -75,6 +75,11 @@ pub struct PhysicsArgs {
     /// velocity) instead of the root and hinge damping (applied before the other knobs).
     #[arg(long)]
     pub simspark_drag: bool,
+    /// ODE's joint give at this ERP (SimSpark's world ERP: 0.2): each joint's centripetal
+    /// parting, corrected by that fraction per step, carried as state and let into the
+    /// contacts (applied before the other knobs).
+    #[arg(long)]
+    pub ode_joint_erp: Option<f32>,
     /// ODE's stop ERP (implies --ode-stops).
     #[arg(long)]
     pub stop_erp: Option<f32>,
@@ -119,6 +124,9 @@ impl PhysicsArgs {
         }
         if self.simspark_drag {
             ps = ps.with_simspark_drag();
+        }
+        if let Some(erp) = self.ode_joint_erp {
+            ps.ode_joint_erp = erp;
         }
         let stop_knob =
             self.stop_erp.is_some() || self.stop_cfm.is_some() || self.stop_bounce.is_some();
