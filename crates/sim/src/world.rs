@@ -816,6 +816,7 @@ impl World {
         Ok(())
     }
 
+
     /// SimSpark's DragController ([`PhysicsSettings::body_drag`]): each robot body's own
     /// velocity (its body Jacobian times the multibody's generalized velocity, current after
     /// the last step, a placement or `set_state`; the rigid bodies' velocity fields lag a

@@ -30,24 +30,15 @@ fn a_standing_robot_carries_its_weight_on_its_feet_alone() {
     let points = w.ground_contact_points_of(0);
     assert!(points.len() >= 8, "{points:?}");
     let fp: f64 = points.iter().map(|p| p.3).sum();
-    assert!(
-        (fp - fz).abs() < 1e-3 * fz,
-        "points {fp:.3} N, bodies {fz:.3} N"
-    );
+    assert!((fp - fz).abs() < 1e-3 * fz, "points {fp:.3} N, bodies {fz:.3} N");
     for (name, at, dist_m, _) in &points {
         assert!(name.ends_with("foot"), "{name} touches the ground");
-        assert!(
-            at[2].abs() < 0.003 && *dist_m < 0.003,
-            "{name} at {at:?} ({dist_m} m)"
-        );
+        assert!(at[2].abs() < 0.003 && *dist_m < 0.003, "{name} at {at:?} ({dist_m} m)");
     }
     // The FRP is that force in the foot's frame: standing flat, its z is the foot's load.
     let p = w.perception();
     for (side, (_, f)) in forces.iter().enumerate() {
         let frp = p.foot_force[side].expect("touching").force_n;
-        assert!(
-            (frp[2] - f[2]).abs() < 0.02 * f[2],
-            "FRP {frp:?}, ground {f:?}"
-        );
+        assert!((frp[2] - f[2]).abs() < 0.02 * f[2], "FRP {frp:?}, ground {f:?}");
     }
 }

@@ -12,9 +12,9 @@
 use crate::client::{ClientError, Session};
 use crate::percept::Percept;
 use crate::trace::{TraceRow, quantize_cmd};
+use skillopt_skills::fcp::{FcpGetUp, GetUpObservation, GetUpOutcome, GetUpPhase};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use skillopt_skills::fcp::{FcpGetUp, GetUpObservation, GetUpOutcome, GetUpPhase};
 use skillopt_skills::{Behavior, JointLimits, Player, PlayerOptions};
 
 pub const CYCLE_S: f64 = 0.02;

@@ -160,11 +160,7 @@ fn agent_noise_is_seeded_and_breaks_simspark_s_mirror_symmetry() {
         let cfg = SessionConfig::new(&srv.agent_addr(), Some(&srv.monitor_addr()), 0);
         run_trial_fresh_agent(cfg, &t).unwrap().data
     };
-    let (a, b, c) = (
-        run(3, Some(noise)),
-        run(3, Some(noise)),
-        run(4, Some(noise)),
-    );
+    let (a, b, c) = (run(3, Some(noise)), run(3, Some(noise)), run(4, Some(noise)));
     eprintln!("seed 3 {a:?}\nseed 3 {b:?}\nseed 4 {c:?}");
     assert!(
         (a.xdist_m - b.xdist_m).abs() < 1e-6 && (a.direction_deg - b.direction_deg).abs() < 1e-3,
