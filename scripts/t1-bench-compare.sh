@@ -27,7 +27,10 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 shared="${SHARED_DIR:-$root/../shared}"
 [ -d "$shared/rcssservermj" ] || shared="$root/../../shared"
 cd "$root"
-cargo build --release -q -p skillopt-cli -p skillopt-fidelity --example t1_trace_bench
+# Two builds: with `--example` cargo builds only the examples of the packages named, so one
+# command with both packages left target/release/skillopt stale.
+cargo build --release -q -p skillopt-cli --bin skillopt
+cargo build --release -q -p skillopt-fidelity --example t1_trace_bench
 median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 num() { python3 -c 'import json,sys; print(json.loads(sys.stdin.read().strip().splitlines()[-1])[sys.argv[1]])' "$1"; }
 s_stand=(); m_stand=(); s_getup=(); m_getup=()
