@@ -356,6 +356,9 @@ fn replace_once(text: &str, from: &str, to: &str, file: &str) -> Result<String, 
     }
 }
 
+/// Serializes [`LocalServer::start`]'s port choice and wait within a process.
+static START_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 fn free_port() -> Result<u16, ServerError> {
     let l = std::net::TcpListener::bind("127.0.0.1:0").map_err(|source| ServerError::Io {
         path: "127.0.0.1:0".into(),
@@ -496,6 +499,12 @@ impl LocalServer {
             write(&format!("rsg/agent/nao/{name}"), &text)?;
         }
 
+        // One start at a time in this process, from picking the ports until both listen:
+        // two servers started side by side (the live tests) could otherwise pick the same
+        // free port, the second one fail to bind it, and its wait see the first one's
+        // listener and send its agents to the wrong server (seen as connections the server
+        // closed mid-trial).
+        let _one_at_a_time = START_LOCK.lock().unwrap_or_else(|p| p.into_inner());
         let agent_port = free_port()?;
         let mut monitor_port = free_port()?;
         while monitor_port == agent_port {
