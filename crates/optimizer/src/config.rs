@@ -303,7 +303,12 @@ impl Default for Robust {
 }
 
 /// Whole-settings terms of a physics variant (see [`Robust::physics`]).
-pub const PHYSICS_PRESETS: [&str; 3] = ["default", "simspark_slip", "simspark_drag"];
+pub const PHYSICS_PRESETS: [&str; 4] = [
+    "default",
+    "simspark_slip",
+    "simspark_drag",
+    "ode_joint_give",
+];
 
 /// The numeric terms `KNOB_VALUE` of a physics variant: name and allowed range (the same
 /// table as `skillopt_trial::physics::KNOBS`, which applies them; the driver's tests check

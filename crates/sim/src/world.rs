@@ -128,6 +128,9 @@ pub struct PhysicsSettings {
     pub ode_joint_erp: f32,
 }
 
+/// SimSpark's world ERP: not set in spark.rb, so ODE's default (nao-model.md 3.2).
+pub const SIMSPARK_WORLD_ERP: f32 = 0.2;
+
 /// How much further out contacts are made with the joint give on
 /// ([`PhysicsSettings::ode_joint_erp`]): the largest parting met (about 1 cm in FCP's get-ups).
 pub const GIVE_REACH_M: f32 = 0.015;
@@ -205,6 +208,14 @@ impl PhysicsSettings {
             body_drag: 0.01,
             root_damping: 0.0,
             joint_damping: 0.0,
+            ..self
+        }
+    }
+
+    /// ODE's joint give at SimSpark's world ERP ([`PhysicsSettings::ode_joint_erp`]).
+    pub fn with_ode_joint_give(self) -> Self {
+        PhysicsSettings {
+            ode_joint_erp: SIMSPARK_WORLD_ERP,
             ..self
         }
     }

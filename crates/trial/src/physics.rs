@@ -9,7 +9,9 @@
 //!
 //! `term(+term)*`, each term `default`, `simspark_slip` (ODE's force-dependent slip,
 //! [`PhysicsSettings::with_simspark_slip`]), `simspark_drag` (SimSpark's per-body drag,
-//! [`PhysicsSettings::with_simspark_drag`]) or `KNOB_VALUE` with KNOB one of [`KNOBS`], e.g.
+//! [`PhysicsSettings::with_simspark_drag`]), `ode_joint_give` (ODE's joint give at SimSpark's
+//! world ERP, [`PhysicsSettings::with_ode_joint_give`]) or `KNOB_VALUE` with KNOB one of
+//! [`KNOBS`], e.g.
 //! `simspark_slip+armature_0.003`. Terms apply left to right on [`PhysicsSettings::default`].
 //!
 //! Experiment `e` of a candidate plays variant `e mod n` of the job's `n` variants
@@ -24,7 +26,12 @@ use skillopt_sim::{PhysicsSettings, T1Physics};
 pub const EXT_PHYSICS: &str = "physics";
 
 /// Presets: whole-settings terms.
-pub const PRESETS: [&str; 3] = ["default", "simspark_slip", "simspark_drag"];
+pub const PRESETS: [&str; 4] = [
+    "default",
+    "simspark_slip",
+    "simspark_drag",
+    "ode_joint_give",
+];
 
 /// The numeric knobs of a variant: (name, allowed range, what it sets). The ranges are
 /// sanity bounds (far outside them rapier's solver is not the question any more).
@@ -81,6 +88,7 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
             "default" => PhysicsSettings::default(),
             "simspark_slip" => p.with_simspark_slip(),
             "simspark_drag" => p.with_simspark_drag(),
+            "ode_joint_give" => p.with_ode_joint_give(),
             _ => {
                 let (knob, v) = knob_term(term, |_| true, || bad_term(term))?;
                 match knob {
@@ -254,6 +262,15 @@ mod tests {
         assert_eq!(
             (s.body_drag, s.root_damping, s.joint_damping),
             (0.01, 0.0, 0.0)
+        );
+        // Session 10's joint give, at SimSpark's world ERP.
+        let g = parse_variant("simspark_slip+ode_joint_give").unwrap();
+        assert_eq!(g.ode_joint_erp, 0.2);
+        assert_eq!(
+            g,
+            PhysicsSettings::default()
+                .with_simspark_slip()
+                .with_ode_joint_give()
         );
         let p = parse_variant("simspark_slip+armature_0.003").unwrap();
         assert_eq!(p.joint_armature, 0.003);
