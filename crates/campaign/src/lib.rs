@@ -601,6 +601,7 @@ impl Runner {
             plan.validation_seed_base,
             true,
             self.threads.max(1) as usize,
+            &[],
         );
         if let Some(p) = out_file.parent() {
             std::fs::create_dir_all(p)?;

@@ -175,35 +175,11 @@ pub fn training_seeds_overlap(
     })
 }
 
-/// Runs `behavior` on `seeds` seeds in `threads` std threads with `executor`.
+/// Runs `behavior` on `seeds` seeds in `threads` std threads with `executor`, on physics
+/// variants (`skillopt_trial::physics`: seed `i` plays variant `i mod n`; empty = the default
+/// physics), e.g. `["simspark_slip+simspark_drag"]`.
 #[allow(clippy::too_many_arguments)]
 pub fn validate(
-    executor: Arc<dyn TrialExecutor>,
-    behavior: &Behavior,
-    behavior_name: &str,
-    scenario: Scenario,
-    seeds: u32,
-    seed_base: u64,
-    noise: bool,
-    threads: usize,
-) -> ValidationReport {
-    validate_on_physics(
-        executor,
-        behavior,
-        behavior_name,
-        scenario,
-        seeds,
-        seed_base,
-        noise,
-        threads,
-        &[],
-    )
-}
-
-/// [`validate`] on physics variants (`skillopt_trial::physics`: seed `i` plays variant
-/// `i mod n`; empty = the default physics), e.g. `["simspark_slip+simspark_drag"]`.
-#[allow(clippy::too_many_arguments)]
-pub fn validate_on_physics(
     executor: Arc<dyn TrialExecutor>,
     behavior: &Behavior,
     behavior_name: &str,
@@ -368,6 +344,7 @@ mod tests {
             5,
             true,
             1,
+            &[],
         );
         let three = validate(
             Arc::new(ex.clone()),
@@ -378,6 +355,7 @@ mod tests {
             5,
             true,
             3,
+            &[],
         );
         assert_eq!(one.data, three.data);
         assert_eq!(one.successes, 40);
@@ -387,7 +365,17 @@ mod tests {
             "seeded noise must differ per seed"
         );
         ex.fail_one_in = 4;
-        let bad = validate(Arc::new(ex), &b, "b", Scenario::GetUpBack, 40, 5, true, 2);
+        let bad = validate(
+            Arc::new(ex),
+            &b,
+            "b",
+            Scenario::GetUpBack,
+            40,
+            5,
+            true,
+            2,
+            &[],
+        );
         assert!(bad.failed > 0 && bad.failed < 40, "{}", bad.failed);
         assert_eq!(bad.successes + bad.failed, 40);
     }
@@ -399,7 +387,7 @@ mod tests {
         let b = behavior();
         let ex: Arc<dyn TrialExecutor> = Arc::new(skillopt_trial::SimExecutor::new());
         let run = |physics: &[String]| {
-            validate_on_physics(
+            validate(
                 ex.clone(),
                 &b,
                 "b",

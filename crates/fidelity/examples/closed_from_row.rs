@@ -1,17 +1,15 @@
 //! Exploration: skillopt put into SimSpark's state of row K of an FCP get-up trace (K in the
 //! lying, still rows before the skill), then FCP's get-up procedure closed loop on skillopt.
 //! `cargo run --release -p skillopt-fidelity --example closed_from_row -- TRACE K1,K2,...`
-use skillopt_fidelity::{fcp_getup_of, golden_dir, limits_of, load_trace, one_step::state_of_rows};
+use skillopt_fidelity::{fcp_getup_of, limits_of, one_step::state_of_rows};
 use skillopt_sim::{StartState, World, WorldConfig};
 use skillopt_skills::Behavior;
 use skillopt_skills::fcp::FcpGetUp;
 
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let name = args[1].as_str();
-    let ks: Vec<usize> = args[2].split(',').map(|s| s.parse().unwrap()).collect();
+    let (nt, ks) = skillopt_fidelity::trace_and_rows_from_args();
+    let name = nt.name.as_str();
     let physics = skillopt_fidelity::physics_from_env();
-    let nt = load_trace(&golden_dir().join(format!("{name}.csv"))).unwrap();
     let t = &nt.trace;
     let (ty, back, file) = fcp_getup_of(name).unwrap();
     let getup = Behavior::load(&file).unwrap();

@@ -1,14 +1,12 @@
 //! Exploration: skillopt put into SimSpark's state of row K, then SimSpark's commands open
 //! loop to the trace's end; torso height / up-z every 10 rows against SimSpark's.
 //! `cargo run --release -p skillopt-fidelity --example from_row -- TRACE K1,K2,...`
-use skillopt_fidelity::{golden_dir, load_trace, one_step::state_of_rows, trace_world};
+use skillopt_fidelity::{one_step::state_of_rows, trace_world};
 
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let name = args[1].as_str();
-    let ks: Vec<usize> = args[2].split(',').map(|s| s.parse().unwrap()).collect();
+    let (nt, ks) = skillopt_fidelity::trace_and_rows_from_args();
+    let _name = nt.name.as_str();
     let physics = skillopt_fidelity::physics_from_env();
-    let nt = load_trace(&golden_dir().join(format!("{name}.csv"))).unwrap();
     let t = &nt.trace;
     for k in ks {
         let mut w = trace_world(&nt, physics).unwrap();

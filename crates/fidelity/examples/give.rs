@@ -6,7 +6,7 @@
 //! minus the foot skillopt places from SimSpark's angles (`feet::foot_geometry`).
 //! `cargo run --release -p skillopt-fidelity --example give -- TRACE [FROM TO] [ERP]`
 use skillopt_fidelity::feet::foot_geometry;
-use skillopt_fidelity::{golden_dir, load_trace, one_step::state_of_rows, trace_world};
+use skillopt_fidelity::{one_step::state_of_rows, trace_world};
 use skillopt_sim::PhysicsSettings;
 
 type V = [f64; 3];
@@ -40,7 +40,7 @@ fn main() {
     let to: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(165);
     let erp: f64 = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(0.2);
     let h = 0.02;
-    let nt = load_trace(&golden_dir().join(format!("{name}.csv"))).unwrap();
+    let nt = skillopt_fidelity::golden_trace(name).unwrap();
     let t = &nt.trace;
     let feet = foot_geometry(&nt).unwrap();
     let mut w = trace_world(&nt, PhysicsSettings::default()).unwrap();

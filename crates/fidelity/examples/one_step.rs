@@ -1,6 +1,6 @@
 //! Exploration: one-step errors of a trace, per row and per joint.
 //! `cargo run --release -p skillopt-fidelity --example one_step -- TRACE [FROM TO]`
-use skillopt_fidelity::{golden_dir, load_trace, one_step::one_step, physics_from_env};
+use skillopt_fidelity::{one_step::one_step, physics_from_env};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -11,7 +11,7 @@ fn main() {
     let from: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
     let to: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(100000);
     let physics = physics_from_env();
-    let nt = load_trace(&golden_dir().join(format!("{name}.csv"))).unwrap();
+    let nt = skillopt_fidelity::golden_trace(name).unwrap();
     let os = one_step(&nt, physics, from.saturating_sub(1)..to).unwrap();
     let s = os.summary(from..to);
     println!(

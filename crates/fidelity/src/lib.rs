@@ -51,6 +51,27 @@ pub enum FidelityError {
     Skill(String),
 }
 
+/// The golden trace `name` (`tests/golden/simspark/<name>.csv`).
+pub fn golden_trace(name: &str) -> Result<NamedTrace, FidelityError> {
+    load_trace(&golden_dir().join(format!("{name}.csv")))
+}
+
+/// The exploration examples' arguments `TRACE K1,K2,...`: the golden trace and the rows.
+pub fn trace_and_rows_from_args() -> (NamedTrace, Vec<usize>) {
+    let args: Vec<String> = std::env::args().collect();
+    let (Some(name), Some(rows)) = (args.get(1), args.get(2)) else {
+        panic!("usage: {} TRACE K1,K2,...", args[0]);
+    };
+    let ks = rows
+        .split(',')
+        .map(|s| {
+            s.parse()
+                .unwrap_or_else(|_| panic!("row `{s}`: expected a number"))
+        })
+        .collect();
+    (golden_trace(name).expect("golden trace"), ks)
+}
+
 /// A trace file and its name (the file stem).
 pub struct NamedTrace {
     pub name: String,

@@ -3,10 +3,9 @@
 //! SimSpark's monitor reported for that row.
 
 use skillopt_fidelity::feet::foot_geometry;
-use skillopt_fidelity::{golden_dir, load_trace};
 
 fn rows(name: &str) -> Vec<skillopt_fidelity::feet::FootRow> {
-    let nt = load_trace(&golden_dir().join(format!("{name}.csv"))).expect("golden trace");
+    let nt = skillopt_fidelity::golden_trace(name).expect("golden trace");
     assert!(
         nt.trace.has_foot_poses(),
         "{name}: recorded without the feet's poses (re-record: tests/golden/simspark/README.md)"

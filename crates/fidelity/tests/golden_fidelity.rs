@@ -212,7 +212,7 @@ fn fcp_file(name: &str) -> Option<(NamedTrace, u8, bool, Behavior)> {
         );
         return None;
     };
-    let t = load_trace(&golden_dir().join(format!("{name}.csv"))).expect("trace");
+    let t = skillopt_fidelity::golden_trace(name).expect("trace");
     Some((t, ty, back, b))
 }
 

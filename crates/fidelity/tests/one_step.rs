@@ -8,7 +8,7 @@ use skillopt_fidelity::{golden_dir, load_trace};
 use skillopt_sim::PhysicsSettings;
 
 fn run(name: &str) -> OneStep {
-    let nt = load_trace(&golden_dir().join(format!("{name}.csv"))).expect("golden trace");
+    let nt = skillopt_fidelity::golden_trace(name).expect("golden trace");
     one_step(&nt, PhysicsSettings::default(), 0..usize::MAX).expect("one step")
 }
 
@@ -67,7 +67,7 @@ fn the_gyro_reports_the_step_it_follows() {
 
 /// Gyro x after one step, skillopt minus SimSpark, in rows `from..to` of `name`.
 fn gyro_x_errors(name: &str, physics: PhysicsSettings, from: usize, to: usize) -> Vec<f64> {
-    let nt = load_trace(&golden_dir().join(format!("{name}.csv"))).expect("golden trace");
+    let nt = skillopt_fidelity::golden_trace(name).expect("golden trace");
     let os = one_step(&nt, physics, from - 1..to).expect("one step");
     os.steps
         .iter()

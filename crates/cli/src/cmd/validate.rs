@@ -16,7 +16,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use skillopt_campaign::validate::{VALIDATION_SEED_BASE, validate, validate_on_physics};
+use skillopt_campaign::validate::{VALIDATION_SEED_BASE, validate};
 use skillopt_skills::Behavior;
 use skillopt_trial::{Scenario, SimExecutor};
 
@@ -122,7 +122,7 @@ fn validate_on_sim(
     let threads = args
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    validate_on_physics(
+    validate(
         Arc::new(SimExecutor::new()),
         behavior,
         &args.behavior.display().to_string(),
@@ -243,6 +243,8 @@ fn validate_on_server(
         args.seed_base,
         args.noise == OnOff::On,
         1,
+        // The server plays its own physics.
+        &[],
     );
     let mut s = state.lock().unwrap_or_else(|p| p.into_inner());
     s.world = None;
