@@ -385,6 +385,9 @@ struct RobotControl {
     joint_give_m: Vec<Vector>,
     /// Per model body: the partings of the joints from the torso down to it, summed.
     body_give_m: Vec<Vector>,
+    /// Per model body: its angular velocity this step (the give's scratch, kept to not
+    /// allocate per step).
+    body_omega: Vec<Vector>,
 }
 
 #[derive(Clone)]
@@ -600,6 +603,7 @@ impl World {
                 prev_torso_vel: [0.0; 3],
                 joint_give_m: vec![Vector::ZERO; model.joints().len()],
                 body_give_m: vec![Vector::ZERO; model.bodies().len()],
+                body_omega: vec![Vector::ZERO; model.bodies().len()],
             })
             .collect();
         let fresh = Snapshot {
@@ -891,14 +895,14 @@ impl World {
                 continue;
             };
             let qdot = mb.generalized_velocity();
-            let omega = |link: usize| {
-                let j = mb.body_jacobian(link);
-                let mut w = Vector::ZERO;
+            // Each body's angular velocity once (a body is the parent of several joints).
+            for (w, link) in ctl.body_omega.iter_mut().zip(&h.body_links) {
+                let j = mb.body_jacobian(*link);
+                *w = Vector::ZERO;
                 for (col, qd) in qdot.iter().enumerate() {
-                    w += Vector::new(j[(3, col)], j[(4, col)], j[(5, col)]) * *qd;
+                    *w += Vector::new(j[(3, col)], j[(4, col)], j[(5, col)]) * *qd;
                 }
-                w
-            };
+            }
             for (spec, e) in self.model.joints().iter().zip(ctl.joint_give_m.iter_mut()) {
                 let (pb, cb) = (spec.parent_body, spec.child_body);
                 let ca = self.model.bodies()[cb].pos_m;
@@ -912,7 +916,7 @@ impl World {
                 );
                 let anchor = child.transform_point(local);
                 let (rc, rp) = (anchor - child.translation, anchor - parent_x);
-                let (wc, wp) = (omega(h.body_links[cb]), omega(h.body_links[pb]));
+                let (wc, wp) = (ctl.body_omega[cb], ctl.body_omega[pb]);
                 let drift = (wc.cross(wc.cross(rc)) - wp.cross(wp.cross(rp))) * h2;
                 *e = *e * (1.0 - erp) + drift;
             }
