@@ -32,7 +32,9 @@ enum Status {
 use Status::*;
 
 const GETUP_OPEN_LOOP: &str = "a get-up replayed open loop diverges chaotically (a few degrees \
-     after the first skill cycles, then a different contact sequence): judged closed loop below";
+     after the first skill cycles, then a different contact sequence), on SimSpark itself too: \
+     its own commands replayed on it with 1e-4 .. 1e-3 rad/s of noise fall \
+     (tests/golden/simspark/oracle/replay_spread.csv); judged closed loop below";
 
 /// Every committed trace. Figures measured 2026-12-15 on the current physics (armature 0.005),
 /// margins about 15 %.
@@ -142,6 +144,58 @@ fn every_trace_has_a_status_and_every_status_a_trace() {
     }
     for (s, _) in STATUS {
         assert!(names.contains(s), "{s}: listed but no such trace");
+    }
+}
+
+/// The oracle against itself (docs/fidelity.md): every trace's commands replayed open loop on
+/// the real SimSpark with a seeded command noise (`simspark-record --replay`), and the
+/// replay's metrics against the golden trace. Rows: (trace, noise rad/s, meets the issue's
+/// thresholds).
+fn oracle_spread() -> Vec<(String, f64, bool)> {
+    let p = golden_dir().join("oracle/replay_spread.csv");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("trace,cmd_noise_rad_s,seed,torso_z_rms_m,joints_rms_deg,up_z_rms,same_outcome,meets")
+    );
+    lines
+        .enumerate()
+        .map(|(i, l)| {
+            let f: Vec<&str> = l.split(',').collect();
+            assert_eq!(f.len(), 8, "{}:{}: 8 fields", p.display(), i + 2);
+            (f[0].to_string(), f[1].parse().unwrap(), f[7] == "true")
+        })
+        .collect()
+}
+
+/// A trace excused from the open-loop thresholds as chaotic must be chaotic on the oracle
+/// itself: SimSpark replaying its own commands with at most 1e-3 rad/s of noise (0.001 deg per
+/// step) misses them. And a trace skillopt is held to must be one the oracle meets under that
+/// noise (else the thresholds ask for more than SimSpark's own reproducibility).
+#[test]
+fn only_traces_the_oracle_cannot_replay_itself_are_excused_as_chaotic() {
+    let spread = oracle_spread();
+    for (name, status) in STATUS {
+        let rows: Vec<_> = spread
+            .iter()
+            .filter(|(n, noise, _)| n == name && *noise <= 1e-3)
+            .collect();
+        match status {
+            Bounded { why, .. } if *why == GETUP_OPEN_LOOP => assert!(
+                rows.iter().any(|(_, _, meets)| !meets),
+                "{name}: excused as chaotic, but SimSpark replays itself within the thresholds \
+                 under every measured noise: hold skillopt to it"
+            ),
+            Meets => {
+                assert!(!rows.is_empty(), "{name}: no oracle replay measured");
+                assert!(
+                    rows.iter().all(|(_, _, meets)| *meets),
+                    "{name}: held to the thresholds, which SimSpark itself misses under noise"
+                );
+            }
+            Bounded { .. } => {}
+        }
     }
 }
 

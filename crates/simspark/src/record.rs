@@ -214,6 +214,47 @@ impl Recorder {
         self.hold(&vec![0.0; n], 0.5, settle, "setup")
     }
 
+    /// The oracle's own sensitivity (docs/fidelity.md, "The oracle against itself"): the
+    /// setup every golden trace starts from (the limp trace's beam step, the others'
+    /// [`Recorder::beam_and_settle`]), then `trace`'s recorded commands open loop, each plus a
+    /// seeded uniform noise of +-`cmd_noise_rad_s` before the 1e-4 rad/s quantization.
+    /// Row j of a recording holds the command sent one step before its state, so rows 1..
+    /// are sent here and [`Recorder::finish`] then receives the last one.
+    pub fn replay_commands(
+        &mut self,
+        trace: &crate::trace::Trace,
+        cmd_noise_rad_s: f64,
+        seed: u64,
+    ) -> Result<(), ClientError> {
+        let n = self.num_joints();
+        if trace.rows.get(1).is_some_and(|r| r.phase == "limp") {
+            self.step(
+                &vec![0.0; n],
+                &crate::effector::beam(-5.0, 0.0, 0.0),
+                "setup",
+            )?;
+        } else {
+            self.beam_and_settle(-5.0, 0.0, 0.0, 48)?;
+        }
+        self.start_recording();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        for row in trace.rows.iter().skip(1) {
+            let cmd: Vec<f64> = row
+                .cmd_rad_s
+                .iter()
+                .map(|&c| {
+                    if cmd_noise_rad_s > 0.0 {
+                        c + rng.random_range(-1.0..=1.0) * cmd_noise_rad_s
+                    } else {
+                        c
+                    }
+                })
+                .collect();
+            self.step(&cmd, "", &row.phase)?;
+        }
+        Ok(())
+    }
+
     /// A skillopt [`Player`] for `behavior` on this robot.
     pub fn player(&self, behavior: &Behavior, opts: PlayerOptions) -> Result<Player, ClientError> {
         Player::try_new(behavior, &self.limits, CYCLE_S, opts)

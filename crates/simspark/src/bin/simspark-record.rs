@@ -54,6 +54,18 @@ struct Args {
     /// (repeatable; after the --stop-bounce edits).
     #[arg(long)]
     rsg_edit: Vec<String>,
+    /// The oracle's own sensitivity (docs/fidelity.md): instead of playing each trace's
+    /// skills, replay the recorded commands of DIR/<trace>.csv open loop after the same
+    /// setup (what skillopt's open-loop replay does), and record what SimSpark does.
+    #[arg(long)]
+    replay: Option<PathBuf>,
+    /// With --replay: uniform noise of +-this (rad/s) added to every replayed command
+    /// before the 1e-4 rad/s quantization, seeded by --replay-seed.
+    #[arg(long, default_value_t = 0.0)]
+    replay_cmd_noise_rad_s: f64,
+    /// With --replay-cmd-noise-rad-s: the noise's seed.
+    #[arg(long, default_value_t = 0)]
+    replay_seed: u64,
 }
 
 /// The server's scene edits for the perturbation flags.
@@ -503,6 +515,22 @@ fn run(spec: &Spec, args: &Args, rec: &mut Recorder) -> Result<Vec<(String, Stri
     Ok(notes)
 }
 
+/// `--replay`: the recorded trace of `spec` in `dir`.
+fn replayed(spec: &Spec, dir: &Path) -> Result<Trace, String> {
+    let path = dir.join(format!("{}.csv", spec.name));
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let t = Trace::parse_csv(&text, &path.display().to_string()).map_err(|e| e.to_string())?;
+    if t.robot_type != spec.robot_type {
+        return Err(format!(
+            "{}: robot type {} (expected {})",
+            path.display(),
+            t.robot_type,
+            spec.robot_type
+        ));
+    }
+    Ok(t)
+}
+
 fn main() {
     let args = Args::parse();
     let all = specs();
@@ -526,6 +554,12 @@ fn main() {
         }
     };
     let perturbed = args.world_erp.is_some() || !edits.is_empty();
+    if args.replay.as_ref().is_some_and(|d| d == &args.out) {
+        eprintln!(
+            "--replay and --out name the same directory: the replays would overwrite what they replay"
+        );
+        std::process::exit(2);
+    }
     if let Err(e) = std::fs::create_dir_all(&args.out) {
         eprintln!("{}: {e}", args.out.display());
         std::process::exit(1);
@@ -566,7 +600,24 @@ fn main() {
                 );
                 let session = Session::connect(cfg).map_err(|e| e.to_string())?;
                 let mut rec = Recorder::new(session).map_err(|e| e.to_string())?;
-                let notes = run(spec, &args, &mut rec)?;
+                let notes = if let Some(dir) = &args.replay {
+                    let t = replayed(spec, dir)?;
+                    rec.replay_commands(&t, args.replay_cmd_noise_rad_s, args.replay_seed)
+                        .map_err(|e| e.to_string())?;
+                    vec![
+                        (
+                            "replay_of".into(),
+                            dir.join(format!("{}.csv", spec.name)).display().to_string(),
+                        ),
+                        (
+                            "replay_cmd_noise_rad_s".into(),
+                            args.replay_cmd_noise_rad_s.to_string(),
+                        ),
+                        ("replay_seed".into(), args.replay_seed.to_string()),
+                    ]
+                } else {
+                    run(spec, &args, &mut rec)?
+                };
                 let slip = rec.session().monitor_slip();
                 let n = rec.num_joints();
                 let mut rows = rec.finish(&vec![0.0; n]).map_err(|e| e.to_string())?;
