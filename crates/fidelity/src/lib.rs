@@ -420,6 +420,12 @@ pub fn physics_from_env() -> PhysicsSettings {
     }
     p.exact_motors |= on("EXACT");
     p.friction_every_iteration |= on("FEVERY");
+    if on("NORECYCLE") {
+        p.contact_recycling = false;
+    }
+    if on("NOSPEC") {
+        p.speculative_contacts = false;
+    }
     let fields: [(&str, &mut f32); 9] = [
         ("SLIPV", &mut p.contact_slip_m_s_per_n),
         ("GIVE", &mut p.ode_joint_erp),

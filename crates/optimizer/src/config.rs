@@ -303,11 +303,14 @@ impl Default for Robust {
 }
 
 /// Whole-settings terms of a physics variant (see [`Robust::physics`]).
-pub const PHYSICS_PRESETS: [&str; 4] = [
+pub const PHYSICS_PRESETS: [&str; 7] = [
     "default",
     "simspark_slip",
     "simspark_drag",
     "ode_joint_give",
+    "exact_motors",
+    "no_contact_recycling",
+    "no_speculative_contacts",
 ];
 
 /// The numeric terms `KNOB_VALUE` of a physics variant: name and allowed range (the same

@@ -126,6 +126,18 @@ pub struct PhysicsSettings {
     /// contact hook. Contacts are then made `GIVE_REACH_M` further out and kept only within
     /// `prediction_distance_m` of the shifted separation.
     pub ode_joint_erp: f32,
+    /// rapier's contact recycling (its default, on): a collider pair with a contact whose
+    /// relative pose moved less than 5 cm since its last full narrow-phase update keeps its
+    /// contact points instead of recomputing them (stale features and distances up to that
+    /// drift; pairs with contact hooks are never recycled). ODE computes every step's contacts
+    /// afresh; off is SimSpark's way (docs/fidelity.md, session 11).
+    pub contact_recycling: bool,
+    /// rapier's speculative contacts (its default, on): a contact point beyond the
+    /// prediction distance is still solved when the bodies' relative velocity would bring it
+    /// within it during the step, so a body arriving fast is stopped at the surface. ODE makes
+    /// contacts only on overlap and lets an arriving body sink in, then pushes it out: off is
+    /// SimSpark's way (vendored rapier patch 29; docs/fidelity.md, session 11).
+    pub speculative_contacts: bool,
 }
 
 /// SimSpark's world ERP: not set in spark.rb, so ODE's default (nao-model.md 3.2).
@@ -166,6 +178,8 @@ impl Default for PhysicsSettings {
             prediction_distance_m: 0.02,
             body_drag: 0.0,
             ode_joint_erp: 0.0,
+            contact_recycling: true,
+            speculative_contacts: true,
         }
     }
 }
@@ -586,6 +600,8 @@ impl World {
             num_internal_stabilization_iterations: ps.stabilization_iterations,
             contact_slip: ps.contact_slip_m_s_per_n.max(0.0),
             exact_motors: ps.exact_motors,
+            contact_recycling: ps.contact_recycling,
+            speculative_contacts: ps.speculative_contacts,
             ode_joint_stops: ps.ode_stops,
             normalized_prediction_distance: ps.prediction_distance_m
                 + if ps.ode_joint_erp > 0.0 {

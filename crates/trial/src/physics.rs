@@ -10,7 +10,11 @@
 //! `term(+term)*`, each term `default`, `simspark_slip` (ODE's force-dependent slip,
 //! [`PhysicsSettings::with_simspark_slip`]), `simspark_drag` (SimSpark's per-body drag,
 //! [`PhysicsSettings::with_simspark_drag`]), `ode_joint_give` (ODE's joint give at SimSpark's
-//! world ERP, [`PhysicsSettings::with_ode_joint_give`]) or `KNOB_VALUE` with KNOB one of
+//! world ERP, [`PhysicsSettings::with_ode_joint_give`]), `exact_motors` (the motor rows solved
+//! exactly, [`PhysicsSettings::exact_motors`]), `no_contact_recycling` (contacts recomputed
+//! every step, [`PhysicsSettings::contact_recycling`]), `no_speculative_contacts` (contacts only
+//! within the prediction distance, [`PhysicsSettings::speculative_contacts`]) or `KNOB_VALUE`
+//! with KNOB one of
 //! [`KNOBS`], e.g.
 //! `simspark_slip+armature_0.003`. Terms apply left to right on [`PhysicsSettings::default`].
 //!
@@ -26,11 +30,14 @@ use skillopt_sim::{PhysicsSettings, T1Physics};
 pub const EXT_PHYSICS: &str = "physics";
 
 /// Presets: whole-settings terms.
-pub const PRESETS: [&str; 4] = [
+pub const PRESETS: [&str; 7] = [
     "default",
     "simspark_slip",
     "simspark_drag",
     "ode_joint_give",
+    "exact_motors",
+    "no_contact_recycling",
+    "no_speculative_contacts",
 ];
 
 /// The numeric knobs of a variant: (name, allowed range, what it sets). The ranges are
@@ -89,6 +96,21 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
             "simspark_slip" => p.with_simspark_slip(),
             "simspark_drag" => p.with_simspark_drag(),
             "ode_joint_give" => p.with_ode_joint_give(),
+            // The motor rows solved exactly in the multibody (`PhysicsSettings::exact_motors`).
+            "exact_motors" => PhysicsSettings {
+                exact_motors: true,
+                ..p
+            },
+            // Contacts recomputed every step, as ODE does (`PhysicsSettings::contact_recycling`).
+            "no_contact_recycling" => PhysicsSettings {
+                contact_recycling: false,
+                ..p
+            },
+            // Contacts only within the prediction distance (`PhysicsSettings::speculative_contacts`).
+            "no_speculative_contacts" => PhysicsSettings {
+                speculative_contacts: false,
+                ..p
+            },
             _ => {
                 let (knob, v) = knob_term(term, |_| true, || bad_term(term))?;
                 match knob {
@@ -272,6 +294,9 @@ mod tests {
                 .with_simspark_slip()
                 .with_ode_joint_give()
         );
+        let x = parse_variant("simspark_slip+exact_motors+armature_0.0005").unwrap();
+        assert!(x.exact_motors && !PhysicsSettings::default().exact_motors);
+        assert_eq!((x.joint_armature, x.contact_slip_m_s_per_n), (0.0005, 5e-3));
         let p = parse_variant("simspark_slip+armature_0.003").unwrap();
         assert_eq!(p.joint_armature, 0.003);
         assert_eq!(p.contact_slip_m_s_per_n, 5e-3);

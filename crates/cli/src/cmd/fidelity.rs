@@ -114,6 +114,14 @@ pub struct PhysicsArgs {
     /// overlap, ~0).
     #[arg(long)]
     pub prediction_m: Option<f32>,
+    /// rapier's contact recycling (on by default: a pair with a contact keeps its points
+    /// until it has moved 5 cm; ODE recomputes them every step).
+    #[arg(long)]
+    pub contact_recycling: Option<bool>,
+    /// rapier's speculative contacts beyond the prediction distance (on by default; ODE's
+    /// contacts start on overlap).
+    #[arg(long)]
+    pub speculative_contacts: Option<bool>,
 }
 
 impl PhysicsArgs {
@@ -152,7 +160,9 @@ impl PhysicsArgs {
              root_damping => root_damping, slip => contact_slip_m_s_per_n,
              stab_iters => stabilization_iterations,
              friction_every_iteration => friction_every_iteration,
-             exact_motors => exact_motors, prediction_m => prediction_distance_m);
+             exact_motors => exact_motors, prediction_m => prediction_distance_m,
+             contact_recycling => contact_recycling,
+             speculative_contacts => speculative_contacts);
         ps
     }
 }
