@@ -12,7 +12,8 @@ Frames are MuJoCo's: every body has its own frame (x forward, y left, z up at th
 the T1), `pos_m`/`quat_wxyz` place it in its parent's frame; the inertia is given in principal
 form (`com_m`, `inertia_principal_kg_m2`, `inertia_quat_wxyz` = principal axes in the body frame)
 and as the full tensor in the body frame (`inertia_kg_m2`, row-major 3x3). Joint axes are in the
-child body's frame. Only collision geoms (contype/conaffinity != 0) are kept; meshes are visual.
+child body's frame; each joint's `solreflimit`, `solimplimit` and `dof_invweight0` are its soft limit's
+parameters (MuJoCo computes `dof_invweight0` when it compiles the model). Only collision geoms (contype/conaffinity != 0) are kept; meshes are visual.
 
 The model data is Apache-2.0 (Booster Robotics), adapted by rcsssmj; see LICENSE and NOTICE here.
 """
@@ -97,6 +98,12 @@ def main() -> None:
             'armature_kg_m2': float(m.dof_armature[d]),
             'damping_nm_s_rad': float(m.dof_damping[d]),
             'frictionloss_nm': float(m.dof_frictionloss[d]),
+            # MuJoCo's soft joint limit (mj_instantiateLimit, mj_makeImpedance): the joint's
+            # solreflimit / solimplimit and the DoF's dof_invweight0 (mj_diagApprox's estimate
+            # for a limit row, the diagonal of M^-1 at qpos0, computed by the compiler).
+            'solreflimit': flt(m.jnt_solref[j]),
+            'solimplimit': flt(m.jnt_solimp[j]),
+            'dof_invweight0': float(m.dof_invweight0[d]),
         })
 
     shapes = {mujoco.mjtGeom.mjGEOM_BOX: 'box', mujoco.mjtGeom.mjGEOM_SPHERE: 'sphere',

@@ -102,15 +102,17 @@ const STATUS: &[(&str, Status)] = &[
         "fall_back",
         Bounded {
             z_m: 0.0075,
-            joints_deg: 2.81,
+            joints_deg: 3.75,
             same_outcome: true,
-            why: "measured 0.0065 m / 2.44 deg (worst rlj5 8.1 deg) since session 9's soft \
-                  pyramidal friction (`T1Physics::soft_friction`, rapier patch 25; bound + 15 %); \
+            why: "measured 0.0056 m / 3.26 deg (worst rlj5 10.6 deg) since session 11's soft joint \
+                  limits (`T1Physics::soft_limits`, rapier patch 28; joints bound + 15 %, z bound \
+                  kept); session 9's soft pyramidal friction (rapier patch 25) 0.0065 m / 2.44 deg, \
                   before it 0.0158 m / 10.50 deg (session 6) and 8.52 deg (session 8): once lying, \
                   the server's limp legs (kp 0, kd 0.5) sink slowly for 3 s pivoting on the soles' \
                   edges (the ankle pitches creep from +9 to -50 deg, rows 140-250), which rapier's \
-                  constant slip held; the soft friction rows let them slide as MuJoCo's do, what is \
-                  left is the landing's few cycles",
+                  constant slip held; the soft friction rows let them slide as MuJoCo's do, but \
+                  faster (the ankles reach the stop at row ~210 where MuJoCo's do at ~250; with the \
+                  soft limits the landing leaves them 2 deg lower and they creep a little sooner)",
         },
     ),
     ("fall_front", Meets),

@@ -15,7 +15,8 @@
 //! `T1_SLIP` (contact slip, m/s per N), `T1_ROOT_COM` (0: the torso's rapier frame at its
 //! MuJoCo origin, not its centre of mass), `T1_SOFT` (1: MuJoCo's soft normal contact,
 //! `T1Physics::soft_normal`; 0: rapier's rigid rows), `T1_FRIC` (1: MuJoCo's soft pyramidal
-//! friction on those rows, `T1Physics::soft_friction`; 0: rapier's friction with the slip).
+//! friction on those rows, `T1Physics::soft_friction`; 0: rapier's friction with the slip),
+//! `T1_LIMIT` (1: MuJoCo's soft joint limits, `T1Physics::soft_limits`; 0: rapier's hard ones).
 
 use serde_json::{Value, json};
 use skillopt_sim::{MotorCommand, T1Config, T1MechState, T1World};
@@ -87,6 +88,9 @@ fn config() -> T1Config {
     }
     if let Some(x) = env("T1_FRIC") {
         p.soft_friction = x != 0.0;
+    }
+    if let Some(x) = env("T1_LIMIT") {
+        p.soft_limits = x != 0.0;
     }
     if let Some(x) = env("T1_FLGAIN") {
         p.frictionloss_gain = x as f32;

@@ -80,6 +80,16 @@ pub struct T1Joint {
     pub armature_kg_m2: f64,
     pub damping_nm_s_rad: f64,
     pub frictionloss_nm: f64,
+    /// MuJoCo's `solreflimit` of the joint's limit (time constant s, damping ratio); MuJoCo's
+    /// default `0.02 1`.
+    pub solreflimit: [f64; 2],
+    /// MuJoCo's `solimplimit` (d_min, d_max, width rad, midpoint, power); default `0.9 0.95
+    /// 0.001 0.5 2`.
+    pub solimplimit: [f64; 5],
+    /// MuJoCo's `dof_invweight0` of the hinge (the diagonal of `M⁻¹` at the model's reference
+    /// pose, computed by MuJoCo's compiler: `robots/t1/convert.py`), 1 / (kg m²): the soft
+    /// limit's regularisation scale (`T1Physics::soft_limits`).
+    pub dof_invweight0: f64,
 }
 
 /// Collision primitive (MuJoCo sizes: half extents, radius, half length along z).
@@ -492,6 +502,13 @@ pub struct T1Physics {
     /// friction rows and their constant slip (`contact_slip_m_s_per_n` then acts on no robot
     /// contact).
     pub soft_friction: bool,
+    /// MuJoCo's soft joint limits (vendored rapier patch 28, `SoftJointLimit`): a hinge beyond
+    /// its range at a step's start gets MuJoCo's soft limit row (each joint's `solreflimit`,
+    /// `solimplimit`, `dof_invweight0` from `robots/t1/t1.json`: `a_ref = -b v - k d(r) r`,
+    /// `R = (1 - d) / d · dof_invweight0`, no position bias) instead of rapier's hard limit
+    /// row, and its friction-loss motor is not clamped to the range. Off: rapier's hard limits
+    /// of sessions 4-10.
+    pub soft_limits: bool,
 }
 
 impl Default for T1Physics {
@@ -508,6 +525,7 @@ impl Default for T1Physics {
             root_frame_at_com: true,
             soft_normal: true,
             soft_friction: true,
+            soft_limits: true,
         }
     }
 }
@@ -819,6 +837,12 @@ fn build_robot(
             .motor_velocity(JointAxis::AngX, 0.0, ps.frictionloss_gain)
             .motor_max_force(JointAxis::AngX, s.frictionloss_nm as f32)
             .contacts_enabled(false)
+            .soft_limits(ps.soft_limits.then(|| SoftJointLimit {
+                timeconst: s.solreflimit[0] as f32,
+                dampratio: s.solreflimit[1] as f32,
+                solimp: s.solimplimit.map(|x| x as f32),
+                invweight0: s.dof_invweight0 as f32,
+            }))
             .build();
         let h = phys
             .multibody_joints
@@ -1503,7 +1527,8 @@ impl T1World {
 
     /// Puts the robot in `s` (e.g. MuJoCo's state of the same instant, for a step-by-step
     /// comparison: `scripts/t1_fidelity.py`): the torso pose and velocity, every joint angle
-    /// (clamped to its range) and velocity; every body's pose and velocity follow. The pending
+    /// (clamped to its range with rapier's hard limits, `T1Physics::soft_limits` off; as given
+    /// with MuJoCo's soft ones) and velocity; every body's pose and velocity follow. The pending
     /// command, the time and the perception's accelerometer history are kept; the perception
     /// is refreshed (accelerometer at rest). Fails on a wrong joint count or a non-finite value.
     pub fn set_mech_state(&mut self, s: &T1MechState) -> Result<(), SimError> {
@@ -1544,10 +1569,18 @@ impl T1World {
             .get_multibody_mut(robot.multibody)
             .expect("multibody");
         let mut disp = vec![0.0f32; mb.ndofs()];
+        // With MuJoCo's soft limits a joint beyond its range is a state MuJoCo has (the soft
+        // limit lets it pass); rapier's hard limits need it inside.
+        let soft_limits = self.cfg.physics.soft_limits;
         for (j, l) in robot.links.iter().enumerate() {
             let link = mb.link(*l).expect("link");
             let [lo, hi] = self.model.joints()[j].range_rad;
-            disp[link.assembly_id()] = s.joint_rad[j].clamp(lo, hi) as f32 - link.joint.coords()[3];
+            let q = if soft_limits {
+                s.joint_rad[j]
+            } else {
+                s.joint_rad[j].clamp(lo, hi)
+            };
+            disp[link.assembly_id()] = q as f32 - link.joint.coords()[3];
         }
         mb.apply_displacements(&disp);
         mb.forward_kinematics(&self.phys.bodies, true);

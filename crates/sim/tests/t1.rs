@@ -537,7 +537,9 @@ fn set_mech_state_puts_the_robot_in_the_given_state_and_reads_it_back() {
     s.torso_quat_wxyz = [0.9, 0.1, -0.3, 0.2];
     s.joint_rad[knee] = 1.1;
     s.joint_vel_rad_s[knee] = -2.0;
-    s.joint_rad[idx(&w, "lae1")] = -9.0; // beyond the range: clamped to -3.31
+    // 0.19 rad beyond the range: kept with MuJoCo's soft limits (the default; MuJoCo has
+    // such states), clamped to -3.31 with rapier's hard ones (below).
+    s.joint_rad[idx(&w, "lae1")] = -3.5;
     w.set_mech_state(&s).unwrap();
     let r = w.mech_state();
     let qn = (0.81f64 + 0.01 + 0.09 + 0.04).sqrt();
@@ -554,8 +556,13 @@ fn set_mech_state_puts_the_robot_in_the_given_state_and_reads_it_back() {
     }
     assert!((r.joint_rad[knee] - 1.1).abs() < 1e-6);
     assert!((r.joint_vel_rad_s[knee] + 2.0).abs() < 1e-6);
-    assert!((r.joint_rad[idx(&w, "lae1")] + 3.31).abs() < 1e-6);
+    assert!((r.joint_rad[idx(&w, "lae1")] + 3.5).abs() < 1e-6);
     assert_eq!(r.joint_rad.len(), n);
+    let mut hard = T1Config::default();
+    hard.physics.soft_limits = false;
+    let mut wh = T1World::new(&hard).unwrap();
+    wh.set_mech_state(&s).unwrap();
+    assert!((wh.mech_state().joint_rad[idx(&w, "lae1")] + 3.31).abs() < 1e-6);
     // Wrong lengths and non-finite values are refused.
     let mut bad = s.clone();
     bad.joint_rad.pop();
@@ -762,4 +769,66 @@ fn sliding_on_its_back_the_soft_pyramidal_friction_brakes_within_the_coulomb_cap
             "soft friction {soft}: {v0} m/s -> {v:.3} m/s in 0.1 s"
         );
     }
+}
+
+/// The left ankle pitch of a freely falling T1 (free fall: no internal forces but the
+/// joints', as MuJoCo's run without a floor) driven with -20 N m into its low stop for 30 cycles,
+/// then released for 5; the ankle's angle past the stop (rad) at the end of each cycle.
+fn ankle_into_its_stop(soft_limits: bool) -> Vec<f64> {
+    let mut cfg = T1Config {
+        action_delay: false,
+        ..T1Config::default()
+    };
+    cfg.physics.soft_limits = soft_limits;
+    let mut w = T1World::new(&cfg).expect("T1 world");
+    let s = mech_state_at(&w, 20.0, [0.0; 3], [0.0; 3]);
+    w.set_mech_state(&s).unwrap();
+    let ankle = idx(&w, "lle5");
+    let lo = w.model().joints()[ankle].range_rad[0];
+    let mut cmds = vec![MotorCommand::default(); w.num_joints()];
+    (0..35)
+        .map(|cycle| {
+            cmds[ankle].tau_nm = if cycle < 30 { -20.0 } else { 0.0 };
+            w.step(&cmds).unwrap();
+            w.mech_state().joint_rad[ankle] - lo
+        })
+        .collect()
+}
+
+/// MuJoCo's soft joint limit (`T1Physics::soft_limits`, rapier patch 28): a joint held against
+/// its stop rests past it by `R f / (k d)` and the limit pushes it back at its reference
+/// acceleration once released. The figures are MuJoCo's (rcsssmj 0.2.1's robot.xml, mujoco
+/// 3.5.0 in-process, the server's options, the same run: `python3 scripts/t1_limit_probe.py`):
+/// the ankle hits the stop at about 32 rad/s and overshoots to -0.364106 rad past it in the
+/// next cycle; at rest after 30 cycles -0.032315 rad (the closed form with `dof_invweight0`
+/// 80.785, `d` 0.95, `k` 2770: -0.032314); released -0.021214 after one cycle, -0.011011 after
+/// two, -0.004110 after three. rapier's hard limit stops it at the stop (within 5 mrad).
+#[test]
+fn driven_past_its_stop_the_ankle_gives_mujocos_soft_limit_and_comes_back_at_its_rate() {
+    let soft = ankle_into_its_stop(true);
+    let hard = ankle_into_its_stop(false);
+    assert!(
+        (soft[1] - -0.364106).abs() < 0.01,
+        "the overshoot: {:.6} rad past the stop (MuJoCo -0.364106)",
+        soft[1]
+    );
+    let rest = soft[29];
+    assert!(
+        (rest - -0.032315).abs() < 0.05 * 0.032315,
+        "at rest {rest:.6} rad past the stop (MuJoCo -0.032315)"
+    );
+    for (k, mj) in [(30, -0.021214), (31, -0.011011), (32, -0.004110)] {
+        assert!(
+            (soft[k] - mj).abs() < 0.002,
+            "released, cycle {}: {:.6} rad past the stop (MuJoCo {mj})",
+            k - 29,
+            soft[k]
+        );
+    }
+    assert!(
+        hard[1].abs() < 0.005 && hard[29].abs() < 0.005,
+        "rapier's hard limit: {:.6} rad past the stop after the impact, {:.6} at rest",
+        hard[1],
+        hard[29]
+    );
 }

@@ -227,8 +227,8 @@ const GETUP_SEEDS: std::ops::Range<u64> = 0..8;
 const MIN_UP_BACK: usize = 8;
 const MIN_UP_FRONT: usize = 8;
 const MIN_UP_BACK_SOFT: usize = 7;
-// Session 9's back get-up on the default physics (soft normal contact and soft pyramidal
-// friction): 4/8 when committed (79/100 on fresh seeds).
+// Session 9's back get-up on its physics (soft normal contact and soft pyramidal friction,
+// hard joint limits): 4/8 when committed (79/100 on fresh seeds).
 const MIN_UP_BACK_FRIC: usize = 4;
 
 /// The physics a committed get-up was optimized on.
@@ -237,22 +237,29 @@ enum Physics {
     Rigid,
     /// Session 8: patch 24's soft normal rows, rapier's friction.
     SoftNormal,
-    /// Session 9's default: soft normal rows and soft pyramidal friction.
-    Default,
+    /// Session 9: soft normal rows and soft pyramidal friction, rapier's hard joint limits
+    /// (`T1Physics::soft_limits` off).
+    SoftFriction,
 }
 
 #[test]
 fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
+    // Each on the physics it was optimized on: every one before session 11 with rapier's hard
+    // joint limits (`T1Physics::soft_limits` off).
     let mut rigid = T1Config::default();
     rigid.physics.soft_normal = false;
+    rigid.physics.soft_limits = false;
     let mut runner_rigid = T1TrialRunner::with_config(true, rigid).unwrap();
     // Session 8's soft get-up on its physics: patch 24's soft normal rows with rapier's
     // friction (`T1Physics::soft_friction` off; on the session-9 default it falls, as on the
     // server).
     let mut soft = T1Config::default();
     soft.physics.soft_friction = false;
+    soft.physics.soft_limits = false;
     let mut runner_soft = T1TrialRunner::with_config(true, soft).unwrap();
-    let mut runner_default = T1TrialRunner::new(true).unwrap();
+    let mut fric = T1Config::default();
+    fric.physics.soft_limits = false;
+    let mut runner_fric = T1TrialRunner::with_config(true, fric).unwrap();
     for (path, scenario, min_up, physics) in [
         (
             "behaviors/t1/getup_back_shaped.xml",
@@ -276,13 +283,13 @@ fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
             "behaviors/t1/getup_back_fric.xml",
             Scenario::GetUpBack,
             MIN_UP_BACK_FRIC,
-            Physics::Default,
+            Physics::SoftFriction,
         ),
     ] {
         let runner = match physics {
             Physics::Rigid => &mut runner_rigid,
             Physics::SoftNormal => &mut runner_soft,
-            Physics::Default => &mut runner_default,
+            Physics::SoftFriction => &mut runner_fric,
         };
         let b = t1(&repo_file(path));
         let mut up = Vec::new();
