@@ -129,7 +129,9 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
 /// The T1 world's settings of variant `text` (session 7): `default` and the knobs the T1's
 /// contacts have, `friction` (the ground's), `slip` (`T1Physics::contact_slip_m_s_per_n`),
 /// `contact_hz` and `damping_ratio`, applied left to right on `T1Physics::default()`, with
-/// the ranges of the Nao's knobs; any other term is an error naming it.
+/// the ranges of the Nao's knobs, and (session 11) `substeps_N` (`T1Physics::substeps`, the
+/// rapier steps per 20 ms cycle, 1..=16; the server's 4 by default); any other term is an
+/// error naming it.
 pub fn parse_t1_variant(text: &str) -> Result<T1Physics, String> {
     const T1_KNOBS: [&str; 4] = ["friction", "slip", "contact_hz", "damping_ratio"];
     let mut p = T1Physics::default();
@@ -144,9 +146,16 @@ pub fn parse_t1_variant(text: &str) -> Result<T1Physics, String> {
         }
         let not_t1 = || {
             format!(
-                "physics variant term `{term}`: the T1's world takes `default` or KNOB_VALUE with KNOB one of {T1_KNOBS:?} (e.g. `slip_0.003`)"
+                "physics variant term `{term}`: the T1's world takes `default`, `substeps_N` (N in 1..=16) or KNOB_VALUE with KNOB one of {T1_KNOBS:?} (e.g. `slip_0.003`)"
             )
         };
+        if let Some(n) = term.strip_prefix("substeps_") {
+            match n.parse::<usize>() {
+                Ok(n) if (1..=16).contains(&n) => p.substeps = n,
+                _ => return Err(not_t1()),
+            }
+            continue;
+        }
         let (knob, v) = knob_term(term, |k| T1_KNOBS.contains(&k), not_t1)?;
         match knob {
             "friction" => p.ground_friction = v,
@@ -187,7 +196,8 @@ fn bad_term(term: &str) -> String {
     )
 }
 
-/// The job's physics variants ([`EXT_PHYSICS`]; empty when absent), each checked.
+/// The job's physics variants ([`EXT_PHYSICS`]; empty when absent), each checked to be a
+/// variant of the Nao's ([`parse_variant`]) or of the T1's world ([`parse_t1_variant`]).
 pub fn job_physics(job: &JobSpec) -> Result<Vec<String>, String> {
     let Some(v) = job.extension.get(EXT_PHYSICS) else {
         return Ok(Vec::new());
@@ -200,7 +210,11 @@ pub fn job_physics(job: &JobSpec) -> Result<Vec<String>, String> {
             let s = s.as_str().ok_or_else(|| {
                 format!("job extension `{EXT_PHYSICS}`: expected strings, found {s}")
             })?;
-            parse_variant(s)?;
+            // A variant of either robot's world (the executor parses it again for the job's
+            // robot, and fails the trial on the other's terms).
+            parse_variant(s)
+                .map(|_| ())
+                .or_else(|e| parse_t1_variant(s).map(|_| ()).map_err(|_| e))?;
             Ok(s.to_string())
         })
         .collect()
@@ -234,6 +248,14 @@ mod tests {
         assert!(e.contains("T1"), "{e}");
         let e = super::parse_t1_variant("slip_5").unwrap_err();
         assert!(e.contains("0..=0.1"), "{e}");
+        // Session 11: the rapier steps per cycle.
+        let p = super::parse_t1_variant("substeps_8+friction_1.2").unwrap();
+        assert_eq!((p.substeps, p.ground_friction), (8, 1.2));
+        assert_eq!(T1Physics::default().substeps, 4);
+        for bad in ["substeps_0", "substeps_17", "substeps_2.5"] {
+            let e = super::parse_t1_variant(bad).unwrap_err();
+            assert!(e.contains(bad) && e.contains("1..=16"), "{e}");
+        }
     }
 
     use super::*;

@@ -209,6 +209,32 @@ fn the_executor_runs_t1_jobs_and_refuses_a_mismatched_robot() {
         "{:?}",
         out.failed
     );
+    // A T1-only physics variant term (session 11: `substeps_N`) plays in a T1 job as on a
+    // runner of that physics, and fails a Nao job's trial, naming the term.
+    let mut j = job(Some("t1"), &stand_xml, Scenario::Stand);
+    j.extension["physics"] = serde_json::json!(["substeps_8"]);
+    let out = ex.run(&j, &trial);
+    assert!(out.failed.is_none(), "{:?}", out.failed);
+    let mut cfg = T1Config::default();
+    cfg.physics.substeps = 8;
+    let direct = T1TrialRunner::with_config(true, cfg)
+        .unwrap()
+        .run(&TrialInput::new(&stand, Scenario::Stand, 5));
+    assert_eq!(out.data_line, direct.data.to_line());
+    let nao_xml = repo_file("behaviors/thesis/original/GetUpBack.xml");
+    let nao = Behavior::from_str(&nao_xml, "GetUpBack.xml").unwrap();
+    let mut j = job(None, &nao_xml, Scenario::GetUpBack);
+    j.extension["physics"] = serde_json::json!(["substeps_8"]);
+    let nao_trial = TrialSpec {
+        skill_wire: wire::encode(&nao),
+        ..trial.clone()
+    };
+    let out = ex.run(&j, &nao_trial);
+    assert!(
+        out.failed.as_deref().unwrap_or("").contains("substeps_8"),
+        "{:?}",
+        out.failed
+    );
 }
 
 /// The committed optimized get-ups still get up on skillopt's T1 world: each on the same
