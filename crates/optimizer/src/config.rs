@@ -343,6 +343,18 @@ pub fn check_physics_variant(text: &str) -> Result<(), String> {
         if PHYSICS_PRESETS.contains(&term) {
             continue;
         }
+        // The T1's world only (session 11): rapier steps per 20 ms cycle, an integer 1..=16
+        // (skillopt_trial::physics::parse_t1_variant; a Nao job's trial fails on it).
+        if let Some(n) = term.strip_prefix("substeps_") {
+            match n.parse::<usize>() {
+                Ok(n) if (1..=16).contains(&n) => continue,
+                _ => {
+                    return Err(format!(
+                        "physics variant term `{term}`: substeps (the T1's) must be an integer in 1..=16"
+                    ));
+                }
+            }
+        }
         let (knob, value) = term.rsplit_once('_').ok_or_else(|| bad(term))?;
         let &(_, lo, hi) = PHYSICS_KNOBS
             .iter()

@@ -428,6 +428,13 @@ fn physics_variants_parse_and_bad_ones_are_reported_at_their_line() {
             ),
         "{e}"
     );
+    // The T1's step count (session 11): an integer 1..=16.
+    let c = Config::parse(&with("physics = [\"default\", \"substeps_8\"]"), "ok.toml").unwrap();
+    assert_eq!(c.robust.physics, ["default", "substeps_8"]);
+    for bad in ["substeps_0", "substeps_17", "substeps_2.5"] {
+        let e = error(&with(&format!("physics = [\"{bad}\"]")));
+        assert!(e.contains(bad) && e.contains("1..=16"), "{e}");
+    }
     let e = error(&with("physics = [\"\"]"));
     assert!(e.contains("empty physics variant"), "{e}");
     let e = error(&with("physics = \"default\""));
