@@ -256,6 +256,9 @@ const MIN_UP_BACK_SOFT: usize = 7;
 // Session 9's back get-up on its physics (soft normal contact and soft pyramidal friction,
 // hard joint limits): 4/8 when committed (79/100 on fresh seeds).
 const MIN_UP_BACK_FRIC: usize = 4;
+// Session 11's back get-up on the default physics (soft contacts, soft friction and soft joint
+// limits): 4/8 when committed (64/100 on fresh seeds).
+const MIN_UP_BACK_LIMIT: usize = 4;
 
 /// The physics a committed get-up was optimized on.
 enum Physics {
@@ -266,6 +269,8 @@ enum Physics {
     /// Session 9: soft normal rows and soft pyramidal friction, rapier's hard joint limits
     /// (`T1Physics::soft_limits` off).
     SoftFriction,
+    /// Session 11's default: soft normal rows, soft pyramidal friction, soft joint limits.
+    Default,
 }
 
 #[test]
@@ -286,6 +291,7 @@ fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
     let mut fric = T1Config::default();
     fric.physics.soft_limits = false;
     let mut runner_fric = T1TrialRunner::with_config(true, fric).unwrap();
+    let mut runner_default = T1TrialRunner::new(true).unwrap();
     for (path, scenario, min_up, physics) in [
         (
             "behaviors/t1/getup_back_shaped.xml",
@@ -311,11 +317,18 @@ fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
             MIN_UP_BACK_FRIC,
             Physics::SoftFriction,
         ),
+        (
+            "behaviors/t1/getup_back_limit.xml",
+            Scenario::GetUpBack,
+            MIN_UP_BACK_LIMIT,
+            Physics::Default,
+        ),
     ] {
         let runner = match physics {
             Physics::Rigid => &mut runner_rigid,
             Physics::SoftNormal => &mut runner_soft,
             Physics::SoftFriction => &mut runner_fric,
+            Physics::Default => &mut runner_default,
         };
         let b = t1(&repo_file(path));
         let mut up = Vec::new();
