@@ -209,6 +209,32 @@ fn the_executor_runs_t1_jobs_and_refuses_a_mismatched_robot() {
         "{:?}",
         out.failed
     );
+    // A T1-only physics variant term (session 11: `substeps_N`) plays in a T1 job as on a
+    // runner of that physics, and fails a Nao job's trial, naming the term.
+    let mut j = job(Some("t1"), &stand_xml, Scenario::Stand);
+    j.extension["physics"] = serde_json::json!(["substeps_8"]);
+    let out = ex.run(&j, &trial);
+    assert!(out.failed.is_none(), "{:?}", out.failed);
+    let mut cfg = T1Config::default();
+    cfg.physics.substeps = 8;
+    let direct = T1TrialRunner::with_config(true, cfg)
+        .unwrap()
+        .run(&TrialInput::new(&stand, Scenario::Stand, 5));
+    assert_eq!(out.data_line, direct.data.to_line());
+    let nao_xml = repo_file("behaviors/thesis/original/GetUpBack.xml");
+    let nao = Behavior::from_str(&nao_xml, "GetUpBack.xml").unwrap();
+    let mut j = job(None, &nao_xml, Scenario::GetUpBack);
+    j.extension["physics"] = serde_json::json!(["substeps_8"]);
+    let nao_trial = TrialSpec {
+        skill_wire: wire::encode(&nao),
+        ..trial.clone()
+    };
+    let out = ex.run(&j, &nao_trial);
+    assert!(
+        out.failed.as_deref().unwrap_or("").contains("substeps_8"),
+        "{:?}",
+        out.failed
+    );
 }
 
 /// The committed optimized get-ups still get up on skillopt's T1 world: each on the same
@@ -227,9 +253,12 @@ const GETUP_SEEDS: std::ops::Range<u64> = 0..8;
 const MIN_UP_BACK: usize = 8;
 const MIN_UP_FRONT: usize = 8;
 const MIN_UP_BACK_SOFT: usize = 7;
-// Session 9's back get-up on the default physics (soft normal contact and soft pyramidal
-// friction): 4/8 when committed (79/100 on fresh seeds).
+// Session 9's back get-up on its physics (soft normal contact and soft pyramidal friction,
+// hard joint limits): 4/8 when committed (79/100 on fresh seeds).
 const MIN_UP_BACK_FRIC: usize = 4;
+// Session 11's back get-up on the default physics (soft contacts, soft friction and soft joint
+// limits): 4/8 when committed (64/100 on fresh seeds).
+const MIN_UP_BACK_LIMIT: usize = 4;
 
 /// The physics a committed get-up was optimized on.
 enum Physics {
@@ -237,21 +266,31 @@ enum Physics {
     Rigid,
     /// Session 8: patch 24's soft normal rows, rapier's friction.
     SoftNormal,
-    /// Session 9's default: soft normal rows and soft pyramidal friction.
+    /// Session 9: soft normal rows and soft pyramidal friction, rapier's hard joint limits
+    /// (`T1Physics::soft_limits` off).
+    SoftFriction,
+    /// Session 11's default: soft normal rows, soft pyramidal friction, soft joint limits.
     Default,
 }
 
 #[test]
 fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
+    // Each on the physics it was optimized on: every one before session 11 with rapier's hard
+    // joint limits (`T1Physics::soft_limits` off).
     let mut rigid = T1Config::default();
     rigid.physics.soft_normal = false;
+    rigid.physics.soft_limits = false;
     let mut runner_rigid = T1TrialRunner::with_config(true, rigid).unwrap();
     // Session 8's soft get-up on its physics: patch 24's soft normal rows with rapier's
     // friction (`T1Physics::soft_friction` off; on the session-9 default it falls, as on the
     // server).
     let mut soft = T1Config::default();
     soft.physics.soft_friction = false;
+    soft.physics.soft_limits = false;
     let mut runner_soft = T1TrialRunner::with_config(true, soft).unwrap();
+    let mut fric = T1Config::default();
+    fric.physics.soft_limits = false;
+    let mut runner_fric = T1TrialRunner::with_config(true, fric).unwrap();
     let mut runner_default = T1TrialRunner::new(true).unwrap();
     for (path, scenario, min_up, physics) in [
         (
@@ -276,12 +315,19 @@ fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
             "behaviors/t1/getup_back_fric.xml",
             Scenario::GetUpBack,
             MIN_UP_BACK_FRIC,
+            Physics::SoftFriction,
+        ),
+        (
+            "behaviors/t1/getup_back_limit.xml",
+            Scenario::GetUpBack,
+            MIN_UP_BACK_LIMIT,
             Physics::Default,
         ),
     ] {
         let runner = match physics {
             Physics::Rigid => &mut runner_rigid,
             Physics::SoftNormal => &mut runner_soft,
+            Physics::SoftFriction => &mut runner_fric,
             Physics::Default => &mut runner_default,
         };
         let b = t1(&repo_file(path));
