@@ -3,11 +3,11 @@
 //! rad/s, 0.0001 deg per step) is enough for FC Portugal's back get-up to fall instead.
 //! Skipped with a message when rcssserver3d is not on PATH.
 
-use skillopt_simspark::record::Recorder;
-use skillopt_simspark::server::find_rcssserver3d;
 use skillopt_simspark::trace::{Trace, TraceRow};
-use skillopt_simspark::{LocalServer, ServerOptions, Session, SessionConfig};
 use std::path::PathBuf;
+
+mod common;
+use common::recorder;
 
 fn golden(name: &str) -> Trace {
     let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -22,20 +22,7 @@ fn golden(name: &str) -> Trace {
 
 /// The trace's commands replayed on a fresh server with the given noise; None without one.
 fn replay(t: &Trace, noise_rad_s: f64, seed: u64) -> Option<Vec<TraceRow>> {
-    if find_rcssserver3d().is_none() {
-        eprintln!(
-            "SKIPPED: rcssserver3d is not on PATH (build ../shared/simspark, then `. ../shared/simspark/env.sh`)"
-        );
-        return None;
-    }
-    let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
-    let s = Session::connect(SessionConfig::new(
-        &srv.agent_addr(),
-        Some(&srv.monitor_addr()),
-        t.robot_type,
-    ))
-    .expect("session");
-    let mut rec = Recorder::new(s).unwrap();
+    let (_srv, mut rec) = recorder(t.robot_type)?;
     rec.replay_commands(t, noise_rad_s, seed).unwrap();
     let n = rec.num_joints();
     Some(rec.finish(&vec![0.0; n]).unwrap())

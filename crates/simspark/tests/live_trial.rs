@@ -1,34 +1,19 @@
 //! `trial::run_trial` against the real SimSpark: skipped with a message when rcssserver3d is
 //! not on PATH (and the FCP part when FCPCodebase's slot files are absent).
 
-use skillopt_simspark::record::Recorder;
 use skillopt_simspark::server::find_rcssserver3d;
 use skillopt_simspark::trial::{ServerTrial, run_trial, run_trial_fresh_agent};
-use skillopt_simspark::{LocalServer, ServerOptions, Session, SessionConfig};
+use skillopt_simspark::{LocalServer, ServerOptions, SessionConfig};
 use skillopt_skills::{Behavior, PlayerOptions};
 use std::path::PathBuf;
+
+mod common;
+use common::recorder;
 
 fn repo(p: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../..")
         .join(p)
-}
-
-fn recorder(robot_type: u8) -> Option<(LocalServer, Recorder)> {
-    if find_rcssserver3d().is_none() {
-        eprintln!(
-            "SKIPPED: rcssserver3d is not on PATH (build ../shared/simspark, then `. ../shared/simspark/env.sh`)"
-        );
-        return None;
-    }
-    let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
-    let s = Session::connect(SessionConfig::new(
-        &srv.agent_addr(),
-        Some(&srv.monitor_addr()),
-        robot_type,
-    ))
-    .expect("session");
-    Some((srv, Recorder::new(s).unwrap()))
 }
 
 /// A server, the thesis's GetUpBack and FallBack (None, with a message, without rcssserver3d).
