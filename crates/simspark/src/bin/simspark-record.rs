@@ -55,7 +55,7 @@ struct Args {
     #[arg(long)]
     rsg_edit: Vec<String>,
     /// The oracle's own sensitivity (docs/fidelity.md): instead of playing each trace's
-    /// skills, replay the recorded commands of DIR/<trace>.csv open loop after the same
+    /// skills, replay the recorded commands of `DIR/<trace>.csv` open loop after the same
     /// setup (what skillopt's open-loop replay does), and record what SimSpark does.
     #[arg(long)]
     replay: Option<PathBuf>,
