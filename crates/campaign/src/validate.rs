@@ -335,28 +335,22 @@ mod tests {
     fn validation_is_independent_of_thread_count_and_counts_failures() {
         let b = behavior();
         let mut ex = MathExecutor::default();
-        let one = validate(
-            Arc::new(ex.clone()),
-            &b,
-            "b",
-            Scenario::GetUpBack,
-            40,
-            5,
-            true,
-            1,
-            &[],
-        );
-        let three = validate(
-            Arc::new(ex.clone()),
-            &b,
-            "b",
-            Scenario::GetUpBack,
-            40,
-            5,
-            true,
-            3,
-            &[],
-        );
+        // 40 seeds of GetUpBack from seed 5, noisy, on `threads` threads.
+        let run = |ex: &MathExecutor, threads| {
+            validate(
+                Arc::new(ex.clone()),
+                &b,
+                "b",
+                Scenario::GetUpBack,
+                40,
+                5,
+                true,
+                threads,
+                &[],
+            )
+        };
+        let one = run(&ex, 1);
+        let three = run(&ex, 3);
         assert_eq!(one.data, three.data);
         assert_eq!(one.successes, 40);
         assert_eq!(one.success_rate, 1.0);
@@ -365,17 +359,7 @@ mod tests {
             "seeded noise must differ per seed"
         );
         ex.fail_one_in = 4;
-        let bad = validate(
-            Arc::new(ex),
-            &b,
-            "b",
-            Scenario::GetUpBack,
-            40,
-            5,
-            true,
-            2,
-            &[],
-        );
+        let bad = run(&ex, 2);
         assert!(bad.failed > 0 && bad.failed < 40, "{}", bad.failed);
         assert_eq!(bad.successes + bad.failed, 40);
     }

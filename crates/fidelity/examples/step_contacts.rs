@@ -26,11 +26,6 @@ fn main() {
             }
             w.set_state(&st);
         }
-        let before: Vec<_> = w
-            .ground_contact_forces_of(0)
-            .into_iter()
-            .map(|(n, f)| (n.to_string(), f))
-            .collect();
         w.step(&t.rows[k + 1].cmd_rad_s).unwrap();
         let p = w.perception().clone();
         let r = &t.rows[k + 1];
@@ -48,7 +43,6 @@ fn main() {
             p.torso_pos_m[2],
             r.torso_pos_m[2]
         );
-        let _ = before;
         print!("  contacts (N):");
         for (name, f) in w.ground_contact_forces_of(0) {
             if f.iter().any(|v| v.abs() > 0.5) {
