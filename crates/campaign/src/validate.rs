@@ -384,7 +384,7 @@ mod tests {
             )
         };
         let default = run(&[]);
-        let variant = vec!["simspark_slip+simspark_drag+prediction_0.001".to_string()];
+        let variant = vec!["rapier".to_string()];
         let simspark = run(&variant);
         assert!(default.physics.is_empty());
         assert_eq!(simspark.physics, variant);

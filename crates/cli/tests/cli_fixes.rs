@@ -54,13 +54,14 @@ fn run_plays_the_physics_variant_asked_for_and_names_a_bad_one() {
     };
     let (code, default, err) = run(&[]);
     assert_eq!(code, Some(0), "{err}");
-    // Measured: up on the default physics, fallen on SimSpark's drag + slip + 1 mm
-    // (docs/experiments.md, "Re-validation on SimSpark's drag").
-    let (code, simspark, err) = run(&["--physics", "simspark_slip+simspark_drag+prediction_0.001"]);
+    // Measured: up on rapier's own settings (the default up to session 11, on which it was
+    // optimized), fallen on the SimSpark-like default (docs/experiments.md, "Re-validation on
+    // the default of session 12").
+    let (code, rapier, err) = run(&["--physics", "rapier"]);
     assert_eq!(code, Some(0), "{err}");
-    assert_ne!(default, simspark);
+    assert_ne!(default, rapier);
     let up = |json: &str| json.contains("\"fall\":false");
-    assert!(up(&default) && !up(&simspark), "{default}\n{simspark}");
+    assert!(up(&rapier) && !up(&default), "{rapier}\n{default}");
     let (code, _, err) = run(&["--physics", "drag_0.01"]);
     assert_eq!(code, Some(1), "{err}");
     assert!(

@@ -399,7 +399,8 @@ pub fn closed_loop_fcp(
 }
 
 /// The physics the exploration examples (`examples/one_step.rs`, `from_row.rs`,
-/// `closed_from_row.rs`) play on, from environment variables applied on the default: `SLIP`,
+/// `closed_from_row.rs`) play on, from environment variables applied on the default (on
+/// [`PhysicsSettings::rapier`] if `RAPIER` is set): `SLIP`,
 /// `DRAG`, `STOPS`, `EXACT`, `FEVERY` (set = on: `with_simspark_slip`, `with_simspark_drag`,
 /// `with_ode_stops`, exact motors, friction in every iteration), then the numbers `ARM`,
 /// `ROOTD`, `JD`, `PRED`, `FRIC`, `SLIPV`, `GIVE`, `PGS`, `SUB`, `HZ`, `ZETA`, `STAB` (armature, root
@@ -408,7 +409,11 @@ pub fn closed_loop_fcp(
 pub fn physics_from_env() -> PhysicsSettings {
     let on = |k: &str| std::env::var_os(k).is_some();
     let num = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f32>().ok());
-    let mut p = PhysicsSettings::default();
+    let mut p = if on("RAPIER") {
+        PhysicsSettings::rapier()
+    } else {
+        PhysicsSettings::default()
+    };
     if on("SLIP") {
         p = p.with_simspark_slip();
     }

@@ -88,7 +88,7 @@ fn the_sitting_up_torso_is_braked_by_simspark_s_drag_not_by_root_damping() {
     // within 2-6 deg/s in rows 119-126.
     let base = PhysicsSettings {
         prediction_distance_m: 0.001,
-        ..PhysicsSettings::default()
+        ..PhysicsSettings::rapier()
             .with_simspark_slip()
             .with_ode_stops()
     };

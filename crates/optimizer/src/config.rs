@@ -303,8 +303,10 @@ impl Default for Robust {
 }
 
 /// Whole-settings terms of a physics variant (see [`Robust::physics`]).
-pub const PHYSICS_PRESETS: [&str; 7] = [
+pub const PHYSICS_PRESETS: [&str; 9] = [
     "default",
+    "rapier",
+    "simspark",
     "simspark_slip",
     "simspark_drag",
     "ode_joint_give",

@@ -94,15 +94,17 @@ pub struct PhysicsSettings {
     pub contact_slip_m_s_per_n: f32,
     /// Solve the hinge velocity motors of each robot exactly, as one boxed LCP with the
     /// multibody's inverse mass matrix (as ODE's `dWorldStep` does), contacts and limits still
-    /// by PGS (vendored rapier's `exact_motors`, VENDORED.md change 12). Off by default.
+    /// by PGS (vendored rapier's `exact_motors`, VENDORED.md change 12). On in the default
+    /// ([`PhysicsSettings::with_simspark`]), off in [`PhysicsSettings::rapier`].
     pub exact_motors: bool,
     /// ODE's soft joint stops and motor-at-stop rule (vendored rapier's `ode_joint_stops`,
     /// VENDORED.md change 11) instead of rapier's hard stops; `None` = rapier's (the default).
     /// SimSpark's hinges: [`SIMSPARK_JOINT_STOPS`]. With it on, a command is taken exactly as
     /// SimSpark's hinge effector takes it: only while the angle is strictly inside the range.
     pub ode_stops: Option<OdeJointStops>,
-    /// rapier's contact prediction distance, m (`normalized_prediction_distance`, default
-    /// rapier's 0.02): contacts are made this far before the shapes touch, so a landing foot
+    /// rapier's contact prediction distance, m (`normalized_prediction_distance`; the default
+    /// 0.001, rapier's own 0.02 in [`PhysicsSettings::rapier`]): contacts are made this far
+    /// before the shapes touch, so a landing foot
     /// is caught within the step it reaches the ground. ODE (SimSpark) makes a contact only
     /// once the shapes overlap at a step's start, so its feet land a step later and deeper.
     pub prediction_distance_m: f32,
@@ -132,7 +134,7 @@ pub struct PhysicsSettings {
     /// drift; pairs with contact hooks are never recycled). ODE computes every step's contacts
     /// afresh; off is SimSpark's way (docs/fidelity.md, session 11).
     pub contact_recycling: bool,
-    /// rapier's speculative contacts (its default, on): a contact point beyond the
+    /// rapier's speculative contacts (rapier's way, on; off in the default): a contact point beyond the
     /// prediction distance is still solved when the bodies' relative velocity would bring it
     /// within it during the step, so a body arriving fast is stopped at the surface. ODE makes
     /// contacts only on overlap and lets an arriving body sink in, then pushes it out: off is
@@ -157,8 +159,21 @@ pub const SIMSPARK_JOINT_STOPS: OdeJointStops = OdeJointStops {
     fudge_factor: 1e-5,
 };
 
+/// skillopt's Nao physics: [`PhysicsSettings::rapier`] made SimSpark-like
+/// ([`PhysicsSettings::with_simspark`]), the setting that matched the real SimSpark best on
+/// every measure taken (docs/fidelity.md, "The default made SimSpark's (session 12)").
 impl Default for PhysicsSettings {
     fn default() -> Self {
+        PhysicsSettings::rapier().with_simspark()
+    }
+}
+
+impl PhysicsSettings {
+    /// rapier's own way, skillopt's default up to session 11 (kept to compare against, variant
+    /// term `rapier`): one sub-step of 32 PGS iterations, Coulomb friction 1, hinge and root
+    /// damping for SimSpark's drag, armature 0.005 kg m^2, rapier's contact softness,
+    /// prediction distance and speculative contacts, motors solved by PGS.
+    pub fn rapier() -> Self {
         PhysicsSettings {
             substeps: 1,
             pgs_iterations: 32,
@@ -182,15 +197,31 @@ impl Default for PhysicsSettings {
             speculative_contacts: true,
         }
     }
-}
 
-impl PhysicsSettings {
+    /// SimSpark's ways where they were measured to matter (docs/fidelity.md, sessions 4-12):
+    /// ODE's force-dependent slip with mu = infinity ([`PhysicsSettings::with_simspark_slip`]),
+    /// the per-body drag ([`PhysicsSettings::with_simspark_drag`]), contacts made within 1 mm
+    /// only and never speculatively (ODE makes them on overlap; patch 29), the motors solved
+    /// exactly as ODE's `dWorldStep` does, and armature 0.0005 kg m^2 (SimSpark's hinges have
+    /// none; rapier's multibody needs a little to stay stable at 20 ms, and 0.0005 is where
+    /// the one-step rows and the closed-loop get-ups came closest to SimSpark's).
+    pub fn with_simspark(self) -> Self {
+        PhysicsSettings {
+            prediction_distance_m: 0.001,
+            exact_motors: true,
+            joint_armature: 0.0005,
+            speculative_contacts: false,
+            ..self.with_simspark_slip().with_simspark_drag()
+        }
+    }
+
     /// SimSpark's contact friction emulated (VENDORED.md change 10, docs/fidelity.md): ODE's
     /// force-dependent slip 5e-3 m/s per N with mu = infinity (rcssserver3d's
     /// `contactjointhandler.rsg`; the field's own handler asks for 0.1 but passes two values
     /// to a one-value setter, so the default 5e-3 stays), friction solved in every PGS
-    /// iteration so that it converges. Not the default: it reproduces SimSpark's fall to the
-    /// front, but the FCP front get-ups then fall (docs/fidelity.md).
+    /// iteration so that it converges. Part of [`PhysicsSettings::with_simspark`] (alone, on
+    /// [`PhysicsSettings::rapier`], it reproduced SimSpark's fall to the front but felled
+    /// FCP's front get-ups: docs/fidelity.md).
     pub fn with_simspark_slip(self) -> Self {
         PhysicsSettings {
             friction: f32::INFINITY,

@@ -30,8 +30,8 @@ fn sweep_legs_deg(physics: PhysicsSettings) -> [f64; 2] {
 
 #[test]
 fn slip_holds_a_leg_lying_on_the_ground_where_coulomb_friction_lets_it_slide() {
-    let coulomb = sweep_legs_deg(PhysicsSettings::default());
-    let slip = sweep_legs_deg(PhysicsSettings::default().with_simspark_slip());
+    let coulomb = sweep_legs_deg(PhysicsSettings::rapier());
+    let slip = sweep_legs_deg(PhysicsSettings::rapier().with_simspark_slip());
     eprintln!("hip roll moved in one cycle (of 7.0 deg): mu 1 {coulomb:?}, slip {slip:?}");
     for side in 0..2 {
         assert!(
@@ -48,7 +48,7 @@ fn slip_holds_a_leg_lying_on_the_ground_where_coulomb_friction_lets_it_slide() {
 fn run(seed: u64) -> Vec<u64> {
     let cfg = WorldConfig {
         ball: true,
-        physics: PhysicsSettings::default().with_simspark_slip(),
+        physics: PhysicsSettings::rapier().with_simspark_slip(),
         ..WorldConfig::default()
     };
     let mut w = World::new(&cfg).unwrap();

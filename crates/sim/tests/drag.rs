@@ -39,7 +39,7 @@ fn drag_brakes_every_body_by_its_own_velocity() {
     let undamped = PhysicsSettings {
         root_damping: 0.0,
         joint_damping: 0.0,
-        ..PhysicsSettings::default()
+        ..PhysicsSettings::rapier()
     };
     let (free, _, _) = glide(undamped, v);
     assert!((free - v).abs() < 2e-5, "no drag: {free} m/s");

@@ -154,7 +154,7 @@ fn boxed_lcp_meets_the_conditions_on_the_nao_inverse_mass() {
     let physics = PhysicsSettings {
         joint_armature: 0.0,
         exact_motors: true,
-        ..PhysicsSettings::default()
+        ..PhysicsSettings::rapier()
     };
     let mut world = World::new(&WorldConfig {
         physics,
@@ -222,7 +222,7 @@ fn armature_free_stand_holds_10_s_with_exact_motors() {
         let physics = PhysicsSettings {
             joint_armature: 0.0,
             exact_motors,
-            ..PhysicsSettings::default()
+            ..PhysicsSettings::rapier()
         };
         let mut w = World::new(&WorldConfig {
             physics,

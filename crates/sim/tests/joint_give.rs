@@ -37,12 +37,12 @@ fn a_fast_swung_leg_parts_outwards_by_millimetres() {
         let poses: Vec<[f64; 3]> = w.link_poses().map(|(_, p, _)| p).collect();
         (w.joint_give_of(0)[i], poses[i], poses[thigh])
     };
-    let off = swing(PhysicsSettings::default(), 8);
+    let off = swing(PhysicsSettings::rapier(), 8);
     assert!(off.joint_give_of(0).iter().all(|g| *g == [0.0; 3]));
     let on = swing(
         PhysicsSettings {
             ode_joint_erp: 0.2,
-            ..PhysicsSettings::default()
+            ..PhysicsSettings::rapier()
         },
         8,
     );
@@ -70,7 +70,7 @@ fn a_placement_carries_no_give() {
     let mut w = swing(
         PhysicsSettings {
             ode_joint_erp: 0.2,
-            ..PhysicsSettings::default()
+            ..PhysicsSettings::rapier()
         },
         8,
     );

@@ -260,7 +260,7 @@ fn the_shoulder_passes_its_stop_and_bounces_back_as_on_simspark() {
     // with; the new command is ignored at the stop), then the next command is taken.
     let speed = 3.4;
     let per_cycle = speed * 0.02f64.to_degrees();
-    let ode = shoulder_into_stop(PhysicsSettings::default().with_ode_stops(), speed, 16);
+    let ode = shoulder_into_stop(PhysicsSettings::rapier().with_ode_stops(), speed, 16);
     let k = ode
         .iter()
         .position(|a| *a >= 120.0)
@@ -275,7 +275,7 @@ fn the_shoulder_passes_its_stop_and_bounces_back_as_on_simspark() {
         (back - per_cycle).abs() < 0.15 * per_cycle,
         "bounced back {back} deg, came in at {per_cycle} per cycle: {ode:?}"
     );
-    let rapier = shoulder_into_stop(PhysicsSettings::default(), speed, 16);
+    let rapier = shoulder_into_stop(PhysicsSettings::rapier(), speed, 16);
     assert!(
         rapier.iter().all(|a| *a <= 120.01),
         "rapier's stop is hard: {rapier:?}"

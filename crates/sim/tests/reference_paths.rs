@@ -138,11 +138,11 @@ fn patched_joint_rows_give_the_same_trajectories_bit_for_bit() {
             "{name}: the state did not change"
         );
     }
-    let pgs = nao_hashes(Scenario::GetupBack, 150);
+    let pgs = nao_hashes_with(PhysicsSettings::rapier(), Scenario::GetupBack, 150);
     let exact = nao_hashes_with(
         PhysicsSettings {
             exact_motors: true,
-            ..PhysicsSettings::default()
+            ..PhysicsSettings::rapier()
         },
         Scenario::GetupBack,
         150,

@@ -7,7 +7,10 @@
 //! them. A variant is named by text, so that it travels in a job (`JobSpec::extension`) and a
 //! config (`[robust] physics`) unchanged:
 //!
-//! `term(+term)*`, each term `default`, `simspark_slip` (ODE's force-dependent slip,
+//! `term(+term)*`, each term `default` (skillopt's physics, SimSpark-like), `rapier`
+//! (rapier's own settings, the default up to session 11: [`PhysicsSettings::rapier`]),
+//! `simspark` (what the default adds to those, [`PhysicsSettings::with_simspark`]),
+//! `simspark_slip` (ODE's force-dependent slip,
 //! [`PhysicsSettings::with_simspark_slip`]), `simspark_drag` (SimSpark's per-body drag,
 //! [`PhysicsSettings::with_simspark_drag`]), `ode_joint_give` (ODE's joint give at SimSpark's
 //! world ERP, [`PhysicsSettings::with_ode_joint_give`]), `exact_motors` (the motor rows solved
@@ -30,8 +33,10 @@ use skillopt_sim::{PhysicsSettings, T1Physics};
 pub const EXT_PHYSICS: &str = "physics";
 
 /// Presets: whole-settings terms.
-pub const PRESETS: [&str; 7] = [
+pub const PRESETS: [&str; 9] = [
     "default",
+    "rapier",
+    "simspark",
     "simspark_slip",
     "simspark_drag",
     "ode_joint_give",
@@ -93,6 +98,9 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
         let term = term.trim();
         p = match term {
             "default" => PhysicsSettings::default(),
+            // rapier's own settings, the default up to session 11 (`PhysicsSettings::rapier`).
+            "rapier" => PhysicsSettings::rapier(),
+            "simspark" => p.with_simspark(),
             "simspark_slip" => p.with_simspark_slip(),
             "simspark_drag" => p.with_simspark_drag(),
             "ode_joint_give" => p.with_ode_joint_give(),
@@ -292,13 +300,13 @@ mod tests {
             parse_variant("simspark_slip").unwrap(),
             PhysicsSettings::default().with_simspark_slip()
         );
-        // Session 9's most SimSpark-like physics (docs/fidelity.md, "The drag").
-        let s = parse_variant("simspark_slip+simspark_drag+prediction_0.001").unwrap();
+        // Session 9's most SimSpark-like physics (docs/fidelity.md, "The drag"), on rapier's.
+        let s = parse_variant("rapier+simspark_slip+simspark_drag+prediction_0.001").unwrap();
         assert_eq!(
             s,
             PhysicsSettings {
                 prediction_distance_m: 0.001,
-                ..PhysicsSettings::default()
+                ..PhysicsSettings::rapier()
                     .with_simspark_slip()
                     .with_simspark_drag()
             }
@@ -307,17 +315,29 @@ mod tests {
             (s.body_drag, s.root_damping, s.joint_damping),
             (0.01, 0.0, 0.0)
         );
+        // Session 11's best variant spelled out on rapier's settings is the default since
+        // session 12, and `simspark` on rapier's is the same.
+        let best = "rapier+simspark_slip+simspark_drag+prediction_0.001+exact_motors\
+                    +armature_0.0005+no_speculative_contacts";
+        assert_eq!(parse_variant(best).unwrap(), PhysicsSettings::default());
+        assert_eq!(
+            parse_variant("rapier+simspark").unwrap(),
+            PhysicsSettings::default()
+        );
+        let r = parse_variant("rapier").unwrap();
+        assert!(!r.exact_motors && r.speculative_contacts && r.friction == 1.0);
+        assert_ne!(r, PhysicsSettings::default());
         // Session 10's joint give, at SimSpark's world ERP.
-        let g = parse_variant("simspark_slip+ode_joint_give").unwrap();
+        let g = parse_variant("rapier+simspark_slip+ode_joint_give").unwrap();
         assert_eq!(g.ode_joint_erp, 0.2);
         assert_eq!(
             g,
-            PhysicsSettings::default()
+            PhysicsSettings::rapier()
                 .with_simspark_slip()
                 .with_ode_joint_give()
         );
-        let x = parse_variant("simspark_slip+exact_motors+armature_0.0005").unwrap();
-        assert!(x.exact_motors && !PhysicsSettings::default().exact_motors);
+        let x = parse_variant("rapier+simspark_slip+exact_motors+armature_0.0005").unwrap();
+        assert!(x.exact_motors && !PhysicsSettings::rapier().exact_motors);
         assert_eq!((x.joint_armature, x.contact_slip_m_s_per_n), (0.0005, 5e-3));
         let p = parse_variant("simspark_slip+armature_0.003").unwrap();
         assert_eq!(p.joint_armature, 0.003);

@@ -45,11 +45,7 @@ fn a_variant_differs_from_the_default_and_is_deterministic() {
         .run(&side_input(&b, 5))
         .data;
     assert_eq!(bits(&default), bits(&plain));
-    for v in [
-        "simspark_slip",
-        "armature_0.001",
-        "friction_0.4+contact_hz_30",
-    ] {
+    for v in ["rapier", "armature_0.001", "friction_0.4+contact_hz_30"] {
         let a = run(v, &b, 5);
         assert_ne!(bits(&a), bits(&default), "{v} plays like the default");
         // Twice on fresh runners, and once more on a runner that ran another seed first.
@@ -90,18 +86,18 @@ fn trial(experiment: u32, seed: u64) -> TrialSpec {
 fn the_executor_plays_variant_experiment_mod_n() {
     let ex = SimExecutor::new();
     let plain = job(serde_json::json!({}));
-    let varied = job(serde_json::json!({ EXT_PHYSICS: ["default", "simspark_slip"] }));
-    let slip_only = job(serde_json::json!({ EXT_PHYSICS: ["simspark_slip"] }));
+    let varied = job(serde_json::json!({ EXT_PHYSICS: ["default", "rapier"] }));
+    let rapier_only = job(serde_json::json!({ EXT_PHYSICS: ["rapier"] }));
     let line = |j: &JobSpec, e: u32| {
         let o = ex.run(j, &trial(e, 9));
         assert!(o.failed.is_none(), "{:?}", o.failed);
         o.data_line
     };
-    // Experiments 0 and 2 play the default physics, 1 and 3 the slip (same seed for all).
+    // Experiments 0 and 2 play the default physics, 1 and 3 rapier's (same seed for all).
     assert_eq!(line(&varied, 0), line(&plain, 0));
     assert_eq!(line(&varied, 2), line(&plain, 2));
-    assert_eq!(line(&varied, 1), line(&slip_only, 1));
-    assert_eq!(line(&varied, 3), line(&slip_only, 0));
+    assert_eq!(line(&varied, 1), line(&rapier_only, 1));
+    assert_eq!(line(&varied, 3), line(&rapier_only, 0));
     assert_ne!(line(&varied, 1), line(&plain, 1));
     // A bad extension fails the trial with a message, it does not panic the worker.
     for (ext, needle) in [

@@ -40,6 +40,11 @@ pub struct Args {
 /// Physics knobs to measure other choices against the traces (default: skillopt's physics).
 #[derive(clap::Args)]
 pub struct PhysicsArgs {
+    /// The physics the knobs below start from, a variant text as `skillopt run --physics`
+    /// takes it (default: `default`, skillopt's SimSpark-like physics; `rapier` for rapier's
+    /// own settings, skillopt's default up to session 11).
+    #[arg(long)]
+    pub physics: Option<String>,
     /// Rotor inertia added to every hinge, kg m^2.
     #[arg(long)]
     pub armature: Option<f32>,
@@ -125,8 +130,12 @@ pub struct PhysicsArgs {
 }
 
 impl PhysicsArgs {
-    fn settings(&self) -> PhysicsSettings {
-        let mut ps = PhysicsSettings::default();
+    fn settings(&self) -> anyhow::Result<PhysicsSettings> {
+        let mut ps = match &self.physics {
+            Some(v) => skillopt_trial::physics::parse_variant(v)
+                .map_err(|e| anyhow::anyhow!("--physics {v}: {e}"))?,
+            None => PhysicsSettings::default(),
+        };
         if self.simspark_slip {
             ps = ps.with_simspark_slip();
         }
@@ -163,7 +172,7 @@ impl PhysicsArgs {
              exact_motors => exact_motors, prediction_m => prediction_distance_m,
              contact_recycling => contact_recycling,
              speculative_contacts => speculative_contacts);
-        ps
+        Ok(ps)
     }
 }
 
@@ -171,7 +180,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let opts = Options {
         dir: args.dir.unwrap_or_else(skillopt_fidelity::golden_dir),
         only: args.only,
-        physics: args.physics.settings(),
+        physics: args.physics.settings()?,
         closed_loop_seeds: args.closed_loop,
         out: Some(args.out.clone()),
         dump: args.dump,
