@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A skill on the real SimSpark (rcssserver3d 0.7.3): 4 x 5 seeds, a fresh server per 5 seeds
 # (0.7.3 aborts after about seven agent reconnects), on ports 3330+k / 3430+k.
-# Usage: scripts/simspark-validate.sh FILE SCENARIO [ROUNDS]   (prints one JSON line per trial)
+# Usage: scripts/simspark-validate.sh FILE SCENARIO [ROUNDS [RUN_ARGS...]]   (one JSON line per
+# trial; RUN_ARGS go to `skillopt run`, e.g. --agent-noise)
 set -u
 file=$1; scenario=$2; rounds=${3:-4}
 . /work/shared/simspark/env.sh
@@ -11,7 +12,7 @@ for k in $(seq 0 $((rounds - 1))); do
   nice -n 10 python3 /work/shared/simspark/agent.py serve --agent-port $ap --monitor-port $mp >/dev/null 2>&1 &
   spid=$!
   sleep 3
-  nice -n 10 "$bin" run "$file" --scenario "$scenario" --server 127.0.0.1:$ap --monitor 127.0.0.1:$mp \
+  nice -n 10 "$bin" run "$file" --scenario "$scenario" --server 127.0.0.1:$ap --monitor 127.0.0.1:$mp "${@:4}" \
     --seed $((5 * k)) --repeat 5 --json 2>&1 | grep '^{' 
   kill -INT $spid 2>/dev/null; wait $spid 2>/dev/null
 done

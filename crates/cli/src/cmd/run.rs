@@ -85,8 +85,8 @@ pub struct Args {
     #[arg(long, value_name = "FILE.csv", requires = "server")]
     pub record_trace: Option<PathBuf>,
     /// The Nao's physics on skillopt's sim: a physics variant text (docs/optimizers.md,
-    /// "Physics-robust scoring"), e.g. `simspark_slip+simspark_drag+prediction_0.001`, the
-    /// most SimSpark-like (docs/fidelity.md, "The drag").
+    /// "Physics-robust scoring"), e.g. `rapier` (rapier's own settings, the default up to
+    /// session 11; the default is SimSpark-like: docs/fidelity.md).
     #[arg(long, value_name = "VARIANT", conflicts_with = "server")]
     pub physics: Option<String>,
 }

@@ -52,9 +52,8 @@ pub struct Args {
     #[arg(long, default_value_t = 10.0)]
     pub agent_timeout_s: f64,
     /// skillopt's physics for the Nao (simspark only): a physics variant text
-    /// (docs/optimizers.md, "Physics-robust scoring"), e.g.
-    /// `simspark_slip+simspark_drag+prediction_0.001`, the most SimSpark-like (docs/fidelity.md,
-    /// "The drag").
+    /// (docs/optimizers.md, "Physics-robust scoring"); the default is the SimSpark-like
+    /// default physics (docs/fidelity.md), e.g. `rapier` for rapier's own settings.
     #[arg(long, value_name = "VARIANT")]
     pub physics: Option<String>,
 }

@@ -46,9 +46,9 @@ pub struct Args {
     #[arg(long)]
     pub json: bool,
     /// Play every seed on this physics variant of skillopt's sim (docs/optimizers.md,
-    /// "Physics-robust scoring"), e.g. `simspark_slip+simspark_drag+prediction_0.001`, the
-    /// most SimSpark-like Nao (docs/fidelity.md, "The drag"); repeat to spread the seeds over
-    /// several.
+    /// "Physics-robust scoring"), e.g. `rapier` (rapier's own settings, the Nao's default up
+    /// to session 11; the default is SimSpark-like: docs/fidelity.md) or `armature_0.001`;
+    /// repeat to spread the seeds over several.
     #[arg(long, value_name = "VARIANT", conflicts_with = "server")]
     pub physics: Vec<String>,
     /// The robot (a T1-dialect behaviour plays the T1 either way; checked against the file).

@@ -67,8 +67,8 @@ pub struct Options {
     /// Output a peer may leave unread before it is dropped.
     pub max_agent_backlog_bytes: usize,
     pub max_monitor_backlog_bytes: usize,
-    /// skillopt's physics behind the protocol (default: `PhysicsSettings::default()`; the
-    /// most SimSpark-like is slip + drag + 1 mm prediction, docs/fidelity.md "The drag").
+    /// skillopt's physics behind the protocol (default: `PhysicsSettings::default()`, the
+    /// SimSpark-like physics of docs/fidelity.md, "The default made SimSpark's").
     pub physics: PhysicsSettings,
 }
 
