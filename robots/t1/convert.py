@@ -13,7 +13,8 @@ the T1), `pos_m`/`quat_wxyz` place it in its parent's frame; the inertia is give
 form (`com_m`, `inertia_principal_kg_m2`, `inertia_quat_wxyz` = principal axes in the body frame)
 and as the full tensor in the body frame (`inertia_kg_m2`, row-major 3x3). Joint axes are in the
 child body's frame; each joint's `solreflimit`, `solimplimit` and `dof_invweight0` are its soft limit's
-parameters (MuJoCo computes `dof_invweight0` when it compiles the model). Only collision geoms (contype/conaffinity != 0) are kept; meshes are visual.
+parameters, each body's `body_invweight0` its contact rows' `diagApprox` scale (MuJoCo computes both
+when it compiles the model). Only collision geoms (contype/conaffinity != 0) are kept; meshes are visual.
 
 The model data is Apache-2.0 (Booster Robotics), adapted by rcsssmj; see LICENSE and NOTICE here.
 """
@@ -63,6 +64,10 @@ def main() -> None:
             'inertia_principal_kg_m2': flt(m.body_inertia[b]),
             'inertia_quat_wxyz': flt(m.body_iquat[b]),
             'inertia_kg_m2': flt(full.reshape(9)),
+            # MuJoCo's body_invweight0 (translational 1/kg, rotational 1/(kg m^2)): the mean
+            # diagonal of J M^-1 J^T at the body's centre of mass at qpos0, computed by the
+            # compiler; mj_diagApprox's estimate for a contact row of this body's geoms.
+            'body_invweight0': flt(m.body_invweight0[b]),
         })
 
     # actuator <name>_tau drives joint J: effector name per joint; jointpos sensor q_<x> names the perceptor.

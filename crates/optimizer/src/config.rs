@@ -313,6 +313,10 @@ pub const PHYSICS_PRESETS: [&str; 7] = [
     "no_speculative_contacts",
 ];
 
+/// The T1 world's named terms of a physics variant (session 12; `skillopt_trial::physics::
+/// parse_t1_variant` applies them): `T1Physics::contact_diag_approx` on / off.
+pub const T1_PHYSICS_TERMS: [&str; 2] = ["diag_approx", "exact_diag"];
+
 /// The numeric terms `KNOB_VALUE` of a physics variant: name and allowed range (the same
 /// table as `skillopt_trial::physics::KNOBS`, which applies them; the driver's tests check
 /// that the two agree, since this crate may not depend on the trial crate).
@@ -344,6 +348,11 @@ pub fn check_physics_variant(text: &str) -> Result<(), String> {
     for term in text.split('+') {
         let term = term.trim();
         if PHYSICS_PRESETS.contains(&term) {
+            continue;
+        }
+        // The T1's world only (session 12): the pyramid's regularisation from MuJoCo's
+        // `body_invweight0` or from the points' exact `A_n` (a Nao job's trial fails on them).
+        if T1_PHYSICS_TERMS.contains(&term) {
             continue;
         }
         // The T1's world only (session 11): rapier steps per 20 ms cycle, an integer 1..=16

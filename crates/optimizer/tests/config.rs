@@ -435,6 +435,15 @@ fn physics_variants_parse_and_bad_ones_are_reported_at_their_line() {
         let e = error(&with(&format!("physics = [\"{bad}\"]")));
         assert!(e.contains(bad) && e.contains("1..=16"), "{e}");
     }
+    // The T1's contact diagApprox (session 12).
+    let c = Config::parse(
+        &with("physics = [\"diag_approx\", \"exact_diag+substeps_8\"]"),
+        "ok.toml",
+    )
+    .unwrap();
+    assert_eq!(c.robust.physics, ["diag_approx", "exact_diag+substeps_8"]);
+    let e = error(&with("physics = [\"diag_approximate\"]"));
+    assert!(e.contains("diag_approximate"), "{e}");
     let e = error(&with("physics = [\"\"]"));
     assert!(e.contains("empty physics variant"), "{e}");
     let e = error(&with("physics = \"default\""));

@@ -16,7 +16,9 @@
 //! MuJoCo origin, not its centre of mass), `T1_SOFT` (1: MuJoCo's soft normal contact,
 //! `T1Physics::soft_normal`; 0: rapier's rigid rows), `T1_FRIC` (1: MuJoCo's soft pyramidal
 //! friction on those rows, `T1Physics::soft_friction`; 0: rapier's friction with the slip),
-//! `T1_LIMIT` (1: MuJoCo's soft joint limits, `T1Physics::soft_limits`; 0: rapier's hard ones).
+//! `T1_LIMIT` (1: MuJoCo's soft joint limits, `T1Physics::soft_limits`; 0: rapier's hard ones),
+//! `T1_DIAG` (1: MuJoCo's `diagApprox` from `body_invweight0` in the pyramid's regularisation,
+//! `T1Physics::contact_diag_approx`; 0: the points' exact `A_n`).
 
 use serde_json::{Value, json};
 use skillopt_sim::{MotorCommand, T1Config, T1MechState, T1World};
@@ -91,6 +93,9 @@ fn config() -> T1Config {
     }
     if let Some(x) = env("T1_LIMIT") {
         p.soft_limits = x != 0.0;
+    }
+    if let Some(x) = env("T1_DIAG") {
+        p.contact_diag_approx = x != 0.0;
     }
     if let Some(x) = env("T1_FLGAIN") {
         p.frictionloss_gain = x as f32;

@@ -57,6 +57,11 @@ pub struct T1Body {
     pub inertia_quat_wxyz: [f64; 4],
     /// The full tensor about the centre of mass in the body frame, row-major.
     pub inertia_kg_m2: [f64; 9],
+    /// MuJoCo's `body_invweight0` (translational 1 / kg, rotational 1 / (kg m²)): the mean
+    /// diagonal of `J M⁻¹ Jᵀ` at the body's centre of mass at the model's reference pose,
+    /// computed by MuJoCo's compiler (`robots/t1/convert.py`); `mj_diagApprox`'s estimate for
+    /// the contact rows of the body's geoms (`T1Physics::contact_diag_approx`).
+    pub body_invweight0: [f64; 2],
 }
 
 /// One hinge (MuJoCo joint of the child body `body`).
@@ -210,6 +215,13 @@ impl T1Model {
             if !positive(b.mass_kg) || !b.inertia_principal_kg_m2.iter().all(|x| positive(*x)) {
                 return Err(invalid(format!(
                     "body `{}`: expected a positive mass and principal inertia",
+                    b.name
+                )));
+            }
+            if !b.body_invweight0.iter().all(|x| positive(*x)) {
+                return Err(invalid(format!(
+                    "body `{}`: expected a positive body_invweight0 (MuJoCo's compiled \
+                     translational and rotational inverse weights)",
                     b.name
                 )));
             }
@@ -509,6 +521,14 @@ pub struct T1Physics {
     /// row, and its friction-loss motor is not clamped to the range. Off: rapier's hard limits
     /// of sessions 4-10.
     pub soft_limits: bool,
+    /// MuJoCo's `diagApprox` in the pyramid's regularisation (vendored rapier patch 30,
+    /// `SoftNormalContact::body_invweight0`; acts with `soft_friction`): `R = 2 μ² (1 - d) /
+    /// d · (1 + μ²) tran` with MuJoCo's `tran = body_invweight0` of the collider's body
+    /// (`robots/t1/t1.json`, from the compiled model; plus the ball's `1 / m` against the
+    /// ball, 0 against the floor), as `mj_diagApprox` does, instead of the point's exact `A_n
+    /// = J_n M⁻¹ J_nᵀ`. Only `R` changes; the edges are still solved with their exact `J_e
+    /// M⁻¹ J_eᵀ`.
+    pub contact_diag_approx: bool,
 }
 
 impl Default for T1Physics {
@@ -526,6 +546,7 @@ impl Default for T1Physics {
             soft_normal: true,
             soft_friction: true,
             soft_limits: true,
+            contact_diag_approx: false,
         }
     }
 }
@@ -798,6 +819,9 @@ fn build_robot(
                 dampratio: c.solref[1] as f32,
                 solimp: c.solimp.map(|x| x as f32),
                 pyramidal_friction: ps.soft_friction,
+                body_invweight0: ps
+                    .contact_diag_approx
+                    .then(|| model.bodies()[c.body].body_invweight0[0] as f32),
             }));
         }
         phys.colliders

@@ -152,8 +152,10 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
 /// contacts have, `friction` (the ground's), `slip` (`T1Physics::contact_slip_m_s_per_n`),
 /// `contact_hz` and `damping_ratio`, applied left to right on `T1Physics::default()`, with
 /// the ranges of the Nao's knobs, and (session 11) `substeps_N` (`T1Physics::substeps`, the
-/// rapier steps per 20 ms cycle, 1..=16; the server's 4 by default); any other term is an
-/// error naming it.
+/// rapier steps per 20 ms cycle, 1..=16; the server's 4 by default), (session 12)
+/// `diag_approx` / `exact_diag` (`T1Physics::contact_diag_approx` on / off: the pyramid's
+/// regularisation from MuJoCo's `body_invweight0` or from the points' exact `A_n`); any other
+/// term is an error naming it.
 pub fn parse_t1_variant(text: &str) -> Result<T1Physics, String> {
     const T1_KNOBS: [&str; 4] = ["friction", "slip", "contact_hz", "damping_ratio"];
     let mut p = T1Physics::default();
@@ -168,9 +170,20 @@ pub fn parse_t1_variant(text: &str) -> Result<T1Physics, String> {
         }
         let not_t1 = || {
             format!(
-                "physics variant term `{term}`: the T1's world takes `default`, `substeps_N` (N in 1..=16) or KNOB_VALUE with KNOB one of {T1_KNOBS:?} (e.g. `slip_0.003`)"
+                "physics variant term `{term}`: the T1's world takes `default`, `diag_approx`, `exact_diag`, `substeps_N` (N in 1..=16) or KNOB_VALUE with KNOB one of {T1_KNOBS:?} (e.g. `slip_0.003`)"
             )
         };
+        match term {
+            "diag_approx" => {
+                p.contact_diag_approx = true;
+                continue;
+            }
+            "exact_diag" => {
+                p.contact_diag_approx = false;
+                continue;
+            }
+            _ => {}
+        }
         if let Some(n) = term.strip_prefix("substeps_") {
             match n.parse::<usize>() {
                 Ok(n) if (1..=16).contains(&n) => p.substeps = n,
@@ -278,6 +291,13 @@ mod tests {
             let e = super::parse_t1_variant(bad).unwrap_err();
             assert!(e.contains(bad) && e.contains("1..=16"), "{e}");
         }
+        // Session 12: the pyramid's diagApprox, left to right.
+        let p = super::parse_t1_variant("diag_approx+substeps_8").unwrap();
+        assert!(p.contact_diag_approx && p.substeps == 8);
+        let p = super::parse_t1_variant("diag_approx+exact_diag").unwrap();
+        assert!(!p.contact_diag_approx);
+        let e = super::parse_t1_variant("diag_approximate").unwrap_err();
+        assert!(e.contains("diag_approximate") && e.contains("exact_diag"), "{e}");
     }
 
     use super::*;

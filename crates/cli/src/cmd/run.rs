@@ -84,9 +84,10 @@ pub struct Args {
     /// trial's cycles as a golden-trace CSV (tests/golden/rcssservermj/ format).
     #[arg(long, value_name = "FILE.csv", requires = "server")]
     pub record_trace: Option<PathBuf>,
-    /// The Nao's physics on skillopt's sim: a physics variant text (docs/optimizers.md,
+    /// The physics on skillopt's sim: a physics variant text (docs/optimizers.md,
     /// "Physics-robust scoring"), e.g. `simspark_slip+simspark_drag+prediction_0.001`, the
-    /// most SimSpark-like (docs/fidelity.md, "The drag").
+    /// Nao's most SimSpark-like (docs/fidelity.md, "The drag"); for a T1 behaviour the T1's
+    /// terms (`skillopt_trial::physics::parse_t1_variant`, e.g. `diag_approx+substeps_8`).
     #[arg(long, value_name = "VARIANT", conflicts_with = "server")]
     pub physics: Option<String>,
 }
@@ -162,9 +163,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         );
     }
     if is_t1 {
-        if args.physics.is_some() {
-            bail!("--physics: the Nao's physics variants (the T1's are not offered here)");
-        }
         return run_t1(&args, &behavior, prepare.as_ref());
     }
     let noise = args.noise == OnOff::On;
@@ -269,7 +267,15 @@ fn run_t1(args: &Args, behavior: &Behavior, prepare: Option<&Behavior>) -> anyho
     if args.mcap.is_some() {
         bail!("--mcap is not available for the T1 yet");
     }
-    let mut runner = skillopt_trial::T1TrialRunner::new(args.noise == OnOff::On)?;
+    let config = skillopt_sim::T1Config {
+        physics: match &args.physics {
+            Some(v) => skillopt_trial::physics::parse_t1_variant(v)
+                .map_err(|e| anyhow::anyhow!("--physics {v}: {e}"))?,
+            None => skillopt_sim::T1Physics::default(),
+        },
+        ..skillopt_sim::T1Config::default()
+    };
+    let mut runner = skillopt_trial::T1TrialRunner::with_config(args.noise == OnOff::On, config)?;
     let mut reports = Vec::new();
     for k in 0..args.repeat.max(1) {
         let seed = args.seed + k;
