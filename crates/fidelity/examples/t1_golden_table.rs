@@ -33,7 +33,10 @@ fn main() {
         cfg.physics.contact_diag_approx,
         markdown_table(&ms)
     );
-    for nt in traces.iter().filter(|nt| Some(&nt.name) == rows_of.as_ref()) {
+    for nt in traces
+        .iter()
+        .filter(|nt| Some(&nt.name) == rows_of.as_ref())
+    {
         let r = replay(nt, &cfg).expect("replay");
         println!("{}: row, time, torso z server / skillopt (m)", nt.name);
         for (k, (a, b)) in r.server.iter().zip(&r.skillopt).enumerate().step_by(5) {

@@ -98,29 +98,33 @@ use Status::*;
 const STATUS: &[(&str, Status)] = &[
     ("stand", Meets),
     ("squat", Meets),
-    (
-        "fall_back",
-        Bounded {
-            z_m: 0.0075,
-            joints_deg: 3.75,
-            same_outcome: true,
-            why: "measured 0.0056 m / 3.26 deg (worst rlj5 10.6 deg) since session 11's soft joint \
-                  limits (`T1Physics::soft_limits`, rapier patch 28; joints bound + 15 %, z bound \
-                  kept); session 9's soft pyramidal friction (rapier patch 25) 0.0065 m / 2.44 deg, \
-                  before it 0.0158 m / 10.50 deg (session 6) and 8.52 deg (session 8): once lying, \
-                  the server's limp legs (kp 0, kd 0.5) sink slowly for 3 s pivoting on the soles' \
-                  edges (the ankle pitches creep from +9 to -50 deg, rows 140-250), which rapier's \
-                  constant slip held; the soft friction rows let them slide as MuJoCo's do, but \
-                  faster (the ankles reach the stop at row ~210 where MuJoCo's do at ~250; with the \
-                  soft limits the landing leaves them 2 deg lower and they creep a little sooner)",
-        },
-    ),
+    // Session 12 (MuJoCo's contact diagApprox, `T1Physics::contact_diag_approx`, rapier patch
+    // 30): 0.0009 m / 1.09 deg (worst laj2 3.25 deg). Session 11's soft joint limits 0.0056 m /
+    // 3.26 deg, session 9's soft friction 0.0065 m / 2.44 deg, session 6 0.0158 m / 10.50 deg:
+    // once lying, the server's limp legs sink slowly for 3 s pivoting on the soles' edges (the
+    // ankle pitches creep from +9 to -50 deg, rows 140-250); rapier's constant slip held them,
+    // the soft friction with the points' exact `A_n` in `R` let them creep too soon, and with
+    // MuJoCo's `R` the trace's joints RMS is a third of that.
+    ("fall_back", Meets),
     ("fall_front", Meets),
-    // Session 9 (soft pyramidal friction, rapier patch 25): the get-ups meet the thresholds
+    // Session 9 (soft pyramidal friction, rapier patch 25): the get-ups met the thresholds
     // (getup_back 0.0079 m / 0.87 deg, session 6 0.0623 m / 2.10 deg, session 8 1.44 deg;
     // getup_front 0.0074 m / 1.31 deg, session 6 0.0300 m / 5.26 deg, session 8 2.94 deg); both
     // end on the server's side.
-    ("getup_back", Meets),
+    (
+        "getup_back",
+        Bounded {
+            z_m: 0.064,
+            joints_deg: 2.0,
+            same_outcome: true,
+            why: "measured 0.0556 m / 1.31 deg (worst hj2 4.00 deg) since session 12's contact \
+                  diagApprox (`T1Physics::contact_diag_approx`, rapier patch 30; z bound + 15 %, \
+                  joints the issue's); session 11 0.0124 m / 0.90 deg: the trial's failed jump \
+                  (rows 210-240) rises to 0.595 m on skillopt, 0.469 m before, 0.451 m on the \
+                  server, and lands in the same place; up to the push (row 205) the torso is \
+                  within 2 cm as before (docs/t1.md, \"MuJoCo's contact diagApprox (session 12)\")",
+        },
+    ),
     ("getup_front", Meets),
 ];
 

@@ -546,7 +546,7 @@ impl Default for T1Physics {
             soft_normal: true,
             soft_friction: true,
             soft_limits: true,
-            contact_diag_approx: false,
+            contact_diag_approx: true,
         }
     }
 }
@@ -1687,6 +1687,43 @@ impl T1World {
                 (name(p.collider1), name(p.collider2), f)
             })
             .collect()
+    }
+
+    /// Every contact point of a pair touching a robot in the last 5 ms step, as (body, body or
+    /// `ground`/`ball`, signed distance at the step's start in m (negative: penetrating),
+    /// normal force N: the point's normal impulse over the step's length), named as in
+    /// [`Self::contact_normal_forces`]; the points of a pair with no active contact are left
+    /// out.
+    pub fn contact_points(&self) -> Vec<(String, String, f64, f64)> {
+        let ball = self.ball.map(|b| b.collider_handle());
+        let name = |c: ColliderHandle| match self.owner(c) {
+            Some((0, b)) => self.model.bodies()[b].name.clone(),
+            Some((r, b)) => format!("r{r}/{}", self.model.bodies()[b].name),
+            None if Some(c) == ball => "ball".to_string(),
+            None => "ground".to_string(),
+        };
+        let dt = self.params.dt as f64;
+        let mut out = Vec::new();
+        for p in self
+            .phys
+            .narrow_phase
+            .contact_pairs()
+            .filter(|p| p.has_any_active_contact())
+            .filter(|p| self.owner(p.collider1).is_some() || self.owner(p.collider2).is_some())
+        {
+            let (a, b) = (name(p.collider1), name(p.collider2));
+            for m in p.solver_manifolds() {
+                for pt in &m.points {
+                    out.push((
+                        a.clone(),
+                        b.clone(),
+                        pt.dist as f64,
+                        pt.data.impulse as f64 / dt,
+                    ));
+                }
+            }
+        }
+        out
     }
 
     /// The total normal force between robots `a` and `b` (a != b) over the last 5 ms step, N:

@@ -661,6 +661,81 @@ fn the_soft_normal_contact_has_mujocos_impedance_and_reference_gains() {
     );
 }
 
+/// Standing in the prepare stand for 5 s with `contact_diag_approx` as given: every sole
+/// point's (depth m, normal force N, the law's force N) and the robot's weight, N.
+fn sole_points_at_rest(diag_approx: bool) -> (Vec<(f64, f64, f64)>, f64) {
+    let mut cfg = T1Config::default();
+    cfg.physics.contact_diag_approx = diag_approx;
+    let mut w = T1World::new(&cfg).expect("T1 world");
+    hold(&mut w, &prepare_stand_commands(), 250);
+    let s = w.mech_state();
+    let v = s.torso_linvel_m_s.iter().map(|x| x * x).sum::<f64>().sqrt();
+    assert!(v < 1e-3, "not at rest: {v} m/s");
+    let m = w.model().clone();
+    let dt = skillopt_sim::t1::T1_CYCLE_S / w.config().physics.substeps as f64;
+    let mut points = Vec::new();
+    for (a, b, r, n) in w.contact_points() {
+        let (foot, other) = if b == "ground" { (a, b) } else { (b, a) };
+        assert_eq!(other, "ground", "{foot} against {other}");
+        if r >= 0.0 {
+            continue;
+        }
+        let body = m.body_index(&foot).expect("a body");
+        let c = m
+            .colliders()
+            .iter()
+            .find(|c| c.body == body)
+            .expect("its collider");
+        let soft = rapier3d::prelude::SoftNormalContact {
+            timeconst: c.solref[0] as f32,
+            dampratio: c.solref[1] as f32,
+            solimp: c.solimp.map(|x| x as f32),
+            ..Default::default()
+        };
+        let d = soft.impedance(r as f32) as f64;
+        let k = soft.stiffness_damping(dt as f32).0 as f64;
+        let mu = c.friction[0];
+        // MuJoCo's pyramid at rest: each of the 4 edges has `0 = a_ref - R f_e`, `a_ref = -k d
+        // r`, so the point's normal force `Σ f_e = -4 k d r / R` with mj_diagApprox's `R = 2 μ²
+        // (1 - d) / d · (1 + μ²) tran`, `tran` = the foot's `body_invweight0` (the floor's 0).
+        let tran = m.bodies()[body].body_invweight0[0];
+        let r_reg = 2.0 * mu * mu * (1.0 - d) / d * (1.0 + mu * mu) * tran;
+        points.push((r, n, -4.0 * k * d * r / r_reg));
+    }
+    (
+        points,
+        m.total_mass_kg() * skillopt_sim::t1::T1_GRAVITY_M_S2,
+    )
+}
+
+#[test]
+fn at_rest_each_sole_point_carries_the_force_of_mujocos_diag_approx_regularisation() {
+    // With `T1Physics::contact_diag_approx` (rapier patch 30) every penetrating sole point's
+    // normal force is the closed form of MuJoCo's soft pyramid with `R` from the foot's
+    // `body_invweight0`; the points carry the robot's weight.
+    let (points, weight) = sole_points_at_rest(true);
+    assert!(points.len() >= 4, "{points:?}");
+    for &(r, n, law) in &points {
+        assert!(
+            (n - law).abs() <= 0.03 * law,
+            "depth {r} m: {n} N, law {law} N"
+        );
+    }
+    let total: f64 = points.iter().map(|p| p.1).sum();
+    assert!(
+        (total - weight).abs() < 0.03 * weight,
+        "{total} N of {weight} N"
+    );
+    // Off (the points' exact `A_n` in place of `tran`, patch 25) the same law does not hold:
+    // the law's force is several times the point's.
+    let (points, _) = sole_points_at_rest(false);
+    let worst = points
+        .iter()
+        .map(|&(_, n, law)| (n - law).abs() / law)
+        .fold(0.0, f64::max);
+    assert!(worst > 0.3, "{points:?}");
+}
+
 fn soft_or_rigid(soft: bool) -> T1World {
     let mut cfg = T1Config::default();
     cfg.physics.soft_normal = soft;

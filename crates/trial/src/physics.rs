@@ -297,7 +297,10 @@ mod tests {
         let p = super::parse_t1_variant("diag_approx+exact_diag").unwrap();
         assert!(!p.contact_diag_approx);
         let e = super::parse_t1_variant("diag_approximate").unwrap_err();
-        assert!(e.contains("diag_approximate") && e.contains("exact_diag"), "{e}");
+        assert!(
+            e.contains("diag_approximate") && e.contains("exact_diag"),
+            "{e}"
+        );
     }
 
     use super::*;

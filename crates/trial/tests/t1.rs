@@ -256,9 +256,13 @@ const MIN_UP_BACK_SOFT: usize = 7;
 // Session 9's back get-up on its physics (soft normal contact and soft pyramidal friction,
 // hard joint limits): 4/8 when committed (79/100 on fresh seeds).
 const MIN_UP_BACK_FRIC: usize = 4;
-// Session 11's back get-up on the default physics (soft contacts, soft friction and soft joint
-// limits): 4/8 when committed (64/100 on fresh seeds).
+// Session 11's back get-up on its physics (soft contacts, soft friction and soft joint limits,
+// the pyramid's regularisation from the points' exact `A_n`): 4/8 when committed (64/100 on
+// fresh seeds; 33/100 on the session-12 default with MuJoCo's diagApprox).
 const MIN_UP_BACK_LIMIT: usize = 4;
+// Session 12's back get-up on the default physics (session 11's with MuJoCo's contact
+// diagApprox, `T1Physics::contact_diag_approx`): 5/8 when committed (87/100 on fresh seeds).
+const MIN_UP_BACK_DIAG: usize = 5;
 
 /// The physics a committed get-up was optimized on.
 enum Physics {
@@ -269,14 +273,19 @@ enum Physics {
     /// Session 9: soft normal rows and soft pyramidal friction, rapier's hard joint limits
     /// (`T1Physics::soft_limits` off).
     SoftFriction,
-    /// Session 11's default: soft normal rows, soft pyramidal friction, soft joint limits.
+    /// Session 11: soft normal rows, soft pyramidal friction, soft joint limits, the pyramid's
+    /// `R` from the points' exact `A_n` (`T1Physics::contact_diag_approx` off).
+    SoftLimits,
+    /// Session 12's default: session 11's with the pyramid's `R` from MuJoCo's
+    /// `body_invweight0`.
     Default,
 }
 
 #[test]
 fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
     // Each on the physics it was optimized on: every one before session 11 with rapier's hard
-    // joint limits (`T1Physics::soft_limits` off).
+    // joint limits (`T1Physics::soft_limits` off), every one before session 12 with the
+    // pyramid's `R` from the points' exact `A_n` (`T1Physics::contact_diag_approx` off).
     let mut rigid = T1Config::default();
     rigid.physics.soft_normal = false;
     rigid.physics.soft_limits = false;
@@ -290,7 +299,11 @@ fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
     let mut runner_soft = T1TrialRunner::with_config(true, soft).unwrap();
     let mut fric = T1Config::default();
     fric.physics.soft_limits = false;
+    fric.physics.contact_diag_approx = false;
     let mut runner_fric = T1TrialRunner::with_config(true, fric).unwrap();
+    let mut limits = T1Config::default();
+    limits.physics.contact_diag_approx = false;
+    let mut runner_limits = T1TrialRunner::with_config(true, limits).unwrap();
     let mut runner_default = T1TrialRunner::new(true).unwrap();
     for (path, scenario, min_up, physics) in [
         (
@@ -321,6 +334,12 @@ fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
             "behaviors/t1/getup_back_limit.xml",
             Scenario::GetUpBack,
             MIN_UP_BACK_LIMIT,
+            Physics::SoftLimits,
+        ),
+        (
+            "behaviors/t1/getup_back_diag.xml",
+            Scenario::GetUpBack,
+            MIN_UP_BACK_DIAG,
             Physics::Default,
         ),
     ] {
@@ -328,6 +347,7 @@ fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
             Physics::Rigid => &mut runner_rigid,
             Physics::SoftNormal => &mut runner_soft,
             Physics::SoftFriction => &mut runner_fric,
+            Physics::SoftLimits => &mut runner_limits,
             Physics::Default => &mut runner_default,
         };
         let b = t1(&repo_file(path));
