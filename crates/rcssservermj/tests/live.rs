@@ -96,8 +96,10 @@ fn live_session_guards_records_like_the_golden_trace_and_reports_a_dying_server(
     );
     // Lying on the back, by the monitor.
     let h = std::f64::consts::FRAC_1_SQRT_2;
-    let k = s.place([-2.0, 0.5, 0.2], [h, 0.0, -h, 0.0], 20).unwrap();
-    assert!(k <= 5, "placement seen after {k} cycles");
+    // The monitor command travels on its own connection and the server reads it between
+    // cycles when its loop gets to it, so how many cycles it takes depends on the host's load
+    // (1-3 idle, 6 seen at load 7): `place` fails if it does not show within 20.
+    s.place([-2.0, 0.5, 0.2], [h, 0.0, -h, 0.0], 20).unwrap();
     for _ in 0..50 {
         s.step(
             Some(&vec![skillopt_sim::MotorCommand::pd(0.0, 0.0, 0.5); 23]),
