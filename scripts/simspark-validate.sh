@@ -14,5 +14,8 @@ for k in $(seq 0 $((rounds - 1))); do
   sleep 3
   nice -n 10 "$bin" run "$file" --scenario "$scenario" --server 127.0.0.1:$ap --monitor 127.0.0.1:$mp "${@:4}" \
     --seed $((5 * k)) --repeat 5 --json 2>&1 | grep '^{' 
-  kill -INT $spid 2>/dev/null; wait $spid 2>/dev/null
+  # agent.py serve stops on SIGINT; once it did not (session 12): SIGTERM after 10 s.
+  kill -INT $spid 2>/dev/null
+  for _ in $(seq 20); do kill -0 $spid 2>/dev/null || break; sleep 0.5; done
+  kill -TERM $spid 2>/dev/null; wait $spid 2>/dev/null
 done

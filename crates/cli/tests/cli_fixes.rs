@@ -40,7 +40,7 @@ fn run_plays_the_physics_variant_asked_for_and_names_a_bad_one() {
     let run = |extra: &[&str]| {
         let out = skillopt()
             .args(["run"])
-            .arg(behavior_path("optimized/GetUpBack.xml"))
+            .arg(behavior_path("optimized/session2/GetUpBack.xml"))
             .args(["--scenario", "getup-back", "--seed", "1", "--json"])
             .args(extra)
             .output()
