@@ -9,9 +9,13 @@ file=$1; scenario=$2; rounds=${3:-4}
 bin=${SKILLOPT:-target/release/skillopt}
 for k in $(seq 0 $((rounds - 1))); do
   ap=$((3330 + k)); mp=$((3430 + k))
-  nice -n 10 python3 /work/shared/simspark/agent.py serve --agent-port $ap --monitor-port $mp >/dev/null 2>&1 &
+  ready=$(mktemp)
+  nice -n 10 python3 /work/shared/simspark/agent.py serve --agent-port $ap --monitor-port $mp >"$ready" 2>&1 &
   spid=$!
-  sleep 3
+  # Until the server says it is ready (its first line), at most 30 s: a fixed 3 s lost whole
+  # rounds on a loaded machine.
+  for _ in $(seq 60); do grep -q '"ready": true' "$ready" && break; sleep 0.5; done
+  rm -f "$ready"
   nice -n 10 "$bin" run "$file" --scenario "$scenario" --server 127.0.0.1:$ap --monitor 127.0.0.1:$mp "${@:4}" \
     --seed $((5 * k)) --repeat 5 --json 2>&1 | grep '^{' 
   # agent.py serve stops on SIGINT; once it did not (session 12): SIGTERM after 10 s.

@@ -1665,17 +1665,22 @@ impl T1World {
         })
     }
 
+    /// A contact party's name: robot 0's bodies by their names, another robot's as
+    /// `r<index>/<name>` (`r1/Trunk`), else `ball` or `ground`.
+    fn contact_party_name(&self, c: ColliderHandle) -> String {
+        match self.owner(c) {
+            Some((0, b)) => self.model.bodies()[b].name.clone(),
+            Some((r, b)) => format!("r{r}/{}", self.model.bodies()[b].name),
+            None if Some(c) == self.ball.map(|b| b.collider_handle()) => "ball".to_string(),
+            None => "ground".to_string(),
+        }
+    }
+
     /// Normal force of every contact pair touching a robot now, N, as (body, body or
     /// `ground`/`ball`, force): the impulses of the last 5 ms step over its length. Robot 0's
     /// bodies by their names, another robot's as `r<index>/<name>` (`r1/Trunk`).
     pub fn contact_normal_forces(&self) -> Vec<(String, String, f64)> {
-        let ball = self.ball.map(|b| b.collider_handle());
-        let name = |c: ColliderHandle| match self.owner(c) {
-            Some((0, b)) => self.model.bodies()[b].name.clone(),
-            Some((r, b)) => format!("r{r}/{}", self.model.bodies()[b].name),
-            None if Some(c) == ball => "ball".to_string(),
-            None => "ground".to_string(),
-        };
+        let name = |c| self.contact_party_name(c);
         let dt = self.params.dt as f64;
         self.phys
             .narrow_phase
@@ -1695,13 +1700,7 @@ impl T1World {
     /// [`Self::contact_normal_forces`]; the points of a pair with no active contact are left
     /// out.
     pub fn contact_points(&self) -> Vec<(String, String, f64, f64)> {
-        let ball = self.ball.map(|b| b.collider_handle());
-        let name = |c: ColliderHandle| match self.owner(c) {
-            Some((0, b)) => self.model.bodies()[b].name.clone(),
-            Some((r, b)) => format!("r{r}/{}", self.model.bodies()[b].name),
-            None if Some(c) == ball => "ball".to_string(),
-            None => "ground".to_string(),
-        };
+        let name = |c| self.contact_party_name(c);
         let dt = self.params.dt as f64;
         let mut out = Vec::new();
         for p in self

@@ -675,11 +675,14 @@ fn sole_points_at_rest(diag_approx: bool) -> (Vec<(f64, f64, f64)>, f64) {
     let dt = skillopt_sim::t1::T1_CYCLE_S / w.config().physics.substeps as f64;
     let mut points = Vec::new();
     for (a, b, r, n) in w.contact_points() {
-        let (foot, other) = if b == "ground" { (a, b) } else { (b, a) };
-        assert_eq!(other, "ground", "{foot} against {other}");
+        // Points not penetrating carry nothing here (e.g. the right hand 12 mm from the hip
+        // roll link, inside the prediction distance); every penetrating one is a sole's.
         if r >= 0.0 {
+            assert!(n.abs() < 1e-9, "{a} against {b} at {r} m: {n} N");
             continue;
         }
+        let (foot, other) = if b == "ground" { (a, b) } else { (b, a) };
+        assert_eq!(other, "ground", "{foot} against {other}");
         let body = m.body_index(&foot).expect("a body");
         let c = m
             .colliders()
