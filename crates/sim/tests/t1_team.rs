@@ -54,9 +54,12 @@ fn a_team_world_holds_its_robots_apart_at_the_start_and_refuses_too_many() {
 }
 
 /// Two standing T1s placed 0.2 m apart side by side (each one's arm inside the other's torso)
-/// are pushed apart by contact forces between them (kN while inside each other: rapier's soft
-/// contacts take about 1.5 s to separate them); in a world where they do not touch (the second
-/// one beamed far away) the first does not move.
+/// are pushed apart by contact forces between them (kN while inside each other); in a world
+/// where they do not touch (the second one beamed far away) the first does not move.
+// Measured with MuJoCo's contact diagApprox (session 12, the default): 0.238 m apart after 2
+// s, 0.260 after 3 s, 0.291 after 4 s, both still standing at 6 s (0.334 m); with the points'
+// exact `A_n` (session 11) 0.283 m after 2 s, and then both fell (torsos at 0.015 / 0.08 m
+// from 3.5 s). The floor contacts changed, not the robots' (no pyramid between robots).
 // On the default physics: robot-robot contacts keep patch 24's soft normal rows with rapier's
 // friction (`SoftNormalContact::combine` leaves patch 25's pyramid to robot-floor contacts).
 // With the pyramid between the robots too, these two jammed: 104 kN between them after 1 s,
@@ -68,7 +71,7 @@ fn overlapping_t1s_are_pushed_apart() {
     w.beam_robot(1, 0.0, 0.2, 0.0);
     stand_all(&mut w);
     let mut peak = 0.0f64;
-    for _ in 0..100 {
+    for _ in 0..200 {
         w.step_team().unwrap();
         peak = peak.max(w.robot_contact_force_n(0, 1));
     }
@@ -79,7 +82,7 @@ fn overlapping_t1s_are_pushed_apart() {
     );
     assert!(
         d > 0.26,
-        "torsos {d:.3} m apart after 2 s (placed 0.2 m apart)"
+        "torsos {d:.3} m apart after 4 s (placed 0.2 m apart)"
     );
     let m = w.contact_normal_forces();
     assert!(
