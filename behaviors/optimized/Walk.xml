@@ -1,34 +1,35 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-skillopt behaviors/optimized/Walk.xml: the forward walk that does not fall. Three quarters of the
-way from the hand-designed behaviors/walk/Walk.xml to the CMA-ES result
-behaviors/optimized/WalkFast.xml (every amplitude, phase, offset and the period: walk + 0.75 x
-(fast - walk)): the fast one falls in 8 of 100 fresh seeds, every fall while stopping (in the
-second after its CPG has ramped down); the factor was picked on seeds 2^40 .. 2^40+99 (0.6, 0.75:
-100/100; 0.7: 98; 0.8: 99; 0.9: 77) and checked on seeds 2^41 .. 2^41+99.
-skillopt, walk scenario (4 s, 0.5 s ramps), 100 fresh seeds 2^41 .. 2^41+99: 0.628 m/s forward,
-no fall in 100 of 100 (docs/experiments.md, "Forward walk").
-Reproduce: skillopt validate behaviors/optimized/Walk.xml --scenario walk --seed-base 2199023255552
+skillopt behaviors/optimized/Walk.xml: the walk optimized on the SimSpark-like default physics
+of session 12 (docs/experiments.md, "Walk and kick re-optimized on the new default"), copied from
+runs/s12-walk-cmaes-long-s1/best-Walk.xml (CMA-ES on configs/walk.toml, seed 1, 200 generations, robust scoring with 8 confirmation experiments, 21,096 trials).
+skillopt, 100 fresh seeds with noise (2^40 ..): no fall in 89, 0.469 m/s forward (heading -0.8 +- 13.1 deg).
+Real SimSpark with skillopt's noise (scripts/simspark-validate.sh FILE walk 2 --agent-noise): no fall in 10 of 10, 0.462 m/s.
+The rapier-era Walk (sessions 4-11) is in behaviors/optimized/session2/.
+Reproduce the check: skillopt validate behaviors/optimized/Walk.xml --scenario walk --seeds 100
+-->
+<!--
+Optimized by skillopt: cmaes on configs/walk.toml (seed 1), iteration 182 candidate 1, score -1045.7177364159147 (lower is better), walk speed (m/s) 0.469323939967724
 -->
 <!DOCTYPE behavior [
-  <!ENTITY period "0.3236">
+  <!ENTITY period "0.3105">
 ]>
 <behavior name="Walk" type="CPGBehavior">
   <patterns>
-    &lleg1;: 0.00 &period; 0.0000 0.00;
-    &rleg1;: 0.00 &period; 0.0000 0.00;
-    &lleg2;: -2.67 &period; -0.8000 1.71;
-    &rleg2;: -2.67 &period; -0.8000 -0.25;
-    &lleg3;: 29.75 &period; -0.6747 33.26;
-    &rleg3;: -29.75 &period; -0.6747 31.70;
-    &lleg4;: -32.91 &period; 0.0000 -51.89;
-    &rleg4;: 32.91 &period; 0.0000 -45.81;
-    &lleg5;: 19.20 &period; 0.6747 33.03;
-    &rleg5;: -19.20 &period; 0.6747 28.10;
-    &lleg6;: 2.03 &period; -0.8000 0.68;
-    &rleg6;: 2.03 &period; -0.8000 1.28;
-    &larm1;: -0.68 &period; 0.0000 -90.00;
-    &rarm1;: 0.68 &period; 0.0000 -90.00;
+    &lleg1;: 0 &period; 0 0;
+    &rleg1;: 0 &period; 0 0;
+    &lleg2;: 6.64 &period; -0.8 10.68;
+    &rleg2;: 6.64 &period; -0.8 5.59;
+    &lleg3;: 24.48 &period; -0.6747 27.72;
+    &rleg3;: -24.48 &period; -0.6747 22.23;
+    &lleg4;: -24.52 &period; 0 -50.87;
+    &rleg4;: 24.52 &period; 0 -38.18;
+    &lleg5;: 21.26 &period; 0.6747 32.92;
+    &rleg5;: -21.26 &period; 0.6747 25.13;
+    &lleg6;: 4.09 &period; -0.8 -3.9;
+    &rleg6;: 4.09 &period; -0.8 -2.54;
+    &larm1;: 10.28 &period; 0 -90;
+    &rarm1;: -10.28 &period; 0 -90;
   </patterns>
   <delta>&period;</delta>
 </behavior>

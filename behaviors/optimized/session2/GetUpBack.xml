@@ -1,5 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
+(Session 12: moved to behaviors/optimized/session2/; optimized on rapier's settings, the default
+up to session 11: play and validate it with --physics rapier. docs/experiments.md,
+"Re-validation on the default of session 12", has its figures on the new default.)
 skillopt behaviors/optimized/GetUpBack.xml: the best validated result of the chapter-6 campaign
 (docs/experiments.md), copied from experiments/equal/GetUpBack/pso-seed3/best-GetUpBack.xml.
 Validated on 100 fresh seeds with noise on (seeds 2^40 .. 2^40+99, none used in training):

@@ -240,7 +240,7 @@ fn run_watching(b: &Behavior, scenario: Scenario, seed: u64) -> (TrialReport, En
 /// one of a few noisy seeds. Measured in docs/experiments.md ("Forward walk").
 #[test]
 fn walk_moves_the_robot_forward_without_falling() {
-    for rel in ["walk/Walk.xml", "optimized/Walk.xml"] {
+    for rel in ["walk/Walk.xml", "optimized/session2/Walk.xml"] {
         if rel.starts_with("optimized") && !std::path::Path::new(&behavior_path(rel)).exists() {
             continue;
         }
@@ -302,7 +302,7 @@ fn walk_moves_the_robot_forward_without_falling() {
 /// ZeroWalk pose) leaves the ball where it was put: the travel is the kick's, in metres.
 #[test]
 fn kick_sends_the_ball_forward_and_a_pose_leaves_it() {
-    for rel in ["kick/Kick.xml", "optimized/Kick.xml"] {
+    for rel in ["kick/Kick.xml", "optimized/session2/Kick.xml"] {
         if rel.starts_with("optimized") && !std::path::Path::new(&behavior_path(rel)).exists() {
             continue;
         }

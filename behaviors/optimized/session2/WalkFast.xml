@@ -1,5 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
+(Session 12: moved to behaviors/optimized/session2/; optimized on rapier's settings, the default
+up to session 11: play and validate it with --physics rapier. docs/experiments.md,
+"Re-validation on the default of session 12", has its figures on the new default.)
 skillopt behaviors/optimized/WalkFast.xml: the best of the CMA-ES run on configs/walk.toml (seed 1,
 40 generations x 12 candidates x 8 experiments = 3,840 trials, `skillopt optimize configs/walk.toml
 --local-workers 1`), copied from runs/walk-2/best-Walk.xml. 100 fresh seeds 2^40 .. 2^40+99:
