@@ -355,3 +355,61 @@ fn kick_sends_the_ball_forward_and_a_pose_leaves_it() {
         r.data.to_line()
     );
 }
+
+/// The skills optimized on the default physics in session 12 (behaviors/optimized/; figures in
+/// docs/experiments.md, "Get-ups re-optimized on the new default" and "Walk and kick
+/// re-optimized on the new default"), each on seeds 0-7 as measured when committed: a physics
+/// change that undoes them shows here before a re-validation does.
+#[test]
+fn the_skills_optimized_on_the_default_hold_on_it() {
+    let mut runner = runner(PhysicsSettings::default());
+    // (file, scenario, trials up of 8 when committed, skill time s)
+    for (rel, scenario, min_up, time_s) in [
+        ("optimized/GetUpBack.xml", Scenario::GetUpBack, 7, 1.74),
+        ("optimized/GetUpFront.xml", Scenario::GetUpFront, 7, 1.14),
+        ("optimized/Walk.xml", Scenario::Walk, 7, 4.0),
+        ("optimized/Kick.xml", Scenario::Kick, 8, 1.2),
+    ] {
+        let b = load(rel);
+        let rs: Vec<TrialReport> = (0..8)
+            .map(|seed| runner.run(&TrialInput::new(&b, scenario, seed)))
+            .collect();
+        assert!(
+            rs.iter().all(|r| r.failed.is_none()),
+            "{rel}:\n{}",
+            summary(&rs)
+        );
+        let up: Vec<&TrialReport> = rs.iter().filter(|r| r.upright && !r.data.fall).collect();
+        assert!(
+            up.len() >= min_up,
+            "{rel}: up in {}/8:\n{}",
+            up.len(),
+            summary(&rs)
+        );
+        for r in &up {
+            assert!(
+                (r.data.time_s - time_s).abs() < 1e-6,
+                "{rel}: took {} s",
+                r.data.time_s
+            );
+        }
+        match scenario {
+            // Measured: 0.461 m/s over the 8 (SimSpark under the same noise: 0.462).
+            Scenario::Walk => {
+                let v =
+                    up.iter().map(|r| r.data.forward_speed_m_s()).sum::<f64>() / up.len() as f64;
+                assert!(v > 0.42, "{rel}: {v} m/s");
+            }
+            // Measured: 3.03-3.51 m in 6 of 8, the other two miss the ball (0.08, 0.09 m).
+            Scenario::Kick => {
+                let far = rs.iter().filter(|r| r.data.ball_travel_m() > 2.5).count();
+                assert!(
+                    far >= 6,
+                    "{rel}: {far} of 8 beyond 2.5 m:\n{}",
+                    summary(&rs)
+                );
+            }
+            _ => {}
+        }
+    }
+}
