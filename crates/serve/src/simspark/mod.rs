@@ -1039,9 +1039,17 @@ impl Server {
             if let Role::Agent(a) = &c.role
                 && let Some(r) = a.robot
             {
-                self.claimed.retain(|x| *x != r);
-                park(&mut self.world, r);
-                self.cmds[r].iter_mut().for_each(|v| *v = 0.0);
+                // `create_robot` may already have freed this robot (its agent was marked for
+                // dropping) and given it to a new agent: then it is that agent's now.
+                let taken = self
+                    .clients
+                    .iter()
+                    .any(|o| matches!(&o.role, Role::Agent(b) if b.robot == Some(r)));
+                if !taken {
+                    self.claimed.retain(|x| *x != r);
+                    park(&mut self.world, r);
+                    self.cmds[r].iter_mut().for_each(|v| *v = 0.0);
+                }
                 scene_changed = true;
                 log(format_args!(
                     "{}: agent {} dropped ({reason}); robot {r} parked",
