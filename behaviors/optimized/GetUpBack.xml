@@ -2,7 +2,7 @@
 <!--
 skillopt behaviors/optimized/GetUpBack.xml: the best GetUpBack optimized on the SimSpark-like default
 physics of session 12 (docs/experiments.md, "Get-ups re-optimized on the new default"), copied
-from runs/s12-gub-hc-s1/best-GetUpBack.xml (hill climbing, configs/getupback.toml, seed 1, robust scoring on, 6,000 trials).
+from experiments/session12/s12-gub-hc-s1/best-GetUpBack.xml (hill climbing, configs/getupback.toml, seed 1, robust scoring on, 6,000 trials).
 Validated on 100 fresh seeds with noise on (2^40 .. 2^40+99): up in 95, time 1.74 s (original 2.40 s).
 Real SimSpark with skillopt's noise (scripts/simspark-validate.sh FILE getup-back 4 --agent-noise): up in 19 of 20, 1.74 s.
 The chapter-6 campaign's GetUpBack (optimized on rapier's old settings) is in

@@ -2,7 +2,7 @@
 <!--
 skillopt behaviors/optimized/GetUpFront.xml: the best GetUpFront optimized on the SimSpark-like default
 physics of session 12 (docs/experiments.md, "Get-ups re-optimized on the new default"), copied
-from runs/s12-guf-hc-s1/best-GetUpFront.xml (hill climbing, configs/getupfront.toml, seed 1, robust scoring on, 6,000 trials).
+from experiments/session12/s12-guf-hc-s1/best-GetUpFront.xml (hill climbing, configs/getupfront.toml, seed 1, robust scoring on, 6,000 trials).
 Validated on 100 fresh seeds with noise on (2^40 .. 2^40+99): up in 95, time 1.14 s (original 2.10 s).
 Real SimSpark with skillopt's noise (scripts/simspark-validate.sh FILE getup-front 4 --agent-noise): up in 17 of 20, 1.14 s.
 The chapter-6 campaign's GetUpFront (optimized on rapier's old settings) is in

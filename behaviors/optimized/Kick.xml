@@ -2,7 +2,7 @@
 <!--
 skillopt behaviors/optimized/Kick.xml: the kick optimized on the SimSpark-like default physics
 of session 12 (docs/experiments.md, "Walk and kick re-optimized on the new default"), copied from
-runs/s12-kick-cmaes-s1/best-Kick.xml (CMA-ES on configs/kick.toml, seed 1, 100 generations, robust scoring with 6 confirmation experiments, 7728 trials).
+experiments/session12/s12-kick-cmaes-s1/best-Kick.xml (CMA-ES on configs/kick.toml, seed 1, 100 generations, robust scoring with 6 confirmation experiments, 7728 trials).
 skillopt, 100 fresh seeds with noise: no fall in 100, ball 2.64 +- 1.16 m (median 3.11 m; under 1 m in 17).
 Real SimSpark with skillopt's noise (scripts/simspark-validate.sh FILE kick 2 --agent-noise): no fall in 10 of 10, ball 2.91-2.96 m, 1-3 deg; noiseless 2.95 m.
 The rapier-era Kick (sessions 4-11) is in behaviors/optimized/session2/.

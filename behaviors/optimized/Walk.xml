@@ -2,7 +2,7 @@
 <!--
 skillopt behaviors/optimized/Walk.xml: the walk optimized on the SimSpark-like default physics
 of session 12 (docs/experiments.md, "Walk and kick re-optimized on the new default"), copied from
-runs/s12-walk-cmaes-long-s1/best-Walk.xml (CMA-ES on configs/walk.toml, seed 1, 200 generations, robust scoring with 8 confirmation experiments, 21,096 trials).
+experiments/session12/s12-walk-cmaes-long-s1/best-Walk.xml (CMA-ES on configs/walk.toml, seed 1, 200 generations, robust scoring with 8 confirmation experiments, 21,096 trials).
 skillopt, 100 fresh seeds with noise (2^40 ..): no fall in 89, 0.469 m/s forward (heading -0.8 +- 13.1 deg).
 Real SimSpark with skillopt's noise (scripts/simspark-validate.sh FILE walk 2 --agent-noise): no fall in 10 of 10, 0.462 m/s.
 The rapier-era Walk (sessions 4-11) is in behaviors/optimized/session2/.
