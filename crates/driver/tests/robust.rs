@@ -440,6 +440,17 @@ fn the_config_and_the_trial_crate_agree_on_the_physics_variant_grammar() {
     use skillopt_optimizer::config::{PHYSICS_KNOBS, PHYSICS_PRESETS, check_physics_variant};
     use skillopt_trial::physics::{KNOBS, PRESETS, parse_variant};
     assert_eq!(PHYSICS_PRESETS, PRESETS);
+    assert_eq!(
+        skillopt_optimizer::config::T1_PHYSICS_TERMS,
+        skillopt_trial::physics::T1_TERMS
+    );
+    for term in skillopt_trial::physics::T1_TERMS {
+        assert!(check_physics_variant(term).is_ok(), "{term}");
+        assert!(
+            skillopt_trial::physics::parse_t1_variant(term).is_ok(),
+            "{term}"
+        );
+    }
     let config: Vec<_> = PHYSICS_KNOBS.iter().map(|k| (k.0, k.1, k.2)).collect();
     let trial: Vec<_> = KNOBS.iter().map(|k| (k.0, k.1, k.2)).collect();
     assert_eq!(config, trial);

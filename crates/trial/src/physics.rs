@@ -156,6 +156,12 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
     Ok(p)
 }
 
+/// The T1's named terms (session 12): `T1Physics::contact_diag_approx` on, off. The optimizer's
+/// `config::T1_PHYSICS_TERMS` lists the same (the driver's tests check they agree).
+pub const T1_TERMS: [&str; 2] = [T1_DIAG_APPROX, T1_EXACT_DIAG];
+const T1_DIAG_APPROX: &str = "diag_approx";
+const T1_EXACT_DIAG: &str = "exact_diag";
+
 /// The T1 world's settings of variant `text` (session 7): `default` and the knobs the T1's
 /// contacts have, `friction` (the ground's), `slip` (`T1Physics::contact_slip_m_s_per_n`),
 /// `contact_hz` and `damping_ratio`, applied left to right on `T1Physics::default()`, with
@@ -182,11 +188,11 @@ pub fn parse_t1_variant(text: &str) -> Result<T1Physics, String> {
             )
         };
         match term {
-            "diag_approx" => {
+            T1_DIAG_APPROX => {
                 p.contact_diag_approx = true;
                 continue;
             }
-            "exact_diag" => {
+            T1_EXACT_DIAG => {
                 p.contact_diag_approx = false;
                 continue;
             }

@@ -8,8 +8,8 @@
 //! designed and optimized on rapier's own settings (`PhysicsSettings::rapier`, the default up
 //! to session 11) and are held there (`--physics rapier`): on the SimSpark-like default of
 //! session 12 they are slower and fall in some noisy seeds, as SimSpark's own figures predict
-//! (docs/experiments.md, "Re-validation on the default of session 12"); issue 14 re-makes them
-//! on it.
+//! (docs/experiments.md, "Re-validation on the default of session 12"). The skills optimized
+//! on the default in session 12 are held on it (the last test).
 
 use skillopt_sim::PhysicsSettings;
 use skillopt_skills::Behavior;

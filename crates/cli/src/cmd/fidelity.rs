@@ -131,11 +131,10 @@ pub struct PhysicsArgs {
 
 impl PhysicsArgs {
     fn settings(&self) -> anyhow::Result<PhysicsSettings> {
-        let mut ps = match &self.physics {
-            Some(v) => skillopt_trial::physics::parse_variant(v)
-                .map_err(|e| anyhow::anyhow!("--physics {v}: {e}"))?,
-            None => PhysicsSettings::default(),
-        };
+        let mut ps = super::physics_arg(
+            self.physics.as_deref(),
+            skillopt_trial::physics::parse_variant,
+        )?;
         if self.simspark_slip {
             ps = ps.with_simspark_slip();
         }

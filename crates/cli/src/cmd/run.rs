@@ -167,11 +167,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         return run_t1(&args, &behavior, prepare.as_ref());
     }
     let noise = args.noise == OnOff::On;
-    let physics = match &args.physics {
-        Some(v) => skillopt_trial::physics::parse_variant(v)
-            .map_err(|e| anyhow::anyhow!("--physics {v}: {e}"))?,
-        None => skillopt_sim::PhysicsSettings::default(),
-    };
+    let physics = super::physics_arg(
+        args.physics.as_deref(),
+        skillopt_trial::physics::parse_variant,
+    )?;
     let mut runner = TrialRunner::with_physics(args.robot_type, noise, physics)?;
     let model = skillopt_sim::RobotModel::nao(args.robot_type)?;
     let shapes = skillopt_trial::link_shapes(&model);
@@ -269,11 +268,10 @@ fn run_t1(args: &Args, behavior: &Behavior, prepare: Option<&Behavior>) -> anyho
         bail!("--mcap is not available for the T1 yet");
     }
     let config = skillopt_sim::T1Config {
-        physics: match &args.physics {
-            Some(v) => skillopt_trial::physics::parse_t1_variant(v)
-                .map_err(|e| anyhow::anyhow!("--physics {v}: {e}"))?,
-            None => skillopt_sim::T1Physics::default(),
-        },
+        physics: super::physics_arg(
+            args.physics.as_deref(),
+            skillopt_trial::physics::parse_t1_variant,
+        )?,
         ..skillopt_sim::T1Config::default()
     };
     let mut runner = skillopt_trial::T1TrialRunner::with_config(args.noise == OnOff::On, config)?;

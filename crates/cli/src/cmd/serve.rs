@@ -69,11 +69,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         }
         return run_rcssservermj(&a, ap, mp);
     }
-    let physics = match &a.physics {
-        Some(v) => skillopt_trial::physics::parse_variant(v)
-            .map_err(|e| anyhow::anyhow!("--physics {v}: {e}"))?,
-        None => skillopt_sim::PhysicsSettings::default(),
-    };
+    let physics = super::physics_arg(a.physics.as_deref(), skillopt_trial::physics::parse_variant)?;
     let opts = Options {
         bind: a.bind,
         agent_port: a.agent_port.unwrap_or(ap),

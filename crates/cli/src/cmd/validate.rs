@@ -95,12 +95,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         );
     }
     for v in &args.physics {
-        let checked = if is_t1 {
-            skillopt_trial::physics::parse_t1_variant(v).map(|_| ())
+        if is_t1 {
+            super::physics_arg(Some(v), skillopt_trial::physics::parse_t1_variant)?;
         } else {
-            skillopt_trial::physics::parse_variant(v).map(|_| ())
-        };
-        checked.map_err(|e| anyhow::anyhow!("--physics {v}: {e}"))?;
+            super::physics_arg(Some(v), skillopt_trial::physics::parse_variant)?;
+        }
     }
     let report = if let Some(server) = &args.server {
         if args.protocol != Some(super::run::Protocol::Rcssservermj) || !is_t1 {
