@@ -40,6 +40,15 @@ fn main() {
         ctl.set_targets(&ids, &zeros, true, 0.05);
         let cmd = ctl.command().to_vec();
         w.step(&cmd).expect("step");
+        if std::env::var_os("TRACE").is_some() && k + 12 >= cycles {
+            let pts = w.ground_contact_points_of(0);
+            let g = w.perception().gyro_deg_s;
+            let s: Vec<String> = pts
+                .iter()
+                .map(|(b, _, d, f)| format!("{}{:+.2}mm/{:.0}N", &b[..1], d * 1e3, f))
+                .collect();
+            println!("cycle {k}: gyro {:6.2} {:6.2} {:6.2} | {} pts: {}", g[0], g[1], g[2], pts.len(), s.join(" "));
+        }
         let p = w.perception();
         // The last second: is the robot still?
         if k + 50 >= cycles {

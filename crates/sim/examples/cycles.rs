@@ -14,8 +14,9 @@
 //! `SKILLOPT_CRBA=0` as well: change 13's CRBA mass matrices change the rounding, so the
 //! reference paths' hashes are those of the per-link sums). `SKILLOPT_CRBA=0` alone selects
 //! the per-link mass-matrix sums of patches 1 and 6 instead of the CRBA assembly. With
-//! `SKILLOPT_EXACT_MOTORS=1` the Nao's motors are solved exactly (change 12) and with
-//! `SKILLOPT_ARMATURE=X` its hinges get armature X kg m^2 (default 0.005).
+//! `SKILLOPT_EXACT_MOTORS=0|1` the Nao's motors are solved by PGS or exactly (change 12; the
+//! default physics solves them exactly) and with `SKILLOPT_ARMATURE=X` its hinges get armature
+//! X kg m^2 (the default physics' 0.0005).
 use skillopt_sim::bench::{Driver, Scenario, T1GetupDriver};
 use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};
 use skillopt_sim::{PhysicsSettings, World, WorldConfig};
@@ -62,10 +63,12 @@ fn main() {
             ),
         };
         let env = |k: &str| std::env::var(k).ok();
-        let mut physics = PhysicsSettings {
-            exact_motors: env("SKILLOPT_EXACT_MOTORS").is_some_and(|v| v == "1"),
-            ..PhysicsSettings::default()
-        };
+        // The default physics (SimSpark's since session 12: exact motors, armature 0.0005)
+        // unless the environment says otherwise.
+        let mut physics = PhysicsSettings::default();
+        if let Some(v) = env("SKILLOPT_EXACT_MOTORS") {
+            physics.exact_motors = v == "1";
+        }
         if let Some(a) = env("SKILLOPT_ARMATURE") {
             physics.joint_armature = a.parse().expect("SKILLOPT_ARMATURE: a number");
         }
