@@ -47,7 +47,14 @@ fn main() {
                 .iter()
                 .map(|(b, _, d, f)| format!("{}{:+.2}mm/{:.0}N", &b[..1], d * 1e3, f))
                 .collect();
-            println!("cycle {k}: gyro {:6.2} {:6.2} {:6.2} | {} pts: {}", g[0], g[1], g[2], pts.len(), s.join(" "));
+            println!(
+                "cycle {k}: gyro {:6.2} {:6.2} {:6.2} | {} pts: {}",
+                g[0],
+                g[1],
+                g[2],
+                pts.len(),
+                s.join(" ")
+            );
         }
         let p = w.perception();
         // The last second: is the robot still?

@@ -431,6 +431,9 @@ pub fn physics_from_env() -> PhysicsSettings {
     if on("NOSPEC") {
         p.speculative_contacts = false;
     }
+    if on("COND") {
+        p.condensed_motor_contacts = true;
+    }
     let fields: [(&str, &mut f32); 9] = [
         ("SLIPV", &mut p.contact_slip_m_s_per_n),
         ("GIVE", &mut p.ode_joint_erp),

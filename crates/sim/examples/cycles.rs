@@ -16,7 +16,8 @@
 //! the per-link mass-matrix sums of patches 1 and 6 instead of the CRBA assembly. With
 //! `SKILLOPT_EXACT_MOTORS=0|1` the Nao's motors are solved by PGS or exactly (change 12; the
 //! default physics solves them exactly) and with `SKILLOPT_ARMATURE=X` its hinges get armature
-//! X kg m^2 (the default physics' 0.0005).
+//! X kg m^2 (the default physics' 0.0005); `SKILLOPT_CONDENSED=1` condenses the contacts against
+//! the motor block (patch 32) and `SKILLOPT_PGS=N` sets the PGS passes per sub-step.
 use skillopt_sim::bench::{Driver, Scenario, T1GetupDriver};
 use skillopt_sim::t1::{T1Config, T1World, prepare_stand_commands};
 use skillopt_sim::{PhysicsSettings, World, WorldConfig};
@@ -68,6 +69,12 @@ fn main() {
         let mut physics = PhysicsSettings::default();
         if let Some(v) = env("SKILLOPT_EXACT_MOTORS") {
             physics.exact_motors = v == "1";
+        }
+        if let Some(v) = env("SKILLOPT_CONDENSED") {
+            physics.condensed_motor_contacts = v == "1";
+        }
+        if let Some(v) = env("SKILLOPT_PGS") {
+            physics.pgs_iterations = v.parse().expect("SKILLOPT_PGS: a whole number");
         }
         if let Some(a) = env("SKILLOPT_ARMATURE") {
             physics.joint_armature = a.parse().expect("SKILLOPT_ARMATURE: a number");

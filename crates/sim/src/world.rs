@@ -140,6 +140,11 @@ pub struct PhysicsSettings {
     /// contacts only on overlap and lets an arriving body sink in, then pushes it out: off is
     /// SimSpark's way (vendored rapier patch 29; docs/fidelity.md, session 11).
     pub speculative_contacts: bool,
+    /// With [`PhysicsSettings::exact_motors`] and one sub-step: the contact rows condensed
+    /// against the motor block (vendored rapier patch 32), so that PGS on the contacts sees
+    /// the robot as its motors hold it and converges in the passes rapier's block
+    /// Gauss-Seidel leaves unconverged (a standing Nao rocks at 32). Off in the default.
+    pub condensed_motor_contacts: bool,
 }
 
 /// SimSpark's world ERP: not set in spark.rb, so ODE's default (nao-model.md 3.2).
@@ -195,6 +200,7 @@ impl PhysicsSettings {
             ode_joint_erp: 0.0,
             contact_recycling: true,
             speculative_contacts: true,
+            condensed_motor_contacts: false,
         }
     }
 
@@ -633,6 +639,7 @@ impl World {
             exact_motors: ps.exact_motors,
             contact_recycling: ps.contact_recycling,
             speculative_contacts: ps.speculative_contacts,
+            condensed_motor_contacts: ps.condensed_motor_contacts,
             ode_joint_stops: ps.ode_stops,
             normalized_prediction_distance: ps.prediction_distance_m
                 + if ps.ode_joint_erp > 0.0 {
@@ -642,7 +649,6 @@ impl World {
                 },
             ..Default::default()
         };
-
         let control: Vec<RobotControl> = (0..handles.len())
             .map(|_| RobotControl {
                 motor_vel: vec![0.0; n],

@@ -16,7 +16,9 @@
 //! world ERP, [`PhysicsSettings::with_ode_joint_give`]), `exact_motors` (the motor rows solved
 //! exactly, [`PhysicsSettings::exact_motors`]), `no_contact_recycling` (contacts recomputed
 //! every step, [`PhysicsSettings::contact_recycling`]), `no_speculative_contacts` (contacts only
-//! within the prediction distance, [`PhysicsSettings::speculative_contacts`]) or `KNOB_VALUE`
+//! within the prediction distance, [`PhysicsSettings::speculative_contacts`]),
+//! `condensed_motor_contacts` (the contacts condensed against the exact motor block,
+//! [`PhysicsSettings::condensed_motor_contacts`]) or `KNOB_VALUE`
 //! with KNOB one of
 //! [`KNOBS`], e.g.
 //! `simspark_slip+armature_0.003`. Terms apply left to right on [`PhysicsSettings::default`].
@@ -33,7 +35,7 @@ use skillopt_sim::{PhysicsSettings, T1Physics};
 pub const EXT_PHYSICS: &str = "physics";
 
 /// Presets: whole-settings terms.
-pub const PRESETS: [&str; 9] = [
+pub const PRESETS: [&str; 10] = [
     "default",
     "rapier",
     "simspark",
@@ -43,6 +45,7 @@ pub const PRESETS: [&str; 9] = [
     "exact_motors",
     "no_contact_recycling",
     "no_speculative_contacts",
+    "condensed_motor_contacts",
 ];
 
 /// The numeric knobs of a variant: (name, allowed range, what it sets). The ranges are
@@ -117,6 +120,11 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
             // Contacts only within the prediction distance (`PhysicsSettings::speculative_contacts`).
             "no_speculative_contacts" => PhysicsSettings {
                 speculative_contacts: false,
+                ..p
+            },
+            // The contacts condensed against the exact motor block (vendored patch 32).
+            "condensed_motor_contacts" => PhysicsSettings {
+                condensed_motor_contacts: true,
                 ..p
             },
             _ => {

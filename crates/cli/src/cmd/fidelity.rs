@@ -127,6 +127,11 @@ pub struct PhysicsArgs {
     /// contacts start on overlap).
     #[arg(long)]
     pub speculative_contacts: Option<bool>,
+    /// The contact rows condensed against the exact motor block (vendored rapier patch 32:
+    /// PGS on the contacts sees the robot as its motors hold it; needs exact motors and one
+    /// sub-step).
+    #[arg(long)]
+    pub condensed_motor_contacts: Option<bool>,
 }
 
 impl PhysicsArgs {
@@ -170,7 +175,8 @@ impl PhysicsArgs {
              friction_every_iteration => friction_every_iteration,
              exact_motors => exact_motors, prediction_m => prediction_distance_m,
              contact_recycling => contact_recycling,
-             speculative_contacts => speculative_contacts);
+             speculative_contacts => speculative_contacts,
+             condensed_motor_contacts => condensed_motor_contacts);
         Ok(ps)
     }
 }
