@@ -17,6 +17,7 @@
 #           hold, if a get-up skill file is given (GETUP_SKILL=path, or found in the
 #           FCPCodebase mirror); similar contact-rich motions, not the same commands.
 # Prints cycles/s (median of the runs) and the ratio skillopt / MuJoCo per workload.
+# SKILLOPT_BENCH_ARGS adds flags to skillopt's `bench sim` (e.g. a `--physics` variant).
 set -euo pipefail
 
 runs=3
@@ -69,7 +70,10 @@ echo "machine: $(nproc) CPUs, load average $(cut -d' ' -f1-3 /proc/loadavg); pin
 : >"$tmp/so_standing"; : >"$tmp/so_getup"; : >"$tmp/mj_standing"; : >"$tmp/mj_getup"
 for r in $(seq "$runs"); do
     for scenario in standing getup-back; do
-        taskset -c "$cpu" "$skillopt" bench sim --scenario "$scenario" --seconds "$seconds" --json \
+        # SKILLOPT_BENCH_ARGS: extra `bench sim` flags, e.g. "--physics condensed_motor_contacts
+        # --pgs-iterations 8" (a physics variant against the same MuJoCo runs).
+        # shellcheck disable=SC2086
+        taskset -c "$cpu" "$skillopt" bench sim --scenario "$scenario" --seconds "$seconds" --json ${SKILLOPT_BENCH_ARGS:-} \
             | python3 -c 'import json,sys; print(round(json.load(sys.stdin)["cycles_per_s"]))' \
             >>"$tmp/so_${scenario%%-*}"
     done

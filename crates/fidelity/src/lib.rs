@@ -434,6 +434,11 @@ pub fn physics_from_env() -> PhysicsSettings {
     if on("COND") {
         p.condensed_motor_contacts = true;
     }
+    if on("ODEC") {
+        let erp = num("ODEERP").unwrap_or(skillopt_sim::SIMSPARK_CONTACT_ERP_CFM[0]);
+        let cfm = num("ODECFM").unwrap_or(skillopt_sim::SIMSPARK_CONTACT_ERP_CFM[1]);
+        p.ode_contacts = Some([erp, cfm]);
+    }
     let fields: [(&str, &mut f32); 9] = [
         ("SLIPV", &mut p.contact_slip_m_s_per_n),
         ("GIVE", &mut p.ode_joint_erp),

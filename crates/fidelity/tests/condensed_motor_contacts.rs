@@ -126,3 +126,29 @@ fn condensed_contacts_survive_saturating_motors_in_a_get_up() {
         "the torso rose to {max_z} m: not a get-up any more"
     );
 }
+
+#[test]
+fn with_odes_contacts_the_condensed_solve_at_8_passes_stands_as_plain_pgs_at_128() {
+    // ODE's soft contact (patch 33, SimSpark's ERP 0.4 / CFM 1e-4): an absolute
+    // regularisation, so the converged stand does not depend on the linkage's masses; the
+    // condensed solve at 8 passes and plain PGS at 128 reach it (measured: torso z 0.38496 m
+    // both, gyro RMS 0.07 deg/s), plain PGS at 32 rocks (17.9 deg/s).
+    let ode = |condensed: bool, pgs: usize| PhysicsSettings {
+        ode_contacts: Some(skillopt_sim::SIMSPARK_CONTACT_ERP_CFM),
+        condensed_motor_contacts: condensed,
+        pgs_iterations: pgs,
+        ..PhysicsSettings::default()
+    };
+    let (gyro_cond, _, z_cond) = fcp_stand(ode(true, 8), 5.0);
+    let (gyro_128, _, z_128) = fcp_stand(ode(false, 128), 5.0);
+    let (gyro_32, _, _) = fcp_stand(ode(false, 32), 5.0);
+    assert!(
+        (z_cond - z_128).abs() < 2e-5 && gyro_cond < 0.3 && gyro_128 < 0.3,
+        "condensed 8: z {z_cond:.5} m, gyro {gyro_cond:.2}; plain 128: z {z_128:.5} m, gyro \
+         {gyro_128:.2}"
+    );
+    assert!(
+        gyro_32 > 10.0 * gyro_cond,
+        "plain 32 with ODE's contacts: gyro {gyro_32:.2}"
+    );
+}

@@ -303,7 +303,7 @@ impl Default for Robust {
 }
 
 /// Whole-settings terms of a physics variant (see [`Robust::physics`]).
-pub const PHYSICS_PRESETS: [&str; 10] = [
+pub const PHYSICS_PRESETS: [&str; 11] = [
     "default",
     "rapier",
     "simspark",
@@ -314,6 +314,7 @@ pub const PHYSICS_PRESETS: [&str; 10] = [
     "no_contact_recycling",
     "no_speculative_contacts",
     "condensed_motor_contacts",
+    "ode_contacts",
 ];
 
 /// The T1 world's named terms of a physics variant (session 12; `skillopt_trial::physics::

@@ -424,7 +424,7 @@ fn physics_variants_parse_and_bad_ones_are_reported_at_their_line() {
     assert!(
         e.starts_with(&format!("bad.toml:{line}:"))
             && e.contains(
-                "expected one of [\"default\", \"rapier\", \"simspark\", \"simspark_slip\", \"simspark_drag\", \"ode_joint_give\", \"exact_motors\", \"no_contact_recycling\", \"no_speculative_contacts\", \"condensed_motor_contacts\"] or KNOB_VALUE"
+                "expected one of [\"default\", \"rapier\", \"simspark\", \"simspark_slip\", \"simspark_drag\", \"ode_joint_give\", \"exact_motors\", \"no_contact_recycling\", \"no_speculative_contacts\", \"condensed_motor_contacts\", \"ode_contacts\"] or KNOB_VALUE"
             ),
         "{e}"
     );

@@ -145,6 +145,10 @@ pub struct PhysicsSettings {
     /// the robot as its motors hold it and converges in the passes rapier's block
     /// Gauss-Seidel leaves unconverged (a standing Nao rocks at 32). Off in the default.
     pub condensed_motor_contacts: bool,
+    /// ODE's soft contact `[ERP, CFM]` for the robot's contacts (vendored rapier patch 33;
+    /// SimSpark's robot-ground pair: [`SIMSPARK_CONTACT_ERP_CFM`]) instead of rapier's
+    /// mass-normalized one (`contact_hz`, `contact_damping_ratio`). Off (`None`) in the default.
+    pub ode_contacts: Option<[f32; 2]>,
 }
 
 /// SimSpark's world ERP: not set in spark.rb, so ODE's default (nao-model.md 3.2).
@@ -172,6 +176,11 @@ impl Default for PhysicsSettings {
         PhysicsSettings::rapier().with_simspark()
     }
 }
+
+/// SimSpark's robot-ground contact `[soft ERP, soft CFM]` (../shared/reference/nao-model.md
+/// section 3.4: the robot parts' 0.6 / 1e-4 and the field's 0.2 averaged; the field's CFM mode
+/// is never enabled).
+pub const SIMSPARK_CONTACT_ERP_CFM: [f32; 2] = [0.4, 1e-4];
 
 impl PhysicsSettings {
     /// rapier's own way, skillopt's default up to session 11 (kept to compare against, variant
@@ -201,6 +210,7 @@ impl PhysicsSettings {
             contact_recycling: true,
             speculative_contacts: true,
             condensed_motor_contacts: false,
+            ode_contacts: None,
         }
     }
 
@@ -640,6 +650,7 @@ impl World {
             contact_recycling: ps.contact_recycling,
             speculative_contacts: ps.speculative_contacts,
             condensed_motor_contacts: ps.condensed_motor_contacts,
+            ode_contacts: ps.ode_contacts.map(|[erp, cfm]| (erp, cfm)),
             ode_joint_stops: ps.ode_stops,
             normalized_prediction_distance: ps.prediction_distance_m
                 + if ps.ode_joint_erp > 0.0 {

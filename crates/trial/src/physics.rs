@@ -18,7 +18,8 @@
 //! every step, [`PhysicsSettings::contact_recycling`]), `no_speculative_contacts` (contacts only
 //! within the prediction distance, [`PhysicsSettings::speculative_contacts`]),
 //! `condensed_motor_contacts` (the contacts condensed against the exact motor block,
-//! [`PhysicsSettings::condensed_motor_contacts`]) or `KNOB_VALUE`
+//! [`PhysicsSettings::condensed_motor_contacts`]), `ode_contacts` (ODE's soft contact at
+//! SimSpark's robot-ground ERP and CFM, [`PhysicsSettings::ode_contacts`]) or `KNOB_VALUE`
 //! with KNOB one of
 //! [`KNOBS`], e.g.
 //! `simspark_slip+armature_0.003`. Terms apply left to right on [`PhysicsSettings::default`].
@@ -35,7 +36,7 @@ use skillopt_sim::{PhysicsSettings, T1Physics};
 pub const EXT_PHYSICS: &str = "physics";
 
 /// Presets: whole-settings terms.
-pub const PRESETS: [&str; 10] = [
+pub const PRESETS: [&str; 11] = [
     "default",
     "rapier",
     "simspark",
@@ -46,6 +47,7 @@ pub const PRESETS: [&str; 10] = [
     "no_contact_recycling",
     "no_speculative_contacts",
     "condensed_motor_contacts",
+    "ode_contacts",
 ];
 
 /// The numeric knobs of a variant: (name, allowed range, what it sets). The ranges are
@@ -125,6 +127,11 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
             // The contacts condensed against the exact motor block (vendored patch 32).
             "condensed_motor_contacts" => PhysicsSettings {
                 condensed_motor_contacts: true,
+                ..p
+            },
+            // ODE's soft contact at SimSpark's robot-ground ERP / CFM (vendored patch 33).
+            "ode_contacts" => PhysicsSettings {
+                ode_contacts: Some(skillopt_sim::SIMSPARK_CONTACT_ERP_CFM),
                 ..p
             },
             _ => {

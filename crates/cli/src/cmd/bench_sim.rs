@@ -42,6 +42,11 @@ pub struct SimArgs {
     /// rapier sub-steps per 20 ms cycle (default: 1).
     #[arg(long)]
     pub substeps: Option<usize>,
+    /// The Nao's physics, a variant text as `skillopt run --physics` takes it (default:
+    /// `default`), e.g. `condensed_motor_contacts` (with `--pgs-iterations 8`);
+    /// `--pgs-iterations` and `--substeps` apply after it.
+    #[arg(long)]
+    pub physics: Option<String>,
     /// Independent worlds stepped in turn on the one thread (several trials per core);
     /// `cycles_per_s` is then the thread's total over all worlds.
     #[arg(long, default_value_t = 1)]
@@ -68,6 +73,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let mut cfg = WorldConfig {
         robot_type: a.robot_type,
+        physics: super::physics_arg(a.physics.as_deref(), skillopt_trial::physics::parse_variant)?,
         ..WorldConfig::default()
     };
     if let Some(p) = a.pgs_iterations {
@@ -105,6 +111,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "resident_mb": rss,
             "substeps": cfg.physics.substeps,
             "pgs_iterations": cfg.physics.pgs_iterations,
+            "physics": a.physics.as_deref().unwrap_or("default"),
         });
         println!("{v}");
     } else {

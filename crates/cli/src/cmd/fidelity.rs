@@ -132,6 +132,15 @@ pub struct PhysicsArgs {
     /// sub-step).
     #[arg(long)]
     pub condensed_motor_contacts: Option<bool>,
+    /// ODE's soft contact for the robot's contacts (vendored rapier patch 33), SimSpark's
+    /// robot-ground ERP 0.4 / CFM 1e-4 unless --ode-contact-erp / --ode-contact-cfm say
+    /// otherwise.
+    #[arg(long)]
+    pub ode_contacts: bool,
+    #[arg(long)]
+    pub ode_contact_erp: Option<f32>,
+    #[arg(long)]
+    pub ode_contact_cfm: Option<f32>,
 }
 
 impl PhysicsArgs {
@@ -145,6 +154,13 @@ impl PhysicsArgs {
         }
         if self.simspark_drag {
             ps = ps.with_simspark_drag();
+        }
+        if self.ode_contacts || self.ode_contact_erp.is_some() || self.ode_contact_cfm.is_some() {
+            let [erp, cfm] = skillopt_sim::SIMSPARK_CONTACT_ERP_CFM;
+            ps.ode_contacts = Some([
+                self.ode_contact_erp.unwrap_or(erp),
+                self.ode_contact_cfm.unwrap_or(cfm),
+            ]);
         }
         if let Some(erp) = self.ode_joint_erp {
             ps.ode_joint_erp = erp;
