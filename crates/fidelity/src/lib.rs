@@ -530,3 +530,70 @@ pub fn joint_rms_deg(r: &Replay) -> Vec<f64> {
         })
         .collect()
 }
+
+/// What [`fcp_stand`] measures over the last second (50 cycles) of its stand.
+#[derive(Clone, Copy, Debug)]
+pub struct FcpStand {
+    /// RMS of the gyro's three axes, deg/s (SimSpark: 0).
+    pub gyro_rms_deg_s: f64,
+    /// The largest joint angle in FC Portugal's conventions, deg (SimSpark: 0.00).
+    pub max_joint_deg: f64,
+    /// The torso's height and its horizontal drift from the start at the end (m, mm).
+    pub torso_z_m: f64,
+    pub drift_mm: f64,
+}
+
+/// FC Portugal's controller holding every joint at 0 deg on a standing Nao of `robot_type` for
+/// `seconds`, as `../shared/simspark/agent.py stand` does (targets 0, harmonized, tolerance
+/// 0.05 deg; the joint angles rounded to 0.01 deg as SimSpark's HJ perceptor sends them), with
+/// the action delay. On the real SimSpark the robot is exactly still after 5 s. `each` sees
+/// the world after every cycle (cycle index, world).
+pub fn fcp_stand(
+    physics: PhysicsSettings,
+    robot_type: u8,
+    seconds: f64,
+    mut each: impl FnMut(usize, &World),
+) -> Result<FcpStand, SimError> {
+    use skillopt_skills::fcp::{FcpController, sim_to_fcp};
+    let mut w = World::new(&WorldConfig {
+        robot_type,
+        physics,
+        ..WorldConfig::default()
+    })?;
+    w.reset(StartState::StandingZero, 0);
+    let n = w.perception().joint_deg.len();
+    let mut ctl = FcpController::new(n);
+    let ids: Vec<usize> = (0..n).collect();
+    let zeros = vec![0.0; n];
+    let cycles = (seconds / skillopt_sim::CYCLE_S).round() as usize;
+    let start = w.perception().torso_pos_m;
+    let (mut gyro_sq, mut count, mut max_joint_deg) = (0.0, 0usize, 0.0f64);
+    for k in 0..cycles {
+        let sensed: Vec<f64> = w
+            .perception()
+            .joint_deg
+            .iter()
+            .map(|d| (d * 100.0).round() / 100.0)
+            .collect();
+        ctl.sense(&sensed);
+        ctl.set_targets(&ids, &zeros, true, 0.05);
+        let cmd = ctl.command().to_vec();
+        w.step(&cmd)?;
+        each(k, &w);
+        let p = w.perception();
+        if k + 50 >= cycles {
+            gyro_sq += p.gyro_deg_s.iter().map(|g| g * g).sum::<f64>();
+            count += 1;
+            for (id, d) in p.joint_deg.iter().enumerate() {
+                max_joint_deg = max_joint_deg.max(sim_to_fcp(id, *d).abs());
+            }
+        }
+    }
+    let p = w.perception();
+    Ok(FcpStand {
+        gyro_rms_deg_s: (gyro_sq / count.max(1) as f64).sqrt(),
+        max_joint_deg,
+        torso_z_m: p.torso_pos_m[2],
+        drift_mm: (p.torso_pos_m[0] - start[0]).hypot(p.torso_pos_m[1] - start[1]) * 1e3,
+    })
+}

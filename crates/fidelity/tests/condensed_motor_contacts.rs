@@ -7,46 +7,13 @@
 //! default physics at 32 PGS passes (docs/fidelity.md, session 12: gyro RMS 13.9 deg/s), is still
 //! at 256 passes, and is still with the condensation at 8.
 use skillopt_sim::bench::{Driver, Scenario};
-use skillopt_sim::{PhysicsSettings, StartState, World, WorldConfig};
-use skillopt_skills::fcp::{FcpController, sim_to_fcp};
+use skillopt_sim::{PhysicsSettings, World, WorldConfig};
 
-/// The last second of `seconds` of FCP's controller holding 0 deg: (gyro RMS deg/s, largest
-/// joint angle deg, torso height m).
+/// The last second of `seconds` of FCP's controller holding 0 deg on a type-0 Nao: (gyro RMS
+/// deg/s, largest joint angle deg, torso height m).
 fn fcp_stand(physics: PhysicsSettings, seconds: f64) -> (f64, f64, f64) {
-    let mut w = World::new(&WorldConfig {
-        physics,
-        ..WorldConfig::default()
-    })
-    .expect("world");
-    w.reset(StartState::StandingZero, 0);
-    let n = w.perception().joint_deg.len();
-    let mut ctl = FcpController::new(n);
-    let ids: Vec<usize> = (0..n).collect();
-    let zeros = vec![0.0; n];
-    let cycles = (seconds / skillopt_sim::CYCLE_S).round() as usize;
-    let (mut gyro_sq, mut count, mut max_joint_deg) = (0.0, 0usize, 0.0f64);
-    for k in 0..cycles {
-        // SimSpark's HJ perceptor sends 0.01 deg.
-        let sensed: Vec<f64> = w
-            .perception()
-            .joint_deg
-            .iter()
-            .map(|d| (d * 100.0).round() / 100.0)
-            .collect();
-        ctl.sense(&sensed);
-        ctl.set_targets(&ids, &zeros, true, 0.05);
-        let cmd = ctl.command().to_vec();
-        let p = w.step(&cmd).expect("step");
-        if k + 50 >= cycles {
-            gyro_sq += p.gyro_deg_s.iter().map(|g| g * g).sum::<f64>();
-            count += 1;
-            for (id, d) in p.joint_deg.iter().enumerate() {
-                max_joint_deg = max_joint_deg.max(sim_to_fcp(id, *d).abs());
-            }
-        }
-    }
-    let z = w.perception().torso_pos_m[2];
-    ((gyro_sq / count as f64).sqrt(), max_joint_deg, z)
+    let s = skillopt_fidelity::fcp_stand(physics, 0, seconds, |_, _| {}).expect("stand");
+    (s.gyro_rms_deg_s, s.max_joint_deg, s.torso_z_m)
 }
 
 fn condensed(pgs: usize) -> PhysicsSettings {
