@@ -68,3 +68,36 @@ fn fidelity_names_a_directory_without_traces() {
         "{stderr}"
     );
 }
+
+#[test]
+fn fidelity_reports_the_fcp_stand_of_every_robot_type_with_the_closed_loop() {
+    // The stand rows (FCP's controller holding 0 deg for 5 s) come with the closed loop; on the
+    // condensed solve at 8 passes every type is still (measured: gyro RMS 0.34-0.89 deg/s,
+    // joints to 0.046 deg), as on the real SimSpark. The FCP get-up rows are skipped without
+    // the FCP files and computed with them; only the stand is checked here.
+    let out = skillopt()
+        .args([
+            "fidelity",
+            "--only",
+            "stand_t0",
+            "--closed-loop",
+            "1",
+            "--physics",
+            "condensed_motor_contacts",
+            "--pgs",
+            "8",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let stand = report["stand"].as_array().unwrap();
+    assert_eq!(stand.len(), 5, "{report}");
+    for (t, r) in stand.iter().enumerate() {
+        assert_eq!(r["robot_type"].as_u64(), Some(t as u64));
+        assert!(r["gyro_rms_deg_s"].as_f64().unwrap() < 1.0, "{r}");
+        assert!(r["max_joint_deg"].as_f64().unwrap() < 0.1, "{r}");
+    }
+}

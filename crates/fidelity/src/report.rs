@@ -135,7 +135,24 @@ pub struct Report {
     /// The feet's geometry against SimSpark's, for traces recorded with foot poses
     /// ([`crate::feet`]).
     pub feet: Vec<crate::feet::FeetSummary>,
+    /// FC Portugal's controller holding 0 deg on a standing Nao of each type for 5 s
+    /// ([`crate::fcp_stand`]; on the real SimSpark the robot is exactly still), with the closed
+    /// loop only (`closed_loop_seeds > 0`).
+    pub stand: Vec<StandRow>,
 }
+
+/// One robot type's [`crate::fcp_stand`] over 5 s (the last second's figures).
+#[derive(Debug, Clone, Serialize)]
+pub struct StandRow {
+    pub robot_type: u8,
+    pub gyro_rms_deg_s: f64,
+    pub max_joint_deg: f64,
+    pub torso_z_m: f64,
+}
+
+/// SimSpark's standing torso height of type 0 under FCP's controller
+/// (`../shared/simspark/README.md`; its gyro is 0 and its joints 0.00 deg).
+pub const SIMSPARK_STAND_TORSO_Z_M: f64 = 0.38387;
 
 impl Report {
     /// Both tables as Markdown (the open-loop one with its summary line).
@@ -146,6 +163,17 @@ impl Report {
         }
         if !self.feet.is_empty() {
             s.push_str(&crate::feet::feet_table(&self.feet));
+        }
+        if !self.stand.is_empty() {
+            s.push_str(&format!(
+                "\n| FCP stand, 5 s (SimSpark: still, gyro 0, joints 0.00 deg; type 0 torso {SIMSPARK_STAND_TORSO_Z_M} m) | gyro RMS (deg/s) | max joint (deg) | torso z (m) |\n|---|---|---|---|\n"
+            ));
+            for r in &self.stand {
+                s.push_str(&format!(
+                    "| type {} | {:.2} | {:.3} | {:.5} |\n",
+                    r.robot_type, r.gyro_rms_deg_s, r.max_joint_deg, r.torso_z_m
+                ));
+            }
         }
         if !self.closed_loop.is_empty() {
             s.push_str(
@@ -373,11 +401,34 @@ pub fn run(opts: &Options, log: &mut dyn Write) -> Result<Report, FidelityError>
             });
         }
     }
+    let mut stand = Vec::new();
+    if opts.closed_loop_seeds > 0 {
+        for robot_type in 0..5u8 {
+            let f = crate::fcp_stand(opts.physics, robot_type, 5.0, |_, _| {}).map_err(|err| {
+                FidelityError::Sim {
+                    trace: format!("FCP stand, type {robot_type}"),
+                    err,
+                }
+            })?;
+            let _ = writeln!(
+                log,
+                "FCP stand type {robot_type}: gyro RMS {:.2} deg/s, max joint {:.3} deg",
+                f.gyro_rms_deg_s, f.max_joint_deg
+            );
+            stand.push(StandRow {
+                robot_type,
+                gyro_rms_deg_s: f.gyro_rms_deg_s,
+                max_joint_deg: f.max_joint_deg,
+                torso_z_m: f.torso_z_m,
+            });
+        }
+    }
     let report = Report {
         open_loop,
         closed_loop,
         one_step,
         feet,
+        stand,
     };
     if let Some(o) = &opts.out {
         write_file(&o.join("table.md"), &report.markdown())?;
