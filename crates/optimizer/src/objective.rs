@@ -167,13 +167,18 @@ impl Default for KickDistance {
     }
 }
 
-/// Ours, eq. 6.5 turned forward: `f = 1000 + (dx / dt) w_v - |dy| w_y - s w_s`.
+/// Ours, eq. 6.5 turned forward: `f = 1000 + (dx / dt) w_v - |dy| w_y - s w_s - |direction| w_h`,
+/// `direction` the heading change over the walk in degrees (the short way round). `w_h` = 0 (the
+/// default) leaves the term out: session 12's walk (configs/walk.toml) drifted 13 deg (sd) in
+/// 4 s with it off; a forward walk that turns is not a forward walk (issue 14).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct WalkSpeed {
     pub w_v: f64,
     pub w_y: f64,
     pub w_s: f64,
+    /// Cost per degree of heading change (0: no heading term).
+    pub w_h: f64,
 }
 
 impl Default for WalkSpeed {
@@ -182,6 +187,7 @@ impl Default for WalkSpeed {
             w_v: 100.0,
             w_y: 5.0,
             w_s: 500.0,
+            w_h: 0.0,
         }
     }
 }
@@ -278,7 +284,14 @@ impl Objective {
             }
             Self::WalkSpeed(w) => {
                 let speed = if t > 0.0 { e.xdist_m / t } else { 0.0 };
-                1000.0 + speed * w.w_v - e.ydist_m.abs() * w.w_y - s * w.w_s
+                let f = 1000.0 + speed * w.w_v - e.ydist_m.abs() * w.w_y - s * w.w_s;
+                // Skipped at w_h = 0: the walks optimized without it keep their scores bit for
+                // bit.
+                if w.w_h == 0.0 {
+                    f
+                } else {
+                    f - wrap_deg(e.direction_deg).abs() * w.w_h
+                }
             }
         }
     }
@@ -577,5 +590,27 @@ mod tests {
         };
         assert!(w.cost(&fast) < w.cost(&slow));
         assert!(w.cost(&ExperimentData { fall: true, ..fast }) > w.cost(&slow));
+        // The heading term: off by default (a turn costs nothing), on with w_h; left and right
+        // turns cost the same, a wrapped heading counts the short way round.
+        let turned = ExperimentData {
+            direction_deg: 30.0,
+            ..fast
+        };
+        assert_eq!(w.cost(&turned), w.cost(&fast));
+        let Objective::WalkSpeed(ws) = w else {
+            unreachable!()
+        };
+        let h = Objective::WalkSpeed(WalkSpeed { w_h: 2.0, ..ws });
+        assert!((h.cost(&turned) - h.cost(&fast) - 60.0).abs() < 1e-9);
+        let left = ExperimentData {
+            direction_deg: -30.0,
+            ..fast
+        };
+        let wrapped = ExperimentData {
+            direction_deg: 330.0,
+            ..fast
+        };
+        assert!((h.cost(&left) - h.cost(&turned)).abs() < 1e-9);
+        assert!((h.cost(&wrapped) - h.cost(&left)).abs() < 1e-9);
     }
 }
