@@ -9,25 +9,28 @@ fn skillopt() -> Command {
     Command::new(env!("CARGO_BIN_EXE_skillopt"))
 }
 
+/// `skillopt fidelity ARGS --json --out OUT`: the JSON report (the run must succeed).
+fn fidelity_json(args: &[&str], out: &std::path::Path) -> serde_json::Value {
+    let run = skillopt()
+        .arg("fidelity")
+        .args(args)
+        .arg("--json")
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(run.status.success(), "{stderr}");
+    serde_json::from_slice(&run.stdout).unwrap()
+}
+
 #[test]
 fn fidelity_writes_the_table_and_plots_of_the_chosen_traces() {
     let out_dir = TempDir::new("fidelity-cli");
-    let out = skillopt()
-        .args([
-            "fidelity",
-            "--only",
-            "stand_t0,squat_t0",
-            "--closed-loop",
-            "0",
-            "--json",
-        ])
-        .arg("--out")
-        .arg(out_dir.path())
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{stderr}");
-    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let report = fidelity_json(
+        &["--only", "stand_t0,squat_t0", "--closed-loop", "0"],
+        out_dir.path(),
+    );
     let rows = report["open_loop"].as_array().unwrap();
     let names: Vec<&str> = rows.iter().map(|r| r["name"].as_str().unwrap()).collect();
     assert_eq!(names, ["squat_t0", "stand_t0"]);
@@ -75,9 +78,11 @@ fn fidelity_reports_the_fcp_stand_of_every_robot_type_with_the_closed_loop() {
     // condensed solve at 8 passes every type is still (measured: gyro RMS 0.34-0.89 deg/s,
     // joints to 0.046 deg), as on the real SimSpark. The FCP get-up rows are skipped without
     // the FCP files and computed with them; only the stand is checked here.
-    let out = skillopt()
-        .args([
-            "fidelity",
+    // The report goes to a temporary directory: without --out it would be written into the
+    // crate's directory (the default `fidelity-report`).
+    let out_dir = TempDir::new("fidelity-stand");
+    let report = fidelity_json(
+        &[
             "--only",
             "stand_t0",
             "--closed-loop",
@@ -86,13 +91,9 @@ fn fidelity_reports_the_fcp_stand_of_every_robot_type_with_the_closed_loop() {
             "condensed_motor_contacts",
             "--pgs",
             "8",
-            "--json",
-        ])
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{stderr}");
-    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        ],
+        out_dir.path(),
+    );
     let stand = report["stand"].as_array().unwrap();
     assert_eq!(stand.len(), 5, "{report}");
     for (t, r) in stand.iter().enumerate() {
