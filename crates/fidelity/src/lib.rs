@@ -568,17 +568,14 @@ pub fn fcp_stand(
     let cycles = (seconds / skillopt_sim::CYCLE_S).round() as usize;
     let start = w.perception().torso_pos_m;
     let (mut gyro_sq, mut count, mut max_joint_deg) = (0.0, 0usize, 0.0f64);
+    let mut sensed = vec![0.0; n];
     for k in 0..cycles {
-        let sensed: Vec<f64> = w
-            .perception()
-            .joint_deg
-            .iter()
-            .map(|d| (d * 100.0).round() / 100.0)
-            .collect();
+        for (s, d) in sensed.iter_mut().zip(&w.perception().joint_deg) {
+            *s = (d * 100.0).round() / 100.0;
+        }
         ctl.sense(&sensed);
         ctl.set_targets(&ids, &zeros, true, 0.05);
-        let cmd = ctl.command().to_vec();
-        w.step(&cmd)?;
+        w.step(ctl.command())?;
         each(k, &w);
         let p = w.perception();
         if k + 50 >= cycles {
