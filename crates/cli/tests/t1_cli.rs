@@ -106,3 +106,65 @@ fn bench_sim_runs_the_t1s_stand_and_get_up_on_one_or_two_worlds() {
     assert_ne!(code, Some(0));
     assert!(err.contains("standing or getup-back"), "{err}");
 }
+
+/// A config whose `[robust] physics` has `server` (session 14: experiments on the official
+/// server), in a temporary directory next to a copy of the T1 stand.
+fn server_config(dir_name: &str, physics: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("{dir_name}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    std::fs::copy(behavior_path("t1/getup_back_diag.xml"), d.join("getup.xml")).unwrap();
+    let cfg = d.join("server.toml");
+    std::fs::write(
+        &cfg,
+        format!(
+            "behavior = \"getup.xml\"\ntype = \"SlotBehavior\"\nobjective = \"get_up_shaped\"\nalgorithm = \"cmaes\"\nnum_exp = 2\nnum_thread = 1\nn_max = 1\nmin_change = -1.0\nmax_change = 1.0\nmin_change_delta = -0.01\nmax_change_delta = 0.01\nseed = 1\nsigma0 = 1.0\npopsize = 2\nslots = [4]\n\n[robust]\nconfirm_experiments = 0\nphysics = {physics}\n"
+        ),
+    )
+    .unwrap();
+    cfg
+}
+
+#[test]
+fn server_experiments_need_servers_and_servers_need_server_experiments() {
+    let cfg = server_config("skillopt-server-cfg", "[\"default\", \"server\"]");
+    let out = cfg.parent().unwrap().join("run");
+    let (code, _, err) = run(&[
+        "optimize",
+        cfg.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--no-motion",
+    ]);
+    assert_ne!(code, Some(0));
+    assert!(
+        err.contains("server.toml") && err.contains("`server`") && err.contains("--servers N"),
+        "{err}"
+    );
+    let plain = server_config("skillopt-server-cfg-plain", "[\"default\"]");
+    let out = plain.parent().unwrap().join("run");
+    let (code, _, err) = run(&[
+        "optimize",
+        plain.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--no-motion",
+        "--servers",
+        "1",
+    ]);
+    assert_ne!(code, Some(0));
+    assert!(
+        err.contains("--servers 1") && err.contains("plays no experiment on the server"),
+        "{err}"
+    );
+    // `server` is whole: combined with a term the config is refused with its line.
+    let bad = server_config("skillopt-server-cfg-bad", "[\"server+substeps_8\"]");
+    let (code, _, err) = run(&["optimize", bad.to_str().unwrap(), "--no-motion"]);
+    assert_ne!(code, Some(0));
+    assert!(
+        err.contains("server.toml:") && err.contains("combines with nothing"),
+        "{err}"
+    );
+    for d in [cfg, plain, bad] {
+        let _ = std::fs::remove_dir_all(d.parent().unwrap());
+    }
+}

@@ -1,7 +1,7 @@
 //! `skillopt run/validate FILE.xml --robot t1 --server --protocol rcssservermj`: the T1's
 //! trial (the local T1 trial's flow) played on a real RCSSServerMJ through the command line.
 //! An absent server is an error within 10 s without rcsssmj; the live tests start
-//! `python3 -m rcsssmj` on ports 61010-61031 and skip with a message when it is missing.
+//! `python3 -m rcsssmj` on ports 61010-61035 and skip with a message when it is missing.
 
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
@@ -202,6 +202,35 @@ fn validate_starts_a_fresh_server_per_batch_and_counts_the_seeds() {
     assert_eq!(r["data"].as_array().unwrap().len(), 3);
     // The servers it started are gone: the ports are free again.
     for p in [61030, 61031] {
+        assert!(
+            std::net::TcpListener::bind(("127.0.0.1", p)).is_ok(),
+            "port {p}"
+        );
+    }
+    // Two servers side by side (ports 61032-61035): the same seeds, the same outcomes.
+    let out = skillopt()
+        .arg("validate")
+        .arg(repo("behaviors/t1/stand.xml"))
+        .args([
+            "--robot",
+            "t1",
+            "--scenario",
+            "stand",
+            "--seeds",
+            "3",
+            "--json",
+        ])
+        .args(["--server", "127.0.0.1:61032", "--protocol", "rcssservermj"])
+        .args(["--start-server", "--servers", "2"])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let two = &json_lines(&out.stdout)[0];
+    assert_eq!(two["seeds"], 3);
+    assert_eq!(two["successes"], 3, "{two}");
+    assert_eq!(two["failed"], 0, "{two}");
+    for p in 61032..=61035 {
         assert!(
             std::net::TcpListener::bind(("127.0.0.1", p)).is_ok(),
             "port {p}"

@@ -444,6 +444,13 @@ fn the_config_and_the_trial_crate_agree_on_the_physics_variant_grammar() {
         skillopt_optimizer::config::T1_PHYSICS_TERMS,
         skillopt_trial::physics::T1_TERMS
     );
+    // The official server's variant: one name on both sides, whole (no `+`).
+    assert_eq!(
+        skillopt_optimizer::config::SERVER_PHYSICS,
+        skillopt_trial::physics::SERVER_VARIANT
+    );
+    assert!(check_physics_variant("server").is_ok());
+    assert!(check_physics_variant("server+slip_0.003").is_err());
     for term in skillopt_trial::physics::T1_TERMS {
         assert!(check_physics_variant(term).is_ok(), "{term}");
         assert!(

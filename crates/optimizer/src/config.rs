@@ -335,6 +335,11 @@ pub const PHYSICS_KNOBS: [(&str, f64, f64); 8] = [
     ("prediction", 0.0, 0.05),
 ];
 
+/// The whole variant whose experiments play on the robot's official server (session 14;
+/// `skillopt_trial::physics::SERVER_VARIANT`, the driver's tests check they agree): not a
+/// term, it combines with nothing.
+pub const SERVER_PHYSICS: &str = "server";
+
 /// Most physics variants in `[robust] physics`.
 pub const MAX_PHYSICS_VARIANTS: usize = 64;
 
@@ -342,6 +347,9 @@ pub const MAX_PHYSICS_VARIANTS: usize = 64;
 pub fn check_physics_variant(text: &str) -> Result<(), String> {
     if text.trim().is_empty() {
         return Err("empty physics variant".into());
+    }
+    if text == SERVER_PHYSICS {
+        return Ok(());
     }
     let knobs: Vec<&str> = PHYSICS_KNOBS.iter().map(|k| k.0).collect();
     let bad = |term: &str| {
@@ -353,6 +361,11 @@ pub fn check_physics_variant(text: &str) -> Result<(), String> {
         let term = term.trim();
         if PHYSICS_PRESETS.contains(&term) {
             continue;
+        }
+        if term == SERVER_PHYSICS {
+            return Err(format!(
+                "physics variant `{text}`: `{SERVER_PHYSICS}` (the official server's own physics) is a whole variant and combines with nothing; write it alone"
+            ));
         }
         // The T1's world only (session 12): the pyramid's regularisation from MuJoCo's
         // `body_invweight0` or from the points' exact `A_n` (a Nao job's trial fails on them).

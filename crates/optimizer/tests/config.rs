@@ -444,6 +444,14 @@ fn physics_variants_parse_and_bad_ones_are_reported_at_their_line() {
     assert_eq!(c.robust.physics, ["diag_approx", "exact_diag+substeps_8"]);
     let e = error(&with("physics = [\"diag_approximate\"]"));
     assert!(e.contains("diag_approximate"), "{e}");
+    // The official server's physics (session 14): a whole variant, combined with nothing.
+    let c = Config::parse(&with("physics = [\"default\", \"server\"]"), "ok.toml").unwrap();
+    assert_eq!(c.robust.physics, ["default", "server"]);
+    let e = error(&with("physics = [\"server+substeps_8\"]"));
+    assert!(
+        e.contains("`server`") && e.contains("combines with nothing"),
+        "{e}"
+    );
     let e = error(&with("physics = [\"\"]"));
     assert!(e.contains("empty physics variant"), "{e}");
     let e = error(&with("physics = \"default\""));

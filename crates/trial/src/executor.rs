@@ -5,7 +5,9 @@
 //! and every process caches the parsed base behaviour per job, so a trial costs one world
 //! reset, not a model or XML parse.
 
-use super::physics::{job_physics, parse_t1_variant, parse_variant, variant_of_experiment};
+use super::physics::{
+    SERVER_VARIANT, job_physics, parse_t1_variant, parse_variant, variant_of_experiment,
+};
 use super::t1::{T1PreparedCache, T1TrialRunner};
 use super::{PreparedCache, Robot, Scenario, ScenarioSpec, TrialInput, TrialRunner};
 use skillopt_net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
@@ -107,44 +109,76 @@ pub fn job_spec(job: &JobSpec) -> Result<ScenarioSpec, String> {
     Ok(spec)
 }
 
-impl TrialExecutor for SimExecutor {
-    fn run(&self, job: &JobSpec, trial: &TrialSpec) -> TrialOutcome {
-        // A failed trial carries the thesis's timeout data, so that it scores as one even
-        // where the caller reads only the data line.
-        let fail = |why: String| TrialOutcome {
-            trial_id: trial.trial_id,
-            data_line: ExperimentData::failed().to_line(),
-            failed: Some(why),
-        };
-        let base = match self.base(job) {
-            Ok(b) => b,
-            Err(e) => return fail(e),
-        };
-        let spec = match job_spec(job) {
-            Ok(s) => s,
-            Err(e) => return fail(e),
-        };
-        let behavior = match wire::decode(&base, &trial.skill_wire) {
-            Ok(b) => b,
-            Err(e) => return fail(format!("wire string: {e}")),
-        };
+/// A trial decoded against its job: what a simulator or a server plays.
+pub struct DecodedTrial {
+    pub behavior: Behavior,
+    pub spec: ScenarioSpec,
+    /// The job's noise setting ([`job_noise`]).
+    pub noise: bool,
+    pub robot: Robot,
+    /// The experiment's physics variant ([`variant_of_experiment`]; None: the default).
+    pub variant: Option<String>,
+}
+
+/// A failed outcome that carries the thesis's timeout data, so that it scores as one even
+/// where the caller reads only the data line.
+pub fn failed_outcome(trial_id: u64, why: impl Into<String>) -> TrialOutcome {
+    TrialOutcome {
+        trial_id,
+        data_line: ExperimentData::failed().to_line(),
+        failed: Some(why.into()),
+    }
+}
+
+impl SimExecutor {
+    /// Decodes `trial` against `job`: the candidate behaviour (the job's base with the wire
+    /// string's values), the scenario with the job's options, noise, robot and the
+    /// experiment's physics variant; the error says what is wrong.
+    pub fn decode(&self, job: &JobSpec, trial: &TrialSpec) -> Result<DecodedTrial, String> {
+        let base = self.base(job)?;
+        let spec = job_spec(job)?;
+        let behavior =
+            wire::decode(&base, &trial.skill_wire).map_err(|e| format!("wire string: {e}"))?;
         let noise = job_noise(job);
-        let robot = match job_robot(job) {
-            Ok(r) => r,
-            Err(e) => return fail(e),
-        };
+        let robot = job_robot(job)?;
         if Robot::of(&behavior) != robot {
-            return fail(format!(
+            return Err(format!(
                 "the job's robot is the {robot}, but its behaviour `{}` is written for the {}",
                 behavior.name,
                 Robot::of(&behavior)
             ));
         }
-        let variants = match job_physics(job) {
-            Ok(v) => v,
+        let variants = job_physics(job)?;
+        let variant = variant_of_experiment(&variants, trial.experiment).map(str::to_string);
+        Ok(DecodedTrial {
+            behavior,
+            spec,
+            noise,
+            robot,
+            variant,
+        })
+    }
+}
+
+impl TrialExecutor for SimExecutor {
+    fn run(&self, job: &JobSpec, trial: &TrialSpec) -> TrialOutcome {
+        let fail = |why: String| failed_outcome(trial.trial_id, why);
+        let DecodedTrial {
+            behavior,
+            spec,
+            noise,
+            robot,
+            variant,
+        } = match self.decode(job, trial) {
+            Ok(d) => d,
             Err(e) => return fail(e),
         };
-        let variant = variant_of_experiment(&variants, trial.experiment).map(str::to_string);
+        if variant.as_deref() == Some(SERVER_VARIANT) {
+            return fail(format!(
+                "experiment {} plays on the official server (physics variant `{SERVER_VARIANT}`), and this worker runs skillopt's simulator only: run the optimization with `skillopt optimize --servers N` (local rcssservermj servers for the T1), or drop `{SERVER_VARIANT}` from `[robust] physics`",
+                trial.experiment
+            ));
+        }
         if robot == Robot::T1 {
             return T1_RUNNERS.with(|cell| {
                 let mut runners = cell.borrow_mut();

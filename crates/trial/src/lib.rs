@@ -21,7 +21,7 @@ pub mod physics;
 pub mod scenario;
 pub mod t1;
 
-pub use executor::SimExecutor;
+pub use executor::{DecodedTrial, SimExecutor, failed_outcome};
 pub use fcp_getup::applies as plays_fcp_getup;
 pub use scenario::{
     Preparation, ROTATE_RADIUS_M, Scenario, ScenarioSpec, StopRule, UnknownScenario, WALK_RAMP_S,

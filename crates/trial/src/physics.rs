@@ -35,6 +35,14 @@ use skillopt_sim::{PhysicsSettings, T1Physics};
 /// (absent or empty: every trial on the default physics).
 pub const EXT_PHYSICS: &str = "physics";
 
+/// The variant whose experiments play on the robot's official server instead of skillopt's
+/// simulator (session 14; the T1's: RCSSServerMJ). A whole variant, not a term: it takes no
+/// `+`. [`SimExecutor`](crate::SimExecutor) fails such a trial with a message saying how to
+/// get one; `skillopt optimize --servers N` routes them to local servers (docs/t1.md,
+/// "Optimizing with the server in the loop"). Such a trial is deterministic only as far as the
+/// server is (rcsssmj: the same outcome per seed, not always the same bits).
+pub const SERVER_VARIANT: &str = "server";
+
 /// Presets: whole-settings terms.
 pub const PRESETS: [&str; 11] = [
     "default",
@@ -274,6 +282,9 @@ pub fn job_physics(job: &JobSpec) -> Result<Vec<String>, String> {
             let s = s.as_str().ok_or_else(|| {
                 format!("job extension `{EXT_PHYSICS}`: expected strings, found {s}")
             })?;
+            if s == SERVER_VARIANT {
+                return Ok(s.to_string());
+            }
             // A variant of either robot's world (the executor parses it again for the job's
             // robot, and fails the trial on the other's terms).
             parse_variant(s)

@@ -115,4 +115,15 @@ fn the_executor_plays_variant_experiment_mod_n() {
         let why = o.failed.expect("a bad physics extension fails the trial");
         assert!(why.contains(needle), "{why}");
     }
+    // The official server's experiments (session 14): the simulator's executor plays the
+    // others and fails these with what to do, scored as the thesis's timeout.
+    let served = job(serde_json::json!({ EXT_PHYSICS: ["default", "server"] }));
+    assert_eq!(line(&served, 0), line(&plain, 0));
+    let o = ex.run(&served, &trial(1, 9));
+    let why = o.failed.expect("a server experiment fails on the simulator's executor");
+    assert!(
+        why.contains("experiment 1") && why.contains("--servers N"),
+        "{why}"
+    );
+    assert_eq!(o.data_line, ExperimentData::failed().to_line());
 }

@@ -9,6 +9,7 @@ pub mod run;
 pub mod run_mj;
 pub mod run_server;
 pub mod serve;
+pub mod server_pool;
 pub mod validate;
 
 /// A `--physics VARIANT` flag parsed by `parse` (`skillopt_trial::physics::parse_variant` for

@@ -72,6 +72,20 @@ pub struct Args {
     /// Do not re-run the original and each new best with motion recording for trials.mcap.
     #[arg(long)]
     no_motion: bool,
+    /// Play the experiments of the physics variant `server` (`[robust] physics`) on N local
+    /// RCSSServerMJ servers this process starts (loopback; the T1 only; rcsssmj 0.2.1
+    /// installed); the other experiments stay on skillopt's simulator. docs/t1.md,
+    /// "Optimizing with the server in the loop".
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
+    servers: Option<u32>,
+    /// With --servers: the first server's agent port; its monitor is the next, the second
+    /// server's agent the one after, and so on.
+    #[arg(long, value_name = "PORT", default_value_t = 36700, requires = "servers")]
+    server_base_port: u16,
+    /// With --servers: a fresh server after this many trials (rcsssmj 0.2.1 grows over a
+    /// session's life; docs/t1.md).
+    #[arg(long, value_name = "N", default_value_t = 100, requires = "servers")]
+    server_batch: u32,
     /// Log level of the network layer: error, warn, info, debug or trace.
     #[arg(long, env = "SKILLOPT_LOG", default_value = "warn")]
     log: tracing::Level,
@@ -123,9 +137,43 @@ pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
         Some(n) => n,
         None => std::thread::available_parallelism().map_or(1, |n| n.get() as u32),
     };
-    let inner: Arc<dyn TrialExecutor> = match &hooks.executor {
-        Some(e) => e.clone(),
-        None => Arc::new(skillopt_trial::SimExecutor::new()),
+    let on_server = run
+        .config()
+        .robust
+        .physics
+        .iter()
+        .any(|v| v == skillopt_trial::physics::SERVER_VARIANT);
+    match (on_server, args.servers) {
+        (true, None) => bail!(
+            "{}: `[robust] physics` has `server` (experiments on the official server): give --servers N to start N local RCSSServerMJ servers for them",
+            run.setup().config_file
+        ),
+        (false, Some(n)) => bail!(
+            "--servers {n}: {} plays no experiment on the server (add `server` to `[robust] physics`)",
+            run.setup().config_file
+        ),
+        _ => {}
+    }
+    let pool = match args.servers {
+        Some(n) => Some(Arc::new(
+            super::server_pool::ServerPool::local(
+                n,
+                args.server_base_port,
+                args.server_batch,
+                super::server_pool::OnServerError::FailTrial,
+                "optimize",
+            )
+            .with_context(|| format!("--servers {n}: the first server did not start"))?,
+        )),
+        None => None,
+    };
+    let inner: Arc<dyn TrialExecutor> = match (&hooks.executor, &pool) {
+        (Some(e), _) => e.clone(),
+        (None, Some(p)) => Arc::new(super::server_pool::Routed {
+            sim: skillopt_trial::SimExecutor::new(),
+            pool: p.clone(),
+        }),
+        (None, None) => Arc::new(skillopt_trial::SimExecutor::new()),
     };
     let motion = if args.no_motion || hooks.executor.is_some() {
         None

@@ -8,7 +8,8 @@
 //! through one session (`run_mj::server_trial`: the local T1 trial's flow on the server;
 //! each trial starts with a beam, which resets the robot). `--start-server` starts rcsssmj
 //! itself on those (loopback) ports, and with `--server-batch N` a fresh server every N
-//! seeds. Reconnecting to one server is not offered: rcsssmj 0.2.1 degrades over rejoins
+//! seeds, `--servers N` N of them side by side (`server_pool`). Reconnecting to one server
+//! is not offered: rcsssmj 0.2.1 degrades over rejoins
 //! (its memory grows ~30 MB per join, and a monitor that disconnects while the server
 //! sends kills its simulation thread; docs/t1.md). A server that fails is an error, not a
 //! failed trial.
@@ -71,6 +72,10 @@ pub struct Args {
     /// With --start-server: a fresh server every N seeds [default: one for all].
     #[arg(long, value_name = "N", requires = "start_server")]
     pub server_batch: Option<u32>,
+    /// With --start-server: N servers side by side (agent and monitor ports counted up by 2
+    /// from the given ones), a seed on each at once [default: 1].
+    #[arg(long, value_name = "N", requires = "start_server", value_parser = clap::value_parser!(u32).range(1..=64))]
+    pub servers: Option<u32>,
 }
 
 fn parse_scenario(s: &str) -> Result<Scenario, String> {
@@ -134,121 +139,64 @@ fn validate_on_sim(
     )
 }
 
-/// The seeds one after another on the server, through `validate`'s own bookkeeping (one
-/// thread; the executor holds the session).
+/// The seeds on the server(s), through `validate`'s own bookkeeping: one thread per server
+/// (`server_pool`: each its own session; a server that fails stops the validation with its
+/// error).
 fn validate_on_server(
     args: &Args,
     behavior: &Behavior,
     server: &str,
 ) -> anyhow::Result<skillopt_campaign::validate::ValidationReport> {
-    use skillopt_trial::t1::{T1Fixtures, T1Noise};
-    use std::sync::Mutex;
+    use super::server_pool::{OnServerError, ServerPool, SlotServer};
     let monitor = match &args.monitor {
         Some(m) => m.clone(),
         None => super::run_mj::monitor_next_to(server)?,
     };
-    struct State {
-        world: Option<skillopt_rcssservermj::ServerWorld>,
-        local: Option<skillopt_rcssservermj::LocalServer>,
-        since_join: u32,
-        fatal: Option<String>,
-    }
-    let ports = if args.start_server {
-        Some((loopback_port(server)?, loopback_port(&monitor)?))
+    let n = args.servers.unwrap_or(1);
+    let servers: Vec<SlotServer> = if args.start_server {
+        let (a, m) = (loopback_port(server)?, loopback_port(&monitor)?);
+        (0..n)
+            .map(|i| -> anyhow::Result<SlotServer> {
+                let step = |p: u16| {
+                    p.checked_add(2 * i as u16)
+                        .ok_or_else(|| anyhow::anyhow!("--servers {n} from port {p}: past 65535"))
+                };
+                Ok(SlotServer::Local {
+                    agent_port: step(a)?,
+                    monitor_port: step(m)?,
+                })
+            })
+            .collect::<anyhow::Result<_>>()?
     } else {
-        None
+        anyhow::ensure!(
+            n == 1,
+            "--servers {n} needs --start-server (a running server is one)"
+        );
+        vec![SlotServer::Remote {
+            agent: server.to_string(),
+            monitor: monitor.clone(),
+        }]
     };
-    let start = move || -> anyhow::Result<Option<skillopt_rcssservermj::LocalServer>> {
-        match ports {
-            Some((a, m)) => {
-                let mut o = skillopt_rcssservermj::ServerOptions::new(a, m);
-                o.tag = "validate".into();
-                Ok(Some(skillopt_rcssservermj::LocalServer::start(&o)?))
-            }
-            None => Ok(None),
-        }
-    };
-    let local = start()?;
-    let state = Arc::new(Mutex::new(State {
-        world: Some(super::run_mj::connect_world(server, &monitor)?),
-        local,
-        since_join: 0,
-        fatal: None,
-    }));
-    let fixtures = T1Fixtures::builtin()?;
-    let noise = (args.noise == OnOff::On).then(T1Noise::default);
-    let scenario = args.scenario;
-    let batch = args.server_batch.unwrap_or(0);
-    let (b, st, srv, mon) = (
-        behavior.clone(),
-        state.clone(),
-        server.to_string(),
-        monitor.clone(),
-    );
-    let executor = move |_job: &skillopt_net::JobSpec, t: &skillopt_net::TrialSpec| {
-        let mut s = st.lock().unwrap_or_else(|p| p.into_inner());
-        if let Some(f) = &s.fatal {
-            return skillopt_net::TrialOutcome::failure(t.trial_id, f.clone());
-        }
-        if batch > 0 && s.since_join >= batch {
-            // A fresh server: the old one stopped first (its ports are reused).
-            s.world = None;
-            s.local = None;
-            let fresh = start().and_then(|l| {
-                s.local = l;
-                super::run_mj::connect_world(&srv, &mon)
-            });
-            match fresh {
-                Ok(w) => {
-                    s.world = Some(w);
-                    s.since_join = 0;
-                }
-                Err(e) => {
-                    s.fatal = Some(format!("{e:#}"));
-                    return skillopt_net::TrialOutcome::failure(t.trial_id, format!("{e:#}"));
-                }
-            }
-        }
-        s.since_join += 1;
-        let input = skillopt_trial::TrialInput {
-            behavior: &b,
-            spec: scenario.spec(),
-            seed: t.seed,
-            prepare: None,
-        };
-        let world = s.world.as_mut().expect("joined");
-        match super::run_mj::server_trial(world, &input, &fixtures, noise, false, None) {
-            Ok(r) => skillopt_net::TrialOutcome {
-                trial_id: t.trial_id,
-                data_line: r.data.to_line(),
-                failed: r.failed,
-            },
-            Err(e) => {
-                let why = format!(
-                    "rcssservermj trial on --server {srv} (monitor {mon}, seed {}): {e}",
-                    t.seed
-                );
-                s.fatal = Some(why.clone());
-                skillopt_net::TrialOutcome::failure(t.trial_id, why)
-            }
-        }
-    };
+    let pool = Arc::new(ServerPool::new(
+        servers,
+        args.server_batch.unwrap_or(0),
+        OnServerError::Stop,
+        "validate",
+    )?);
     let report = validate(
-        Arc::new(executor),
+        pool.clone(),
         behavior,
         &args.behavior.display().to_string(),
         args.scenario,
         args.seeds,
         args.seed_base,
         args.noise == OnOff::On,
-        1,
+        n as usize,
         // The server plays its own physics.
         &[],
     );
-    let mut s = state.lock().unwrap_or_else(|p| p.into_inner());
-    s.world = None;
-    s.local = None;
-    if let Some(f) = &s.fatal {
+    pool.shutdown();
+    if let Some(f) = pool.fatal() {
         anyhow::bail!("{f}");
     }
     Ok(report)

@@ -1,0 +1,405 @@
+//! T1 trials on RCSSServerMJ servers, one session per server, as a [`TrialExecutor`]
+//! (session 14): `skillopt validate --server` plays its seeds through it, and `skillopt
+//! optimize --servers N` routes the experiments of the physics variant `server`
+//! ([`skillopt_trial::physics::SERVER_VARIANT`]) to N local servers it starts, while the
+//! other experiments stay on skillopt's simulator ([`Routed`]).
+//!
+//! A slot is one server (started here on loopback ports, or a running one given by address)
+//! and the session joined to it. A trial takes an idle slot, waits for one when all are busy,
+//! and gives it back. A server that fails (stops answering, dies, refuses a beam) costs the
+//! trial: with [`OnServerError::FailTrial`] it comes back failed (scored as the thesis's
+//! timeout) and the slot starts a fresh server for the next one, so a long optimization
+//! survives a crashed server; with [`OnServerError::Stop`] (validation: a failed seed would
+//! misstate the skill) every later trial fails with the first error, which the caller
+//! reports. rcsssmj 0.2.1 degrades over rejoins (docs/t1.md), so a session is never
+//! rejoined: `batch` trials on one server, then a fresh server.
+
+use std::sync::{Arc, Condvar, Mutex};
+
+use skillopt_net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
+use skillopt_rcssservermj::{LocalServer, ServerOptions, ServerWorld};
+use skillopt_trial::physics::{SERVER_VARIANT, job_physics, variant_of_experiment};
+use skillopt_trial::t1::{T1Fixtures, T1Noise};
+use skillopt_trial::{DecodedTrial, Robot, SimExecutor, TrialInput, failed_outcome};
+
+/// What a server's failure does to the trials after it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OnServerError {
+    /// The trial fails (scored worst) and the slot starts a fresh server next time.
+    FailTrial,
+    /// Every later trial fails with the first error ([`ServerPool::fatal`] says it).
+    Stop,
+}
+
+/// Where a slot's server is.
+#[derive(Debug, Clone)]
+pub enum SlotServer {
+    /// Started (and restarted) here on these loopback ports.
+    Local { agent_port: u16, monitor_port: u16 },
+    /// Running elsewhere: joined once, never restarted.
+    Remote { agent: String, monitor: String },
+}
+
+impl SlotServer {
+    fn addresses(&self) -> (String, String) {
+        match self {
+            SlotServer::Local {
+                agent_port,
+                monitor_port,
+            } => (
+                format!("127.0.0.1:{agent_port}"),
+                format!("127.0.0.1:{monitor_port}"),
+            ),
+            SlotServer::Remote { agent, monitor } => (agent.clone(), monitor.clone()),
+        }
+    }
+}
+
+struct Slot {
+    server: SlotServer,
+    /// Field order matters: the session goes before its server is stopped.
+    world: Option<ServerWorld>,
+    local: Option<LocalServer>,
+    since_join: u32,
+    /// Trials played and servers started on this slot (for the report).
+    trials: u64,
+    starts: u64,
+}
+
+impl Slot {
+    /// The joined session, a fresh server first when there is none or the batch is done.
+    fn world(&mut self, batch: u32, tag: &str) -> anyhow::Result<&mut ServerWorld> {
+        let batch_done = batch > 0 && self.since_join >= batch;
+        if batch_done && matches!(self.server, SlotServer::Local { .. }) {
+            self.stop();
+        }
+        if self.world.is_none() {
+            if let SlotServer::Local {
+                agent_port,
+                monitor_port,
+            } = self.server
+            {
+                self.local = None;
+                let mut o = ServerOptions::new(agent_port, monitor_port);
+                o.tag = tag.to_string();
+                self.local = Some(LocalServer::start(&o)?);
+                self.starts += 1;
+            }
+            let (agent, monitor) = self.server.addresses();
+            self.world = Some(super::run_mj::connect_world(&agent, &monitor)?);
+            self.since_join = 0;
+        }
+        Ok(self.world.as_mut().expect("joined above"))
+    }
+
+    fn stop(&mut self) {
+        self.world = None;
+        self.local = None;
+    }
+}
+
+/// Trials on a set of servers; see the module docs.
+pub struct ServerPool {
+    /// Decodes the jobs' trials (its base-behaviour cache; it runs none).
+    decoder: SimExecutor,
+    idle: Mutex<Vec<Slot>>,
+    freed: Condvar,
+    fixtures: T1Fixtures,
+    batch: u32,
+    on_error: OnServerError,
+    fatal: Mutex<Option<String>>,
+    tag: String,
+}
+
+impl ServerPool {
+    /// A pool over `servers`; `batch` trials per server before a fresh one (0: never, and a
+    /// remote server is never restarted). Joins the first slot's server now, so that a
+    /// missing rcsssmj or a taken port is an error here and not a run of failed trials.
+    pub fn new(
+        servers: Vec<SlotServer>,
+        batch: u32,
+        on_error: OnServerError,
+        tag: &str,
+    ) -> anyhow::Result<ServerPool> {
+        anyhow::ensure!(!servers.is_empty(), "a server pool needs at least one server");
+        let mut slots: Vec<Slot> = servers
+            .into_iter()
+            .map(|server| Slot {
+                server,
+                world: None,
+                local: None,
+                since_join: 0,
+                trials: 0,
+                starts: 0,
+            })
+            .collect();
+        slots[0].world(batch, tag)?;
+        Ok(ServerPool {
+            decoder: SimExecutor::new(),
+            idle: Mutex::new(slots),
+            freed: Condvar::new(),
+            fixtures: T1Fixtures::builtin()?,
+            batch,
+            on_error,
+            fatal: Mutex::new(None),
+            tag: tag.to_string(),
+        })
+    }
+
+    /// `n` local servers on loopback ports `base`, `base + 1` (agent, monitor), `base + 2`, ...
+    pub fn local(
+        n: u32,
+        base_port: u16,
+        batch: u32,
+        on_error: OnServerError,
+        tag: &str,
+    ) -> anyhow::Result<ServerPool> {
+        anyhow::ensure!(n > 0, "--servers 0: expected at least one server");
+        let top = u32::from(base_port) + 2 * n - 1;
+        anyhow::ensure!(
+            top <= u32::from(u16::MAX),
+            "{n} servers from port {base_port} need ports up to {top}, past 65535"
+        );
+        let servers = (0..n)
+            .map(|i| SlotServer::Local {
+                agent_port: base_port + 2 * i as u16,
+                monitor_port: base_port + 2 * i as u16 + 1,
+            })
+            .collect();
+        ServerPool::new(servers, batch, on_error, tag)
+    }
+
+    /// The first server error, with [`OnServerError::Stop`].
+    pub fn fatal(&self) -> Option<String> {
+        self.fatal.lock().unwrap_or_else(|p| p.into_inner()).clone()
+    }
+
+    /// (trials played, servers started) over the slots that are idle now (all of them once
+    /// no trial runs).
+    pub fn counts(&self) -> (u64, u64) {
+        let idle = self.idle.lock().unwrap_or_else(|p| p.into_inner());
+        idle.iter()
+            .fold((0, 0), |(t, s), slot| (t + slot.trials, s + slot.starts))
+    }
+
+    /// Stops every idle slot's server (the pool's drop does too).
+    pub fn shutdown(&self) {
+        let mut idle = self.idle.lock().unwrap_or_else(|p| p.into_inner());
+        for s in idle.iter_mut() {
+            s.stop();
+        }
+    }
+
+    fn take(&self) -> Slot {
+        let mut idle = self.idle.lock().unwrap_or_else(|p| p.into_inner());
+        loop {
+            if let Some(s) = idle.pop() {
+                return s;
+            }
+            idle = self.freed.wait(idle).unwrap_or_else(|p| p.into_inner());
+        }
+    }
+
+    fn give_back(&self, slot: Slot) {
+        self.idle
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .push(slot);
+        self.freed.notify_one();
+    }
+
+    /// One decoded T1 trial on a server.
+    pub fn run_decoded(&self, trial: &TrialSpec, d: &DecodedTrial) -> TrialOutcome {
+        if d.robot != Robot::T1 {
+            return failed_outcome(
+                trial.trial_id,
+                format!(
+                    "the official server in the loop is RCSSServerMJ, the T1's; this {} job cannot play on it",
+                    d.robot
+                ),
+            );
+        }
+        if let Some(f) = self.fatal() {
+            return failed_outcome(trial.trial_id, f);
+        }
+        let mut slot = self.take();
+        let input = TrialInput {
+            behavior: &d.behavior,
+            spec: d.spec,
+            seed: trial.seed,
+            prepare: None,
+        };
+        let noise = d.noise.then(T1Noise::default);
+        let (agent, monitor) = slot.server.addresses();
+        let result = slot.world(self.batch, &self.tag).and_then(|world| {
+            super::run_mj::server_trial(world, &input, &self.fixtures, noise, false, None)
+                .map_err(anyhow::Error::from)
+        });
+        slot.since_join += 1;
+        slot.trials += 1;
+        let outcome = match result {
+            Ok(r) => TrialOutcome {
+                trial_id: trial.trial_id,
+                data_line: r.data.to_line(),
+                failed: r.failed,
+            },
+            Err(e) => {
+                let why = format!(
+                    "rcssservermj trial on {agent} (monitor {monitor}, seed {}): {e:#}",
+                    trial.seed
+                );
+                tracing::warn!("{why}; the next trial on this slot starts a fresh server");
+                slot.stop();
+                if self.on_error == OnServerError::Stop {
+                    let mut f = self.fatal.lock().unwrap_or_else(|p| p.into_inner());
+                    f.get_or_insert_with(|| why.clone());
+                }
+                failed_outcome(trial.trial_id, why)
+            }
+        };
+        self.give_back(slot);
+        outcome
+    }
+}
+
+impl Drop for ServerPool {
+    fn drop(&mut self) {
+        self.shutdown();
+    }
+}
+
+impl TrialExecutor for ServerPool {
+    fn run(&self, job: &JobSpec, trial: &TrialSpec) -> TrialOutcome {
+        match self.decoder.decode(job, trial) {
+            Ok(d) => self.run_decoded(trial, &d),
+            Err(e) => failed_outcome(trial.trial_id, e),
+        }
+    }
+}
+
+/// skillopt's simulator, except the experiments of the physics variant `server`, which go to
+/// the pool.
+pub struct Routed {
+    pub sim: SimExecutor,
+    pub pool: Arc<ServerPool>,
+}
+
+impl TrialExecutor for Routed {
+    fn run(&self, job: &JobSpec, trial: &TrialSpec) -> TrialOutcome {
+        let on_server = job_physics(job).is_ok_and(|v| {
+            variant_of_experiment(&v, trial.experiment) == Some(SERVER_VARIANT)
+        });
+        if !on_server {
+            return self.sim.run(job, trial);
+        }
+        match self.sim.decode(job, trial) {
+            Ok(d) => self.pool.run_decoded(trial, &d),
+            Err(e) => failed_outcome(trial.trial_id, e),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use skillopt_rcssservermj::server::rcsssmj_available;
+
+    fn job(physics: &[&str]) -> JobSpec {
+        let xml = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../behaviors/t1/stand.xml"
+        ))
+        .unwrap();
+        JobSpec {
+            job_id: "pool-test".into(),
+            behavior_xml: xml,
+            robot_type: 0,
+            scenario: "stand".into(),
+            options: Default::default(),
+            extension: serde_json::json!({ "robot": "t1", "physics": physics }),
+        }
+    }
+
+    /// Experiment `experiment` of the job's own behaviour (its wire string unchanged).
+    fn trial(job: &JobSpec, trial_id: u64, experiment: u32) -> TrialSpec {
+        let b = skillopt_skills::Behavior::from_str(&job.behavior_xml, "job").unwrap();
+        TrialSpec {
+            trial_id,
+            candidate: 0,
+            experiment,
+            seed: 100 + trial_id,
+            skill_wire: skillopt_skills::wire::encode(&b),
+        }
+    }
+
+    impl ServerPool {
+        /// Test fault: kill every idle slot's server (the session stays, as after a crash).
+        fn kill_idle_servers(&self) {
+            let mut idle = self.idle.lock().unwrap();
+            for s in idle.iter_mut() {
+                if let Some(l) = s.local.as_mut() {
+                    l.kill();
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_crashed_server_fails_one_trial_and_the_next_gets_a_fresh_one() {
+        if !rcsssmj_available() {
+            eprintln!(
+                "SKIPPED: rcsssmj is not installed for `python3` (python3 -m pip install rcsssmj==0.2.1, or set RCSSSMJ_PYTHON)"
+            );
+            return;
+        }
+        // Ports 61040-61041 (tests/t1_server.rs has 61010-61035).
+        let pool = Arc::new(ServerPool::local(1, 61040, 0, OnServerError::FailTrial, "pooltest").unwrap());
+        let routed = Routed {
+            sim: SimExecutor::new(),
+            pool: pool.clone(),
+        };
+        let job = job(&["default", "server"]);
+        // Experiment 0 on skillopt's sim, experiment 1 on the server: both stand.
+        let on_sim = routed.run(&job, &trial(&job, 1, 0));
+        assert_eq!(on_sim.failed, None);
+        assert_eq!(pool.counts().0, 0, "the sim's experiment went to the server");
+        let on_server = routed.run(&job, &trial(&job, 2, 1));
+        assert_eq!(on_server.failed, None, "{on_server:?}");
+        assert_eq!(pool.counts(), (1, 1));
+        let stood = skillopt_skills::ExperimentData::from_line(&on_server.data_line).unwrap();
+        assert!(!stood.fall, "{stood:?}");
+        // The server dies between trials: that trial fails (scored as a timeout) and names
+        // the server; the next one starts a fresh server and stands again.
+        pool.kill_idle_servers();
+        let crashed = routed.run(&job, &trial(&job, 3, 1));
+        let why = crashed.failed.clone().expect("a trial on a dead server fails");
+        assert!(why.contains("127.0.0.1:61040"), "{why}");
+        assert_eq!(
+            crashed.data_line,
+            skillopt_skills::ExperimentData::failed().to_line()
+        );
+        let again = routed.run(&job, &trial(&job, 4, 1));
+        assert_eq!(again.failed, None, "{again:?}");
+        assert_eq!(pool.counts(), (3, 2));
+        // A job for the Nao cannot play on the T1's server: it says so, no server used.
+        let nao = JobSpec {
+            behavior_xml: std::fs::read_to_string(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../behaviors/thesis/original/GetUpBack.xml"
+            ))
+            .unwrap(),
+            scenario: "getup-back".into(),
+            extension: serde_json::json!({ "physics": ["default", "server"] }),
+            ..job.clone()
+        };
+        let refused = routed.run(&nao, &trial(&nao, 5, 1));
+        let why = refused.failed.expect("a Nao trial on the T1's server fails");
+        assert!(why.contains("RCSSServerMJ") && why.contains("nao job"), "{why}");
+        assert_eq!(pool.counts(), (3, 2));
+        drop(routed);
+        pool.shutdown();
+        for p in [61040, 61041] {
+            assert!(std::net::TcpListener::bind(("127.0.0.1", p)).is_ok(), "port {p}");
+        }
+    }
+}
