@@ -172,11 +172,14 @@ fn a_server_that_dies_or_stops_answering_mid_run_is_an_error_within_10_s() {
     fault_mid_run(61022, |s| s.pause(true));
 }
 
-#[test]
-fn validate_starts_a_fresh_server_per_batch_and_counts_the_seeds() {
-    if skip() {
-        return;
-    }
+/// `validate` of the stand on 3 seeds on servers it starts from agent port `port` with
+/// `extra` flags: every seed stands, and afterwards `ports` are free again (the servers it
+/// started are gone).
+fn validate_stand_on_started_servers(
+    port: u16,
+    extra: &[&str],
+    ports: std::ops::RangeInclusive<u16>,
+) {
     let out = skillopt()
         .arg("validate")
         .arg(repo("behaviors/t1/stand.xml"))
@@ -189,8 +192,14 @@ fn validate_starts_a_fresh_server_per_batch_and_counts_the_seeds() {
             "3",
             "--json",
         ])
-        .args(["--server", "127.0.0.1:61030", "--protocol", "rcssservermj"])
-        .args(["--start-server", "--server-batch", "2"])
+        .args([
+            "--server",
+            &format!("127.0.0.1:{port}"),
+            "--protocol",
+            "rcssservermj",
+        ])
+        .arg("--start-server")
+        .args(extra)
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -200,40 +209,20 @@ fn validate_starts_a_fresh_server_per_batch_and_counts_the_seeds() {
     assert_eq!(r["successes"], 3, "{r}");
     assert_eq!(r["failed"], 0, "{r}");
     assert_eq!(r["data"].as_array().unwrap().len(), 3);
-    // The servers it started are gone: the ports are free again.
-    for p in [61030, 61031] {
+    for p in ports {
         assert!(
             std::net::TcpListener::bind(("127.0.0.1", p)).is_ok(),
             "port {p}"
         );
     }
-    // Two servers side by side (ports 61032-61035): the same seeds, the same outcomes.
-    let out = skillopt()
-        .arg("validate")
-        .arg(repo("behaviors/t1/stand.xml"))
-        .args([
-            "--robot",
-            "t1",
-            "--scenario",
-            "stand",
-            "--seeds",
-            "3",
-            "--json",
-        ])
-        .args(["--server", "127.0.0.1:61032", "--protocol", "rcssservermj"])
-        .args(["--start-server", "--servers", "2"])
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{stderr}");
-    let two = &json_lines(&out.stdout)[0];
-    assert_eq!(two["seeds"], 3);
-    assert_eq!(two["successes"], 3, "{two}");
-    assert_eq!(two["failed"], 0, "{two}");
-    for p in 61032..=61035 {
-        assert!(
-            std::net::TcpListener::bind(("127.0.0.1", p)).is_ok(),
-            "port {p}"
-        );
+}
+
+#[test]
+fn validate_starts_a_fresh_server_per_batch_and_counts_the_seeds() {
+    if skip() {
+        return;
     }
+    validate_stand_on_started_servers(61030, &["--server-batch", "2"], 61030..=61031);
+    // Two servers side by side (ports 61032-61035, session 14's `--servers`).
+    validate_stand_on_started_servers(61032, &["--servers", "2"], 61032..=61035);
 }

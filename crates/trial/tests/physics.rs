@@ -120,7 +120,9 @@ fn the_executor_plays_variant_experiment_mod_n() {
     let served = job(serde_json::json!({ EXT_PHYSICS: ["default", "server"] }));
     assert_eq!(line(&served, 0), line(&plain, 0));
     let o = ex.run(&served, &trial(1, 9));
-    let why = o.failed.expect("a server experiment fails on the simulator's executor");
+    let why = o
+        .failed
+        .expect("a server experiment fails on the simulator's executor");
     assert!(
         why.contains("experiment 1") && why.contains("--servers N"),
         "{why}"

@@ -80,7 +80,12 @@ pub struct Args {
     servers: Option<u32>,
     /// With --servers: the first server's agent port; its monitor is the next, the second
     /// server's agent the one after, and so on.
-    #[arg(long, value_name = "PORT", default_value_t = 36700, requires = "servers")]
+    #[arg(
+        long,
+        value_name = "PORT",
+        default_value_t = 36700,
+        requires = "servers"
+    )]
     server_base_port: u16,
     /// With --servers: a fresh server after this many trials (rcsssmj 0.2.1 grows over a
     /// session's life; docs/t1.md).

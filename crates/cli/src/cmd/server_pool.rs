@@ -121,7 +121,10 @@ impl ServerPool {
         on_error: OnServerError,
         tag: &str,
     ) -> anyhow::Result<ServerPool> {
-        anyhow::ensure!(!servers.is_empty(), "a server pool needs at least one server");
+        anyhow::ensure!(
+            !servers.is_empty(),
+            "a server pool needs at least one server"
+        );
         let mut slots: Vec<Slot> = servers
             .into_iter()
             .map(|server| Slot {
@@ -286,9 +289,8 @@ pub struct Routed {
 
 impl TrialExecutor for Routed {
     fn run(&self, job: &JobSpec, trial: &TrialSpec) -> TrialOutcome {
-        let on_server = job_physics(job).is_ok_and(|v| {
-            variant_of_experiment(&v, trial.experiment) == Some(SERVER_VARIANT)
-        });
+        let on_server = job_physics(job)
+            .is_ok_and(|v| variant_of_experiment(&v, trial.experiment) == Some(SERVER_VARIANT));
         if !on_server {
             return self.sim.run(job, trial);
         }
@@ -353,7 +355,8 @@ mod tests {
             return;
         }
         // Ports 61040-61041 (tests/t1_server.rs has 61010-61035).
-        let pool = Arc::new(ServerPool::local(1, 61040, 0, OnServerError::FailTrial, "pooltest").unwrap());
+        let pool =
+            Arc::new(ServerPool::local(1, 61040, 0, OnServerError::FailTrial, "pooltest").unwrap());
         let routed = Routed {
             sim: SimExecutor::new(),
             pool: pool.clone(),
@@ -362,7 +365,11 @@ mod tests {
         // Experiment 0 on skillopt's sim, experiment 1 on the server: both stand.
         let on_sim = routed.run(&job, &trial(&job, 1, 0));
         assert_eq!(on_sim.failed, None);
-        assert_eq!(pool.counts().0, 0, "the sim's experiment went to the server");
+        assert_eq!(
+            pool.counts().0,
+            0,
+            "the sim's experiment went to the server"
+        );
         let on_server = routed.run(&job, &trial(&job, 2, 1));
         assert_eq!(on_server.failed, None, "{on_server:?}");
         assert_eq!(pool.counts(), (1, 1));
@@ -372,7 +379,10 @@ mod tests {
         // the server; the next one starts a fresh server and stands again.
         pool.kill_idle_servers();
         let crashed = routed.run(&job, &trial(&job, 3, 1));
-        let why = crashed.failed.clone().expect("a trial on a dead server fails");
+        let why = crashed
+            .failed
+            .clone()
+            .expect("a trial on a dead server fails");
         assert!(why.contains("127.0.0.1:61040"), "{why}");
         assert_eq!(
             crashed.data_line,
@@ -393,13 +403,21 @@ mod tests {
             ..job.clone()
         };
         let refused = routed.run(&nao, &trial(&nao, 5, 1));
-        let why = refused.failed.expect("a Nao trial on the T1's server fails");
-        assert!(why.contains("RCSSServerMJ") && why.contains("nao job"), "{why}");
+        let why = refused
+            .failed
+            .expect("a Nao trial on the T1's server fails");
+        assert!(
+            why.contains("RCSSServerMJ") && why.contains("nao job"),
+            "{why}"
+        );
         assert_eq!(pool.counts(), (3, 2));
         drop(routed);
         pool.shutdown();
         for p in [61040, 61041] {
-            assert!(std::net::TcpListener::bind(("127.0.0.1", p)).is_ok(), "port {p}");
+            assert!(
+                std::net::TcpListener::bind(("127.0.0.1", p)).is_ok(),
+                "port {p}"
+            );
         }
     }
 }
