@@ -116,6 +116,8 @@ pub struct DecodedTrial {
     /// The job's noise setting ([`job_noise`]).
     pub noise: bool,
     pub robot: Robot,
+    /// The Nao's type, 0-4 (`JobSpec::robot_type`).
+    pub robot_type: u8,
     /// The experiment's physics variant ([`variant_of_experiment`]; None: the default).
     pub variant: Option<String>,
 }
@@ -155,6 +157,7 @@ impl SimExecutor {
             spec,
             noise,
             robot,
+            robot_type: job.robot_type,
             variant,
         })
     }
@@ -169,13 +172,14 @@ impl TrialExecutor for SimExecutor {
             noise,
             robot,
             variant,
+            ..
         } = match self.decode(job, trial) {
             Ok(d) => d,
             Err(e) => return fail(e),
         };
         if variant.as_deref() == Some(SERVER_VARIANT) {
             return fail(format!(
-                "experiment {} plays on the official server (physics variant `{SERVER_VARIANT}`), and this worker runs skillopt's simulator only: run the optimization with `skillopt optimize --servers N` (local rcssservermj servers for the T1), or drop `{SERVER_VARIANT}` from `[robust] physics`",
+                "experiment {} plays on the official server (physics variant `{SERVER_VARIANT}`), and this worker runs skillopt's simulator only: run the optimization with `skillopt optimize --servers N` (local RCSSServerMJ servers for the T1, SimSpark for the Nao), or drop `{SERVER_VARIANT}` from `[robust] physics`",
                 trial.experiment
             ));
         }

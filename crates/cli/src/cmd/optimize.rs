@@ -73,13 +73,14 @@ pub struct Args {
     #[arg(long)]
     no_motion: bool,
     /// Play the experiments of the physics variant `server` (`[robust] physics`) on N local
-    /// RCSSServerMJ servers this process starts (loopback; the T1 only; rcsssmj 0.2.1
-    /// installed); the other experiments stay on skillopt's simulator. docs/t1.md,
-    /// "Optimizing with the server in the loop".
+    /// official servers this process starts (loopback): RCSSServerMJ for the T1 (rcsssmj
+    /// 0.2.1 installed), SimSpark for the Nao (rcssserver3d built, ../shared/simspark/); the
+    /// other experiments stay on skillopt's simulator. docs/optimizers.md, "Physics-robust
+    /// scoring".
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
     servers: Option<u32>,
-    /// With --servers: the first server's agent port; its monitor is the next, the second
-    /// server's agent the one after, and so on.
+    /// With --servers, the T1's: the first server's agent port; its monitor is the next, the
+    /// second server's agent the one after, and so on (SimSpark picks free ports itself).
     #[arg(
         long,
         value_name = "PORT",
@@ -162,6 +163,7 @@ pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
     let pool = match args.servers {
         Some(n) => Some(Arc::new(
             super::server_pool::ServerPool::local(
+                run.setup().robot,
                 n,
                 args.server_base_port,
                 args.server_batch,

@@ -1,23 +1,25 @@
-//! T1 trials on RCSSServerMJ servers, one session per server, as a [`TrialExecutor`]
-//! (session 14): `skillopt validate --server` plays its seeds through it, and `skillopt
-//! optimize --servers N` routes the experiments of the physics variant `server`
+//! Trials on the robots' official servers as a [`TrialExecutor`] (session 14): the T1's on
+//! RCSSServerMJ (one session per server, each trial starting with a beam), the Nao's on
+//! SimSpark (rcssserver3d; a fresh agent per trial, as `skillopt run --server` plays it).
+//! `skillopt validate --server` plays its T1 seeds through it, and `skillopt optimize
+//! --servers N` routes the experiments of the physics variant `server`
 //! ([`skillopt_trial::physics::SERVER_VARIANT`]) to N local servers it starts, while the
 //! other experiments stay on skillopt's simulator ([`Routed`]).
 //!
-//! A slot is one server (started here on loopback ports, or a running one given by address)
-//! and the session joined to it. A trial takes an idle slot, waits for one when all are busy,
-//! and gives it back. A server that fails (stops answering, dies, refuses a beam) costs the
-//! trial: with [`OnServerError::FailTrial`] it comes back failed (scored as the thesis's
-//! timeout) and the slot starts a fresh server for the next one, so a long optimization
-//! survives a crashed server; with [`OnServerError::Stop`] (validation: a failed seed would
-//! misstate the skill) every later trial fails with the first error, which the caller
-//! reports. rcsssmj 0.2.1 degrades over rejoins (docs/t1.md), so a session is never
-//! rejoined: `batch` trials on one server, then a fresh server.
+//! A slot is one server (started here on loopback ports, or a running one given by address).
+//! A trial takes an idle slot, waits for one when all are busy, and gives it back. A server
+//! that fails (stops answering, dies, refuses a beam) costs the trial: with
+//! [`OnServerError::FailTrial`] it comes back failed (scored as the thesis's timeout) and the
+//! slot starts a fresh server for the next one, so a long optimization survives a crashed
+//! server; with [`OnServerError::Stop`] (validation: a failed seed would misstate the skill)
+//! every later trial fails with the first error, which the caller reports. rcsssmj 0.2.1
+//! degrades over rejoins (docs/t1.md), so a T1 session is never rejoined: `batch` trials on
+//! one server, then a fresh server (SimSpark's too, for the same bounded growth).
 
 use std::sync::{Arc, Condvar, Mutex};
 
 use skillopt_net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
-use skillopt_rcssservermj::{LocalServer, ServerOptions, ServerWorld};
+use skillopt_rcssservermj::ServerWorld;
 use skillopt_trial::physics::{SERVER_VARIANT, job_physics, variant_of_experiment};
 use skillopt_trial::t1::{T1Fixtures, T1Noise};
 use skillopt_trial::{DecodedTrial, Robot, SimExecutor, TrialInput, failed_outcome};
@@ -34,60 +36,91 @@ pub enum OnServerError {
 /// Where a slot's server is.
 #[derive(Debug, Clone)]
 pub enum SlotServer {
-    /// Started (and restarted) here on these loopback ports.
+    /// RCSSServerMJ, started (and restarted) here on these loopback ports.
     Local { agent_port: u16, monitor_port: u16 },
+    /// SimSpark, started (and restarted) here; it picks free loopback ports itself.
+    LocalSimSpark,
     /// Running elsewhere: joined once, never restarted.
     Remote { agent: String, monitor: String },
 }
 
-impl SlotServer {
+/// A server this process started.
+enum Started {
+    Mj(skillopt_rcssservermj::LocalServer),
+    SimSpark(skillopt_simspark::LocalServer),
+}
+
+impl Started {
     fn addresses(&self) -> (String, String) {
         match self {
-            SlotServer::Local {
-                agent_port,
-                monitor_port,
-            } => (
-                format!("127.0.0.1:{agent_port}"),
-                format!("127.0.0.1:{monitor_port}"),
-            ),
-            SlotServer::Remote { agent, monitor } => (agent.clone(), monitor.clone()),
+            Started::Mj(s) => (s.agent_addr(), s.monitor_addr()),
+            Started::SimSpark(s) => (s.agent_addr(), s.monitor_addr()),
+        }
+    }
+
+    #[cfg(test)]
+    fn kill(&mut self) {
+        match self {
+            Started::Mj(s) => s.kill(),
+            Started::SimSpark(s) => s.kill(),
         }
     }
 }
 
 struct Slot {
     server: SlotServer,
-    /// Field order matters: the session goes before its server is stopped.
+    /// The T1's session. Field order matters: it goes before its server is stopped.
     world: Option<ServerWorld>,
-    local: Option<LocalServer>,
-    since_join: u32,
+    local: Option<Started>,
+    since_start: u32,
     /// Trials played and servers started on this slot (for the report).
     trials: u64,
     starts: u64,
 }
 
 impl Slot {
-    /// The joined session, a fresh server first when there is none or the batch is done.
-    fn world(&mut self, batch: u32, tag: &str) -> anyhow::Result<&mut ServerWorld> {
-        let batch_done = batch > 0 && self.since_join >= batch;
-        if batch_done && matches!(self.server, SlotServer::Local { .. }) {
+    /// The server's (agent, monitor) addresses, a fresh server first when this slot starts
+    /// its own and has none or its batch is done.
+    fn server(&mut self, batch: u32, tag: &str) -> anyhow::Result<(String, String)> {
+        let own = !matches!(self.server, SlotServer::Remote { .. });
+        if own && batch > 0 && self.since_start >= batch {
             self.stop();
         }
+        if own && self.local.is_none() {
+            self.world = None;
+            self.local = Some(match self.server {
+                SlotServer::Local {
+                    agent_port,
+                    monitor_port,
+                } => {
+                    let mut o = skillopt_rcssservermj::ServerOptions::new(agent_port, monitor_port);
+                    o.tag = tag.to_string();
+                    Started::Mj(skillopt_rcssservermj::LocalServer::start(&o)?)
+                }
+                SlotServer::LocalSimSpark => {
+                    let o = skillopt_simspark::ServerOptions {
+                        tag: tag.to_string(),
+                        ..Default::default()
+                    };
+                    Started::SimSpark(skillopt_simspark::LocalServer::start(&o)?)
+                }
+                SlotServer::Remote { .. } => unreachable!("not our own"),
+            });
+            self.starts += 1;
+            self.since_start = 0;
+        }
+        Ok(match (&self.local, &self.server) {
+            (Some(l), _) => l.addresses(),
+            (None, SlotServer::Remote { agent, monitor }) => (agent.clone(), monitor.clone()),
+            (None, _) => unreachable!("started above"),
+        })
+    }
+
+    /// The T1's joined session on this slot's server.
+    fn world(&mut self, batch: u32, tag: &str) -> anyhow::Result<&mut ServerWorld> {
+        let (agent, monitor) = self.server(batch, tag)?;
         if self.world.is_none() {
-            if let SlotServer::Local {
-                agent_port,
-                monitor_port,
-            } = self.server
-            {
-                self.local = None;
-                let mut o = ServerOptions::new(agent_port, monitor_port);
-                o.tag = tag.to_string();
-                self.local = Some(LocalServer::start(&o)?);
-                self.starts += 1;
-            }
-            let (agent, monitor) = self.server.addresses();
             self.world = Some(super::run_mj::connect_world(&agent, &monitor)?);
-            self.since_join = 0;
         }
         Ok(self.world.as_mut().expect("joined above"))
     }
@@ -100,6 +133,8 @@ impl Slot {
 
 /// Trials on a set of servers; see the module docs.
 pub struct ServerPool {
+    /// The robot whose server this is (a job for the other fails its trials).
+    robot: Robot,
     /// Decodes the jobs' trials (its base-behaviour cache; it runs none).
     decoder: SimExecutor,
     idle: Mutex<Vec<Slot>>,
@@ -112,10 +147,13 @@ pub struct ServerPool {
 }
 
 impl ServerPool {
-    /// A pool over `servers`; `batch` trials per server before a fresh one (0: never, and a
-    /// remote server is never restarted). Joins the first slot's server now, so that a
-    /// missing rcsssmj or a taken port is an error here and not a run of failed trials.
+    /// A pool over `servers` for `robot` (RCSSServerMJ for the T1, SimSpark for the Nao);
+    /// `batch` trials per server before a fresh one (0: never, and a remote server is never
+    /// restarted). Starts the first slot's server now (and joins it, for the T1), so that a
+    /// missing server install or a taken port is an error here and not a run of failed
+    /// trials.
     pub fn new(
+        robot: Robot,
         servers: Vec<SlotServer>,
         batch: u32,
         on_error: OnServerError,
@@ -131,13 +169,21 @@ impl ServerPool {
                 server,
                 world: None,
                 local: None,
-                since_join: 0,
+                since_start: 0,
                 trials: 0,
                 starts: 0,
             })
             .collect();
-        slots[0].world(batch, tag)?;
+        match robot {
+            Robot::T1 => {
+                slots[0].world(batch, tag)?;
+            }
+            Robot::Nao => {
+                slots[0].server(batch, tag)?;
+            }
+        }
         Ok(ServerPool {
+            robot,
             decoder: SimExecutor::new(),
             idle: Mutex::new(slots),
             freed: Condvar::new(),
@@ -149,8 +195,10 @@ impl ServerPool {
         })
     }
 
-    /// `n` local servers on loopback ports `base`, `base + 1` (agent, monitor), `base + 2`, ...
+    /// `n` local servers for `robot`: the T1's RCSSServerMJ on loopback ports `base`,
+    /// `base + 1` (agent, monitor), `base + 2`, ...; the Nao's SimSpark on free ports it picks.
     pub fn local(
+        robot: Robot,
         n: u32,
         base_port: u16,
         batch: u32,
@@ -158,18 +206,23 @@ impl ServerPool {
         tag: &str,
     ) -> anyhow::Result<ServerPool> {
         anyhow::ensure!(n > 0, "--servers 0: expected at least one server");
-        let top = u32::from(base_port) + 2 * n - 1;
-        anyhow::ensure!(
-            top <= u32::from(u16::MAX),
-            "{n} servers from port {base_port} need ports up to {top}, past 65535"
-        );
-        let servers = (0..n)
-            .map(|i| SlotServer::Local {
-                agent_port: base_port + 2 * i as u16,
-                monitor_port: base_port + 2 * i as u16 + 1,
-            })
-            .collect();
-        ServerPool::new(servers, batch, on_error, tag)
+        let servers = match robot {
+            Robot::T1 => {
+                let top = u32::from(base_port) + 2 * n - 1;
+                anyhow::ensure!(
+                    top <= u32::from(u16::MAX),
+                    "{n} servers from port {base_port} need ports up to {top}, past 65535"
+                );
+                (0..n)
+                    .map(|i| SlotServer::Local {
+                        agent_port: base_port + 2 * i as u16,
+                        monitor_port: base_port + 2 * i as u16 + 1,
+                    })
+                    .collect()
+            }
+            Robot::Nao => (0..n).map(|_| SlotServer::LocalSimSpark).collect(),
+        };
+        ServerPool::new(robot, servers, batch, on_error, tag)
     }
 
     /// The first server error, with [`OnServerError::Stop`].
@@ -211,13 +264,14 @@ impl ServerPool {
         self.freed.notify_one();
     }
 
-    /// One decoded T1 trial on a server.
+    /// One decoded trial on a server.
     pub fn run_decoded(&self, trial: &TrialSpec, d: &DecodedTrial) -> TrialOutcome {
-        if d.robot != Robot::T1 {
+        if d.robot != self.robot {
             return failed_outcome(
                 trial.trial_id,
                 format!(
-                    "the official server in the loop is RCSSServerMJ, the T1's; this {} job cannot play on it",
+                    "this run's servers are {}; a {} job cannot play on them",
+                    server_name(self.robot),
                     d.robot
                 ),
             );
@@ -226,29 +280,22 @@ impl ServerPool {
             return failed_outcome(trial.trial_id, f);
         }
         let mut slot = self.take();
-        let input = TrialInput {
-            behavior: &d.behavior,
-            spec: d.spec,
-            seed: trial.seed,
-            prepare: None,
+        let result = match self.robot {
+            Robot::T1 => self.t1_trial(&mut slot, trial, d),
+            Robot::Nao => self.nao_trial(&mut slot, trial, d),
         };
-        let noise = d.noise.then(T1Noise::default);
-        let (agent, monitor) = slot.server.addresses();
-        let result = slot.world(self.batch, &self.tag).and_then(|world| {
-            super::run_mj::server_trial(world, &input, &self.fixtures, noise, false, None)
-                .map_err(anyhow::Error::from)
-        });
-        slot.since_join += 1;
+        slot.since_start += 1;
         slot.trials += 1;
         let outcome = match result {
-            Ok(r) => TrialOutcome {
+            Ok(data_line_and_failure) => TrialOutcome {
                 trial_id: trial.trial_id,
-                data_line: r.data.to_line(),
-                failed: r.failed,
+                data_line: data_line_and_failure.0,
+                failed: data_line_and_failure.1,
             },
             Err(e) => {
                 let why = format!(
-                    "rcssservermj trial on {agent} (monitor {monitor}, seed {}): {e:#}",
+                    "{} trial (seed {}): {e:#}",
+                    server_name(self.robot),
                     trial.seed
                 );
                 tracing::warn!("{why}; the next trial on this slot starts a fresh server");
@@ -262,6 +309,55 @@ impl ServerPool {
         };
         self.give_back(slot);
         outcome
+    }
+
+    /// The T1's trial on the slot's session: (data line, why it failed as a trial).
+    fn t1_trial(
+        &self,
+        slot: &mut Slot,
+        trial: &TrialSpec,
+        d: &DecodedTrial,
+    ) -> anyhow::Result<(String, Option<String>)> {
+        let input = TrialInput {
+            behavior: &d.behavior,
+            spec: d.spec,
+            seed: trial.seed,
+            prepare: None,
+        };
+        let noise = d.noise.then(T1Noise::default);
+        let (agent, monitor) = slot.server(self.batch, &self.tag)?;
+        let world = slot.world(self.batch, &self.tag)?;
+        let r = super::run_mj::server_trial(world, &input, &self.fixtures, noise, false, None)
+            .map_err(|e| anyhow::anyhow!("on {agent} (monitor {monitor}): {e}"))?;
+        Ok((r.data.to_line(), r.failed))
+    }
+
+    /// The Nao's trial on the slot's SimSpark, a fresh agent (robot) of the job's type, with
+    /// skillopt's noise on the agent's side when the job has noise (`run --server
+    /// --agent-noise`).
+    fn nao_trial(
+        &self,
+        slot: &mut Slot,
+        trial: &TrialSpec,
+        d: &DecodedTrial,
+    ) -> anyhow::Result<(String, Option<String>)> {
+        let (agent, monitor) = slot.server(self.batch, &self.tag)?;
+        let setup = super::run_server::ServerSetup::new(&d.spec, None)?;
+        let noise = d.noise.then(super::run_server::skillopt_agent_noise);
+        let t = super::run_server::server_trial_for(&d.spec, &d.behavior, &setup, trial.seed, noise);
+        let mut cfg = skillopt_simspark::SessionConfig::new(&agent, Some(&monitor), d.robot_type);
+        cfg.startup_timeout = std::time::Duration::from_secs(6);
+        let r = skillopt_simspark::trial::run_trial_fresh_agent(cfg, &t)
+            .map_err(|e| anyhow::anyhow!("on {agent} (monitor {monitor}): {e}"))?;
+        Ok((r.data.to_line(), None))
+    }
+}
+
+/// The server a robot's trials play on.
+fn server_name(robot: Robot) -> &'static str {
+    match robot {
+        Robot::T1 => "RCSSServerMJ (the T1's)",
+        Robot::Nao => "SimSpark (the Nao's)",
     }
 }
 
@@ -356,7 +452,14 @@ mod tests {
         }
         // Ports 61040-61041 (tests/t1_server.rs has 61010-61035).
         let pool =
-            Arc::new(ServerPool::local(1, 61040, 0, OnServerError::FailTrial, "pooltest").unwrap());
+            Arc::new(ServerPool::local(
+                Robot::T1,
+                1,
+                61040,
+                0,
+                OnServerError::FailTrial,
+                "pooltest",
+            ).unwrap());
         let routed = Routed {
             sim: SimExecutor::new(),
             pool: pool.clone(),
@@ -419,5 +522,55 @@ mod tests {
                 "port {p}"
             );
         }
+    }
+
+    #[test]
+    fn the_naos_server_experiments_play_on_simspark_and_survive_its_crash() {
+        if skillopt_simspark::server::find_rcssserver3d().is_none() {
+            eprintln!(
+                "SKIPPED: rcssserver3d is not on PATH (build ../shared/simspark, then `. ../shared/simspark/env.sh`)"
+            );
+            return;
+        }
+        let side_left = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../behaviors/thesis/original/SideLeft.xml"
+        ))
+        .unwrap();
+        let job = JobSpec {
+            job_id: "pool-nao".into(),
+            behavior_xml: side_left,
+            robot_type: 0,
+            scenario: "side-left".into(),
+            options: Default::default(),
+            extension: serde_json::json!({ "physics": ["default", "server"] }),
+        };
+        let pool = Arc::new(
+            ServerPool::local(Robot::Nao, 1, 0, 0, OnServerError::FailTrial, "pooltest").unwrap(),
+        );
+        let routed = Routed {
+            sim: SimExecutor::new(),
+            pool: pool.clone(),
+        };
+        let on_sim = routed.run(&job, &trial(&job, 1, 0));
+        assert_eq!(on_sim.failed, None);
+        let on_server = routed.run(&job, &trial(&job, 2, 1));
+        assert_eq!(on_server.failed, None, "{on_server:?}");
+        assert_eq!(pool.counts(), (1, 1));
+        // A real trial's data, not the failed one's: the side walk moved the torso.
+        let d = skillopt_skills::ExperimentData::from_line(&on_server.data_line).unwrap();
+        assert!(d.time_s < 100.0 && d.xdist_m.hypot(d.ydist_m) > 0.01, "{d:?}");
+        pool.kill_idle_servers();
+        let crashed = routed.run(&job, &trial(&job, 3, 1));
+        let why = crashed.failed.expect("a trial on a dead SimSpark fails");
+        assert!(why.contains("SimSpark") && why.contains("seed 103"), "{why}");
+        let again = routed.run(&job, &trial(&job, 4, 1));
+        assert_eq!(again.failed, None, "{again:?}");
+        assert_eq!(pool.counts(), (3, 2));
+        // The T1's jobs cannot play on the Nao's server.
+        let t1 = self::job(&["default", "server"]);
+        let refused = routed.run(&t1, &trial(&t1, 5, 1));
+        let why = refused.failed.expect("a T1 trial on SimSpark fails");
+        assert!(why.contains("SimSpark") && why.contains("t1 job"), "{why}");
     }
 }

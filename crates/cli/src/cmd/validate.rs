@@ -178,6 +178,7 @@ fn validate_on_server(
         }]
     };
     let pool = Arc::new(ServerPool::new(
+        skillopt_trial::Robot::T1,
         servers,
         args.server_batch.unwrap_or(0),
         OnServerError::Stop,
