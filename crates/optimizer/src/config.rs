@@ -324,7 +324,7 @@ pub const T1_PHYSICS_TERMS: [&str; 2] = ["diag_approx", "exact_diag"];
 /// The numeric terms `KNOB_VALUE` of a physics variant: name and allowed range (the same
 /// table as `skillopt_trial::physics::KNOBS`, which applies them; the driver's tests check
 /// that the two agree, since this crate may not depend on the trial crate).
-pub const PHYSICS_KNOBS: [(&str, f64, f64); 8] = [
+pub const PHYSICS_KNOBS: [(&str, f64, f64); 9] = [
     ("friction", 0.05, 100.0),
     ("slip", 0.0, 0.1),
     ("armature", 0.0, 0.1),
@@ -333,6 +333,7 @@ pub const PHYSICS_KNOBS: [(&str, f64, f64); 8] = [
     ("joint_damping", 0.0, 10.0),
     ("motor_gain", 1e2, 1e9),
     ("prediction", 0.0, 0.05),
+    ("surface_layer", 0.0, 0.01),
 ];
 
 /// The whole variant whose experiments play on the robot's official server (session 14;

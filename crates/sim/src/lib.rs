@@ -21,6 +21,6 @@ pub use t1::{
 };
 pub use world::{
     CYCLE_S, FootBox, FootForce, KinematicState, NoiseConfig, Perception, PhysicsSettings,
-    SIMSPARK_CONTACT_ERP_CFM, SIMSPARK_JOINT_STOPS, SimError, StartState, World, WorldConfig,
-    WorldState,
+    SIMSPARK_CONTACT_ERP_CFM, SIMSPARK_CONTACT_SURFACE_LAYER_M, SIMSPARK_JOINT_STOPS, SimError,
+    StartState, World, WorldConfig, WorldState,
 };

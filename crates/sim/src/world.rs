@@ -149,7 +149,15 @@ pub struct PhysicsSettings {
     /// SimSpark's robot-ground pair: [`SIMSPARK_CONTACT_ERP_CFM`]) instead of rapier's
     /// mass-normalized one (`contact_hz`, `contact_damping_ratio`). Off (`None`) in the default.
     pub ode_contacts: Option<[f32; 2]>,
+    /// ODE's contact surface layer, m (vendored rapier patch 34; SimSpark's spark.rb sets
+    /// [`SIMSPARK_CONTACT_SURFACE_LAYER_M`]): the robot's contacts leave a penetration up to
+    /// this depth uncorrected, so a resting robot sinks this far in. 0 in the default.
+    pub contact_surface_layer_m: f32,
 }
+
+/// SimSpark's contact surface layer (`world.setContactSurfaceLayer(0.001)` in spark.rb;
+/// nao-model.md 3.2).
+pub const SIMSPARK_CONTACT_SURFACE_LAYER_M: f32 = 0.001;
 
 /// SimSpark's world ERP: not set in spark.rb, so ODE's default (nao-model.md 3.2).
 pub const SIMSPARK_WORLD_ERP: f32 = 0.2;
@@ -211,6 +219,7 @@ impl PhysicsSettings {
             speculative_contacts: true,
             condensed_motor_contacts: false,
             ode_contacts: None,
+            contact_surface_layer_m: 0.0,
         }
     }
 
@@ -651,6 +660,7 @@ impl World {
             speculative_contacts: ps.speculative_contacts,
             condensed_motor_contacts: ps.condensed_motor_contacts,
             ode_contacts: ps.ode_contacts.map(|[erp, cfm]| (erp, cfm)),
+            contact_surface_layer: ps.contact_surface_layer_m.max(0.0),
             ode_joint_stops: ps.ode_stops,
             normalized_prediction_distance: ps.prediction_distance_m
                 + if ps.ode_joint_erp > 0.0 {

@@ -60,7 +60,7 @@ pub const PRESETS: [&str; 11] = [
 
 /// The numeric knobs of a variant: (name, allowed range, what it sets). The ranges are
 /// sanity bounds (far outside them rapier's solver is not the question any more).
-pub const KNOBS: [(&str, f64, f64, &str); 8] = [
+pub const KNOBS: [(&str, f64, f64, &str); 9] = [
     (
         "friction",
         0.05,
@@ -98,6 +98,12 @@ pub const KNOBS: [(&str, f64, f64, &str); 8] = [
         0.0,
         0.05,
         "contact prediction distance, m (rapier's 0.02; ODE's contacts start on overlap)",
+    ),
+    (
+        "surface_layer",
+        0.0,
+        0.01,
+        "contact surface layer, m: penetration left uncorrected (ODE's; SimSpark's 0.001)",
     ),
 ];
 
@@ -169,6 +175,10 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
                     "motor_gain" => PhysicsSettings { motor_gain: v, ..p },
                     "prediction" => PhysicsSettings {
                         prediction_distance_m: v,
+                        ..p
+                    },
+                    "surface_layer" => PhysicsSettings {
+                        contact_surface_layer_m: v,
                         ..p
                     },
                     _ => unreachable!("every KNOBS name has an arm"),

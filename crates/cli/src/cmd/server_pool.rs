@@ -344,7 +344,8 @@ impl ServerPool {
         let (agent, monitor) = slot.server(self.batch, &self.tag)?;
         let setup = super::run_server::ServerSetup::new(&d.spec, None)?;
         let noise = d.noise.then(super::run_server::skillopt_agent_noise);
-        let t = super::run_server::server_trial_for(&d.spec, &d.behavior, &setup, trial.seed, noise);
+        let t =
+            super::run_server::server_trial_for(&d.spec, &d.behavior, &setup, trial.seed, noise);
         let mut cfg = skillopt_simspark::SessionConfig::new(&agent, Some(&monitor), d.robot_type);
         cfg.startup_timeout = std::time::Duration::from_secs(6);
         let r = skillopt_simspark::trial::run_trial_fresh_agent(cfg, &t)
@@ -451,15 +452,10 @@ mod tests {
             return;
         }
         // Ports 61040-61041 (tests/t1_server.rs has 61010-61035).
-        let pool =
-            Arc::new(ServerPool::local(
-                Robot::T1,
-                1,
-                61040,
-                0,
-                OnServerError::FailTrial,
-                "pooltest",
-            ).unwrap());
+        let pool = Arc::new(
+            ServerPool::local(Robot::T1, 1, 61040, 0, OnServerError::FailTrial, "pooltest")
+                .unwrap(),
+        );
         let routed = Routed {
             sim: SimExecutor::new(),
             pool: pool.clone(),
@@ -559,11 +555,17 @@ mod tests {
         assert_eq!(pool.counts(), (1, 1));
         // A real trial's data, not the failed one's: the side walk moved the torso.
         let d = skillopt_skills::ExperimentData::from_line(&on_server.data_line).unwrap();
-        assert!(d.time_s < 100.0 && d.xdist_m.hypot(d.ydist_m) > 0.01, "{d:?}");
+        assert!(
+            d.time_s < 100.0 && d.xdist_m.hypot(d.ydist_m) > 0.01,
+            "{d:?}"
+        );
         pool.kill_idle_servers();
         let crashed = routed.run(&job, &trial(&job, 3, 1));
         let why = crashed.failed.expect("a trial on a dead SimSpark fails");
-        assert!(why.contains("SimSpark") && why.contains("seed 103"), "{why}");
+        assert!(
+            why.contains("SimSpark") && why.contains("seed 103"),
+            "{why}"
+        );
         let again = routed.run(&job, &trial(&job, 4, 1));
         assert_eq!(again.failed, None, "{again:?}");
         assert_eq!(pool.counts(), (3, 2));
