@@ -8,10 +8,11 @@
 //!
 //! A slot is one server (started here on loopback ports, or a running one given by address).
 //! A trial takes an idle slot, waits for one when all are busy, and gives it back. A server
-//! that fails (stops answering, dies, refuses a beam) costs the trial: with
+//! that fails (stops answering, dies, refuses a beam) has the trial played again on a fresh
+//! server (a slot that starts its own); if that fails too, the trial is lost: with
 //! [`OnServerError::FailTrial`] it comes back failed (scored as the thesis's timeout) and the
-//! slot starts a fresh server for the next one, so a long optimization survives a crashed
-//! server; with [`OnServerError::Stop`] (validation: a failed seed would misstate the skill)
+//! slot starts a fresh server for the next one, so a long optimization survives crashed
+//! servers; with [`OnServerError::Stop`] (validation: a failed seed would misstate the skill)
 //! every later trial fails with the first error, which the caller reports. rcsssmj 0.2.1
 //! degrades over rejoins (docs/t1.md), so a T1 session is never rejoined: `batch` trials on
 //! one server, then a fresh server (SimSpark's too, for the same bounded growth).
@@ -56,6 +57,21 @@ impl Started {
             Started::Mj(s) => (s.agent_addr(), s.monitor_addr()),
             Started::SimSpark(s) => (s.agent_addr(), s.monitor_addr()),
         }
+    }
+
+    /// Keeps the server's run directory (its log) past the stop, and says where it is and
+    /// whether the server had exited: for the warning of a failed trial.
+    fn keep_for_inquiry(&mut self) -> String {
+        let p: &mut skillopt_simspark::server::ServerProcess = match self {
+            Started::Mj(s) => s,
+            Started::SimSpark(s) => s,
+        };
+        p.keep_run_dir();
+        let state = match p.try_status() {
+            Some(st) => format!("the server had exited ({st})"),
+            None => "the server was still running".to_string(),
+        };
+        format!("{state}; its log: {}", p.log_path().display())
     }
 
     #[cfg(test)]
@@ -280,32 +296,57 @@ impl ServerPool {
             return failed_outcome(trial.trial_id, f);
         }
         let mut slot = self.take();
-        let result = match self.robot {
-            Robot::T1 => self.t1_trial(&mut slot, trial, d),
-            Robot::Nao => self.nao_trial(&mut slot, trial, d),
+        // A server that fails is the server's fault, not the skill's (SimSpark 0.7.3's agent
+        // threads crash now and then on the agents' comings and goings: `boost::lock_error` in
+        // `AgentControl::AgentThread`, every few dozen fresh agents under load): the trial is
+        // played again on a fresh server once, where this slot starts its own, and fails only
+        // if that fails too. A trial is a pure function of its inputs, so the retry is the
+        // same trial.
+        let attempts = if matches!(slot.server, SlotServer::Remote { .. }) {
+            1
+        } else {
+            SERVER_ATTEMPTS
         };
-        slot.since_start += 1;
-        slot.trials += 1;
-        let outcome = match result {
-            Ok(data_line_and_failure) => TrialOutcome {
-                trial_id: trial.trial_id,
-                data_line: data_line_and_failure.0,
-                failed: data_line_and_failure.1,
-            },
-            Err(e) => {
-                let why = format!(
-                    "{} trial (seed {}): {e:#}",
-                    server_name(self.robot),
-                    trial.seed
-                );
-                tracing::warn!("{why}; the next trial on this slot starts a fresh server");
-                slot.stop();
-                if self.on_error == OnServerError::Stop {
-                    let mut f = self.fatal.lock().unwrap_or_else(|p| p.into_inner());
-                    f.get_or_insert_with(|| why.clone());
+        let mut attempt = 1;
+        let outcome = loop {
+            let result = match self.robot {
+                Robot::T1 => self.t1_trial(&mut slot, trial, d),
+                Robot::Nao => self.nao_trial(&mut slot, trial, d),
+            };
+            slot.since_start += 1;
+            slot.trials += 1;
+            let e = match result {
+                Ok((data_line, failed)) => {
+                    break TrialOutcome {
+                        trial_id: trial.trial_id,
+                        data_line,
+                        failed,
+                    };
                 }
-                failed_outcome(trial.trial_id, why)
+                Err(e) => e,
+            };
+            let why = format!(
+                "{} trial (seed {}): {e:#}",
+                server_name(self.robot),
+                trial.seed
+            );
+            let kept = slot
+                .local
+                .as_mut()
+                .map(|l| format!(" ({})", l.keep_for_inquiry()))
+                .unwrap_or_default();
+            slot.stop();
+            if attempt < attempts {
+                tracing::warn!("{why}{kept}; played again on a fresh server");
+                attempt += 1;
+                continue;
             }
+            tracing::warn!("{why}{kept}; the next trial on this slot starts a fresh server");
+            if self.on_error == OnServerError::Stop {
+                let mut f = self.fatal.lock().unwrap_or_else(|p| p.into_inner());
+                f.get_or_insert_with(|| why.clone());
+            }
+            break failed_outcome(trial.trial_id, why);
         };
         self.give_back(slot);
         outcome
@@ -353,6 +394,9 @@ impl ServerPool {
         Ok((r.data.to_line(), None))
     }
 }
+
+/// Tries of a trial on servers this pool starts: the first, and one on a fresh server.
+const SERVER_ATTEMPTS: u32 = 2;
 
 /// The server a robot's trials play on.
 fn server_name(robot: Robot) -> &'static str {
@@ -444,7 +488,7 @@ mod tests {
     }
 
     #[test]
-    fn a_crashed_server_fails_one_trial_and_the_next_gets_a_fresh_one() {
+    fn a_crashed_server_costs_a_retry_and_a_server_that_cannot_restart_one_trial() {
         if !rcsssmj_available() {
             eprintln!(
                 "SKIPPED: rcsssmj is not installed for `python3` (python3 -m pip install rcsssmj==0.2.1, or set RCSSSMJ_PYTHON)"
@@ -474,22 +518,37 @@ mod tests {
         assert_eq!(pool.counts(), (1, 1));
         let stood = skillopt_skills::ExperimentData::from_line(&on_server.data_line).unwrap();
         assert!(!stood.fall, "{stood:?}");
-        // The server dies between trials: that trial fails (scored as a timeout) and names
-        // the server; the next one starts a fresh server and stands again.
+        // The server dies between trials: the trial is played again on a fresh server and
+        // stands (one failed attempt, one start more).
         pool.kill_idle_servers();
-        let crashed = routed.run(&job, &trial(&job, 3, 1));
+        let retried = routed.run(&job, &trial(&job, 3, 1));
+        assert_eq!(retried.failed, None, "{retried:?}");
+        let stood = skillopt_skills::ExperimentData::from_line(&retried.data_line).unwrap();
+        assert!(!stood.fall, "{stood:?}");
+        assert_eq!(pool.counts(), (3, 2));
+        // It dies again and its port is taken, so the fresh one cannot start: that trial fails
+        // (scored as a timeout) naming the server, and once the port is free the next trial
+        // gets a fresh server and stands.
+        pool.kill_idle_servers();
+        let squatter = std::net::TcpListener::bind("127.0.0.1:61040").unwrap();
+        let crashed = routed.run(&job, &trial(&job, 4, 1));
         let why = crashed
             .failed
             .clone()
-            .expect("a trial on a dead server fails");
-        assert!(why.contains("127.0.0.1:61040"), "{why}");
+            .expect("a trial whose server cannot be restarted fails");
+        assert!(
+            why.contains("127.0.0.1:61040") || why.contains("61040"),
+            "{why}"
+        );
         assert_eq!(
             crashed.data_line,
             skillopt_skills::ExperimentData::failed().to_line()
         );
-        let again = routed.run(&job, &trial(&job, 4, 1));
+        assert_eq!(pool.counts(), (5, 2));
+        drop(squatter);
+        let again = routed.run(&job, &trial(&job, 5, 1));
         assert_eq!(again.failed, None, "{again:?}");
-        assert_eq!(pool.counts(), (3, 2));
+        assert_eq!(pool.counts(), (6, 3));
         // A job for the Nao cannot play on the T1's server: it says so, no server used.
         let nao = JobSpec {
             behavior_xml: std::fs::read_to_string(concat!(
@@ -501,7 +560,7 @@ mod tests {
             extension: serde_json::json!({ "physics": ["default", "server"] }),
             ..job.clone()
         };
-        let refused = routed.run(&nao, &trial(&nao, 5, 1));
+        let refused = routed.run(&nao, &trial(&nao, 6, 1));
         let why = refused
             .failed
             .expect("a Nao trial on the T1's server fails");
@@ -509,7 +568,7 @@ mod tests {
             why.contains("RCSSServerMJ") && why.contains("nao job"),
             "{why}"
         );
-        assert_eq!(pool.counts(), (3, 2));
+        assert_eq!(pool.counts(), (6, 3));
         drop(routed);
         pool.shutdown();
         for p in [61040, 61041] {
@@ -559,15 +618,16 @@ mod tests {
             d.time_s < 100.0 && d.xdist_m.hypot(d.ydist_m) > 0.01,
             "{d:?}"
         );
+        // SimSpark dies between trials: the same trial again is played on a fresh server, and
+        // gives the same walk (SimSpark's fresh-agent trials repeat to ~1e-9 m).
         pool.kill_idle_servers();
-        let crashed = routed.run(&job, &trial(&job, 3, 1));
-        let why = crashed.failed.expect("a trial on a dead SimSpark fails");
+        let retried = routed.run(&job, &trial(&job, 2, 1));
+        assert_eq!(retried.failed, None, "{retried:?}");
+        let r = skillopt_skills::ExperimentData::from_line(&retried.data_line).unwrap();
         assert!(
-            why.contains("SimSpark") && why.contains("seed 103"),
-            "{why}"
+            (r.xdist_m - d.xdist_m).abs() < 1e-6 && (r.ydist_m - d.ydist_m).abs() < 1e-6,
+            "{r:?} against {d:?}"
         );
-        let again = routed.run(&job, &trial(&job, 4, 1));
-        assert_eq!(again.failed, None, "{again:?}");
         assert_eq!(pool.counts(), (3, 2));
         // The T1's jobs cannot play on the Nao's server.
         let t1 = self::job(&["default", "server"]);
