@@ -88,10 +88,11 @@ pub struct Args {
         requires = "servers"
     )]
     server_base_port: u16,
-    /// With --servers: a fresh server after this many trials (rcsssmj 0.2.1 grows over a
-    /// session's life; docs/t1.md).
-    #[arg(long, value_name = "N", default_value_t = 100, requires = "servers")]
-    server_batch: u32,
+    /// With --servers: a fresh server after this many trials [default: 100 for the T1's
+    /// RCSSServerMJ, which grows over a session's life (docs/t1.md); 5 for the Nao's SimSpark,
+    /// whose 0.7.3 aborts after about seven agent reconnects].
+    #[arg(long, value_name = "N", requires = "servers")]
+    server_batch: Option<u32>,
     /// Log level of the network layer: error, warn, info, debug or trace.
     #[arg(long, env = "SKILLOPT_LOG", default_value = "warn")]
     log: tracing::Level,
@@ -166,7 +167,10 @@ pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
                 run.setup().robot,
                 n,
                 args.server_base_port,
-                args.server_batch,
+                args.server_batch.unwrap_or(match run.setup().robot {
+                    skillopt_trial::Robot::T1 => 100,
+                    skillopt_trial::Robot::Nao => 5,
+                }),
                 super::server_pool::OnServerError::FailTrial,
                 "optimize",
             )
