@@ -1,16 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-skillopt behaviors/optimized/GetUpFront.xml: the best GetUpFront optimized on the SimSpark-like default
-physics of session 12 (docs/experiments.md, "Get-ups re-optimized on the new default"), copied
-from experiments/session12/s12-guf-hc-s1/best-GetUpFront.xml (hill climbing, configs/getupfront.toml, seed 1, robust scoring on, 6,000 trials).
-Validated on 100 fresh seeds with noise on (2^40 .. 2^40+99): up in 95, time 1.14 s (original 2.10 s).
-Real SimSpark with skillopt's noise (scripts/simspark-validate.sh FILE getup-front 4 --agent-noise): up in 17 of 20, 1.14 s.
-The chapter-6 campaign's GetUpFront (optimized on rapier's old settings) is in
-behaviors/optimized/session2/.
-Reproduce the check: skillopt validate behaviors/optimized/GetUpFront.xml --scenario getup-front --seeds 100
--->
-<!--
-Optimized by skillopt: hc on configs/getupfront.toml (seed 1), iteration 78 candidate 5, score -988.6000000000001 (lower is better), time to get up (s) 1.1400000000000003
+skillopt behaviors/optimized/GetUpFront.xml (session 14): GetUpFront optimized with SimSpark in the loop, copied from
+experiments/session14/s14-guf-hc-server-s141/best-GetUpFront.xml (hill climbing, configs/getupfront_server.toml, seed 141,
+from session 12's GetUpFront, now behaviors/optimized/session12/GetUpFront.xml; every candidate's 10 experiments and a
+would-be best's 10 confirmations half on skillopt's default, half on the real SimSpark; stopped by hand after iteration 84,
+800 trials this session's last leg; best at iteration 67, score -988.2: all 20 experiments up).
+Validated: skillopt validate behaviors/optimized/GetUpFront.xml --scenario getup-front --seeds 100: 96/100 up, 1.18 s;
+the real SimSpark (rcssserver3d 0.7.3) with skillopt's noise, scripts/simspark-validate.sh FILE getup-front 6 --agent-noise:
+28/28 up (seeds 0-27; the last round's two trials lost to the server). Session 12's: 95/100, 1.14 s; SimSpark 17/20.
 -->
 <behavior name="GetUpFront" type="SlotBehavior">
   <slot name="0" delta="0.3">
@@ -30,8 +27,8 @@ Optimized by skillopt: hc on configs/getupfront.toml (seed 1), iteration 78 cand
     <move id="7" angle="100" />
     <move id="8" angle="-130" />
     <move id="9" angle="-130" />
-    <move id="10" angle="75" />
-    <move id="11" angle="75" />
+    <move id="10" angle="72.5" />
+    <move id="11" angle="72.5" />
     <move id="14" angle="50" />
     <move id="15" angle="50" />
   </slot>
@@ -47,7 +44,7 @@ Optimized by skillopt: hc on configs/getupfront.toml (seed 1), iteration 78 cand
     <move id="14" angle="50" />
     <move id="15" angle="50" />
   </slot>
-  <slot name="3" delta="0.0648">
+  <slot name="3" delta="0">
     <move id="2" angle="-90" />
     <move id="3" angle="-90" />
     <move id="8" angle="-100" />
@@ -57,7 +54,7 @@ Optimized by skillopt: hc on configs/getupfront.toml (seed 1), iteration 78 cand
     <move id="12" angle="-25" />
     <move id="13" angle="25" />
   </slot>
-  <slot name="4" delta="0.2">
+  <slot name="4" delta="0.4">
     <move id="14" angle="0" />
     <move id="15" angle="0" />
   </slot>
@@ -69,7 +66,7 @@ Optimized by skillopt: hc on configs/getupfront.toml (seed 1), iteration 78 cand
     <move id="10" angle="45" />
     <move id="11" angle="45" />
   </slot>
-  <slot name="6" delta="0.1535">
+  <slot name="6" delta="0.0731">
     <move id="2" angle="-60" />
     <move id="3" angle="-60" />
     <move id="4" angle="45" />

@@ -366,7 +366,8 @@ fn the_skills_optimized_on_the_default_hold_on_it() {
     // (file, scenario, trials up of 8 when committed, skill time s)
     for (rel, scenario, min_up, time_s) in [
         ("optimized/GetUpBack.xml", Scenario::GetUpBack, 7, 1.74),
-        ("optimized/GetUpFront.xml", Scenario::GetUpFront, 7, 1.14),
+        // Session 14: optimized with SimSpark in the loop (session 12's: 7/8, 1.14 s).
+        ("optimized/GetUpFront.xml", Scenario::GetUpFront, 8, 1.18),
         ("optimized/Walk.xml", Scenario::Walk, 7, 4.0),
         ("optimized/Kick.xml", Scenario::Kick, 8, 1.2),
     ] {
