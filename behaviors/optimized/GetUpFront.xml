@@ -4,7 +4,7 @@ skillopt behaviors/optimized/GetUpFront.xml (session 14): GetUpFront optimized w
 experiments/session14/s14-guf-hc-server-s141/best-GetUpFront.xml (hill climbing, configs/getupfront_server.toml, seed 141,
 from session 12's GetUpFront, now behaviors/optimized/session12/GetUpFront.xml; every candidate's 10 experiments and a
 would-be best's 10 confirmations half on skillopt's default, half on the real SimSpark; stopped by hand after iteration 84,
-800 trials this session's last leg; best at iteration 67, score -988.2: all 20 experiments up).
+2,060 trials; best at iteration 67, score -988.2: all 20 experiments up).
 Validated: skillopt validate behaviors/optimized/GetUpFront.xml --scenario getup-front --seeds 100: 96/100 up, 1.18 s;
 the real SimSpark (rcssserver3d 0.7.3) with skillopt's noise, scripts/simspark-validate.sh FILE getup-front 6 --agent-noise:
 28/28 up (seeds 0-27; the last round's two trials lost to the server). Session 12's: 95/100, 1.14 s; SimSpark 17/20.
