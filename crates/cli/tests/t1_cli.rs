@@ -124,42 +124,40 @@ fn server_config(dir_name: &str, physics: &str) -> std::path::PathBuf {
     cfg
 }
 
-#[test]
-fn server_experiments_need_servers_and_servers_need_server_experiments() {
-    let cfg = server_config("skillopt-server-cfg", "[\"default\", \"server\"]");
+/// `skillopt optimize CFG --no-motion EXTRA...` into a run directory beside `cfg`: it must be
+/// refused; its stderr.
+fn refused_optimize(cfg: &std::path::Path, extra: &[&str]) -> String {
     let out = cfg.parent().unwrap().join("run");
-    let (code, _, err) = run(&[
+    let mut args = vec![
         "optimize",
         cfg.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
         "--no-motion",
-    ]);
-    assert_ne!(code, Some(0));
+    ];
+    args.extend_from_slice(extra);
+    let (code, _, err) = run(&args);
+    assert_ne!(code, Some(0), "{args:?} ran");
+    err
+}
+
+#[test]
+fn server_experiments_need_servers_and_servers_need_server_experiments() {
+    let cfg = server_config("skillopt-server-cfg", "[\"default\", \"server\"]");
+    let err = refused_optimize(&cfg, &[]);
     assert!(
         err.contains("server.toml") && err.contains("`server`") && err.contains("--servers N"),
         "{err}"
     );
     let plain = server_config("skillopt-server-cfg-plain", "[\"default\"]");
-    let out = plain.parent().unwrap().join("run");
-    let (code, _, err) = run(&[
-        "optimize",
-        plain.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--no-motion",
-        "--servers",
-        "1",
-    ]);
-    assert_ne!(code, Some(0));
+    let err = refused_optimize(&plain, &["--servers", "1"]);
     assert!(
         err.contains("--servers 1") && err.contains("plays no experiment on the server"),
         "{err}"
     );
     // `server` is whole: combined with a term the config is refused with its line.
     let bad = server_config("skillopt-server-cfg-bad", "[\"server+substeps_8\"]");
-    let (code, _, err) = run(&["optimize", bad.to_str().unwrap(), "--no-motion"]);
-    assert_ne!(code, Some(0));
+    let err = refused_optimize(&bad, &[]);
     assert!(
         err.contains("server.toml:") && err.contains("combines with nothing"),
         "{err}"

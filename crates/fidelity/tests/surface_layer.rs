@@ -2,6 +2,7 @@
 //! patch 34): SimSpark's spark.rb sets `world.setContactSurfaceLayer(0.001)`, so its resting
 //! Nao sinks 1 mm into the ground, and skillopt's, whose contacts correct every penetration to
 //! zero, stood 1 mm higher (docs/fidelity.md, "The contact surface layer (session 14)").
+use skillopt_fidelity::report::SIMSPARK_STAND_TORSO_Z_M;
 use skillopt_fidelity::{golden_dir, load_trace, metrics, replay};
 use skillopt_sim::{PhysicsSettings, SIMSPARK_CONTACT_SURFACE_LAYER_M};
 
@@ -50,7 +51,8 @@ fn on_the_converged_solve_the_fcp_stand_sits_where_simsparks_does() {
     };
     let (without, with) = (z(p), z(layered(p)));
     assert!(
-        (with - 0.38387).abs() < 0.0003 && (without - 0.38387).abs() > 0.0006,
-        "torso z {without:.5} m without the layer, {with:.5} with it (SimSpark 0.38387)"
+        (with - SIMSPARK_STAND_TORSO_Z_M).abs() < 0.0003
+            && (without - SIMSPARK_STAND_TORSO_Z_M).abs() > 0.0006,
+        "torso z {without:.5} m without the layer, {with:.5} with it (SimSpark {SIMSPARK_STAND_TORSO_Z_M})"
     );
 }

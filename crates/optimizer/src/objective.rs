@@ -208,6 +208,18 @@ fn fell(e: &ExperimentData) -> f64 {
     if e.fall { 1.0 } else { 0.0 }
 }
 
+/// Ours (issue 14): `f - |direction| w_h`, the heading term of the side walk's and the forward
+/// walk's objectives (direction the short way round). Skipped at `w_h` = 0, so the thesis's
+/// objective and the walks optimized without the term keep their scores bit for bit (no
+/// `- 0 * x` question, e.g. with a non-finite heading).
+fn minus_heading(f: f64, direction_deg: f64, w_h: f64) -> f64 {
+    if w_h == 0.0 {
+        f
+    } else {
+        f - wrap_deg(direction_deg).abs() * w_h
+    }
+}
+
 /// Wraps an angle difference into [-180, 180).
 fn wrap_deg(a: f64) -> f64 {
     (a + 180.0).rem_euclid(360.0) - 180.0
@@ -263,13 +275,7 @@ impl Objective {
                 let speed = if t > 0.0 { lateral / t } else { 0.0 };
                 let k = if lateral < w.min_step_m { 1.0 } else { 0.0 };
                 let f = 1000.0 + speed * w.w_y - e.xdist_m.abs() * w.w_x - s * w.w_s - k * w.w_k;
-                // Ours (issue 14): the heading term. Skipped at w_h = 0 so the thesis's
-                // objective stays bit for bit what it was (no `- 0 * x` rounding question).
-                if w.w_h == 0.0 {
-                    f
-                } else {
-                    f - wrap_deg(e.direction_deg).abs() * w.w_h
-                }
+                minus_heading(f, e.direction_deg, w.w_h)
             }
             Self::RotateAround(w) => {
                 let ex = (e.xdist_m - w.target_x_m).abs();
@@ -285,13 +291,7 @@ impl Objective {
             Self::WalkSpeed(w) => {
                 let speed = if t > 0.0 { e.xdist_m / t } else { 0.0 };
                 let f = 1000.0 + speed * w.w_v - e.ydist_m.abs() * w.w_y - s * w.w_s;
-                // Skipped at w_h = 0: the walks optimized without it keep their scores bit for
-                // bit.
-                if w.w_h == 0.0 {
-                    f
-                } else {
-                    f - wrap_deg(e.direction_deg).abs() * w.w_h
-                }
+                minus_heading(f, e.direction_deg, w.w_h)
             }
         }
     }

@@ -165,18 +165,26 @@ impl SimExecutor {
 
 impl TrialExecutor for SimExecutor {
     fn run(&self, job: &JobSpec, trial: &TrialSpec) -> TrialOutcome {
+        match self.decode(job, trial) {
+            Ok(d) => self.run_decoded(trial, d),
+            Err(e) => failed_outcome(trial.trial_id, e),
+        }
+    }
+}
+
+impl SimExecutor {
+    /// Plays a trial [`SimExecutor::decode`] decoded (a router that looked at the variant
+    /// first decodes only once).
+    pub fn run_decoded(&self, trial: &TrialSpec, d: DecodedTrial) -> TrialOutcome {
         let fail = |why: String| failed_outcome(trial.trial_id, why);
         let DecodedTrial {
             behavior,
             spec,
             noise,
             robot,
+            robot_type,
             variant,
-            ..
-        } = match self.decode(job, trial) {
-            Ok(d) => d,
-            Err(e) => return fail(e),
-        };
+        } = d;
         if variant.as_deref() == Some(SERVER_VARIANT) {
             return fail(format!(
                 "experiment {} plays on the official server (physics variant `{SERVER_VARIANT}`), and this worker runs skillopt's simulator only: run the optimization with `skillopt optimize --servers N` (local RCSSServerMJ servers for the T1, SimSpark for the Nao), or drop `{SERVER_VARIANT}` from `[robust] physics`",
@@ -226,7 +234,7 @@ impl TrialExecutor for SimExecutor {
         }
         RUNNERS.with(|cell| {
             let mut runners = cell.borrow_mut();
-            let key = (job.robot_type, noise, variant);
+            let key = (robot_type, noise, variant);
             let runner = match runners.entry(key.clone()) {
                 std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
                 std::collections::hash_map::Entry::Vacant(e) => {
@@ -241,7 +249,7 @@ impl TrialExecutor for SimExecutor {
                         Ok(p) => p.unwrap_or_default(),
                         Err(err) => return fail(err),
                     };
-                    match TrialRunner::with_physics(job.robot_type, noise, physics) {
+                    match TrialRunner::with_physics(robot_type, noise, physics) {
                         Ok(mut r) => {
                             r.prepared = cache;
                             e.insert(r)

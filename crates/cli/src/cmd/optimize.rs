@@ -152,8 +152,9 @@ pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
         .any(|v| v == skillopt_trial::physics::SERVER_VARIANT);
     match (on_server, args.servers) {
         (true, None) => bail!(
-            "{}: `[robust] physics` has `server` (experiments on the official server): give --servers N to start N local RCSSServerMJ servers for them",
-            run.setup().config_file
+            "{}: `[robust] physics` has `server` (experiments on the official server): give --servers N to start N local {} servers for them",
+            run.setup().config_file,
+            super::server_pool::server_name(run.setup().robot)
         ),
         (false, Some(n)) => bail!(
             "--servers {n}: {} plays no experiment on the server (add `server` to `[robust] physics`)",
@@ -167,10 +168,10 @@ pub fn run(args: Args, hooks: &crate::Hooks) -> anyhow::Result<()> {
                 run.setup().robot,
                 n,
                 args.server_base_port,
-                args.server_batch.unwrap_or(match run.setup().robot {
-                    skillopt_trial::Robot::T1 => 100,
-                    skillopt_trial::Robot::Nao => 5,
-                }),
+                args.server_batch
+                    .unwrap_or(super::server_pool::ServerPool::default_batch(
+                        run.setup().robot,
+                    )),
                 super::server_pool::OnServerError::FailTrial,
                 "optimize",
             )

@@ -122,12 +122,8 @@ pub fn run(args: &Args, behavior: &Behavior, prepare: Option<Behavior>) -> anyho
         let seed = args.seed + k;
         let noise = args.agent_noise.then(skillopt_agent_noise);
         let t = server_trial_for(&spec, behavior, &setup, seed, noise);
-        let mut cfg = SessionConfig::new(server, Some(monitor), args.robot_type);
-        // A server that accepts but never builds the robot: an error well within 10 s
-        // (a running rcssserver3d answers in well under a second).
-        cfg.startup_timeout = std::time::Duration::from_secs(6);
         // `{e}` only: the client's error already includes its source's text.
-        let r = run_trial_fresh_agent(cfg, &t).map_err(|e| {
+        let r = play(server, monitor, args.robot_type, &t).map_err(|e| {
             anyhow::anyhow!(
                 "SimSpark trial on --server {server} --monitor {monitor} (seed {seed}) failed: {e}"
             )
@@ -139,6 +135,21 @@ pub fn run(args: &Args, behavior: &Behavior, prepare: Option<Behavior>) -> anyho
         print_summary(args, &reports);
     }
     Ok(())
+}
+
+/// Trial `t` on the SimSpark at `server` / `monitor` with a fresh agent of `robot_type`
+/// (`run --server` and the optimizer's server pool).
+pub fn play(
+    server: &str,
+    monitor: &str,
+    robot_type: u8,
+    t: &ServerTrial,
+) -> Result<ServerTrialReport, skillopt_simspark::ClientError> {
+    let mut cfg = SessionConfig::new(server, Some(monitor), robot_type);
+    // A server that accepts but never builds the robot: an error well within 10 s
+    // (a running rcssserver3d answers in well under a second).
+    cfg.startup_timeout = std::time::Duration::from_secs(6);
+    run_trial_fresh_agent(cfg, t)
 }
 
 /// Fails unless something accepts a TCP connection at `addr` within 2 s.

@@ -21,7 +21,7 @@ use std::sync::{Arc, Condvar, Mutex};
 
 use skillopt_net::{JobSpec, TrialExecutor, TrialOutcome, TrialSpec};
 use skillopt_rcssservermj::ServerWorld;
-use skillopt_trial::physics::{SERVER_VARIANT, job_physics, variant_of_experiment};
+use skillopt_trial::physics::SERVER_VARIANT;
 use skillopt_trial::t1::{T1Fixtures, T1Noise};
 use skillopt_trial::{DecodedTrial, Robot, SimExecutor, TrialInput, failed_outcome};
 
@@ -132,13 +132,18 @@ impl Slot {
         })
     }
 
-    /// The T1's joined session on this slot's server.
-    fn world(&mut self, batch: u32, tag: &str) -> anyhow::Result<&mut ServerWorld> {
+    /// The T1's joined session on this slot's server, and the server's addresses.
+    fn world(
+        &mut self,
+        batch: u32,
+        tag: &str,
+    ) -> anyhow::Result<(String, String, &mut ServerWorld)> {
         let (agent, monitor) = self.server(batch, tag)?;
         if self.world.is_none() {
             self.world = Some(super::run_mj::connect_world(&agent, &monitor)?);
         }
-        Ok(self.world.as_mut().expect("joined above"))
+        let world = self.world.as_mut().expect("joined above");
+        Ok((agent, monitor, world))
     }
 
     fn stop(&mut self) {
@@ -224,21 +229,24 @@ impl ServerPool {
         anyhow::ensure!(n > 0, "--servers 0: expected at least one server");
         let servers = match robot {
             Robot::T1 => {
-                let top = u32::from(base_port) + 2 * n - 1;
-                anyhow::ensure!(
-                    top <= u32::from(u16::MAX),
-                    "{n} servers from port {base_port} need ports up to {top}, past 65535"
-                );
-                (0..n)
-                    .map(|i| SlotServer::Local {
-                        agent_port: base_port + 2 * i as u16,
-                        monitor_port: base_port + 2 * i as u16 + 1,
-                    })
-                    .collect()
+                let monitor = base_port.checked_add(1).ok_or_else(|| {
+                    anyhow::anyhow!("server base port {base_port}: its monitor port is past 65535")
+                })?;
+                local_mj_slots(n, base_port, monitor)?
             }
             Robot::Nao => (0..n).map(|_| SlotServer::LocalSimSpark).collect(),
         };
         ServerPool::new(robot, servers, batch, on_error, tag)
+    }
+
+    /// Trials per server before a fresh one when not told: RCSSServerMJ grows over a
+    /// session's life (docs/t1.md), rcssserver3d 0.7.3 aborts after about seven agent
+    /// reconnects (scripts/simspark-validate.sh's limit).
+    pub fn default_batch(robot: Robot) -> u32 {
+        match robot {
+            Robot::T1 => 100,
+            Robot::Nao => 5,
+        }
     }
 
     /// The first server error, with [`OnServerError::Stop`].
@@ -366,8 +374,7 @@ impl ServerPool {
             prepare: None,
         };
         let noise = d.noise.then(T1Noise::default);
-        let (agent, monitor) = slot.server(self.batch, &self.tag)?;
-        let world = slot.world(self.batch, &self.tag)?;
+        let (agent, monitor, world) = slot.world(self.batch, &self.tag)?;
         let r = super::run_mj::server_trial(world, &input, &self.fixtures, noise, false, None)
             .map_err(|e| anyhow::anyhow!("on {agent} (monitor {monitor}): {e}"))?;
         Ok((r.data.to_line(), r.failed))
@@ -387,19 +394,37 @@ impl ServerPool {
         let noise = d.noise.then(super::run_server::skillopt_agent_noise);
         let t =
             super::run_server::server_trial_for(&d.spec, &d.behavior, &setup, trial.seed, noise);
-        let mut cfg = skillopt_simspark::SessionConfig::new(&agent, Some(&monitor), d.robot_type);
-        cfg.startup_timeout = std::time::Duration::from_secs(6);
-        let r = skillopt_simspark::trial::run_trial_fresh_agent(cfg, &t)
+        let r = super::run_server::play(&agent, &monitor, d.robot_type, &t)
             .map_err(|e| anyhow::anyhow!("on {agent} (monitor {monitor}): {e}"))?;
         Ok((r.data.to_line(), None))
     }
+}
+
+/// `n` RCSSServerMJ slots started here: server `i` on `agent_port + 2 i` and
+/// `monitor_port + 2 i`.
+pub fn local_mj_slots(
+    n: u32,
+    agent_port: u16,
+    monitor_port: u16,
+) -> anyhow::Result<Vec<SlotServer>> {
+    let top = u32::from(agent_port.max(monitor_port)) + 2 * (n.max(1) - 1);
+    anyhow::ensure!(
+        top <= u32::from(u16::MAX),
+        "{n} servers from ports {agent_port} / {monitor_port} need ports up to {top}, past 65535"
+    );
+    Ok((0..n as u16)
+        .map(|i| SlotServer::Local {
+            agent_port: agent_port + 2 * i,
+            monitor_port: monitor_port + 2 * i,
+        })
+        .collect())
 }
 
 /// Tries of a trial on servers this pool starts: the first, and one on a fresh server.
 const SERVER_ATTEMPTS: u32 = 2;
 
 /// The server a robot's trials play on.
-fn server_name(robot: Robot) -> &'static str {
+pub(crate) fn server_name(robot: Robot) -> &'static str {
     match robot {
         Robot::T1 => "RCSSServerMJ (the T1's)",
         Robot::Nao => "SimSpark (the Nao's)",
@@ -430,13 +455,11 @@ pub struct Routed {
 
 impl TrialExecutor for Routed {
     fn run(&self, job: &JobSpec, trial: &TrialSpec) -> TrialOutcome {
-        let on_server = job_physics(job)
-            .is_ok_and(|v| variant_of_experiment(&v, trial.experiment) == Some(SERVER_VARIANT));
-        if !on_server {
-            return self.sim.run(job, trial);
-        }
         match self.sim.decode(job, trial) {
-            Ok(d) => self.pool.run_decoded(trial, &d),
+            Ok(d) if d.variant.as_deref() == Some(SERVER_VARIANT) => {
+                self.pool.run_decoded(trial, &d)
+            }
+            Ok(d) => self.sim.run_decoded(trial, d),
             Err(e) => failed_outcome(trial.trial_id, e),
         }
     }

@@ -153,25 +153,10 @@ fn validate_on_server(
         None => super::run_mj::monitor_next_to(server)?,
     };
     let n = args.servers.unwrap_or(1);
-    let servers: Vec<SlotServer> = if args.start_server {
-        let (a, m) = (loopback_port(server)?, loopback_port(&monitor)?);
-        (0..n)
-            .map(|i| -> anyhow::Result<SlotServer> {
-                let step = |p: u16| {
-                    p.checked_add(2 * i as u16)
-                        .ok_or_else(|| anyhow::anyhow!("--servers {n} from port {p}: past 65535"))
-                };
-                Ok(SlotServer::Local {
-                    agent_port: step(a)?,
-                    monitor_port: step(m)?,
-                })
-            })
-            .collect::<anyhow::Result<_>>()?
+    // clap: --servers requires --start-server, so a running server is always one slot.
+    let servers = if args.start_server {
+        super::server_pool::local_mj_slots(n, loopback_port(server)?, loopback_port(&monitor)?)?
     } else {
-        anyhow::ensure!(
-            n == 1,
-            "--servers {n} needs --start-server (a running server is one)"
-        );
         vec![SlotServer::Remote {
             agent: server.to_string(),
             monitor: monitor.clone(),
