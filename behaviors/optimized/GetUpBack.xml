@@ -1,13 +1,18 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-skillopt behaviors/optimized/GetUpBack.xml: the best GetUpBack optimized on the SimSpark-like default
-physics of session 12 (docs/experiments.md, "Get-ups re-optimized on the new default"), copied
-from experiments/session12/s12-gub-hc-s1/best-GetUpBack.xml (hill climbing, configs/getupback.toml, seed 1, robust scoring on, 6,000 trials).
-Validated on 100 fresh seeds with noise on (2^40 .. 2^40+99): up in 95, time 1.74 s (original 2.40 s).
-Real SimSpark with skillopt's noise (scripts/simspark-validate.sh FILE getup-back 4 --agent-noise): up in 19 of 20, 1.74 s.
-The chapter-6 campaign's GetUpBack (optimized on rapier's old settings) is in
-behaviors/optimized/session2/.
-Reproduce the check: skillopt validate behaviors/optimized/GetUpBack.xml --scenario getup-back --seeds 100
+skillopt behaviors/optimized/GetUpBack.xml (session 15): session 12's optimized GetUpBack
+(behaviors/optimized/session12/GetUpBack.xml: hill climbing on configs/getupback.toml, 1.74 s,
+95/100 on skillopt, 19/20 on SimSpark) with one value changed by a line search on both
+simulators: slot 1's delta (the wait lying with the hips at 100 deg and the arms back) 0.9 -> 0.6 s
+(docs/experiments.md, "GetUpBack: a shorter wait, on both simulators").
+skillopt, noise on, `skillopt validate FILE --scenario getup-back --seeds 200 [--seed-base B]`:
+up in 200/200 (2^40 ..), 200/200 (2^41 ..), 196/200 (3 x 2^40 ..): 596/600, time 1.44 s;
+FCP's up time (`skillopt run FILE --scenario getup-back --seed 0 --repeat 20 --json`) 1.57 s.
+Real SimSpark 0.7.3 with skillopt's noise (scripts/simspark-validate.sh FILE getup-back 4
+--agent-noise): up in 20 of 20, 1.44 s.
+Slot 1 at 0.55 s falls on skillopt (8/200 up) and still gets up on SimSpark (5/6): the margin is
+skillopt's.
+Reproduce the check: skillopt validate behaviors/optimized/GetUpBack.xml --scenario getup-back --seeds 200
 -->
 <!--
 Optimized by skillopt: hc on configs/getupback.toml (seed 1), iteration 64 candidate 4, score -982.5999999999996 (lower is better), time to get up (s) 1.7400000000000002
@@ -27,7 +32,7 @@ Optimized by skillopt: hc on configs/getupback.toml (seed 1), iteration 64 candi
     <move id="14" angle="-90" />
     <move id="15" angle="-90" />
   </slot>
-  <slot name="1" delta="0.9">
+  <slot name="1" delta="0.6">
     <move id="6" angle="100" />
     <move id="7" angle="100" />
     <move id="8" angle="0" />

@@ -143,7 +143,12 @@ fn live_thesis_getup_back_on_simspark_prints_the_sim_paths_json() {
     assert!((h - 0.359).abs() < 0.01, "{v}");
     let t = v["time"].as_f64().unwrap();
     assert!(t > 0.5 && t < 10.0, "{v}");
-    assert!(v["up_time"].is_null(), "a 2010 skill has no up_time: {v}");
+    // FCP's up time (session 15: every get-up has one): the torso stays above 0.30 m with its
+    // up axis within 30 deg of vertical from some cycle of the skill or the 2 s wait on.
+    let up_time = v["up_time"]
+        .as_f64()
+        .expect("an upright get-up has an up_time");
+    assert!(up_time > 0.3 && up_time <= t + 2.0, "{v}");
 }
 
 #[test]

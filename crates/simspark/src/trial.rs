@@ -19,7 +19,7 @@
 use crate::client::ClientError;
 use crate::monitor::{BodyPose, trainer};
 use crate::record::{CYCLE_S, Recorder};
-use skillopt_skills::fcp::FcpGetUp;
+use skillopt_skills::fcp::{FcpGetUp, UpStreak};
 use skillopt_skills::model::Dialect;
 use skillopt_skills::{Behavior, BehaviorKind, ExperimentData, PlayerOptions};
 
@@ -85,7 +85,10 @@ pub struct ServerTrialReport {
     /// Server time from the beam to the first skill cycle, s.
     pub prepare_s: f64,
     pub settled: bool,
-    /// FCP get-up (2023 dialect): s from the first skill cycle to upright (None: not up).
+    /// A get-up's up time by FCP's rule, s from the first skill cycle to the first cycle from
+    /// which the robot stayed up to the end (None: not up). A 2023-dialect file: FCP's
+    /// procedure's; a thesis-dialect get-up (a trial with a preparation): the same test on
+    /// the skill's cycles and the wait after ([`UpStreak`]).
     pub up_time_s: Option<f64>,
 }
 
@@ -240,6 +243,9 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
             opts.cpg_periods = d / c.period_s.value;
         }
         let mut p = rec.player(t.skill, opts)?;
+        // FCP's up test after every cycle from the first skill cycle: a get-up's up time
+        // (skillopt's trial reports the same; crates/trial `getup_up_time_s`).
+        let mut streak = UpStreak::default();
         let mut k = 0;
         while k < max_cycles {
             let s = rec.sensed();
@@ -247,6 +253,7 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
             rec.step(&v, "", "skill")?;
             k += 1;
             let now = torso(rec)?;
+            streak.observe(now.pos_m[2], now.up_z);
             if let Some(deg) = t.stop_heading_deg {
                 let turned = wrap_deg(heading_deg(&now) - yaw0);
                 if (deg >= 0.0 && turned >= deg) || (deg < 0.0 && turned <= deg) {
@@ -269,10 +276,17 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
             let s = rec.sensed();
             let v = p.step(&s).velocities_rad_s.clone();
             rec.step(&v, "", "wait")?;
+            let now = torso(rec)?;
+            streak.observe(now.pos_m[2], now.up_z);
+        }
+        if t.prepare.is_some() && !timed_out {
+            // A get-up (the scenario falls first); kept below only if it ends upright.
+            up_time_s = streak.up_time_s();
         }
     }
     let end = torso(rec)?;
     let upright = end.up_z >= UP_MIN_TORSO_UP_Z && end.pos_m[2] >= UP_MIN_TORSO_HEIGHT_M;
+    let up_time_s = up_time_s.filter(|_| upright);
     let (s, c) = (sin0, cos0);
     let (dx, dy) = (end.pos_m[0] - start.pos_m[0], end.pos_m[1] - start.pos_m[1]);
     let (bdx, bdy) = match (start_ball, rec.session_ref().ball()) {

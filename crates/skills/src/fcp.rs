@@ -59,6 +59,46 @@ pub const UP_MIN_TORSO_HEIGHT_M: f64 = 0.30;
 /// ... and the torso's up axis with world z above this (cos 30 deg).
 pub const UP_MIN_TORSO_UP_Z: f64 = 0.866;
 
+/// FCP's up test and up time, one judged cycle (row) at a time: up when the torso centre is
+/// above [`UP_MIN_TORSO_HEIGHT_M`] and its up axis has world z above [`UP_MIN_TORSO_UP_Z`]; the
+/// up time runs from the first skill cycle's start to the end of the first cycle from which
+/// the test held until the last row. [`FcpGetUp`] judges its rows with it, and skillopt's
+/// trials use it to give every get-up (either dialect, either simulator) FCP's `up_time`, so
+/// their speed compares with FC Portugal's figures on one measure.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct UpStreak {
+    rows: usize,
+    last_not_up_row: usize,
+    last_up: bool,
+}
+
+impl UpStreak {
+    /// Judges the state after the next cycle (row 1 follows the first skill cycle).
+    pub fn observe(&mut self, torso_height_m: f64, torso_up_z: f64) {
+        self.rows += 1;
+        self.last_up = torso_height_m > UP_MIN_TORSO_HEIGHT_M && torso_up_z > UP_MIN_TORSO_UP_Z;
+        if !self.last_up {
+            self.last_not_up_row = self.rows;
+        }
+    }
+
+    /// Rows judged so far.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Whether the last row judged was up (false before any).
+    pub fn up(&self) -> bool {
+        self.rows > 0 && self.last_up
+    }
+
+    /// The up time, s, when the last row was up (None otherwise).
+    pub fn up_time_s(&self) -> Option<f64> {
+        self.up()
+            .then(|| (self.last_not_up_row + 1) as f64 * CYCLE_MS / 1000.0)
+    }
+}
+
 /// +1, or -1 for the ids FCP writes negated. Converts either way: `fcp = sign * sim`.
 pub fn fcp_sign(id: usize) -> f64 {
     if FLIPPED_IDS.contains(&id) { -1.0 } else { 1.0 }
@@ -561,10 +601,8 @@ pub struct FcpGetUp {
     side: Side,
     skill_cycles: usize,
     hold_cycles: usize,
-    /// Cycles (rows) judged since the first skill cycle, and the last one not up.
-    rows: usize,
-    last_not_up_row: usize,
-    last_up: bool,
+    /// Cycles (rows) judged since the first skill cycle.
+    judged: UpStreak,
     /// What the last command returned by [`Self::cycle`] was for.
     last_command: GetUpPhase,
     outcome: Option<GetUpOutcome>,
@@ -592,9 +630,7 @@ impl FcpGetUp {
             side: Side::Other,
             skill_cycles: 0,
             hold_cycles: 0,
-            rows: 0,
-            last_not_up_row: 0,
-            last_up: false,
+            judged: UpStreak::default(),
             last_command: GetUpPhase::Zero,
             outcome: None,
         })
@@ -626,13 +662,8 @@ impl FcpGetUp {
             return None;
         }
         // Judge the state the last skill/hold command produced (row k = after cycle k).
-        if self.rows < self.skill_cycles + self.hold_cycles {
-            self.rows += 1;
-            self.last_up =
-                obs.torso_height_m > UP_MIN_TORSO_HEIGHT_M && obs.torso_up_z > UP_MIN_TORSO_UP_Z;
-            if !self.last_up {
-                self.last_not_up_row = self.rows;
-            }
+        if self.judged.rows() < self.skill_cycles + self.hold_cycles {
+            self.judged.observe(obs.torso_height_m, obs.torso_up_z);
         }
         self.ctl.sense(obs.joint_deg);
         if self.phase == GetUpPhase::Zero {
@@ -701,7 +732,7 @@ impl FcpGetUp {
     }
 
     fn finish(&mut self, played: bool) {
-        let up = played && self.rows > 0 && self.last_up;
+        let up = played && self.judged.up();
         self.phase = GetUpPhase::Done;
         self.outcome = Some(GetUpOutcome {
             side: self.side,
@@ -710,7 +741,7 @@ impl FcpGetUp {
             still: self.still_count >= STILL_CYCLES,
             skill_cycles: self.skill_cycles,
             up,
-            up_time_s: up.then(|| (self.last_not_up_row + 1) as f64 * CYCLE_MS / 1000.0),
+            up_time_s: if up { self.judged.up_time_s() } else { None },
         });
     }
 }

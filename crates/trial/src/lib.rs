@@ -33,6 +33,7 @@ use skillopt_output::{LinkPose, LinkShape};
 use skillopt_sim::{
     NoiseConfig, Perception, PhysicsSettings, SimError, StartState, World, WorldConfig, WorldState,
 };
+use skillopt_skills::fcp::UpStreak;
 use skillopt_skills::{Behavior, Command, ExperimentData, JointLimits, Player, PlayerOptions};
 
 /// Simulator cycle, s (SimSpark's 20 ms).
@@ -282,8 +283,9 @@ pub struct TrialReport {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fcp_getup: Option<skillopt_skills::GetUpOutcome>,
     /// A T1 trial that ends up: s from the first skill cycle to the end of the cycle from
-    /// which the robot stayed up ([`t1::t1_is_up`]) to the end of the trial; `None` when it
-    /// does not end up, and for the Nao (its FCP get-ups carry theirs in `fcp_getup`).
+    /// which the robot stayed up ([`t1::t1_is_up`]) to the end of the trial. A Nao get-up
+    /// (getup-back / getup-front) of the thesis's dialect that ends up: the same by FCP's up
+    /// test ([`UpStreak`]; its FCP get-ups carry theirs in `fcp_getup`). `None` otherwise.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub up_time_s: Option<f64>,
 }
@@ -633,25 +635,38 @@ impl TrialRunner {
         let prepare_s = world.perception().time_s;
         let start = world.perception().clone();
         let start_ball = place_ball(world, spec, &start);
-        let timed_out = run_skill(world, &mut skill, commands, spec, &start, observer)?;
+        // FCP's up test on every cycle from the first skill cycle, for the get-ups' up time.
+        let mut streak = UpStreak::default();
+        let timed_out = run_skill(
+            world,
+            &mut skill,
+            commands,
+            spec,
+            &start,
+            &mut streak,
+            observer,
+        )?;
         let skill_time_s = skill.cycles() as f64 * CYCLE_S;
         // Step 6: wait, holding the skill's last targets.
         for _ in 0..cycles(spec.wait_after_s) {
             drive(world, &mut skill, commands, Phase::WaitAfter, observer)?;
+            observe_up(&mut streak, world.perception());
         }
         let time_s = if timed_out {
             ExperimentData::TIMEOUT_S
         } else {
             skill_time_s
         };
-        measure(
+        let mut report = measure(
             world.perception(),
             &start,
             start_ball,
             time_s,
             prepare_s,
             settled,
-        )
+        )?;
+        report.up_time_s = getup_up_time_s(spec, &report, &streak);
+        Ok(report)
     }
 }
 
@@ -668,18 +683,41 @@ fn place_ball(world: &mut World, spec: &ScenarioSpec, start: &Perception) -> Opt
     world.perception().ball_pos_m
 }
 
+/// FCP's up test on the state after a cycle ([`UpStreak`]).
+fn observe_up(streak: &mut UpStreak, p: &Perception) {
+    streak.observe(p.torso_pos_m[2], p.torso_up_z);
+}
+
+/// A get-up's `up_time` by FCP's rule (s from the first skill cycle to the first cycle from
+/// which the torso stayed above 0.30 m with its up axis within 30 deg of vertical until the
+/// trial's end), for the thesis's get-ups as for FCP's own: their speeds then compare on one
+/// measure (the thesis's `time` is the skill's length, which ends after the robot is up).
+/// None for other scenarios, and when the trial did not end up by both rules.
+fn getup_up_time_s(spec: &ScenarioSpec, report: &TrialReport, streak: &UpStreak) -> Option<f64> {
+    let getup = matches!(
+        spec.preparation,
+        Preparation::FallBack | Preparation::FallFront
+    );
+    (getup && report.upright && report.data.time_s < ExperimentData::TIMEOUT_S)
+        .then(|| streak.up_time_s())
+        .flatten()
+}
+
 /// Step 5, the experiment proper: plays the skill until the scenario's stop rule, the
 /// skill's end or `run_timeout_s`. Returns whether it timed out (the thesis's 1000 s).
+/// `streak` judges FCP's up test after every cycle.
 fn run_skill(
     world: &mut World,
     skill: &mut Player,
     commands: &mut [f64],
     spec: &ScenarioSpec,
     start: &Perception,
+    streak: &mut UpStreak,
     observer: &mut dyn FnMut(&CycleView),
 ) -> Result<bool, TrialError> {
     for _ in 0..cycles(spec.run_timeout_s) {
         drive(world, skill, commands, Phase::Skill, observer)?;
+        observe_up(streak, world.perception());
         let turned = wrap_deg(world.perception().torso_yaw_deg - start.torso_yaw_deg);
         let reached = match spec.stop {
             StopRule::Finished => false,

@@ -113,6 +113,71 @@ fn a_2010_getup_keeps_the_thesis_trial() {
     assert_eq!(r.fcp_getup, None);
 }
 
+/// A thesis-dialect get-up gets FCP's `up_time` too (session 15), so its speed compares with
+/// FC Portugal's on one measure: from the first skill cycle to the first cycle from which the
+/// torso stayed above 0.30 m with its up axis' world z above 0.866 to the trial's end, here
+/// recomputed from the cycles the runner shows; none for a side walk, none when fallen.
+#[test]
+fn a_2010_getup_reports_fcps_up_time() {
+    let load = |rel: &str| {
+        Behavior::load(format!(
+            "{}/../../behaviors/{rel}",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap()
+    };
+    let mut runner = TrialRunner::new(0, true).unwrap();
+    let mut seen_up = 0;
+    for (rel, scenario) in [
+        ("optimized/GetUpBack.xml", Scenario::GetUpBack),
+        ("optimized/GetUpFront.xml", Scenario::GetUpFront),
+    ] {
+        let b = load(rel);
+        for seed in 0..3 {
+            // Rows from the first skill cycle: (up by FCP's test) after each cycle.
+            let mut rows: Vec<bool> = Vec::new();
+            let r = runner.run_observed(&TrialInput::new(&b, scenario, seed), &mut |v| {
+                if matches!(v.phase, Phase::Skill | Phase::WaitAfter) {
+                    let p = v.world.perception();
+                    rows.push(p.torso_pos_m[2] > 0.30 && p.torso_up_z > 0.866);
+                }
+            });
+            assert!(r.failed.is_none(), "{rel} seed {seed}: {:?}", r.failed);
+            let first_of_last_streak = rows.iter().rposition(|up| !up).map_or(0, |k| k + 1);
+            let expected = (r.upright && rows.last() == Some(&true))
+                .then(|| (first_of_last_streak + 1) as f64 * 0.02);
+            assert_eq!(
+                r.up_time_s.map(|t| (t * 1000.0).round()),
+                expected.map(|t| (t * 1000.0).round()),
+                "{rel} seed {seed}: {}",
+                r.data.to_line()
+            );
+            if let Some(t) = r.up_time_s {
+                seen_up += 1;
+                // Up before the skill's end plus its 2 s wait, and not at once.
+                assert!(t > 0.3 && t < r.data.time_s + 2.0, "{rel} seed {seed}: {t}");
+            }
+        }
+    }
+    assert!(
+        seen_up >= 4,
+        "the optimized get-ups got up in only {seen_up} of 6"
+    );
+    let r = runner.run(&TrialInput::new(
+        &load("walk/SideStepLeft.xml"),
+        Scenario::SideLeft,
+        0,
+    ));
+    assert!(r.upright && r.up_time_s.is_none(), "{:?}", r.up_time_s);
+    // A get-up that does not get up has none: the thesis's SideLeft played as one.
+    let r = runner.run(&TrialInput::new(
+        &load("thesis/original/SideLeft.xml"),
+        Scenario::GetUpBack,
+        0,
+    ));
+    assert!(!r.upright && r.up_time_s.is_none(), "{}", r.data.to_line());
+}
+
 /// FCPCodebase's `behaviors/slot/r<t>/<file>`, or None (with a message) when not available.
 fn fcp_file(robot_type: u8, file: &str) -> Option<Behavior> {
     let rel = format!("r{robot_type}/{file}");

@@ -356,7 +356,8 @@ fn kick_sends_the_ball_forward_and_a_pose_leaves_it() {
     );
 }
 
-/// The skills optimized on the default physics in session 12 (behaviors/optimized/; figures in
+/// The skills optimized on the default physics in session 12 and later (behaviors/optimized/, and
+/// session 15's hand-designed side walk; figures in
 /// docs/experiments.md, "Get-ups re-optimized on the new default" and "Walk and kick
 /// re-optimized on the new default"), each on seeds 0-7 as measured when committed: a physics
 /// change that undoes them shows here before a re-validation does.
@@ -365,11 +366,14 @@ fn the_skills_optimized_on_the_default_hold_on_it() {
     let mut runner = runner(PhysicsSettings::default());
     // (file, scenario, trials up of 8 when committed, skill time s)
     for (rel, scenario, min_up, time_s) in [
-        ("optimized/GetUpBack.xml", Scenario::GetUpBack, 7, 1.74),
+        // Session 15: session 12's with slot 1's wait 0.9 -> 0.6 s (its: 7/8, 1.74 s).
+        ("optimized/GetUpBack.xml", Scenario::GetUpBack, 8, 1.44),
         // Session 14: optimized with SimSpark in the loop (session 12's: 7/8, 1.14 s).
         ("optimized/GetUpFront.xml", Scenario::GetUpFront, 8, 1.18),
         ("optimized/Walk.xml", Scenario::Walk, 7, 4.0),
         ("optimized/Kick.xml", Scenario::Kick, 8, 1.2),
+        // Session 15, hand-designed on the default (not optimized): 8/8, 0.99-1.14 m left.
+        ("walk/SideStepLeft.xml", Scenario::SideLeft, 8, 4.0),
     ] {
         let b = load(rel);
         let rs: Vec<TrialReport> = (0..8)
@@ -400,6 +404,18 @@ fn the_skills_optimized_on_the_default_hold_on_it() {
                 let v =
                     up.iter().map(|r| r.data.forward_speed_m_s()).sum::<f64>() / up.len() as f64;
                 assert!(v > 0.42, "{rel}: {v} m/s");
+            }
+            // The side walk goes left and straight: measured 0.99-1.14 m, heading +3.2..+8.8
+            // deg over the 8 (SimSpark, seeds 0-19: 1.11-1.17 m, |heading| under 13.4 deg).
+            Scenario::SideLeft => {
+                for r in &up {
+                    assert!(r.data.ydist_m > 0.9, "{rel}: {}", r.data.to_line());
+                    assert!(
+                        r.data.direction_deg.abs() < 15.0,
+                        "{rel}: {}",
+                        r.data.to_line()
+                    );
+                }
             }
             // Measured: 3.03-3.51 m in 6 of 8, the other two miss the ball (0.08, 0.09 m).
             Scenario::Kick => {

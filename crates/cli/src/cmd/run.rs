@@ -7,8 +7,10 @@
 //! own: the fall, then FCP's get-up procedure and controller (`skillopt_skills::fcp`); its
 //! JSON then carries `up_time` (s from the first skill cycle, null when not up) and
 //! `fcp_getup` (side read, cycles, up). A T1 trial's JSON carries `up_time` too (s from the
-//! first skill cycle to the cycle from which it stayed up, null when it does not end up);
-//! it is null for every other trial, and `standing` ([`ExperimentData::standing`]: how near
+//! first skill cycle to the cycle from which it stayed up, null when it does not end up), and
+//! so does a thesis-dialect Nao get-up (FCP's up test on the skill's cycles and the wait
+//! after: `skillopt_skills::fcp::UpStreak`, so its speed compares with FCP's); it is null for
+//! every other trial, and `standing` ([`ExperimentData::standing`]: how near
 //! to standing it came and stayed, 0-1, the `get_up_shaped` objective's credit; null for the
 //! Nao).
 
@@ -315,7 +317,7 @@ fn run_t1(args: &Args, behavior: &Behavior, prepare: Option<&Behavior>) -> anyho
 }
 
 /// One experiment as the JSON line `--json` prints, for the sim and the `--server` path alike
-/// (`up_time`: s from the first skill cycle to upright; FCP get-ups and T1 trials only).
+/// (`up_time`: s from the first skill cycle to upright; get-ups and T1 trials only).
 pub(super) fn report_json(
     args: &Args,
     seed: u64,
@@ -404,8 +406,8 @@ fn mean(v: impl Iterator<Item = f64>) -> f64 {
     if n == 0 { f64::NAN } else { s / n as f64 }
 }
 
-/// Mean `up_time` of the FCP get-ups and T1 trials that got up (None when none did).
-fn fcp_mean_up_time(reports: &[TrialReport]) -> Option<f64> {
+/// Mean `up_time` of the get-ups and T1 trials that got up (None when none did).
+fn mean_up_time_s(reports: &[TrialReport]) -> Option<f64> {
     let t: Vec<f64> = reports
         .iter()
         .filter_map(|r| r.fcp_getup.and_then(|o| o.up_time_s).or(r.up_time_s))
@@ -436,7 +438,7 @@ pub(super) fn print_summary(args: &Args, reports: &[TrialReport]) {
         "mean_forward_speed": mean(ok.iter().map(|d| d.forward_speed_m_s())),
         "mean_ball_travel": mean(ok.iter().map(|d| d.ball_travel_m())),
         "mean_ball_direction": mean(ok.iter().map(|d| d.ball_direction_deg())),
-        "mean_up_time": fcp_mean_up_time(reports),
+        "mean_up_time": mean_up_time_s(reports),
     });
     if args.json {
         println!("{line}");
