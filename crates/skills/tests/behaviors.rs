@@ -65,6 +65,13 @@ fn mirrored_files_are_mirror_of_the_left_ones() {
             assert_eq!(right.mirror(), left);
         }
     }
+    // Ours: the optimized side step to the right is generated from the left one.
+    let left = load("optimized/SideStepLeft.xml");
+    assert_eq!(
+        left.mirror(),
+        load("optimized/SideStepRight.xml"),
+        "optimized/SideStepRight.xml is stale: regenerate it (docs/skills.md)"
+    );
 }
 
 #[test]

@@ -374,6 +374,10 @@ fn the_skills_optimized_on_the_default_hold_on_it() {
         ("optimized/Kick.xml", Scenario::Kick, 8, 1.2),
         // Session 15, hand-designed on the default (not optimized): 8/8, 0.99-1.14 m left.
         ("walk/SideStepLeft.xml", Scenario::SideLeft, 8, 4.0),
+        // ... optimized with SimSpark in the loop: 8/8, 1.06-1.15 m; and its mirror, 8/8,
+        // 1.06-1.17 m to the right.
+        ("optimized/SideStepLeft.xml", Scenario::SideLeft, 8, 4.0),
+        ("optimized/SideStepRight.xml", Scenario::SideRight, 8, 4.0),
     ] {
         let b = load(rel);
         let rs: Vec<TrialReport> = (0..8)
@@ -405,11 +409,17 @@ fn the_skills_optimized_on_the_default_hold_on_it() {
                     up.iter().map(|r| r.data.forward_speed_m_s()).sum::<f64>() / up.len() as f64;
                 assert!(v > 0.42, "{rel}: {v} m/s");
             }
-            // The side walk goes left and straight: measured 0.99-1.14 m, heading +3.2..+8.8
-            // deg over the 8 (SimSpark, seeds 0-19: 1.11-1.17 m, |heading| under 13.4 deg).
-            Scenario::SideLeft => {
+            // The side walks go their way and straight: the hand-designed one measured
+            // 0.99-1.14 m, heading +3.2..+8.8 deg over the 8 (SimSpark, seeds 0-19: 1.11-1.17
+            // m, |heading| under 13.4 deg); the optimized ones |heading| under 10.4 deg.
+            Scenario::SideLeft | Scenario::SideRight => {
+                let sign = if scenario == Scenario::SideLeft {
+                    1.0
+                } else {
+                    -1.0
+                };
                 for r in &up {
-                    assert!(r.data.ydist_m > 0.9, "{rel}: {}", r.data.to_line());
+                    assert!(sign * r.data.ydist_m > 0.9, "{rel}: {}", r.data.to_line());
                     assert!(
                         r.data.direction_deg.abs() < 15.0,
                         "{rel}: {}",
