@@ -1,16 +1,21 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-skillopt behaviors/optimized/GetUpFront.xml (session 14): GetUpFront optimized with SimSpark in the loop, copied from
-experiments/session14/s14-guf-hc-server-s141/best-GetUpFront.xml (hill climbing, configs/getupfront_server.toml, seed 141,
-from session 12's GetUpFront, now behaviors/optimized/session12/GetUpFront.xml; every candidate's 10 experiments and a
-would-be best's 10 confirmations half on skillopt's default, half on the real SimSpark; stopped by hand after iteration 84,
-2,060 trials; best at iteration 67, score -988.2: all 20 experiments up).
-Validated: skillopt validate behaviors/optimized/GetUpFront.xml --scenario getup-front --seeds 100: 96/100 up, 1.18 s;
-the real SimSpark (rcssserver3d 0.7.3) with skillopt's noise, scripts/simspark-validate.sh FILE getup-front 6 --agent-noise:
-28/28 up (seeds 0-27; the last round's two trials lost to the server). Session 12's: 95/100, 1.14 s; SimSpark 17/20.
+skillopt behaviors/optimized/GetUpFront.xml (session 15): session 14's GetUpFront (optimized with
+SimSpark in the loop; now behaviors/optimized/session14/GetUpFront.xml: 1.18 s, 96/100 on
+skillopt, 28/28 on SimSpark) with slot 0's delta 0.3 -> 0.1 s. Slot 0 (legs straight, arms
+forward at 50 deg) is not among appendix A.2's optimized slots, so no search had shortened it;
+a line search on both simulators did (docs/experiments.md, "GetUpFront: a shorter first slot").
+skillopt, noise on, `skillopt validate FILE --scenario getup-front --seeds 200 [--seed-base B]`:
+up in 197/200 (2^40 ..), 196/200 (2^41 ..), 195/200 (3 x 2^40 ..): 588/600, time 0.98 s (session
+14's: 581/600 at 1.18 s); FCP's up time 1.17 s (`skillopt run FILE --scenario getup-front
+--seed 0 --repeat 20 --json`).
+Real SimSpark 0.7.3 with skillopt's noise (`scripts/simspark-validate.sh FILE getup-front 4
+--agent-noise` and rounds 4-9 of the same, seeds 0-49): up in 49 of 50, 0.98 s, FCP's up time
+1.17 s (1.12-1.22).
+Reproduce the check: skillopt validate behaviors/optimized/GetUpFront.xml --scenario getup-front --seeds 200
 -->
 <behavior name="GetUpFront" type="SlotBehavior">
-  <slot name="0" delta="0.3">
+  <slot name="0" delta="0.1">
     <move id="6" angle="0" />
     <move id="7" angle="0" />
     <move id="8" angle="0" />

@@ -368,8 +368,9 @@ fn the_skills_optimized_on_the_default_hold_on_it() {
     for (rel, scenario, min_up, time_s) in [
         // Session 15: session 12's with slot 1's wait 0.9 -> 0.6 s (its: 7/8, 1.74 s).
         ("optimized/GetUpBack.xml", Scenario::GetUpBack, 8, 1.44),
-        // Session 14: optimized with SimSpark in the loop (session 12's: 7/8, 1.14 s).
-        ("optimized/GetUpFront.xml", Scenario::GetUpFront, 8, 1.18),
+        // Session 14: optimized with SimSpark in the loop (session 12's: 7/8, 1.14 s); session
+        // 15: its slot 0 0.3 -> 0.1 s (session 14's: 8/8, 1.18 s).
+        ("optimized/GetUpFront.xml", Scenario::GetUpFront, 8, 0.98),
         ("optimized/Walk.xml", Scenario::Walk, 7, 4.0),
         ("optimized/Kick.xml", Scenario::Kick, 8, 1.2),
         // Session 15, hand-designed on the default (not optimized): 8/8, 0.99-1.14 m left.
