@@ -366,8 +366,8 @@ fn the_skills_optimized_on_the_default_hold_on_it() {
     let mut runner = runner(PhysicsSettings::default());
     // (file, scenario, trials up of 8 when committed, skill time s)
     for (rel, scenario, min_up, time_s) in [
-        // Session 15: session 12's with slot 1's wait 0.9 -> 0.6 s (its: 7/8, 1.74 s).
-        ("optimized/GetUpBack.xml", Scenario::GetUpBack, 8, 1.44),
+        // Session 15: session 12's with four deltas shortened (its: 7/8, 1.74 s).
+        ("optimized/GetUpBack.xml", Scenario::GetUpBack, 8, 1.32),
         // Session 14: optimized with SimSpark in the loop (session 12's: 7/8, 1.14 s); session
         // 15: its slot 0 0.3 -> 0.1 s (session 14's: 8/8, 1.18 s).
         ("optimized/GetUpFront.xml", Scenario::GetUpFront, 8, 0.98),
