@@ -369,8 +369,8 @@ fn the_skills_optimized_on_the_default_hold_on_it() {
         // Session 15: session 12's with four deltas shortened (its: 7/8, 1.74 s).
         ("optimized/GetUpBack.xml", Scenario::GetUpBack, 8, 1.32),
         // Session 14: optimized with SimSpark in the loop (session 12's: 7/8, 1.14 s); session
-        // 15: its slot 0 0.3 -> 0.1 s (session 14's: 8/8, 1.18 s).
-        ("optimized/GetUpFront.xml", Scenario::GetUpFront, 8, 0.98),
+        // 15: five of its deltas shortened (session 14's: 8/8, 1.18 s).
+        ("optimized/GetUpFront.xml", Scenario::GetUpFront, 8, 0.86),
         ("optimized/Walk.xml", Scenario::Walk, 7, 4.0),
         ("optimized/Kick.xml", Scenario::Kick, 8, 1.2),
         // Session 15, hand-designed on the default (not optimized): 8/8, 0.99-1.14 m left.
