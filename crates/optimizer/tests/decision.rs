@@ -579,3 +579,33 @@ fn walk_and_kick_configs_keep_their_pairs() {
         }
     }
 }
+
+/// Every Nao config in configs/ (the top level and configs/robust/) parses, its behaviour
+/// loads, its decision space builds on the Nao's limits and round-trips the file's own values:
+/// a config added for a run (session 15 added four) cannot rot unnoticed.
+#[test]
+fn every_nao_config_builds_its_decision_space() {
+    let mut names = Vec::new();
+    for dir in ["configs", "configs/robust"] {
+        for e in std::fs::read_dir(repo(dir)).unwrap() {
+            let p = e.unwrap().path();
+            if p.extension().is_some_and(|x| x == "toml") {
+                names.push(p);
+            }
+        }
+    }
+    names.sort();
+    assert!(names.len() >= 15, "{names:?}");
+    for path in &names {
+        let c = Config::load(path).unwrap_or_else(|e| panic!("{e}"));
+        let Ok(b) = Behavior::load(c.behavior_path(path)) else {
+            // The demo config names no file (it builds its behaviour in the CLI).
+            assert!(path.ends_with("demo.toml"), "{}: behaviour", path.display());
+            continue;
+        };
+        let d = DecisionSpace::new(&b, &c, &nao_limits())
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert!(!d.variables.is_empty(), "{}", path.display());
+        assert_eq!(d.apply(&b, &d.to_vector(&b)), b, "{}", path.display());
+    }
+}
