@@ -56,6 +56,56 @@ fn the_t1_stands_and_its_trials_repeat_bit_for_bit() {
     assert_eq!(a, b);
 }
 
+/// `--trace` shows the T1's pose (session 15): the head, hands, shanks and feet as x/z and
+/// the torso's lean, so a get-up's support can be read: standing, the feet are on the ground
+/// below the torso and the head above it; lying face down after the fall to the front, the
+/// head is ahead of the torso and the feet behind it, all near the ground, leaning forward.
+#[test]
+fn the_t1_trace_shows_where_its_head_hands_and_feet_are() {
+    let getup = behavior_path("t1/getup_front.xml");
+    let (code, _, err) = run(&[
+        "run",
+        getup.to_str().unwrap(),
+        "--robot",
+        "t1",
+        "--scenario",
+        "getup-front",
+        "--noise",
+        "off",
+        "--trace",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    // "label=x/z" pairs and lean of a trace line.
+    let field = |line: &str, key: &str| -> Vec<f64> {
+        let v = line
+            .split_whitespace()
+            .find_map(|f| f.strip_prefix(&format!("{key}=")))
+            .unwrap_or_else(|| panic!("no {key} in {line}"));
+        v.split('/').map(|x| x.parse().unwrap()).collect()
+    };
+    let lines: Vec<&str> = err.lines().filter(|l| l.starts_with("trace ")).collect();
+    let start = lines.iter().find(|l| l.contains("phase=start")).unwrap();
+    assert!(field(start, "lean")[0].abs() < 0.05, "{start}");
+    assert!(field(start, "head")[1] > 0.9, "{start}");
+    for foot in ["foot_l", "foot_r"] {
+        let f = field(start, foot);
+        assert!(f[0].abs() < 0.15 && f[1] < 0.1, "{start}");
+    }
+    // The last cycle before the get-up starts: lying face down.
+    let prone = lines
+        .iter()
+        .take_while(|l| !l.contains("phase=skill"))
+        .last()
+        .unwrap();
+    assert!(field(prone, "lean")[0] > 0.9, "{prone}");
+    let head = field(prone, "head");
+    assert!(head[0] > 0.2 && head[1] < 0.15, "{prone}");
+    for foot in ["foot_l", "foot_r"] {
+        let f = field(prone, foot);
+        assert!(f[0] < -0.4 && f[1] < 0.2, "{prone}");
+    }
+}
+
 #[test]
 fn a_behaviour_for_the_other_robot_is_refused() {
     let stand = behavior_path("t1/stand.xml");

@@ -61,7 +61,9 @@ pub struct Args {
     #[arg(long, default_value_t = 1)]
     pub repeat: u64,
     /// Print one line per simulated cycle to stderr: phase, time, torso height, torso up-z,
-    /// gyro magnitude, largest joint tracking error.
+    /// gyro magnitude, largest joint tracking error (the Nao); for the T1 also its pose: the
+    /// torso's lean and the head, hands, shanks and feet as x (from the torso, along the
+    /// start's forward) / z, m.
     #[arg(long)]
     pub trace: bool,
     /// Play the trial on a running SimSpark (rcssserver3d) at this agent address instead
@@ -264,6 +266,38 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The T1 bodies that touch the ground in a get-up (those with collision geoms besides the
+/// torso), as the trace names them.
+const T1_TRACE_BODIES: [(&str, &str); 7] = [
+    ("head", "H2"),
+    ("hand_l", "left_hand_link"),
+    ("hand_r", "right_hand_link"),
+    ("shank_l", "Shank_Left"),
+    ("shank_r", "Shank_Right"),
+    ("foot_l", "left_foot_link"),
+    ("foot_r", "right_foot_link"),
+];
+
+/// The T1 trace's pose view: where the head, hands, shanks and feet are (body origins), each
+/// as x/z in m, x from the torso along world x (the robot is beamed facing +x, so that is its
+/// start's forward), z the height; and the torso's lean (its up axis' world x: + leaning
+/// forward, toward where it faced). Torso height and up-z alone do not say which way a
+/// get-up tips or what it stands on.
+fn t1_pose_view(world: &skillopt_sim::T1World) -> String {
+    let torso = world.true_torso_pos_m();
+    let [w, x, y, z] = world.perception().torso_quat_wxyz;
+    // World x of the torso's up (z) axis: the rotation matrix's (0, 2) entry.
+    let lean = 2.0 * (x * z + w * y);
+    let mut out = format!(" lean={lean:.2}");
+    let poses: Vec<_> = world.body_poses().collect();
+    for (label, body) in T1_TRACE_BODIES {
+        if let Some((_, pos, _)) = poses.iter().find(|(name, _, _)| *name == body) {
+            out.push_str(&format!(" {label}={:.2}/{:.2}", pos[0] - torso[0], pos[2]));
+        }
+    }
+    out
+}
+
 /// `skillopt run --robot t1`: the T1's trials on skillopt's T1 world (`trial::t1`).
 fn run_t1(args: &Args, behavior: &Behavior, prepare: Option<&Behavior>) -> anyhow::Result<()> {
     if args.mcap.is_some() {
@@ -290,12 +324,13 @@ fn run_t1(args: &Args, behavior: &Behavior, prepare: Option<&Behavior>) -> anyho
             runner.run_observed(&input, &mut |v| {
                 let p = v.world.perception();
                 eprintln!(
-                    "trace seed={seed} phase={} t={:.2} torso_z={:.3} up_z={:.3} gyro={:.1}",
+                    "trace seed={seed} phase={} t={:.2} torso_z={:.3} up_z={:.3} gyro={:.1}{}",
                     v.phase.name(),
                     p.time_s,
                     p.torso_pos_m[2],
                     p.torso_up_z,
                     skillopt_trial::t1::t1_gyro_norm_deg_s(p),
+                    t1_pose_view(v.world),
                 );
             })
         } else {
