@@ -128,6 +128,38 @@ fn side_left_moves_the_robot_to_its_left() {
     );
 }
 
+/// The side step turned into a rotate-around (session 15, `behaviors/walk/RotStepLeft40.xml`:
+/// `optimized/SideStepRight.xml` with the hip yaw-pitch at -8 deg) on the default: it reaches
+/// the quarter turn without falling and ends forward-right of the start, as a circle around the
+/// point ahead does. Measured on seeds 0-7: 8/8, 90 deg in 2.08-2.76 s, ending x 0.55-0.59 m,
+/// y -0.21..-0.28 m, heading 135-138 deg (it turns on in the 1 s wait).
+#[test]
+fn the_side_step_turning_left_goes_around_the_point() {
+    let b = load("walk/RotStepLeft40.xml");
+    let mut runner = runner(PhysicsSettings::default());
+    for seed in 0..8 {
+        let r = runner.run(&TrialInput::new(&b, Scenario::RotateLeft40, seed));
+        let d = &r.data;
+        assert!(
+            r.failed.is_none() && !d.fall,
+            "seed {seed}: {}",
+            d.to_line()
+        );
+        assert!(d.time_s < 3.0, "seed {seed}: {}", d.to_line());
+        assert!(
+            d.xdist_m > 0.4 && d.xdist_m < 0.7,
+            "seed {seed}: {}",
+            d.to_line()
+        );
+        assert!(
+            d.ydist_m < -0.15 && d.ydist_m > -0.4,
+            "seed {seed}: {}",
+            d.to_line()
+        );
+        assert!(d.direction_deg > 90.0, "seed {seed}: {}", d.to_line());
+    }
+}
+
 /// The thesis's RotAroundLeft40 as reconstructed falls backwards in 16 of 20 noisy seeds on
 /// this sim (its CPG asks 603 deg/s of joints capped at 352 deg/s); the adjusted file
 /// (`behaviors/thesis/adjusted/`, leg amplitudes x 0.9, docs/skills.md) must turn the robot
