@@ -65,13 +65,17 @@ fn mirrored_files_are_mirror_of_the_left_ones() {
             assert_eq!(right.mirror(), left);
         }
     }
-    // Ours: the optimized side step to the right is generated from the left one.
-    let left = load("optimized/SideStepLeft.xml");
-    assert_eq!(
-        left.mirror(),
-        load("optimized/SideStepRight.xml"),
-        "optimized/SideStepRight.xml is stale: regenerate it (docs/skills.md)"
-    );
+    // Ours: the right side step and rotate-around are generated from the left ones.
+    for (l, r) in [
+        ("optimized/SideStepLeft.xml", "optimized/SideStepRight.xml"),
+        ("walk/RotStepLeft40.xml", "walk/RotStepRight40.xml"),
+    ] {
+        assert_eq!(
+            load(l).mirror(),
+            load(r),
+            "{r} is stale: regenerate it (docs/skills.md)"
+        );
+    }
 }
 
 #[test]
