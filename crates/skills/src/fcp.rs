@@ -741,7 +741,7 @@ impl FcpGetUp {
             still: self.still_count >= STILL_CYCLES,
             skill_cycles: self.skill_cycles,
             up,
-            up_time_s: if up { self.judged.up_time_s() } else { None },
+            up_time_s: self.judged.up_time_s().filter(|_| played),
         });
     }
 }

@@ -691,16 +691,16 @@ fn observe_up(streak: &mut UpStreak, p: &Perception) {
 /// A get-up's `up_time` by FCP's rule (s from the first skill cycle to the first cycle from
 /// which the torso stayed above 0.30 m with its up axis within 30 deg of vertical until the
 /// trial's end), for the thesis's get-ups as for FCP's own: their speeds then compare on one
-/// measure (the thesis's `time` is the skill's length, which ends after the robot is up).
-/// None for other scenarios, and when the trial did not end up by both rules.
+/// measure (the thesis's `time` is the skill's length; the optimized get-ups end it still
+/// leaning and straighten in the wait, 0.14-0.22 s later). None for other scenarios, and when
+/// the trial did not end up by both rules.
 fn getup_up_time_s(spec: &ScenarioSpec, report: &TrialReport, streak: &UpStreak) -> Option<f64> {
     let getup = matches!(
         spec.preparation,
         Preparation::FallBack | Preparation::FallFront
     );
-    (getup && report.upright && report.data.time_s < ExperimentData::TIMEOUT_S)
-        .then(|| streak.up_time_s())
-        .flatten()
+    let ended_up = getup && report.upright && report.data.time_s < ExperimentData::TIMEOUT_S;
+    streak.up_time_s().filter(|_| ended_up)
 }
 
 /// Step 5, the experiment proper: plays the skill until the scenario's stop rule, the

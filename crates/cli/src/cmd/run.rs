@@ -285,9 +285,8 @@ const T1_TRACE_BODIES: [(&str, &str); 7] = [
 /// get-up tips or what it stands on.
 fn t1_pose_view(world: &skillopt_sim::T1World) -> String {
     let torso = world.true_torso_pos_m();
-    let [w, x, y, z] = world.perception().torso_quat_wxyz;
-    // World x of the torso's up (z) axis: the rotation matrix's (0, 2) entry.
-    let lean = 2.0 * (x * z + w * y);
+    // World x of the torso's up (z) axis.
+    let lean = skillopt_sim::quat::qrot(world.perception().torso_quat_wxyz, [0.0, 0.0, 1.0])[0];
     let mut out = format!(" lean={lean:.2}");
     let poses: Vec<_> = world.body_poses().collect();
     for (label, body) in T1_TRACE_BODIES {
