@@ -368,15 +368,9 @@ pub fn convert_config(text: &str) -> Result<String, ConvertError> {
     let mut top = String::new();
     // (table, number) -> lines
     let mut tables: BTreeMap<(&'static str, u64), String> = BTreeMap::new();
-    let mut seen: BTreeMap<String, usize> = BTreeMap::new();
+    let mut seen: BTreeMap<String, (usize, String)> = BTreeMap::new();
     for s in &stmts {
         let at = (s.line, s.column);
-        if let Some(first) = seen.insert(s.key.clone(), s.line) {
-            return Err(error(
-                at,
-                format!("`{}` is set twice (first on line {first})", s.key),
-            ));
-        }
         let numbered = ["slot", "sym", "step", "joint"].iter().find_map(|p| {
             s.key
                 .strip_prefix(p)
@@ -398,6 +392,23 @@ pub fn convert_config(text: &str) -> Result<String, ConvertError> {
             },
             None => None,
         };
+        // Set twice, also when spelled twice: `joint09` is `joint9` (leading zeros name the
+        // same table; found by the fuzz target, the TOML then had `params` twice).
+        let canonical = numbered.map_or_else(|| s.key.clone(), |(p, n)| format!("{p}{n}"));
+        if let Some((first_line, first_key)) = seen.insert(canonical, (s.line, s.key.clone())) {
+            let spelled = if first_key == s.key {
+                String::new()
+            } else {
+                format!(" as `{first_key}`")
+            };
+            return Err(error(
+                at,
+                format!(
+                    "`{}` is set twice (first on line {first_line}{spelled})",
+                    s.key
+                ),
+            ));
+        }
         let mut line = String::new();
         push_comments(&mut line, &s.comments);
         let trailing = s

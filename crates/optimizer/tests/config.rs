@@ -314,6 +314,16 @@ fn thesis_syntax_errors_name_the_line() {
     assert!(e.message.contains("\"x\""), "{e}");
     let e = convert_config("nMax = 1;\nnMax = 2;").unwrap_err();
     assert!(e.message.contains("twice"), "{e}");
+    // The same table spelled twice (found by the fuzz target: the TOML had `params` twice).
+    let e = convert_config("joint9 = [0, 1];\njoint09 = [0];").unwrap_err();
+    assert_eq!(e.line, 2, "{e}");
+    assert!(
+        e.message
+            .contains("`joint09` is set twice (first on line 1 as `joint9`)"),
+        "{e}"
+    );
+    // Other numbered keys of the same number are different things.
+    assert!(convert_config("slot3 = [1];\nsym3 = [2, 3];").is_ok());
 }
 
 #[test]
