@@ -2,6 +2,7 @@
 //! objective's main measure (the y axis of the thesis's figures 6.2-6.12).
 
 use skillopt_optimizer::Objective;
+use skillopt_optimizer::objective::GetUp;
 use skillopt_skills::ExperimentData;
 use skillopt_trial::Scenario;
 
@@ -50,6 +51,8 @@ pub fn scenario_for(objective: &Objective, behavior_file: &str) -> Scenario {
 /// Name (with unit) of the objective's main measure.
 pub fn measure_name(objective: &Objective) -> &'static str {
     match objective {
+        // The up time when the objective scores it (`w_u`, ours), else the thesis's skill time.
+        Objective::GetUp(w) if w.w_u != 0.0 => "up time (s)",
         Objective::GetUp(_) | Objective::GetUpShaped(_) => "time to get up (s)",
         Objective::SideWalk(_) => "side speed (m/s)",
         Objective::RotateAround(_) => "rotation (deg)",
@@ -60,7 +63,7 @@ pub fn measure_name(objective: &Objective) -> &'static str {
 
 /// The main measure of one candidate: the mean, over the experiments its score counts
 /// (all but the costliest one, thesis 5.5.4), of the quantity the objective rewards:
-/// get-up time; lateral speed in the rewarded direction; heading change; ball distance
+/// get-up time (the up time, [`GetUp::charged_up_time_s`], when `w_u` scores it); lateral speed in the rewarded direction; heading change; ball distance
 /// forward; forward speed. None without experiments.
 pub fn measure(objective: &Objective, experiments: &[ExperimentData]) -> Option<f64> {
     if experiments.is_empty() {
@@ -69,6 +72,7 @@ pub fn measure(objective: &Objective, experiments: &[ExperimentData]) -> Option<
     let per = |e: &ExperimentData| -> f64 {
         let speed = |d: f64| if e.time_s > 0.0 { d / e.time_s } else { 0.0 };
         match objective {
+            Objective::GetUp(w) if w.w_u != 0.0 => GetUp::charged_up_time_s(e),
             Objective::GetUp(_) | Objective::GetUpShaped(_) => e.time_s,
             Objective::SideWalk(w) => speed(w.y_sign * e.ydist_m),
             Objective::RotateAround(_) => e.direction_deg,
@@ -138,5 +142,27 @@ mod tests {
         assert_eq!(measure(&g, &[f, b]), Some(4.0));
         assert_eq!(measure(&g, &[a]), Some(2.0));
         assert_eq!(measure(&g, &[]), None);
+    }
+
+    #[test]
+    fn an_up_time_objective_measures_the_up_time() {
+        let u = Objective::GetUp(GetUp {
+            w_t: 0.0,
+            w_s: 500.0,
+            w_u: 50.0,
+        });
+        assert_eq!(measure_name(&u), "up time (s)");
+        let mut a = ExperimentData::failed();
+        (a.fall, a.time_s, a.up_time_s) = (false, 1.3, Some(1.5));
+        let mut b = a;
+        b.up_time_s = Some(1.75);
+        let mut lean = a;
+        lean.up_time_s = None;
+        // the lean is charged 1.3 + 3 s and left out as the costliest
+        assert_eq!(measure(&u, &[a, b, lean]), Some(1.625));
+        assert_eq!(measure(&u, &[a, lean]), Some(1.5));
+        // the thesis's objective keeps measuring the skill's length
+        let g = Objective::default_for("get_up").unwrap();
+        assert_eq!(measure(&g, &[a, b]), Some(1.3));
     }
 }

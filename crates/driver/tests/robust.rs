@@ -44,6 +44,7 @@ impl TrialExecutor for WalkExecutor {
             bdistx_m: 0.0,
             bdisty_m: 0.0,
             standing: None,
+            up_time_s: None,
         };
         TrialOutcome {
             trial_id: trial.trial_id,

@@ -75,6 +75,7 @@ fn math_trial(job: &JobSpec, t: &TrialSpec) -> TrialOutcome {
         bdistx_m: 0.0,
         bdisty_m: 0.0,
         standing: None,
+        up_time_s: None,
     };
     TrialOutcome {
         trial_id: t.trial_id,

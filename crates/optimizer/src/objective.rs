@@ -10,11 +10,34 @@ use serde::{Deserialize, Serialize};
 use skillopt_skills::ExperimentData;
 
 /// Eq. 6.3-6.4 (GetUpBack and GetUpFront): `f = 1000 - t w_t - s w_s`, `s` = 1 if fallen.
+///
+/// **Our extension (issue 14): the up time**, `- u w_u` with `u` the experiment's
+/// [`ExperimentData::up_time_s`] (FC Portugal's measure: from the first skill cycle until the
+/// robot is up for good). The thesis's `t` is the skill's length, and a get-up that ends its
+/// skill leaning straightens in the wait at its own pace (ours 0.14-0.22 s after the skill;
+/// docs/experiments.md), so `t` can shrink while the robot is up no sooner. An experiment
+/// without an up time (it fell, or ended leaning by FCP's 30 deg rule) counts as up
+/// [`GetUp::NO_UP_TIME_EXTRA_S`] after its skill's end: later than any get-up scenario's wait
+/// lets it be up, so an up always beats a lean. `w_u` = 0 (the default) is eq. 6.3 exactly.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct GetUp {
     pub w_t: f64,
     pub w_s: f64,
+    /// Cost per second of up time (ours; 0 = the thesis's eq. 6.3).
+    pub w_u: f64,
+}
+
+impl GetUp {
+    /// The up time charged to an experiment that has none: its skill time plus this (the
+    /// get-up scenarios wait 2 s after the skill).
+    pub const NO_UP_TIME_EXTRA_S: f64 = 3.0;
+
+    /// `u` of the up-time term (see [`GetUp`]).
+    pub fn charged_up_time_s(e: &ExperimentData) -> f64 {
+        e.up_time_s
+            .unwrap_or(e.time_s + Self::NO_UP_TIME_EXTRA_S)
+    }
 }
 
 impl Default for GetUp {
@@ -22,6 +45,7 @@ impl Default for GetUp {
         Self {
             w_t: 10.0,
             w_s: 500.0,
+            w_u: 0.0,
         }
     }
 }
@@ -265,7 +289,15 @@ impl Objective {
         let s = fell(e);
         let t = e.time_s;
         match self {
-            Self::GetUp(w) => 1000.0 - t * w.w_t - s * w.w_s,
+            Self::GetUp(w) => {
+                let f = 1000.0 - t * w.w_t - s * w.w_s;
+                // Skipped at 0, so eq. 6.3's scores stay bit for bit.
+                if w.w_u == 0.0 {
+                    f
+                } else {
+                    f - GetUp::charged_up_time_s(e) * w.w_u
+                }
+            }
             Self::GetUpShaped(w) => {
                 let m = e.standing.unwrap_or(0.0).clamp(0.0, 1.0);
                 1000.0 - t * w.w_t - s * w.w_s + m * w.w_m
@@ -348,6 +380,32 @@ mod tests {
     }
 
     #[test]
+    fn get_up_with_w_u_scores_the_up_time_and_charges_a_lean_more_than_any_up() {
+        let thesis = Objective::default_for("get_up").unwrap();
+        let o = Objective::GetUp(GetUp {
+            w_t: 0.0,
+            w_s: 500.0,
+            w_u: 50.0,
+        });
+        let up = |t: f64, u: f64| ExperimentData {
+            up_time_s: Some(u),
+            ..exp(t, false)
+        };
+        // the thesis's objective does not see the up time
+        assert_eq!(thesis.cost(&up(1.3, 1.5)), thesis.cost(&up(1.3, 1.0)));
+        assert_eq!(thesis.cost(&up(1.3, 1.5)), thesis.cost(&exp(1.3, false)));
+        // with w_u the sooner up wins, whatever the skill's length
+        assert!(o.cost(&up(1.3, 1.0)) < o.cost(&up(1.0, 1.2)));
+        assert_eq!(o.cost(&up(1.3, 1.0)), -(1000.0 - 50.0));
+        // a lean (not fallen, no up time) costs more than an up at the end of the wait
+        let lean = exp(1.3, false);
+        assert!(o.cost(&lean) > o.cost(&up(1.3, 1.3 + 2.0)));
+        assert_eq!(o.cost(&lean), -(1000.0 - (1.3 + 3.0) * 50.0));
+        // and a fall more than a lean
+        assert!(o.cost(&exp(1.3, true)) > o.cost(&lean));
+    }
+
+    #[test]
     fn get_up_is_eq_6_3_and_the_thesis_score_is_minus_the_cost() {
         let o = Objective::default_for("get_up").unwrap();
         // 1.95 s, no fall -> 1000 - 19.5 = 980.5 (table 6.2's best is 980.72, a mean)
@@ -360,6 +418,7 @@ mod tests {
     fn held(time_s: f64, fall: bool, hold: f64) -> ExperimentData {
         ExperimentData {
             standing: Some(hold),
+            up_time_s: None,
             ..exp(time_s, fall)
         }
     }
@@ -519,6 +578,7 @@ mod tests {
             bdistx_m: 0.0,
             bdisty_m: 0.0,
             standing: None,
+            up_time_s: None,
         }
     }
 
@@ -575,6 +635,7 @@ mod tests {
             ydist_m: 0.0,
             direction_deg: 0.0,
             standing: None,
+            up_time_s: None,
         };
         let e2 = ExperimentData { bdistx_m: 6.0, ..e };
         assert!(k.cost(&e2) < k.cost(&e));

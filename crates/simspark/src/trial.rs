@@ -85,11 +85,6 @@ pub struct ServerTrialReport {
     /// Server time from the beam to the first skill cycle, s.
     pub prepare_s: f64,
     pub settled: bool,
-    /// A get-up's up time by FCP's rule, s from the first skill cycle to the first cycle from
-    /// which the robot stayed up to the end (None: not up). A 2023-dialect file: FCP's
-    /// procedure's; a thesis-dialect get-up (a trial with a preparation): the same test on
-    /// the skill's cycles and the wait after ([`UpStreak`]).
-    pub up_time_s: Option<f64>,
 }
 
 fn cycles(s: f64) -> usize {
@@ -306,6 +301,10 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         bdistx_m: c * bdx + s * bdy,
         bdisty_m: -s * bdx + c * bdy,
         standing: None,
+        // A get-up's up time by FCP's rule (None: not up). A 2023-dialect file: FCP's
+        // procedure's; a thesis-dialect get-up (a trial with a preparation): the same test
+        // on the skill's cycles and the wait after ([`UpStreak`]).
+        up_time_s,
     };
     Ok(ServerTrialReport {
         data,
@@ -314,7 +313,6 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         upright,
         prepare_s,
         settled,
-        up_time_s,
     })
 }
 

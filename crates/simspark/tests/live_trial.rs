@@ -99,7 +99,7 @@ fn fcp_getup_reports_up_time() {
     let r = run_trial(&mut rec, &trial(&skill, None, Some(&fall))).unwrap();
     eprintln!("{r:?}");
     // tests/golden/simspark/fcp_getup_back_t1.csv: 0.86 s
-    let up = r.up_time_s.expect("up");
+    let up = r.data.up_time_s.expect("up");
     assert!((up - 0.86).abs() <= 0.06, "{r:?}");
     assert!(r.upright, "{r:?}");
 }

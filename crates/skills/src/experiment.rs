@@ -1,7 +1,10 @@
 //! The experiment-data line an agent sends back after one experiment (thesis 5.7):
-//! `time fall xdist ydist direction bdistx bdisty`, space-delimited, and ours, an optional
-//! eighth field `standing` ([`ExperimentData::standing`], written only when measured: every
-//! seven-field line stays valid and the Nao's lines are the thesis's exactly).
+//! `time fall xdist ydist direction bdistx bdisty`, space-delimited, and ours, two optional
+//! fields: an eighth `standing` ([`ExperimentData::standing`]) and a ninth `up_time`
+//! ([`ExperimentData::up_time_s`]), each written only when measured (`-` in the eighth place
+//! when only the ninth is). Every seven-field line stays valid, and an experiment that
+//! measures neither (every Nao experiment but a get-up that got up) writes the thesis's line
+//! exactly.
 
 use serde::{Deserialize, Serialize};
 
@@ -39,6 +42,14 @@ pub struct ExperimentData {
     /// with it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub standing: Option<f64>,
+    /// Ours, not the thesis's: a get-up's up time, s from the first skill cycle to the first
+    /// cycle from which the robot stayed up to the trial's end (FCP's rule for the Nao,
+    /// `skillopt_skills::fcp::UpStreak`; `t1_is_up` for the T1). The thesis's `time` is the
+    /// skill's length, and a get-up straightens after it at its own pace: this is the measure
+    /// FC Portugal's get-ups are compared on (and the `get_up` objective's `w_u` scores).
+    /// `None` when the trial did not end up, for other scenarios, and on a shorter line.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub up_time_s: Option<f64>,
 }
 
 impl ExperimentData {
@@ -56,6 +67,7 @@ impl ExperimentData {
             bdistx_m: 0.0,
             bdisty_m: 0.0,
             standing: None,
+            up_time_s: None,
         }
     }
 
@@ -84,9 +96,10 @@ impl ExperimentData {
         }
     }
 
-    /// `time fall xdist ydist direction bdistx bdisty`, and ` standing` when
-    /// [`ExperimentData::standing`] is measured; floats in Rust's shortest round-trip
-    /// form so that decode(encode(d)) == d bit for bit.
+    /// `time fall xdist ydist direction bdistx bdisty`, then ` standing` when
+    /// [`ExperimentData::standing`] is measured and ` up_time` when
+    /// [`ExperimentData::up_time_s`] is (with ` -` for an unmeasured `standing` before it);
+    /// floats in Rust's shortest round-trip form so that decode(encode(d)) == d bit for bit.
     pub fn to_line(&self) -> String {
         let mut line = format!(
             "{} {} {} {} {} {} {}",
@@ -98,26 +111,31 @@ impl ExperimentData {
             self.bdistx_m,
             self.bdisty_m
         );
-        if let Some(h) = self.standing {
-            line.push(' ');
-            line.push_str(&h.to_string());
+        match (self.standing, self.up_time_s) {
+            (None, None) => {}
+            (Some(h), None) => line.push_str(&format!(" {h}")),
+            (h, Some(u)) => {
+                let h = h.map_or("-".to_string(), |h| h.to_string());
+                line.push_str(&format!(" {h} {u}"));
+            }
         }
         line
     }
 
-    /// Parses a seven-field line (the thesis's) or an eight-field one (with `standing`).
+    /// Parses a seven-field line (the thesis's), an eight-field one (with `standing`) or a
+    /// nine-field one (`standing` or `-`, then `up_time`).
     pub fn from_line(line: &str) -> Result<Self, ExperimentParseError> {
-        // At most 9 fields are looked at: a hostile line costs no memory beyond itself.
-        let mut fields = [""; 8];
+        // At most 10 fields are looked at: a hostile line costs no memory beyond itself.
+        let mut fields = [""; 9];
         let mut n = 0;
-        for f in line.split_whitespace().take(9) {
-            if n < 8 {
+        for f in line.split_whitespace().take(10) {
+            if n < 9 {
                 fields[n] = f;
             }
             n += 1;
         }
-        if n != 7 && n != 8 {
-            return Err(ExperimentParseError::FieldCount(if n > 8 {
+        if !(7..=9).contains(&n) {
+            return Err(ExperimentParseError::FieldCount(if n > 9 {
                 line.split_whitespace().count()
             } else {
                 n
@@ -150,12 +168,21 @@ impl ExperimentData {
             direction_deg: num(4, "direction")?,
             bdistx_m: num(5, "bdistx")?,
             bdisty_m: num(6, "bdisty")?,
-            standing: if n == 8 {
+            standing: if n >= 8 && !(n == 9 && fields[7] == "-") {
                 let h = num(7, "standing")?;
                 if !(0.0..=1.0).contains(&h) {
                     return Err(ExperimentParseError::StandingOutOfRange(h));
                 }
                 Some(h)
+            } else {
+                None
+            },
+            up_time_s: if n == 9 {
+                let u = num(8, "up_time")?;
+                if u < 0.0 {
+                    return Err(ExperimentParseError::NegativeUpTime(u));
+                }
+                Some(u)
             } else {
                 None
             },
@@ -166,11 +193,13 @@ impl ExperimentData {
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum ExperimentParseError {
     #[error(
-        "experiment data: expected 7 space-separated fields (time fall xdist ydist direction bdistx bdisty) or 8 (and standing), found {0}"
+        "experiment data: expected 7 space-separated fields (time fall xdist ydist direction bdistx bdisty), 8 (and standing) or 9 (and standing or -, then up_time), found {0}"
     )]
     FieldCount(usize),
     #[error("experiment data: field `standing` must be in [0, 1], found {0}")]
     StandingOutOfRange(f64),
+    #[error("experiment data: field `up_time` must be >= 0 s, found {0}")]
+    NegativeUpTime(f64),
     #[error("experiment data: field `{field}` is not a finite number: {text:?}")]
     NotANumber { field: &'static str, text: String },
     #[error("experiment data: field `fall` must be 0 or 1, found {0:?}")]
@@ -192,6 +221,7 @@ mod tests {
             bdistx_m: 3.0e-9,
             bdisty_m: 0.0,
             standing: None,
+            up_time_s: None,
         };
         assert_eq!(ExperimentData::from_line(&d.to_line()).unwrap(), d);
         let h = ExperimentData {
@@ -200,6 +230,18 @@ mod tests {
         };
         assert_eq!(h.to_line().split_whitespace().count(), 8);
         assert_eq!(ExperimentData::from_line(&h.to_line()).unwrap(), h);
+        let u = ExperimentData {
+            up_time_s: Some(0.8600000000000001),
+            ..d
+        };
+        assert!(u.to_line().ends_with(" - 0.8600000000000001"), "{}", u.to_line());
+        assert_eq!(ExperimentData::from_line(&u.to_line()).unwrap(), u);
+        let hu = ExperimentData {
+            up_time_s: Some(1.4),
+            ..h
+        };
+        assert_eq!(hu.to_line().split_whitespace().count(), 9);
+        assert_eq!(ExperimentData::from_line(&hu.to_line()).unwrap(), hu);
     }
 
     #[test]
@@ -216,9 +258,25 @@ mod tests {
         let e = ExperimentData::from_line("1 0 0 0 0 0 0 x").unwrap_err();
         assert!(e.to_string().contains("standing"), "{e}");
         assert_eq!(
-            ExperimentData::from_line("1 0 0 0 0 0 0 0 0"),
-            Err(ExperimentParseError::FieldCount(9))
+            ExperimentData::from_line("1 0 0 0 0 0 0 0 0 0"),
+            Err(ExperimentParseError::FieldCount(10))
         );
+    }
+
+    #[test]
+    fn the_up_time_field_is_checked() {
+        let d = ExperimentData::from_line("1.3 0 0 0 0 0 0 - 1.5").unwrap();
+        assert_eq!((d.standing, d.up_time_s), (None, Some(1.5)));
+        assert_eq!(d.to_line(), "1.3 0 0 0 0 0 0 - 1.5");
+        assert_eq!(
+            ExperimentData::from_line("1 0 0 0 0 0 0 - -0.5"),
+            Err(ExperimentParseError::NegativeUpTime(-0.5))
+        );
+        let e = ExperimentData::from_line("1 0 0 0 0 0 0 0.5 up").unwrap_err();
+        assert!(e.to_string().contains("up_time"), "{e}");
+        // `-` stands in for `standing` only when an up time follows it
+        let e = ExperimentData::from_line("1 0 0 0 0 0 0 -").unwrap_err();
+        assert!(e.to_string().contains("standing"), "{e}");
     }
 
     #[test]
@@ -232,6 +290,7 @@ mod tests {
             bdistx_m: 3.0,
             bdisty_m: -3.0,
             standing: None,
+            up_time_s: None,
         };
         assert_eq!(d.forward_speed_m_s(), 0.5);
         assert!((d.ball_travel_m() - 18f64.sqrt()).abs() < 1e-12);

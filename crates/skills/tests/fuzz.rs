@@ -234,8 +234,9 @@ fn experiment_data() -> impl Strategy<Value = ExperimentData> {
         finite(),
         finite(),
         prop::option::of(0.0f64..=1.0),
+        prop::option::of(0.0f64..1e6),
     )
-        .prop_map(|(t, fall, x, y, d, bx, by, hold)| ExperimentData {
+        .prop_map(|(t, fall, x, y, d, bx, by, hold, up)| ExperimentData {
             time_s: t,
             fall,
             xdist_m: x,
@@ -244,6 +245,7 @@ fn experiment_data() -> impl Strategy<Value = ExperimentData> {
             bdistx_m: bx,
             bdisty_m: by,
             standing: hold,
+            up_time_s: up,
         })
 }
 

@@ -162,6 +162,7 @@ impl TrialRunner {
         // Upright by FCP's rule (held through the 2 s hold), not the thesis's end-state test.
         report.upright = up;
         report.data.fall = !up;
+        report.data.up_time_s = outcome.and_then(|o| o.up_time_s);
         report.fcp_getup = outcome;
         Ok(report)
     }

@@ -282,12 +282,6 @@ pub struct TrialReport {
     /// follow FCP's up rule, not [`is_up`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fcp_getup: Option<skillopt_skills::GetUpOutcome>,
-    /// A T1 trial that ends up: s from the first skill cycle to the end of the cycle from
-    /// which the robot stayed up ([`t1::t1_is_up`]) to the end of the trial. A Nao get-up
-    /// (getup-back / getup-front) of the thesis's dialect that ends up: the same by FCP's up
-    /// test ([`UpStreak`]; its FCP get-ups carry theirs in `fcp_getup`). `None` otherwise.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub up_time_s: Option<f64>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -665,7 +659,7 @@ impl TrialRunner {
             prepare_s,
             settled,
         )?;
-        report.up_time_s = getup_up_time_s(spec, &report, &streak);
+        report.data.up_time_s = getup_up_time_s(spec, &report, &streak);
         Ok(report)
     }
 }
@@ -772,6 +766,7 @@ fn measure(
         bdistx_m,
         bdisty_m,
         standing: None,
+        up_time_s: None,
     };
     let check = [
         data.xdist_m,
@@ -829,7 +824,6 @@ fn measured_report(
         settled,
         failed: None,
         fcp_getup: None,
-        up_time_s: None,
     })
 }
 
@@ -986,7 +980,6 @@ pub fn failed_report(why: String) -> TrialReport {
         settled: false,
         failed: Some(why),
         fcp_getup: None,
-        up_time_s: None,
     }
 }
 

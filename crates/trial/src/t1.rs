@@ -445,7 +445,7 @@ pub fn t1_play_skill<W: T1Env>(
     };
     let mut report = t1_measure(world.perception(), &start, time_s, prepare_s, settled)?;
     if report.upright {
-        report.up_time_s = up_since.map(|k| k as f64 * T1_CYCLE_S);
+        report.data.up_time_s = up_since.map(|k| k as f64 * T1_CYCLE_S);
     }
     if report.failed.is_none() {
         // Half the peak (how high it got), half the hold's mean (how long it stayed).
@@ -577,6 +577,7 @@ pub fn t1_measure(
         bdistx_m: 0.0,
         bdisty_m: 0.0,
         standing: None,
+        up_time_s: None,
     };
     let check = [
         data.xdist_m,

@@ -147,12 +147,12 @@ fn a_2010_getup_reports_fcps_up_time() {
             let expected = (r.upright && rows.last() == Some(&true))
                 .then(|| (first_of_last_streak + 1) as f64 * 0.02);
             assert_eq!(
-                r.up_time_s.map(|t| (t * 1000.0).round()),
+                r.data.up_time_s.map(|t| (t * 1000.0).round()),
                 expected.map(|t| (t * 1000.0).round()),
                 "{rel} seed {seed}: {}",
                 r.data.to_line()
             );
-            if let Some(t) = r.up_time_s {
+            if let Some(t) = r.data.up_time_s {
                 seen_up += 1;
                 // Up before the skill's end plus its 2 s wait, and not at once.
                 assert!(t > 0.3 && t < r.data.time_s + 2.0, "{rel} seed {seed}: {t}");
@@ -168,14 +168,14 @@ fn a_2010_getup_reports_fcps_up_time() {
         Scenario::SideLeft,
         0,
     ));
-    assert!(r.upright && r.up_time_s.is_none(), "{:?}", r.up_time_s);
+    assert!(r.upright && r.data.up_time_s.is_none(), "{:?}", r.data.up_time_s);
     // A get-up that does not get up has none: the thesis's SideLeft played as one.
     let r = runner.run(&TrialInput::new(
         &load("thesis/original/SideLeft.xml"),
         Scenario::GetUpBack,
         0,
     ));
-    assert!(!r.upright && r.up_time_s.is_none(), "{}", r.data.to_line());
+    assert!(!r.upright && r.data.up_time_s.is_none(), "{}", r.data.to_line());
 }
 
 /// FCPCodebase's `behaviors/slot/r<t>/<file>`, or None (with a message) when not available.

@@ -358,7 +358,7 @@ fn the_committed_optimized_get_ups_get_up_on_a_handful_of_seeds() {
             assert_eq!(r.upright, !r.data.fall);
             // up_time: from the skill's first cycle to the cycle it stayed up from; within
             // the skill and the 2 s after it; none when it does not end up.
-            match r.up_time_s {
+            match r.data.up_time_s {
                 Some(t) => assert!(
                     r.upright && t > 0.0 && t <= r.data.time_s + 2.0 + 1e-9,
                     "{path} seed {seed}: up_time {t} with time {}",

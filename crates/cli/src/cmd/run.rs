@@ -356,7 +356,6 @@ pub(super) fn report_json(
     args: &Args,
     seed: u64,
     r: &TrialReport,
-    up_time_s: Option<f64>,
 ) -> serde_json::Value {
     let d = &r.data;
     serde_json::json!({
@@ -378,7 +377,7 @@ pub(super) fn report_json(
         "scenario": args.scenario.name(),
         "settled": r.settled,
         "failed": r.failed,
-        "up_time": up_time_s,
+        "up_time": d.up_time_s,
         "standing": d.standing,
         "fcp_getup": r.fcp_getup,
     })
@@ -387,8 +386,7 @@ pub(super) fn report_json(
 pub(super) fn print_report(args: &Args, seed: u64, r: &TrialReport) {
     let d = &r.data;
     if args.json {
-        let up_time = r.fcp_getup.and_then(|o| o.up_time_s).or(r.up_time_s);
-        let v = report_json(args, seed, r, up_time);
+        let v = report_json(args, seed, r);
         println!("{v}");
     } else if args.repeat > 1 {
         println!(
@@ -444,7 +442,7 @@ fn mean(v: impl Iterator<Item = f64>) -> f64 {
 fn mean_up_time_s(reports: &[TrialReport]) -> Option<f64> {
     let t: Vec<f64> = reports
         .iter()
-        .filter_map(|r| r.fcp_getup.and_then(|o| o.up_time_s).or(r.up_time_s))
+        .filter_map(|r| r.data.up_time_s)
         .collect();
     (!t.is_empty()).then(|| mean(t.into_iter()))
 }

@@ -187,9 +187,8 @@ fn print_report(args: &Args, seed: u64, r: &ServerTrialReport) {
             settled: r.settled,
             failed: None,
             fcp_getup: None,
-            up_time_s: None,
         };
-        let v = super::run::report_json(args, seed, &as_sim, r.up_time_s);
+        let v = super::run::report_json(args, seed, &as_sim);
         println!("{v}");
     } else {
         println!("{}", d.to_line());
@@ -202,7 +201,7 @@ fn print_report(args: &Args, seed: u64, r: &ServerTrialReport) {
             d.direction_deg,
             r.torso_height_m,
             if r.upright { "upright" } else { "not upright" },
-            match r.up_time_s {
+            match d.up_time_s {
                 Some(t) => format!(", up after {t:.2} s"),
                 None => String::new(),
             }
@@ -223,7 +222,7 @@ fn print_summary(args: &Args, reports: &[ServerTrialReport]) {
         .filter(|r| r.data.time_s < ExperimentData::TIMEOUT_S)
         .map(|r| &r.data)
         .collect();
-    let up_times: Vec<f64> = reports.iter().filter_map(|r| r.up_time_s).collect();
+    let up_times: Vec<f64> = reports.iter().filter_map(|r| r.data.up_time_s).collect();
     let line = serde_json::json!({
         "summary": true,
         "scenario": args.scenario.name(),
