@@ -56,10 +56,12 @@ impl MeasureKind {
         }
     }
 
-    /// (main measure, secondary measure) of one experiment.
+    /// (main measure, secondary measure) of one experiment. A get-up's secondary is its up
+    /// time, which only the experiments that got up have.
     pub fn of(self, e: &ExperimentData) -> (f64, Option<f64>) {
         match self {
-            MeasureKind::Time | MeasureKind::Other => (e.time_s, None),
+            MeasureKind::Time => (e.time_s, e.up_time_s),
+            MeasureKind::Other => (e.time_s, None),
             MeasureKind::SideSpeed { left } => {
                 let y = if left { e.ydist_m } else { -e.ydist_m };
                 let v = if e.time_s > 0.0 { y / e.time_s } else { 0.0 };
@@ -84,7 +86,8 @@ impl MeasureKind {
 
     pub fn names(self) -> (&'static str, Option<&'static str>) {
         match self {
-            MeasureKind::Time | MeasureKind::Other => ("time_s", None),
+            MeasureKind::Time => ("time_s", Some("up_time_s")),
+            MeasureKind::Other => ("time_s", None),
             MeasureKind::SideSpeed { .. } => ("side_speed_m_s", Some("abs_dx_m")),
             MeasureKind::RotateError { .. } => ("position_error_m", Some("heading_error_deg")),
             MeasureKind::WalkSpeed => ("forward_speed_m_s", Some("abs_dy_m")),
@@ -321,6 +324,19 @@ mod tests {
             "GetUpBack.xml",
         )
         .unwrap()
+    }
+
+    #[test]
+    fn a_get_ups_secondary_measure_is_its_up_time_when_it_got_up() {
+        let k = MeasureKind::for_scenario(Scenario::GetUpFront);
+        assert_eq!(k.names(), ("time_s", Some("up_time_s")));
+        let mut e = ExperimentData::failed();
+        (e.time_s, e.fall, e.up_time_s) = (0.86, false, Some(1.04));
+        assert_eq!(k.of(&e), (0.86, Some(1.04)));
+        e.up_time_s = None;
+        assert_eq!(k.of(&e), (0.86, None));
+        let stand = MeasureKind::for_scenario(Scenario::Stand);
+        assert_eq!((stand.names().1, stand.of(&e).1), (None, None));
     }
 
     #[test]

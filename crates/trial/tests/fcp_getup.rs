@@ -156,6 +156,13 @@ fn a_2010_getup_reports_fcps_up_time() {
                 seen_up += 1;
                 // Up before the skill's end plus its 2 s wait, and not at once.
                 assert!(t > 0.3 && t < r.data.time_s + 2.0, "{rel} seed {seed}: {t}");
+                // and the experiment-data line carries it to the optimizer (its ninth field)
+                let line = r.data.to_line();
+                assert_eq!(
+                    skillopt_skills::ExperimentData::from_line(&line).map(|d| d.up_time_s),
+                    Ok(Some(t)),
+                    "{line}"
+                );
             }
         }
     }

@@ -246,7 +246,9 @@ fn print_report(
         s(report.measure_all)
     );
     if let Some(n) = &report.secondary_measure {
-        println!("  {n} over all (no timeouts): {}", s(report.secondary_all));
+        // A get-up's up time exists only for the experiments that got up.
+        let over = if n == "up_time_s" { "the experiments up" } else { "all (no timeouts)" };
+        println!("  {n} over {over}: {}", s(report.secondary_all));
     }
     println!(
         "  {:.1} s wall, {:.2} trials/s",
