@@ -63,8 +63,9 @@ pub fn measure_name(objective: &Objective) -> &'static str {
 
 /// The main measure of one candidate: the mean, over the experiments its score counts
 /// (all but the costliest one, thesis 5.5.4), of the quantity the objective rewards:
-/// get-up time (the up time, [`GetUp::charged_up_time_s`], when `w_u` scores it); lateral speed in the rewarded direction; heading change; ball distance
-/// forward; forward speed. None without experiments.
+/// get-up time (the up time, [`GetUp::charged_up_time_s`], when `w_u` scores it); lateral
+/// speed in the rewarded direction; heading change; ball distance forward; forward speed.
+/// None without experiments.
 pub fn measure(objective: &Objective, experiments: &[ExperimentData]) -> Option<f64> {
     if experiments.is_empty() {
         return None;

@@ -35,8 +35,7 @@ impl GetUp {
 
     /// `u` of the up-time term (see [`GetUp`]).
     pub fn charged_up_time_s(e: &ExperimentData) -> f64 {
-        e.up_time_s
-            .unwrap_or(e.time_s + Self::NO_UP_TIME_EXTRA_S)
+        e.up_time_s.unwrap_or(e.time_s + Self::NO_UP_TIME_EXTRA_S)
     }
 }
 

@@ -68,7 +68,9 @@ fn main() {
             r.data.direction_deg,
             r.torso_height_m,
             r.torso_up_z,
-            r.data.up_time_s.map_or("null".into(), |t| format!("{t:.2}"))
+            r.data
+                .up_time_s
+                .map_or("null".into(), |t| format!("{t:.2}"))
         ),
         Err(e) => {
             eprintln!("{e}");

@@ -234,7 +234,11 @@ mod tests {
             up_time_s: Some(0.8600000000000001),
             ..d
         };
-        assert!(u.to_line().ends_with(" - 0.8600000000000001"), "{}", u.to_line());
+        assert!(
+            u.to_line().ends_with(" - 0.8600000000000001"),
+            "{}",
+            u.to_line()
+        );
         assert_eq!(ExperimentData::from_line(&u.to_line()).unwrap(), u);
         let hu = ExperimentData {
             up_time_s: Some(1.4),

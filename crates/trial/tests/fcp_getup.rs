@@ -175,14 +175,22 @@ fn a_2010_getup_reports_fcps_up_time() {
         Scenario::SideLeft,
         0,
     ));
-    assert!(r.upright && r.data.up_time_s.is_none(), "{:?}", r.data.up_time_s);
+    assert!(
+        r.upright && r.data.up_time_s.is_none(),
+        "{:?}",
+        r.data.up_time_s
+    );
     // A get-up that does not get up has none: the thesis's SideLeft played as one.
     let r = runner.run(&TrialInput::new(
         &load("thesis/original/SideLeft.xml"),
         Scenario::GetUpBack,
         0,
     ));
-    assert!(!r.upright && r.data.up_time_s.is_none(), "{}", r.data.to_line());
+    assert!(
+        !r.upright && r.data.up_time_s.is_none(),
+        "{}",
+        r.data.to_line()
+    );
 }
 
 /// FCPCodebase's `behaviors/slot/r<t>/<file>`, or None (with a message) when not available.

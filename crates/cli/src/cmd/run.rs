@@ -352,11 +352,7 @@ fn run_t1(args: &Args, behavior: &Behavior, prepare: Option<&Behavior>) -> anyho
 
 /// One experiment as the JSON line `--json` prints, for the sim and the `--server` path alike
 /// (`up_time`: s from the first skill cycle to upright; get-ups and T1 trials only).
-pub(super) fn report_json(
-    args: &Args,
-    seed: u64,
-    r: &TrialReport,
-) -> serde_json::Value {
+pub(super) fn report_json(args: &Args, seed: u64, r: &TrialReport) -> serde_json::Value {
     let d = &r.data;
     serde_json::json!({
         "time": d.time_s,
@@ -440,10 +436,7 @@ fn mean(v: impl Iterator<Item = f64>) -> f64 {
 
 /// Mean `up_time` of the get-ups and T1 trials that got up (None when none did).
 fn mean_up_time_s(reports: &[TrialReport]) -> Option<f64> {
-    let t: Vec<f64> = reports
-        .iter()
-        .filter_map(|r| r.data.up_time_s)
-        .collect();
+    let t: Vec<f64> = reports.iter().filter_map(|r| r.data.up_time_s).collect();
     (!t.is_empty()).then(|| mean(t.into_iter()))
 }
 

@@ -247,7 +247,11 @@ fn print_report(
     );
     if let Some(n) = &report.secondary_measure {
         // A get-up's up time exists only for the experiments that got up.
-        let over = if n == "up_time_s" { "the experiments up" } else { "all (no timeouts)" };
+        let over = if n == "up_time_s" {
+            "the experiments up"
+        } else {
+            "all (no timeouts)"
+        };
         println!("  {n} over {over}: {}", s(report.secondary_all));
     }
     println!(
