@@ -20,8 +20,10 @@ use serde::{Deserialize, Serialize};
 
 use super::{JobSpec, TrialOutcome, TrialSpec};
 
-/// Bumped on any incompatible change; both sides refuse a different version.
-pub const PROTOCOL_VERSION: u32 = 1;
+/// Bumped on any incompatible change; both sides refuse a different version. 2 (session
+/// 16): a result's experiment-data line may carry a ninth field (`up_time`), which a
+/// version-1 coordinator would refuse and score as a failed trial.
+pub const PROTOCOL_VERSION: u32 = 2;
 
 /// The protocol's name in the challenge, so that a worker that reached something
 /// else (a web server, a SimSpark port) says so clearly.
