@@ -152,6 +152,50 @@ fn live_thesis_getup_back_on_simspark_prints_the_sim_paths_json() {
 }
 
 #[test]
+fn live_trace_on_simspark_prints_the_sim_paths_trace_lines() {
+    if find_rcssserver3d().is_none() {
+        eprintln!(
+            "SKIPPED: rcssserver3d is not on PATH (build ../shared/simspark, then `. ../shared/simspark/env.sh`)"
+        );
+        return;
+    }
+    let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
+    let out = getup_back(&srv.agent_addr(), &srv.monitor_addr())
+        .arg("--trace")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let (_, v) = json_keys(&out.stdout);
+    // (phase, torso_z, up_z) of every trace line, keyed as the sim path's
+    let rows: Vec<(String, f64, f64)> = stderr
+        .lines()
+        .filter(|l| l.starts_with("trace seed=0 "))
+        .map(|l| {
+            let field = |k: &str| {
+                l.split_whitespace()
+                    .find_map(|f| f.strip_prefix(k))
+                    .unwrap_or_else(|| panic!("no {k} in {l}"))
+                    .to_string()
+            };
+            let num = |k: &str| field(k).parse::<f64>().unwrap();
+            (field("phase="), num("torso_z="), num("up_z="))
+        })
+        .collect();
+    let skill = rows.iter().filter(|r| r.0 == "skill").count();
+    let t = v["time"].as_f64().unwrap();
+    // one line per skill cycle, 20 ms each
+    assert_eq!(skill, (t / 0.02).round() as usize, "{v}");
+    // lying on the back before the skill (the fall), upright at the end as the JSON says
+    let first_skill = rows.iter().position(|r| r.0 == "skill").unwrap();
+    assert!(rows[first_skill].1 < 0.15, "{:?}", rows[first_skill]);
+    let (_, z_end, up_end) = rows.last().unwrap();
+    let h = v["torso_height"].as_f64().unwrap();
+    assert!((z_end - h).abs() < 0.005, "end {z_end} against {h}");
+    assert!(*up_end > 0.866, "{:?}", rows.last());
+}
+
+#[test]
 fn a_missing_agent_port_is_an_error_within_10_s_naming_it() {
     // The monitor port answers (accepts), the agent port is closed.
     let monitor = TcpListener::bind("127.0.0.1:0").unwrap();

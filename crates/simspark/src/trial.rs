@@ -19,6 +19,7 @@
 use crate::client::ClientError;
 use crate::monitor::{BodyPose, trainer};
 use crate::record::{CYCLE_S, Recorder};
+use crate::trace::TraceRow;
 use skillopt_skills::fcp::{FcpGetUp, UpStreak};
 use skillopt_skills::model::Dialect;
 use skillopt_skills::{Behavior, BehaviorKind, ExperimentData, PlayerOptions};
@@ -326,6 +327,21 @@ pub fn run_trial_fresh_agent(
 ) -> Result<ServerTrialReport, ClientError> {
     let mut rec = Recorder::new(crate::Session::connect(cfg)?)?;
     run_trial(&mut rec, t)
+}
+
+/// [`run_trial_fresh_agent`], also returning SimSpark's state after every cycle from the
+/// reset on (monitor ground truth, each row labelled with its phase: reset, settle, prepare,
+/// skill, wait, ...; `skillopt run --server --trace`). The last row, "end", is one cycle
+/// after the measurement, holding still.
+pub fn run_trial_fresh_agent_traced(
+    cfg: crate::SessionConfig,
+    t: &ServerTrial,
+) -> Result<(ServerTrialReport, Vec<TraceRow>), ClientError> {
+    let mut rec = Recorder::new(crate::Session::connect(cfg)?)?;
+    rec.start_recording();
+    let report = run_trial(&mut rec, t)?;
+    let hold = vec![0.0; rec.num_joints()];
+    Ok((report, rec.finish(&hold)?))
 }
 
 #[cfg(test)]

@@ -63,7 +63,8 @@ pub struct Args {
     /// Print one line per simulated cycle to stderr: phase, time, torso height, torso up-z,
     /// gyro magnitude, largest joint tracking error (the Nao); for the T1 also its pose: the
     /// torso's lean and the head, hands, shanks and feet as x (from the torso, along the
-    /// start's forward) / z, m.
+    /// start's forward) / z, m. With --server (SimSpark): the same keys from SimSpark's
+    /// monitor, every cycle from the trial's reset on, without the tracking error.
     #[arg(long)]
     pub trace: bool,
     /// Play the trial on a running SimSpark (rcssserver3d) at this agent address instead

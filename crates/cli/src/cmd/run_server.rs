@@ -14,7 +14,10 @@
 use anyhow::{Context, bail};
 use skillopt_sim::StartState;
 use skillopt_simspark::SessionConfig;
-use skillopt_simspark::trial::{AgentNoise, ServerTrial, ServerTrialReport, run_trial_fresh_agent};
+use skillopt_simspark::trace::TraceRow;
+use skillopt_simspark::trial::{
+    AgentNoise, ServerTrial, ServerTrialReport, run_trial_fresh_agent, run_trial_fresh_agent_traced,
+};
 use skillopt_skills::{Behavior, ExperimentData};
 use skillopt_trial::{ScenarioSpec, StopRule, TrialReport};
 
@@ -100,8 +103,8 @@ pub fn run(args: &Args, behavior: &Behavior, prepare: Option<Behavior>) -> anyho
             "--server {server} needs --monitor HOST:PORT too (the trial measures the torso from the monitor's ground truth)"
         );
     };
-    if args.mcap.is_some() || args.trace {
-        bail!("--mcap and --trace record skillopt's sim; they do not work with --server");
+    if args.mcap.is_some() {
+        bail!("--mcap records skillopt's sim; it does not work with --server");
     }
     if args.noise == super::run::OnOff::Off {
         eprintln!(
@@ -123,11 +126,18 @@ pub fn run(args: &Args, behavior: &Behavior, prepare: Option<Behavior>) -> anyho
         let noise = args.agent_noise.then(skillopt_agent_noise);
         let t = server_trial_for(&spec, behavior, &setup, seed, noise);
         // `{e}` only: the client's error already includes its source's text.
-        let r = play(server, monitor, args.robot_type, &t).map_err(|e| {
+        let failed = |e: skillopt_simspark::ClientError| {
             anyhow::anyhow!(
                 "SimSpark trial on --server {server} --monitor {monitor} (seed {seed}) failed: {e}"
             )
-        })?;
+        };
+        let r = if args.trace {
+            let (r, rows) = play_traced(server, monitor, args.robot_type, &t).map_err(failed)?;
+            print_trace(seed, &rows);
+            r
+        } else {
+            play(server, monitor, args.robot_type, &t).map_err(failed)?
+        };
         print_report(args, seed, &r);
         reports.push(r);
     }
@@ -150,6 +160,37 @@ pub fn play(
     // (a running rcssserver3d answers in well under a second).
     cfg.startup_timeout = std::time::Duration::from_secs(6);
     run_trial_fresh_agent(cfg, t)
+}
+
+/// [`play`], with SimSpark's state after every cycle ([`run_trial_fresh_agent_traced`]).
+fn play_traced(
+    server: &str,
+    monitor: &str,
+    robot_type: u8,
+    t: &ServerTrial,
+) -> Result<(ServerTrialReport, Vec<TraceRow>), skillopt_simspark::ClientError> {
+    let mut cfg = SessionConfig::new(server, Some(monitor), robot_type);
+    cfg.startup_timeout = std::time::Duration::from_secs(6);
+    run_trial_fresh_agent_traced(cfg, t)
+}
+
+/// The sim path's `--trace` lines (phase, time from the first row, torso height and up-z
+/// from the monitor, gyro magnitude) for SimSpark's rows, so the two simulators' runs of
+/// one skill line up; the sim's tracking error needs the player's targets, which the
+/// server's rows do not keep, so it is left out.
+fn print_trace(seed: u64, rows: &[TraceRow]) {
+    let t0 = rows.first().map_or(0.0, |r| r.time_s);
+    for r in rows {
+        let g = r.gyro_deg_s;
+        eprintln!(
+            "trace seed={seed} phase={} t={:.2} torso_z={:.3} up_z={:.3} gyro={:.1}",
+            r.phase,
+            r.time_s - t0,
+            r.torso_pos_m[2],
+            r.torso_up_z,
+            (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt()
+        );
+    }
 }
 
 /// Fails unless something accepts a TCP connection at `addr` within 2 s.
