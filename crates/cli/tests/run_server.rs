@@ -160,8 +160,11 @@ fn live_trace_on_simspark_prints_the_sim_paths_trace_lines() {
         return;
     }
     let srv = LocalServer::start(&ServerOptions::default()).expect("server starts");
+    let csv = std::env::temp_dir().join(format!("skillopt-trace-{}.csv", std::process::id()));
     let out = getup_back(&srv.agent_addr(), &srv.monitor_addr())
         .arg("--trace")
+        .arg("--record-trace")
+        .arg(&csv)
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -193,6 +196,14 @@ fn live_trace_on_simspark_prints_the_sim_paths_trace_lines() {
     let h = v["torso_height"].as_f64().unwrap();
     assert!((z_end - h).abs() < 0.005, "end {z_end} against {h}");
     assert!(*up_end > 0.866, "{:?}", rows.last());
+    // --record-trace wrote the same rows as a golden-format CSV that parses back
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let _ = std::fs::remove_file(&csv);
+    let t = skillopt_simspark::trace::Trace::parse_csv(&text, "recorded").unwrap();
+    assert_eq!(t.rows.len(), rows.len());
+    assert_eq!(t.meta("scenario"), Some("getup-back"));
+    assert_eq!(t.rows.iter().filter(|r| r.phase == "skill").count(), skill);
+    assert!((t.rows.last().unwrap().torso_pos_m[2] - z_end).abs() < 0.001);
 }
 
 #[test]

@@ -86,7 +86,9 @@ pub struct Args {
     #[arg(long, value_enum, default_value = "simspark")]
     pub protocol: Protocol,
     /// With --protocol rcssservermj and a T1 behaviour (--noise off, one seed): write the
-    /// trial's cycles as a golden-trace CSV (tests/golden/rcssservermj/ format).
+    /// trial's cycles as a golden-trace CSV (tests/golden/rcssservermj/ format). With
+    /// SimSpark (one seed): every cycle from the trial's reset on, commands, joints, torso and
+    /// feet, in tests/golden/simspark/'s format.
     #[arg(long, value_name = "FILE.csv", requires = "server")]
     pub record_trace: Option<PathBuf>,
     /// The physics on skillopt's sim: a physics variant text (docs/optimizers.md,
@@ -116,10 +118,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
         return super::run_mj::run(&args);
     }
-    if args.record_trace.is_some() {
-        bail!(
-            "--record-trace records T1 trials on RCSSServerMJ: add --protocol rcssservermj --robot t1"
-        );
+    if args.record_trace.is_some() && args.repeat > 1 {
+        bail!("--record-trace writes one trial's cycles: drop --repeat");
     }
     let behavior = Behavior::load(&args.behavior)?;
     let prepare = match &args.prepare {

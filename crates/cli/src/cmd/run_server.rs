@@ -131,9 +131,14 @@ pub fn run(args: &Args, behavior: &Behavior, prepare: Option<Behavior>) -> anyho
                 "SimSpark trial on --server {server} --monitor {monitor} (seed {seed}) failed: {e}"
             )
         };
-        let r = if args.trace {
+        let r = if args.trace || args.record_trace.is_some() {
             let (r, rows) = play_traced(server, monitor, args.robot_type, &t).map_err(failed)?;
-            print_trace(seed, &rows);
+            if args.trace {
+                print_trace(seed, &rows);
+            }
+            if let Some(path) = &args.record_trace {
+                write_trace(args, seed, rows, path)?;
+            }
             r
         } else {
             play(server, monitor, args.robot_type, &t).map_err(failed)?
@@ -191,6 +196,37 @@ fn print_trace(seed: u64, rows: &[TraceRow]) {
             (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt()
         );
     }
+}
+
+/// `--record-trace`: the trial's rows as a tests/golden/simspark/-format CSV, with how it
+/// was made in its `#` lines.
+fn write_trace(
+    args: &Args,
+    seed: u64,
+    rows: Vec<TraceRow>,
+    path: &std::path::Path,
+) -> anyhow::Result<()> {
+    let num_joints = rows.first().map_or(0, |r| r.joint_deg.len());
+    let meta = [
+        (
+            "made_by",
+            "skillopt run --server --record-trace".to_string(),
+        ),
+        ("behavior", args.behavior.display().to_string()),
+        ("scenario", args.scenario.name().to_string()),
+        ("seed", seed.to_string()),
+        ("agent_noise", args.agent_noise.to_string()),
+        ("robot_type", args.robot_type.to_string()),
+    ]
+    .map(|(k, v)| (k.to_string(), v))
+    .to_vec();
+    let t = skillopt_simspark::trace::Trace {
+        meta,
+        robot_type: args.robot_type,
+        num_joints,
+        rows,
+    };
+    std::fs::write(path, t.to_csv()).with_context(|| format!("--record-trace {}", path.display()))
 }
 
 /// Fails unless something accepts a TCP connection at `addr` within 2 s.
