@@ -60,7 +60,7 @@ pub fn golden_trace(name: &str) -> Result<NamedTrace, FidelityError> {
 pub fn trace_and_rows_from_args() -> (NamedTrace, Vec<usize>) {
     let args: Vec<String> = std::env::args().collect();
     let (Some(name), Some(rows)) = (args.get(1), args.get(2)) else {
-        panic!("usage: {} TRACE K1,K2,...", args[0]);
+        panic!("usage: {} TRACE|FILE.csv K1,K2,...", args[0]);
     };
     let ks = rows
         .split(',')
@@ -69,7 +69,14 @@ pub fn trace_and_rows_from_args() -> (NamedTrace, Vec<usize>) {
                 .unwrap_or_else(|_| panic!("row `{s}`: expected a number"))
         })
         .collect();
-    (golden_trace(name).expect("golden trace"), ks)
+    // A path to a CSV (e.g. one `skillopt run --server --record-trace` wrote), or a golden
+    // trace's name.
+    let nt = if name.ends_with(".csv") {
+        load_trace(Path::new(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+    } else {
+        golden_trace(name).expect("golden trace")
+    };
+    (nt, ks)
 }
 
 /// A trace file and its name (the file stem).
