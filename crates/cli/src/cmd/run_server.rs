@@ -160,11 +160,7 @@ pub fn play(
     robot_type: u8,
     t: &ServerTrial,
 ) -> Result<ServerTrialReport, skillopt_simspark::ClientError> {
-    let mut cfg = SessionConfig::new(server, Some(monitor), robot_type);
-    // A server that accepts but never builds the robot: an error well within 10 s
-    // (a running rcssserver3d answers in well under a second).
-    cfg.startup_timeout = std::time::Duration::from_secs(6);
-    run_trial_fresh_agent(cfg, t)
+    run_trial_fresh_agent(session_config(server, monitor, robot_type), t)
 }
 
 /// [`play`], with SimSpark's state after every cycle ([`run_trial_fresh_agent_traced`]).
@@ -174,9 +170,15 @@ fn play_traced(
     robot_type: u8,
     t: &ServerTrial,
 ) -> Result<(ServerTrialReport, Vec<TraceRow>), skillopt_simspark::ClientError> {
+    run_trial_fresh_agent_traced(session_config(server, monitor, robot_type), t)
+}
+
+fn session_config(server: &str, monitor: &str, robot_type: u8) -> SessionConfig {
     let mut cfg = SessionConfig::new(server, Some(monitor), robot_type);
+    // A server that accepts but never builds the robot: an error well within 10 s
+    // (a running rcssserver3d answers in well under a second).
     cfg.startup_timeout = std::time::Duration::from_secs(6);
-    run_trial_fresh_agent_traced(cfg, t)
+    cfg
 }
 
 /// The sim path's `--trace` lines (phase, time from the first row, torso height and up-z
