@@ -470,4 +470,9 @@ fn the_config_and_the_trial_crate_agree_on_the_physics_variant_grammar() {
             assert_eq!(parse_variant(&text).is_ok(), ok, "{text}");
         }
     }
+    // The solver passes are whole numbers on both sides.
+    for (text, ok) in [("pgs_128", true), ("pgs_32.5", false)] {
+        assert_eq!(check_physics_variant(text).is_ok(), ok, "{text}");
+        assert_eq!(parse_variant(text).is_ok(), ok, "{text}");
+    }
 }

@@ -324,7 +324,7 @@ pub const T1_PHYSICS_TERMS: [&str; 2] = ["diag_approx", "exact_diag"];
 /// The numeric terms `KNOB_VALUE` of a physics variant: name and allowed range (the same
 /// table as `skillopt_trial::physics::KNOBS`, which applies them; the driver's tests check
 /// that the two agree, since this crate may not depend on the trial crate).
-pub const PHYSICS_KNOBS: [(&str, f64, f64); 9] = [
+pub const PHYSICS_KNOBS: [(&str, f64, f64); 10] = [
     ("friction", 0.05, 100.0),
     ("slip", 0.0, 0.1),
     ("armature", 0.0, 0.1),
@@ -334,6 +334,7 @@ pub const PHYSICS_KNOBS: [(&str, f64, f64); 9] = [
     ("motor_gain", 1e2, 1e9),
     ("prediction", 0.0, 0.05),
     ("surface_layer", 0.0, 0.01),
+    ("pgs", 1.0, 1024.0),
 ];
 
 /// The whole variant whose experiments play on the robot's official server (session 14;
@@ -394,6 +395,11 @@ pub fn check_physics_variant(text: &str) -> Result<(), String> {
         if !(lo..=hi).contains(&v) {
             return Err(format!(
                 "physics variant term `{term}`: {knob} must be in {lo}..={hi}, found {v}"
+            ));
+        }
+        if knob == "pgs" && v.fract() != 0.0 {
+            return Err(format!(
+                "physics variant term `{term}`: pgs must be an integer, found {v}"
             ));
         }
     }

@@ -60,7 +60,7 @@ pub const PRESETS: [&str; 11] = [
 
 /// The numeric knobs of a variant: (name, allowed range, what it sets). The ranges are
 /// sanity bounds (far outside them rapier's solver is not the question any more).
-pub const KNOBS: [(&str, f64, f64, &str); 9] = [
+pub const KNOBS: [(&str, f64, f64, &str); 10] = [
     (
         "friction",
         0.05,
@@ -104,6 +104,12 @@ pub const KNOBS: [(&str, f64, f64, &str); 9] = [
         0.0,
         0.01,
         "contact surface layer, m: penetration left uncorrected (ODE's; SimSpark's 0.001)",
+    ),
+    (
+        "pgs",
+        1.0,
+        1024.0,
+        "PGS iterations per sub-step, an integer (the default 32; 128 converges the solve)",
     ),
 ];
 
@@ -181,6 +187,17 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
                         contact_surface_layer_m: v,
                         ..p
                     },
+                    "pgs" => {
+                        if v.fract() != 0.0 {
+                            return Err(format!(
+                                "physics variant term `{term}`: pgs must be an integer, found {v}"
+                            ));
+                        }
+                        PhysicsSettings {
+                            pgs_iterations: v as usize,
+                            ..p
+                        }
+                    }
                     _ => unreachable!("every KNOBS name has an arm"),
                 }
             }
@@ -354,6 +371,25 @@ mod tests {
     }
 
     use super::*;
+
+    #[test]
+    fn the_pgs_knob_sets_the_solver_passes_and_takes_integers_only() {
+        let p = parse_variant("pgs_128").unwrap();
+        assert_eq!(p.pgs_iterations, 128);
+        assert_eq!(PhysicsSettings::default().pgs_iterations, 32);
+        // everything else is the default's
+        assert_eq!(
+            PhysicsSettings {
+                pgs_iterations: 32,
+                ..p
+            },
+            PhysicsSettings::default()
+        );
+        for bad in ["pgs_32.5", "pgs_0", "pgs_2000"] {
+            let e = parse_variant(bad).unwrap_err();
+            assert!(e.contains(bad), "{e}");
+        }
+    }
 
     #[test]
     fn presets_and_knobs_apply_left_to_right() {
