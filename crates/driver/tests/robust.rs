@@ -471,6 +471,10 @@ fn the_config_and_the_trial_crate_agree_on_the_physics_variant_grammar() {
         }
     }
     // The solver passes are whole numbers on both sides.
+    assert_eq!(
+        skillopt_optimizer::config::PHYSICS_INTEGER_KNOBS,
+        skillopt_trial::physics::INTEGER_KNOBS
+    );
     for (text, ok) in [("pgs_128", true), ("pgs_32.5", false)] {
         assert_eq!(check_physics_variant(text).is_ok(), ok, "{text}");
         assert_eq!(parse_variant(text).is_ok(), ok, "{text}");

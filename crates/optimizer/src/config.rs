@@ -337,6 +337,10 @@ pub const PHYSICS_KNOBS: [(&str, f64, f64); 10] = [
     ("pgs", 1.0, 1024.0),
 ];
 
+/// The knobs of [`PHYSICS_KNOBS`] that count something (whole numbers only; the same list as
+/// `skillopt_trial::physics::INTEGER_KNOBS`, checked by the driver's tests).
+pub const PHYSICS_INTEGER_KNOBS: [&str; 1] = ["pgs"];
+
 /// The whole variant whose experiments play on the robot's official server (session 14;
 /// `skillopt_trial::physics::SERVER_VARIANT`, the driver's tests check they agree): not a
 /// term, it combines with nothing.
@@ -397,9 +401,9 @@ pub fn check_physics_variant(text: &str) -> Result<(), String> {
                 "physics variant term `{term}`: {knob} must be in {lo}..={hi}, found {v}"
             ));
         }
-        if knob == "pgs" && v.fract() != 0.0 {
+        if PHYSICS_INTEGER_KNOBS.contains(&knob) && v.fract() != 0.0 {
             return Err(format!(
-                "physics variant term `{term}`: pgs must be an integer, found {v}"
+                "physics variant term `{term}`: {knob} must be a whole number, found {v}"
             ));
         }
     }

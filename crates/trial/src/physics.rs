@@ -113,6 +113,9 @@ pub const KNOBS: [(&str, f64, f64, &str); 10] = [
     ),
 ];
 
+/// The knobs of [`KNOBS`] that count something (the value must be a whole number).
+pub const INTEGER_KNOBS: [&str; 1] = ["pgs"];
+
 /// The settings of variant `text`, or what is wrong with it.
 pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
     let mut p = PhysicsSettings::default();
@@ -187,17 +190,10 @@ pub fn parse_variant(text: &str) -> Result<PhysicsSettings, String> {
                         contact_surface_layer_m: v,
                         ..p
                     },
-                    "pgs" => {
-                        if v.fract() != 0.0 {
-                            return Err(format!(
-                                "physics variant term `{term}`: pgs must be an integer, found {v}"
-                            ));
-                        }
-                        PhysicsSettings {
-                            pgs_iterations: v as usize,
-                            ..p
-                        }
-                    }
+                    "pgs" => PhysicsSettings {
+                        pgs_iterations: v as usize,
+                        ..p
+                    },
                     _ => unreachable!("every KNOBS name has an arm"),
                 }
             }
@@ -283,6 +279,11 @@ fn knob_term(
     if !(lo..=hi).contains(&v) {
         return Err(format!(
             "physics variant term `{term}`: {knob} must be in {lo}..={hi}, found {v}"
+        ));
+    }
+    if INTEGER_KNOBS.contains(&knob) && v.fract() != 0.0 {
+        return Err(format!(
+            "physics variant term `{term}`: {knob} must be a whole number, found {v}"
         ));
     }
     Ok((knob, v as f32))

@@ -212,12 +212,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             let p = v.world.perception();
             if trace {
                 eprintln!(
-                    "trace seed={seed} phase={} t={:.2} torso_z={:.3} up_z={:.3} gyro={:.1} track_err={:.2}",
-                    v.phase.name(),
-                    p.time_s,
-                    p.torso_pos_m[2],
-                    p.torso_up_z,
-                    gyro_norm(p),
+                    "{} track_err={:.2}",
+                    trace_line(
+                        seed,
+                        v.phase.name(),
+                        p.time_s,
+                        p.torso_pos_m[2],
+                        p.torso_up_z,
+                        gyro_norm(p)
+                    ),
                     v.tracking_error_deg()
                 );
             }
@@ -265,6 +268,22 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         );
     }
     Ok(())
+}
+
+/// The start of every `--trace` line, one format for skillopt's worlds, SimSpark's and
+/// RCSSServerMJ's rows, so the runs of one skill on two simulators line up (each printer adds
+/// what only it has: the Nao's tracking error, the T1's pose).
+pub(super) fn trace_line(
+    seed: u64,
+    phase: &str,
+    time_s: f64,
+    torso_z_m: f64,
+    up_z: f64,
+    gyro_deg_s: f64,
+) -> String {
+    format!(
+        "trace seed={seed} phase={phase} t={time_s:.2} torso_z={torso_z_m:.3} up_z={up_z:.3} gyro={gyro_deg_s:.1}"
+    )
 }
 
 /// The T1 bodies that touch the ground in a get-up (those with collision geoms besides the
@@ -324,12 +343,15 @@ fn run_t1(args: &Args, behavior: &Behavior, prepare: Option<&Behavior>) -> anyho
             runner.run_observed(&input, &mut |v| {
                 let p = v.world.perception();
                 eprintln!(
-                    "trace seed={seed} phase={} t={:.2} torso_z={:.3} up_z={:.3} gyro={:.1}{}",
-                    v.phase.name(),
-                    p.time_s,
-                    p.torso_pos_m[2],
-                    p.torso_up_z,
-                    skillopt_trial::t1::t1_gyro_norm_deg_s(p),
+                    "{}{}",
+                    trace_line(
+                        seed,
+                        v.phase.name(),
+                        p.time_s,
+                        p.torso_pos_m[2],
+                        p.torso_up_z,
+                        skillopt_trial::t1::t1_gyro_norm_deg_s(p)
+                    ),
                     t1_pose_view(v.world),
                 );
             })

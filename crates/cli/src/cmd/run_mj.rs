@@ -208,12 +208,15 @@ pub(super) fn server_trial(
         let p = v.world.perception();
         if trace {
             eprintln!(
-                "trace seed={seed} phase={} t={:.2} torso_z={:.3} up_z={:.3} gyro={:.1}",
-                v.phase.name(),
-                p.time_s,
-                p.torso_pos_m[2],
-                p.torso_up_z,
-                skillopt_trial::t1::t1_gyro_norm_deg_s(p),
+                "{}",
+                super::run::trace_line(
+                    seed,
+                    v.phase.name(),
+                    p.time_s,
+                    p.torso_pos_m[2],
+                    p.torso_up_z,
+                    skillopt_trial::t1::t1_gyro_norm_deg_s(p),
+                )
             );
         }
         if let Some(rows) = record.as_deref_mut() {

@@ -188,14 +188,17 @@ fn session_config(server: &str, monitor: &str, robot_type: u8) -> SessionConfig 
 fn print_trace(seed: u64, rows: &[TraceRow]) {
     let t0 = rows.first().map_or(0.0, |r| r.time_s);
     for r in rows {
-        let g = r.gyro_deg_s;
+        let gyro = r.gyro_deg_s.iter().map(|g| g * g).sum::<f64>().sqrt();
         eprintln!(
-            "trace seed={seed} phase={} t={:.2} torso_z={:.3} up_z={:.3} gyro={:.1}",
-            r.phase,
-            r.time_s - t0,
-            r.torso_pos_m[2],
-            r.torso_up_z,
-            (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt()
+            "{}",
+            super::run::trace_line(
+                seed,
+                &r.phase,
+                r.time_s - t0,
+                r.torso_pos_m[2],
+                r.torso_up_z,
+                gyro
+            )
         );
     }
 }
