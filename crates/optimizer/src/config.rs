@@ -213,14 +213,17 @@ pub enum BehaviorType {
     /// A SlotBehavior whose reset slot is expedited at run time (thesis 5.2); optimized as Slot.
     ExpediteSlot,
     Cpg,
+    /// The walk engine (ours): its parameters by name (`params`).
+    Walk,
 }
 
 impl BehaviorType {
-    pub const NAMES: [&'static str; 4] = [
+    pub const NAMES: [&'static str; 5] = [
         "StepBehavior",
         "SlotBehavior",
         "ExpediteSlotBehavior",
         "CPGBehavior",
+        "WalkEngineBehavior",
     ];
 
     pub fn from_name(s: &str) -> Option<Self> {
@@ -229,6 +232,7 @@ impl BehaviorType {
             "SlotBehavior" => Self::Slot,
             "ExpediteSlotBehavior" => Self::ExpediteSlot,
             "CPGBehavior" => Self::Cpg,
+            "WalkEngineBehavior" => Self::Walk,
             _ => return None,
         })
     }
@@ -504,6 +508,8 @@ struct Raw {
     steps: Option<Spanned<Vec<i64>>>,
     slots: Option<Spanned<Vec<i64>>>,
     joints: Option<Spanned<Vec<i64>>>,
+    /// WalkEngineBehavior: the parameters to optimize, by name.
+    params: Option<Spanned<Vec<String>>>,
     sym: Option<Spanned<Vec<i64>>>,
     step: Option<BTreeMap<String, Spanned<RawUnit>>>,
     slot: Option<BTreeMap<String, Spanned<RawUnit>>>,
@@ -1133,6 +1139,18 @@ impl Config {
 
     fn selection(raw: &Raw, ty: BehaviorType, ctx: &Ctx) -> Result<Selection, ConfigError> {
         Self::list_lengths(raw, ctx)?;
+        if ty == BehaviorType::Walk {
+            return Self::walk_selection(raw, ctx);
+        }
+        if let Some(p) = &raw.params {
+            return Err(ctx.err(
+                p.span(),
+                format!(
+                    "top-level `params` is for type = \"WalkEngineBehavior\" (the walk engine's parameter names), not \"{}\"",
+                    raw.behavior_type.get_ref()
+                ),
+            ));
+        }
         let keys = SelectionKeys::of(raw, ty);
         Self::foreign_keys(raw, &keys, ctx)?;
         Self::unit_list(ty, &keys, ctx)?;
@@ -1142,6 +1160,72 @@ impl Config {
             units: keys.units.as_ref().map(|s| ctx.located(s)),
             per_unit,
             sym: raw.sym.as_ref().map(|s| ctx.located(s)),
+        })
+    }
+
+    /// The walk engine's selection: `params`, parameter names (none or empty: all), as their
+    /// indices in `WalkParam::ALL`; every other selection key is refused.
+    fn walk_selection(raw: &Raw, ctx: &Ctx) -> Result<Selection, ConfigError> {
+        use skillopt_skills::WalkParam;
+        let first = |m: &Option<BTreeMap<String, Spanned<RawUnit>>>| {
+            m.as_ref().and_then(|m| m.values().next()).map(|s| s.span())
+        };
+        let foreign: [(&str, Option<Range<usize>>); 7] = [
+            ("slots", raw.slots.as_ref().map(|s| s.span())),
+            ("steps", raw.steps.as_ref().map(|s| s.span())),
+            ("joints", raw.joints.as_ref().map(|s| s.span())),
+            ("sym", raw.sym.as_ref().map(|s| s.span())),
+            ("slot", first(&raw.slot)),
+            ("step", first(&raw.step)),
+            ("joint", first(&raw.joint)),
+        ];
+        if let Some((key, Some(span))) = foreign.into_iter().find(|(_, s)| s.is_some()) {
+            return Err(ctx.err(
+                span,
+                format!(
+                    "`{key}` does not apply to type = \"WalkEngineBehavior\": select its parameters by name with `params` (one of {})",
+                    WalkParam::list()
+                ),
+            ));
+        }
+        let Some(p) = &raw.params else {
+            return Ok(Selection {
+                units: None,
+                per_unit: BTreeMap::new(),
+                sym: None,
+            });
+        };
+        if p.get_ref().len() > MAX_LIST {
+            return Err(ctx.err(
+                p.span(),
+                format!(
+                    "`params` has {} entries; expected at most {MAX_LIST} (the list limit)",
+                    p.get_ref().len()
+                ),
+            ));
+        }
+        let mut indices = Vec::new();
+        for name in p.get_ref() {
+            let k = WalkParam::from_name(name).ok_or_else(|| {
+                ctx.err(
+                    p.span(),
+                    format!(
+                        "`params`: unknown walk-engine parameter `{name}`; expected one of {}",
+                        WalkParam::list()
+                    ),
+                )
+            })?;
+            indices.push(k.index() as i64);
+        }
+        let (line, column) = line_col(ctx.text, p.span().start);
+        Ok(Selection {
+            units: Some(Located {
+                value: indices,
+                line,
+                column,
+            }),
+            per_unit: BTreeMap::new(),
+            sym: None,
         })
     }
 
@@ -1342,6 +1426,7 @@ impl<'a> SelectionKeys<'a> {
             }
             BehaviorType::Step => ("steps", "step", &raw.steps, &raw.step, "joints", 24),
             BehaviorType::Cpg => ("joints", "joint", &raw.joints, &raw.joint, "params", 3),
+            BehaviorType::Walk => unreachable!("the walk engine's selection is `walk_selection`"),
         };
         Self {
             list,

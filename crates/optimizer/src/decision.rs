@@ -32,7 +32,7 @@ use std::collections::BTreeMap;
 use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
-use skillopt_skills::{Behavior, BehaviorKind, JointLimits};
+use skillopt_skills::{Behavior, BehaviorKind, JointLimits, WalkParam};
 
 use crate::config::{BehaviorType, ChangeRanges, Config, ConfigError, Located, Selection};
 use crate::space::SearchSpace;
@@ -69,6 +69,10 @@ pub enum Target {
     Offset {
         pattern: usize,
     },
+    /// A walk engine's parameter.
+    WalkParam {
+        param: WalkParam,
+    },
 }
 
 /// Most decision variables a space may have: CMA-ES keeps an n x n covariance (2,000
@@ -86,6 +90,11 @@ pub enum VarKind {
     Amplitude,
     /// Radians.
     Phase,
+    /// A walk engine's parameter: its own unit, range and change width
+    /// (`skillopt_skills::walk::WalkParam::info`).
+    Walk {
+        param: WalkParam,
+    },
 }
 
 impl VarKind {
@@ -97,6 +106,7 @@ impl VarKind {
         match self {
             VarKind::Angle | VarKind::Amplitude => 2,
             VarKind::Time | VarKind::Period | VarKind::Phase => 4,
+            VarKind::Walk { param } => param.info().decimals,
         }
     }
 }
@@ -181,6 +191,7 @@ fn value_mut(b: &mut Behavior, t: Target) -> &mut f64 {
         (BehaviorKind::Cpg(c), Target::Offset { pattern }) => {
             &mut c.patterns[pattern].offset_deg.value
         }
+        (BehaviorKind::Walk(w), Target::WalkParam { param }) => &mut w.params[param.index()].value,
         (_, t) => panic!(
             "decision space target {t:?} does not fit this behaviour (a space is tied to the behaviour it was built from)"
         ),
@@ -211,6 +222,7 @@ fn try_value(b: &Behavior, t: Target) -> Option<f64> {
         (BehaviorKind::Cpg(c), Target::Offset { pattern }) => {
             c.patterns.get(pattern)?.offset_deg.value
         }
+        (BehaviorKind::Walk(w), Target::WalkParam { param }) => w.params.get(param.index())?.value,
         _ => return None,
     })
 }
@@ -275,6 +287,7 @@ impl Builder<'_> {
             VarKind::Phase => (-2.0 * PI, 2.0 * PI),
             VarKind::Time => (0.0, (2.0 * original).max(5.0)),
             VarKind::Period => (0.04, (2.0 * original).max(5.0)),
+            VarKind::Walk { param } => (param.info().lower, param.info().upper),
         })
     }
 
@@ -284,6 +297,7 @@ impl Builder<'_> {
             VarKind::Angle | VarKind::Amplitude => (c.min_change, c.max_change),
             VarKind::Phase => (c.min_change.to_radians(), c.max_change.to_radians()),
             VarKind::Time | VarKind::Period => (c.min_change_delta, c.max_change_delta),
+            VarKind::Walk { param } => (-param.info().change, param.info().change),
         }
     }
 
@@ -415,6 +429,7 @@ impl DecisionSpace {
                 BehaviorKind::Slot(_)
             ) | (BehaviorType::Step, BehaviorKind::Step(_))
                 | (BehaviorType::Cpg, BehaviorKind::Cpg(_))
+                | (BehaviorType::Walk, BehaviorKind::Walk(_))
         );
         if !kind_ok {
             return Err(ConfigError {
@@ -454,6 +469,22 @@ impl DecisionSpace {
                 Self::sequence(&mut bld, behavior, selection, &seq)?;
             }
             BehaviorKind::Cpg(_) => Self::cpg(&mut bld, behavior, selection)?,
+            BehaviorKind::Walk(_) => {
+                let at = selection
+                    .units
+                    .as_ref()
+                    .map_or((1, 1), |u| (u.line, u.column));
+                for k in selected_units(file, &selection.units, WalkParam::ALL.len(), "param")? {
+                    let param = WalkParam::ALL[k];
+                    bld.add(
+                        behavior,
+                        param.info().name.to_string(),
+                        VarKind::Walk { param },
+                        &[(Target::WalkParam { param }, None, 1.0)],
+                        at,
+                    )?;
+                }
+            }
             BehaviorKind::Param(_) => {
                 return Err(ConfigError {
                     file: file.to_string(),

@@ -478,3 +478,42 @@ fn physics_variants_parse_and_bad_ones_are_reported_at_their_line() {
     let e = error(&with(&format!("physics = [{}]", many.join(", "))));
     assert!(e.contains("15 variants but num_exp = 14"), "{e}");
 }
+
+/// The walk engine's `params` are its parameter names: an unknown one, or a key of another
+/// behaviour type, is named with its line; `params` on another type is refused too.
+#[test]
+fn walk_engine_params_are_checked_by_name() {
+    let text = read("configs/walk_engine.toml");
+    let c = Config::parse(&text, "w.toml").unwrap();
+    assert_eq!(c.behavior_type, BehaviorType::Walk);
+    let bad = text.replace("\"lean_deg\"", "\"lean\"");
+    let e = error(&bad);
+    assert!(
+        e.starts_with(&format!("bad.toml:{}:", line_of(&bad, "params = ["))),
+        "{e}"
+    );
+    assert!(
+        e.contains("unknown walk-engine parameter `lean`") && e.contains("lean_deg"),
+        "{e}"
+    );
+    let bad = text.replace("seed = 1", "seed = 1\njoints = [0, 5]");
+    let e = error(&bad);
+    assert!(
+        e.starts_with(&format!("bad.toml:{}:", line_of(&bad, "joints = [0, 5]"))),
+        "{e}"
+    );
+    assert!(
+        e.contains("`joints` does not apply") && e.contains("params"),
+        "{e}"
+    );
+    let bad = read("configs/walk.toml").replace("seed = 1", "seed = 1\nparams = [\"stride_m\"]");
+    let e = error(&bad);
+    assert!(
+        e.starts_with(&format!(
+            "bad.toml:{}:",
+            line_of(&bad, "params = [\"stride_m\"]")
+        )),
+        "{e}"
+    );
+    assert!(e.contains("WalkEngineBehavior"), "{e}");
+}

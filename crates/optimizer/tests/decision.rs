@@ -609,3 +609,50 @@ fn every_nao_config_builds_its_decision_space() {
         assert_eq!(d.apply(&b, &d.to_vector(&b)), b, "{}", path.display());
     }
 }
+
+/// The walk engine's space (configs/walk_engine.toml): one variable per selected parameter,
+/// in the config's order, each with the parameter's own range and change width; candidates
+/// inside the bounds come back bit for bit through apply and to_vector.
+#[test]
+fn the_walk_engine_selects_its_parameters_by_name() {
+    use skillopt_skills::WalkParam;
+    let (c, b, d) = load("walk_engine");
+    assert!(matches!(b.kind, BehaviorKind::Walk(_)));
+    let names: Vec<&str> = d.variables.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(names.len(), 12, "{names:?}");
+    assert!(!names.contains(&"sway_phase_rad"), "{names:?}");
+    for v in &d.variables {
+        let VarKind::Walk { param } = v.kind else {
+            panic!("{v:?}")
+        };
+        let i = param.info();
+        assert_eq!(v.name, i.name);
+        assert_eq!((v.lower, v.upper), (i.lower, i.upper), "{}", v.name);
+        assert_eq!((v.change_min, v.change_max), (-i.change, i.change));
+        assert_eq!(v.target, Target::WalkParam { param });
+    }
+    for x in random_candidates(&d, 50, 7) {
+        let applied = d.apply(&b, &x);
+        assert_eq!(d.to_vector(&applied), x);
+        let BehaviorKind::Walk(w) = &applied.kind else {
+            panic!()
+        };
+        // The unselected parameter stays as the file has it.
+        assert_eq!(
+            w.get(WalkParam::SwayPhaseRad),
+            match &b.kind {
+                BehaviorKind::Walk(w0) => w0.get(WalkParam::SwayPhaseRad),
+                _ => unreachable!(),
+            }
+        );
+    }
+    // With no `params` every parameter is a variable.
+    let text = std::fs::read_to_string(repo("configs/walk_engine.toml")).unwrap();
+    let start = text.find("params = [").unwrap();
+    let end = start + text[start..].find(']').unwrap() + 1;
+    let all = format!("{}{}", &text[..start], &text[end..]);
+    let c2 = Config::parse(&all, "all.toml").unwrap();
+    let d2 = DecisionSpace::new(&b, &c2, &nao_limits()).unwrap();
+    assert_eq!(d2.variables.len(), WalkParam::ALL.len());
+    assert_eq!(c.behavior_type, c2.behavior_type);
+}

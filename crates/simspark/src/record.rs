@@ -82,6 +82,14 @@ impl Recorder {
 
     /// The sensed angles of the robot's joints, as its controllers read them: the newest
     /// percept's, plus the sensing noise when it is on.
+    /// One cycle's command of `player` for the newest percept: the sensed joints (with the
+    /// agent-side noise) and the gyro (the walk engine's feedback).
+    pub fn command(&mut self, player: &mut Player) -> Vec<f64> {
+        let s = self.sensed();
+        player.set_gyro(self.session.percept().gyro_deg_s.unwrap_or([0.0; 3]));
+        player.step(&s).velocities_rad_s.clone()
+    }
+
     pub fn sensed(&mut self) -> Vec<f64> {
         let n = self.num_joints();
         let mut s = sensed_deg(self.session.percept(), n);
@@ -270,8 +278,7 @@ impl Recorder {
     ) -> Result<usize, ClientError> {
         let mut k = 0;
         while k < max_cycles && !player.finished() {
-            let s = self.sensed();
-            let v = player.step(&s).velocities_rad_s.clone();
+            let v = self.command(player);
             self.step(&v, "", phase)?;
             k += 1;
         }
@@ -303,8 +310,7 @@ impl Recorder {
             } else {
                 still = 0;
             }
-            let s = self.sensed();
-            let v = player.step(&s).velocities_rad_s.clone();
+            let v = self.command(player);
             self.step(&v, "", phase)?;
         }
         Ok(false)

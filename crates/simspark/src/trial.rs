@@ -22,7 +22,7 @@ use crate::record::{CYCLE_S, Recorder};
 use crate::trace::TraceRow;
 use skillopt_skills::fcp::{FcpGetUp, UpStreak};
 use skillopt_skills::model::Dialect;
-use skillopt_skills::{Behavior, BehaviorKind, ExperimentData, PlayerOptions};
+use skillopt_skills::{Behavior, ExperimentData, PlayerOptions};
 
 /// skillopt's trial judges "up" like this (crates/worker trial: UP_MIN_*).
 pub const UP_MIN_TORSO_HEIGHT_M: f64 = 0.3;
@@ -212,8 +212,7 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         // The move happens in the next step; the paired monitor state shows it one later.
         let p = prep.as_mut().unwrap_or(&mut hold);
         for _ in 0..2 {
-            let s = rec.sensed();
-            let v = p.step(&s).velocities_rad_s.clone();
+            let v = rec.command(p);
             rec.step(&v, "", "ball")?;
         }
         start_ball = Some(
@@ -233,10 +232,10 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         skill_cycles = o.skill_cycles;
         timed_out = !o.played;
     } else {
-        if let (Some(d), BehaviorKind::Cpg(c)) = (t.cpg_duration_s, &t.skill.kind)
-            && c.period_s.value > 0.0
+        if let (Some(d), Some(period_s)) = (t.cpg_duration_s, t.skill.period_s())
+            && period_s > 0.0
         {
-            opts.cpg_periods = d / c.period_s.value;
+            opts.cpg_periods = d / period_s;
         }
         let mut p = rec.player(t.skill, opts)?;
         // FCP's up test after every cycle from the first skill cycle: a get-up's up time
@@ -244,8 +243,7 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         let mut streak = UpStreak::default();
         let mut k = 0;
         while k < max_cycles {
-            let s = rec.sensed();
-            let v = p.step(&s).velocities_rad_s.clone();
+            let v = rec.command(&mut p);
             rec.step(&v, "", "skill")?;
             k += 1;
             let now = torso(rec)?;
@@ -269,8 +267,7 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         }
         skill_cycles = k;
         for _ in 0..cycles(t.wait_after_s) {
-            let s = rec.sensed();
-            let v = p.step(&s).velocities_rad_s.clone();
+            let v = rec.command(&mut p);
             rec.step(&v, "", "wait")?;
             let now = torso(rec)?;
             streak.observe(now.pos_m[2], now.up_z);

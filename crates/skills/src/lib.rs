@@ -14,6 +14,7 @@ pub mod numbering;
 pub mod player;
 pub mod reader;
 pub mod t1;
+pub mod walk;
 pub mod wire;
 mod writer;
 
@@ -33,4 +34,5 @@ pub use model::{
 pub use player::{Command, Player, PlayerError, PlayerOptions, cpg_envelope};
 pub use reader::LoadOptions;
 pub use t1::{T1Command, T1Player};
+pub use walk::{LegGeometry, WalkBehavior, WalkParam};
 pub use wire::WireError;

@@ -128,5 +128,8 @@ fn mirror_kind(kind: &mut BehaviorKind) {
                 mirror_kind(&mut e.kind);
             }
         }
+        // Both legs share every parameter of the walk engine: its gait is its own mirror
+        // (only which foot steps first would change, and the engine always starts left).
+        BehaviorKind::Walk(_) => {}
     }
 }

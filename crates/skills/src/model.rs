@@ -111,6 +111,9 @@ pub enum BehaviorKind {
     Cpg(CpgBehavior),
     /// A table of sub-behaviours indexed by two numbers (thesis 5.1.2), type `ParamBehavior`.
     Param(ParamBehavior),
+    /// The walk engine (ours), type `WalkEngineBehavior`: a gait from physical parameters
+    /// through the legs' inverse kinematics (`crate::walk`).
+    Walk(crate::walk::WalkBehavior),
 }
 
 /// Thesis 3.2.1: a sequence of steps, each holding constant targets for `wait_s`.
@@ -254,6 +257,18 @@ impl Behavior {
             BehaviorKind::Slot(_) => "SlotBehavior",
             BehaviorKind::Cpg(_) => "CPGBehavior",
             BehaviorKind::Param(_) => "ParamBehavior",
+            BehaviorKind::Walk(_) => "WalkEngineBehavior",
+        }
+    }
+
+    /// The period a periodic behaviour (a CPG, the walk engine) repeats with, s; None for the
+    /// others. A scenario that runs a periodic skill for a fixed time plays
+    /// `duration / period` periods (`PlayerOptions::cpg_periods`).
+    pub fn period_s(&self) -> Option<f64> {
+        match &self.kind {
+            BehaviorKind::Cpg(c) => Some(c.period_s.value),
+            BehaviorKind::Walk(w) => Some(w.period_s()),
+            _ => None,
         }
     }
 

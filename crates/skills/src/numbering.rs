@@ -191,6 +191,10 @@ pub enum ValueKind {
     Gain,
     /// A step move's speed cap, deg/s.
     Speed,
+    /// A length, m: the walk engine's stride, lift, foot offsets, sway.
+    Length,
+    /// A ratio: the walk engine's hip height (of the leg) and double-support share.
+    Ratio,
 }
 
 /// One decision value's description, in [`values`] order.
@@ -285,6 +289,23 @@ fn info_into(b: &Behavior, prefix: &str, out: &mut Vec<ValueInfo>) {
         BehaviorKind::Param(p) => {
             for (i, e) in p.entries.iter().enumerate() {
                 info_into(e, &format!("{prefix}entry {i} "), out);
+            }
+        }
+        BehaviorKind::Walk(_) => {
+            for k in crate::walk::WalkParam::ALL {
+                let name = k.info().name;
+                let kind = if name.ends_with("_s") {
+                    ValueKind::Time
+                } else if name.ends_with("_deg") {
+                    ValueKind::Angle
+                } else if name.ends_with("_rad") {
+                    ValueKind::Phase
+                } else if name.ends_with("_m") {
+                    ValueKind::Length
+                } else {
+                    ValueKind::Ratio
+                };
+                push(kind, None, name.to_string());
             }
         }
     }

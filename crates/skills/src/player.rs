@@ -19,6 +19,7 @@
 
 use crate::joints::JointLimits;
 use crate::model::*;
+use crate::walk::{self, LegGeometry};
 use serde::{Deserialize, Serialize};
 
 /// The default P gain, as a fraction of the error removed per cycle (see the module doc).
@@ -57,6 +58,10 @@ pub struct PlayerOptions {
     /// holding its last targets, topples; with the ramp it ends on its offsets (standing).
     #[serde(default)]
     pub cpg_ramp_s: f64,
+    /// The legs the walk engine's inverse kinematics assumes (`WalkEngineBehavior`; the
+    /// caller gives the robot type's, `LegGeometry::nao`); the default is the type-0 Nao's.
+    #[serde(default)]
+    pub leg: LegGeometry,
 }
 
 impl Default for PlayerOptions {
@@ -66,6 +71,7 @@ impl Default for PlayerOptions {
             gain_per_cycle: DEFAULT_GAIN_PER_CYCLE,
             expedite_deg_per_cycle: EXPEDITE_DEG_PER_CYCLE,
             cpg_ramp_s: 0.0,
+            leg: LegGeometry::default(),
         }
     }
 }
@@ -150,6 +156,8 @@ pub struct Player {
     start: Vec<f64>,
     seg: Vec<SineSeg>,
     cpg_cycles: usize,
+    /// The torso's angular velocity the caller last gave ([`Player::set_gyro`]), deg/s.
+    gyro_deg_s: [f64; 3],
 }
 
 impl Player {
@@ -196,6 +204,11 @@ impl Player {
                 .flat_map(|s| &s.moves)
                 .try_for_each(|m| check(m.joint))?,
             BehaviorKind::Cpg(c) => c.patterns.iter().try_for_each(|p| check(p.joint))?,
+            BehaviorKind::Walk(_) => walk::LEFT_LEG_IDS
+                .iter()
+                .map(|j| j + 1)
+                .chain([walk::LEFT_SHOULDER_PITCH_ID + 1])
+                .try_for_each(check)?,
         }
         let kp = opts.gain_per_cycle / cycle_s;
         let gains = limits
@@ -207,10 +220,9 @@ impl Player {
                 speed_cap: l.max_speed_rad_s,
             })
             .collect();
-        let cpg_cycles = match &behavior.kind {
-            BehaviorKind::Cpg(c) => cycles_for(opts.cpg_periods * c.period_s.value, cycle_s),
-            _ => 0,
-        };
+        let cpg_cycles = behavior
+            .period_s()
+            .map_or(0, |p| cycles_for(opts.cpg_periods * p, cycle_s));
         Ok(Player {
             behavior: behavior.clone(),
             limits: limits.to_vec(),
@@ -229,6 +241,7 @@ impl Player {
             start: vec![0.0; n],
             seg: vec![SineSeg::default(); n],
             cpg_cycles,
+            gyro_deg_s: [0.0; 3],
         })
     }
 
@@ -245,6 +258,13 @@ impl Player {
     /// The last command.
     pub fn command(&self) -> &Command {
         &self.cmd
+    }
+
+    /// The torso's angular velocity (the gyro perceptor, deg/s in the torso frame) for the
+    /// next [`Player::step`]. Only the walk engine's feedback uses it; a caller that never
+    /// gives it plays the engine open loop (a gyro of zero).
+    pub fn set_gyro(&mut self, gyro_deg_s: [f64; 3]) {
+        self.gyro_deg_s = gyro_deg_s;
     }
 
     /// One control cycle: `sensed_deg` holds the sensed angle per skill id (degrees).
@@ -264,7 +284,7 @@ impl Player {
                         start_s: 0.0,
                     }
                 }
-                BehaviorKind::Cpg(_) => State::Cpg,
+                BehaviorKind::Cpg(_) | BehaviorKind::Walk(_) => State::Cpg,
                 _ => State::SeqNext(0),
             };
         }
@@ -507,10 +527,9 @@ impl Player {
         };
     }
 
+    /// A CPG's or the walk engine's cycle (both periodic, played for `cpg_cycles`, with the
+    /// ramp envelope).
     fn cycle_cpg(&mut self) {
-        let BehaviorKind::Cpg(c) = &self.behavior.kind else {
-            unreachable!()
-        };
         if self.cycle >= self.cpg_cycles {
             self.state = State::Finished;
             return;
@@ -521,6 +540,20 @@ impl Player {
             self.cpg_cycles as f64 * self.cycle_s,
             self.opts.cpg_ramp_s,
         );
+        let c = match &self.behavior.kind {
+            BehaviorKind::Cpg(c) => c,
+            BehaviorKind::Walk(w) => {
+                for (j, deg) in walk::targets(w, &self.opts.leg, t, envelope, self.gyro_deg_s) {
+                    self.cmd.targets_deg[j] = deg;
+                    self.cmd.active[j] = true;
+                }
+                if self.cycle + 1 >= self.cpg_cycles {
+                    self.state = State::Finished;
+                }
+                return;
+            }
+            _ => unreachable!("State::Cpg is entered for CPGs and walk engines only"),
+        };
         for p in &c.patterns {
             self.cmd.targets_deg[p.joint] = if envelope < 1.0 {
                 p.offset_deg.value + envelope * (cpg_value(p, t) - p.offset_deg.value)

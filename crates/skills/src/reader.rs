@@ -676,13 +676,14 @@ fn behavior(cx: &Ctx<'_>, root: &Elem) -> R<Behavior> {
         "StepBehavior" => BehaviorKind::Step(steps(cx, root)?),
         "CPGBehavior" => BehaviorKind::Cpg(cpg(cx, root)?),
         "ParamBehavior" => BehaviorKind::Param(param(cx, root)?),
+        "WalkEngineBehavior" => BehaviorKind::Walk(walk(cx, root)?),
         other => {
             return Err(cx.err(
                 SkillErrorKind::UnknownType,
                 ty.offset,
                 format!(
                     "unknown behaviour type `{other}`: expected StepBehavior, SlotBehavior, \
-                     ExpediteSlotBehavior, CPGBehavior or ParamBehavior"
+                     ExpediteSlotBehavior, CPGBehavior, ParamBehavior or WalkEngineBehavior"
                 ),
             ));
         }
@@ -1012,6 +1013,48 @@ fn pattern_lines(cx: &Ctx<'_>, text: &str, base: usize) -> R<Vec<Pattern>> {
         ));
     }
     Ok(out)
+}
+
+/// `<param name="stride_m" value="0.1" />` per walk-engine parameter, each at most once, in
+/// any order; a parameter left out takes its default (`WalkParam::info`).
+fn walk(cx: &Ctx<'_>, root: &Elem) -> R<crate::walk::WalkBehavior> {
+    use crate::walk::{WalkBehavior, WalkParam};
+    cx.expect_children(root, &["param"])?;
+    let mut w = WalkBehavior::defaults();
+    let mut seen: Vec<WalkParam> = Vec::new();
+    for c in &root.children {
+        let n = cx.req(c, "name")?;
+        let name = cx.text_attr(n)?;
+        let Some(k) = WalkParam::from_name(name.trim()) else {
+            return Err(cx.err(
+                SkillErrorKind::Structure,
+                n.offset,
+                format!(
+                    "unknown walk-engine parameter `{}`: expected one of {}",
+                    name.trim(),
+                    WalkParam::list()
+                ),
+            ));
+        };
+        if seen.contains(&k) {
+            return Err(cx.err(
+                SkillErrorKind::Structure,
+                n.offset,
+                format!(
+                    "walk-engine parameter `{}` appears twice; expected each at most once",
+                    k.info().name
+                ),
+            ));
+        }
+        seen.push(k);
+        let v = cx.req(c, "value")?;
+        w.params[k.index()] = cx.number(
+            &v.raw,
+            v.offset,
+            &format!("<param name=\"{}\"> attribute `value`", k.info().name),
+        )?;
+    }
+    Ok(w)
 }
 
 fn param(cx: &Ctx<'_>, root: &Elem) -> R<ParamBehavior> {

@@ -11,6 +11,7 @@
 //!   `angle` followed by those of `kp ki kd phase_i phase_f` the base move has.
 //! - StepBehavior: per step `wait`, then `power` and `addPower` if the base step has them,
 //!   then per move `angle` and `speed` if the base move has it.
+//! - WalkEngineBehavior: one line, its parameters in `WalkParam::ALL` order.
 //! - ParamBehavior: the entries' strings in order, separated by one empty line.
 
 use crate::model::*;
@@ -105,6 +106,7 @@ fn line_values(b: &Behavior) -> Vec<Vec<&Value>> {
                 lines.push(l);
             }
         }
+        BehaviorKind::Walk(w) => lines.push(w.params.iter().collect()),
         BehaviorKind::Param(_) => unreachable!("handled by the callers"),
     }
     lines
@@ -157,6 +159,7 @@ fn line_values_mut(b: &mut Behavior) -> Vec<Vec<&mut Value>> {
                 lines.push(l);
             }
         }
+        BehaviorKind::Walk(w) => lines.push(w.params.iter_mut().collect()),
         BehaviorKind::Param(_) => unreachable!("handled by the callers"),
     }
     lines

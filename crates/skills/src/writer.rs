@@ -134,6 +134,7 @@ fn collect_values<'a>(b: &'a Behavior, out: &mut Vec<&'a Value>) {
                 collect_values(e, out);
             }
         }
+        BehaviorKind::Walk(w) => w.params.iter().for_each(&mut push),
     }
 }
 
@@ -341,6 +342,16 @@ fn body_2010(b: &Behavior, p: &EntityPlan, depth: usize, o: &mut String) {
         BehaviorKind::Param(pb) => {
             for e in &pb.entries {
                 body_2010(e, p, depth + 1, o);
+            }
+        }
+        BehaviorKind::Walk(w) => {
+            for (k, v) in crate::walk::WalkParam::ALL.iter().zip(&w.params) {
+                let _ = writeln!(
+                    o,
+                    "{ind}  <param name=\"{}\" value=\"{}\" />",
+                    k.info().name,
+                    p.num(v)
+                );
             }
         }
     }

@@ -589,3 +589,47 @@ fn io_errors_name_the_file() {
     assert_eq!(e.kind(), SkillErrorKind::Io);
     assert!(e.to_string().contains("/nonexistent/dir/Nope.xml"), "{e}");
 }
+
+/// The walk engine's file: an unknown parameter, a repeated one, a missing value and a
+/// stray element are refused at their place, naming what was expected.
+#[test]
+fn walk_engine_files_are_checked() {
+    let opts = LoadOptions::default();
+    let head = "<behavior name=\"W\" type=\"WalkEngineBehavior\">\n";
+    let text = format!("{head}  <param name=\"stride\" value=\"0.1\" />\n</behavior>");
+    assert_err(
+        &err_at(&text, &opts),
+        SkillErrorKind::Structure,
+        pos_of(&text, "stride\"", "<param"),
+        &[
+            "unknown walk-engine parameter `stride`",
+            "stride_m",
+            "period_s",
+        ],
+    );
+    let text = format!(
+        "{head}  <param name=\"stride_m\" value=\"0.1\" />\n  <param name=\"stride_m\" value=\"0.2\" />\n</behavior>"
+    );
+    let second = text.rfind("\"stride_m\"").unwrap();
+    let line = text[..second].matches('\n').count() + 1;
+    let e = err_at(&text, &opts);
+    assert_eq!(e.location().unwrap().line, line, "{e}");
+    assert!(e.to_string().contains("appears twice"), "{e}");
+    let text = format!("{head}  <param name=\"lean_deg\" />\n</behavior>");
+    assert_err(
+        &err_at(&text, &opts),
+        SkillErrorKind::Structure,
+        pos_of(&text, "<param", "<param"),
+        &["expected attribute `value`"],
+    );
+    let text = format!("{head}  <param name=\"lean_deg\" value=\"forward\" />\n</behavior>");
+    let e = err_at(&text, &opts);
+    assert!(e.to_string().contains("lean_deg"), "{e}");
+    let text = format!("{head}  <slot delta=\"0.1\" />\n</behavior>");
+    assert_err(
+        &err_at(&text, &opts),
+        SkillErrorKind::Structure,
+        pos_of(&text, "<slot", "<slot"),
+        &["unexpected element <slot>", "<param>"],
+    );
+}

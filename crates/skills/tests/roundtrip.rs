@@ -400,3 +400,48 @@ proptest! {
         prop_assert_eq!(format!("{back:?}"), format!("{b:?}"));
     }
 }
+
+/// The walk engine's file: every parameter written, in `WalkParam::ALL` order, entities kept;
+/// a parameter the file leaves out is read as its default and then written.
+#[test]
+fn a_walk_engine_round_trips_and_fills_in_defaults() {
+    let b = rt(
+        r#"<!DOCTYPE behavior [<!ENTITY stride "0.125">]>
+<behavior name="W" type="WalkEngineBehavior">
+  <param name="lean_deg" value="-2.5" />
+  <param name="stride_m" value="&stride;" />
+</behavior>"#,
+        "W.xml",
+    );
+    let BehaviorKind::Walk(w) = &b.kind else {
+        panic!("{b:?}")
+    };
+    assert_eq!(w.get(WalkParam::StrideM), 0.125);
+    assert_eq!(
+        w.params[WalkParam::StrideM.index()]
+            .entity
+            .as_ref()
+            .unwrap()
+            .name,
+        "stride"
+    );
+    assert_eq!(w.get(WalkParam::LeanDeg), -2.5);
+    assert_eq!(w.get(WalkParam::PeriodS), WalkParam::PeriodS.info().default);
+    let xml = b.to_xml();
+    let names: Vec<&str> = xml
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("<param name=\""))
+        .map(|l| &l[..l.find('"').unwrap()])
+        .collect();
+    let all: Vec<&str> = WalkParam::ALL.iter().map(|p| p.info().name).collect();
+    assert_eq!(names, all, "{xml}");
+    assert!(xml.contains("value=\"&stride;\""), "{xml}");
+    // The wire string carries the eleven numbers on one line and decodes bit for bit.
+    let s = wire::encode(&b);
+    assert_eq!(s.lines().count(), 1);
+    assert_eq!(s.split(' ').count(), WalkParam::ALL.len());
+    same(&wire::decode(&b, &s).unwrap(), &b);
+    // Its mirror is itself but for the name (both legs share every parameter).
+    let m = b.mirror();
+    assert_eq!(m.kind, b.kind);
+}

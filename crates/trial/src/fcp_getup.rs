@@ -48,8 +48,13 @@ impl TrialRunner {
             .or_else(|| self.default_preparation(spec.preparation));
         let mut prep = match prepare {
             Some(p) => Some(
-                Player::try_new(p, &self.limits, CYCLE_S, player_options(spec, p))
-                    .map_err(|e| TrialError::Skill(e.to_string()))?,
+                Player::try_new(
+                    p,
+                    &self.limits,
+                    CYCLE_S,
+                    player_options(spec, p, self.robot_type),
+                )
+                .map_err(|e| TrialError::Skill(e.to_string()))?,
             ),
             None => None,
         };

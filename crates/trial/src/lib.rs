@@ -34,7 +34,9 @@ use skillopt_sim::{
     NoiseConfig, Perception, PhysicsSettings, SimError, StartState, World, WorldConfig, WorldState,
 };
 use skillopt_skills::fcp::UpStreak;
-use skillopt_skills::{Behavior, Command, ExperimentData, JointLimits, Player, PlayerOptions};
+use skillopt_skills::{
+    Behavior, Command, ExperimentData, JointLimits, LegGeometry, Player, PlayerOptions,
+};
 
 /// Simulator cycle, s (SimSpark's 20 ms).
 pub const CYCLE_S: f64 = skillopt_sim::CYCLE_S;
@@ -295,17 +297,19 @@ pub enum TrialError {
 }
 
 /// The player options every trial uses: the thesis-free defaults of `skillopt_skills` with
-/// the scenario's CPG duration (also what `skillopt run --server` plays with on SimSpark).
-pub fn player_options(spec: &ScenarioSpec, b: &Behavior) -> PlayerOptions {
+/// the scenario's duration of a periodic skill (a CPG, the walk engine) and the robot type's
+/// legs for the walk engine (also what `skillopt run --server` plays with on SimSpark).
+pub fn player_options(spec: &ScenarioSpec, b: &Behavior, robot_type: u8) -> PlayerOptions {
     let mut opts = PlayerOptions {
         gain_per_cycle: TRIAL_GAIN_PER_CYCLE,
         cpg_ramp_s: spec.cpg_ramp_s,
+        leg: LegGeometry::nao(robot_type).unwrap_or_default(),
         ..PlayerOptions::default()
     };
-    if let (Some(d), skillopt_skills::BehaviorKind::Cpg(c)) = (spec.cpg_duration_s, &b.kind)
-        && c.period_s.value > 0.0
+    if let (Some(d), Some(period_s)) = (spec.cpg_duration_s, b.period_s())
+        && period_s > 0.0
     {
-        opts.cpg_periods = d / c.period_s.value;
+        opts.cpg_periods = d / period_s;
     }
     opts
 }
@@ -579,8 +583,9 @@ impl TrialRunner {
         use_prepared: bool,
     ) -> Result<TrialReport, TrialError> {
         let spec = &input.spec;
+        let robot_type = self.robot_type;
         let player = |b: &Behavior, limits: &[JointLimits]| {
-            Player::try_new(b, limits, CYCLE_S, player_options(spec, b))
+            Player::try_new(b, limits, CYCLE_S, player_options(spec, b, robot_type))
                 .map_err(|e| TrialError::Skill(e.to_string()))
         };
         let mut skill = player(input.behavior, &self.limits)?;
@@ -932,6 +937,7 @@ fn drive(
     phase: Phase,
     observer: &mut dyn FnMut(&CycleView),
 ) -> Result<(), TrialError> {
+    player.set_gyro(world.perception().gyro_deg_s);
     let cmd = player.step(&world.perception().joint_deg);
     if let Some((j, v)) = cmd
         .velocities_rad_s

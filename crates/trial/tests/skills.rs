@@ -473,3 +473,42 @@ fn the_skills_optimized_on_the_default_hold_on_it() {
         }
     }
 }
+
+/// The walk engine's leg lengths (`LegGeometry::nao`, written in skills, which has no robot
+/// model) are the sim's: hip pitch to knee and knee to ankle pitch, vertically, in each
+/// type's model (types 1 and 3 have longer legs).
+#[test]
+fn the_walk_engines_legs_are_the_models() {
+    for robot_type in 0..=4u8 {
+        let model = skillopt_sim::RobotModel::nao(robot_type).unwrap();
+        let z = |name: &str| {
+            model
+                .joints()
+                .iter()
+                .find(|j| j.name == name)
+                .unwrap_or_else(|| panic!("{name}"))
+                .anchor_m[2]
+        };
+        let g = skillopt_skills::LegGeometry::nao(robot_type).unwrap();
+        for side in ["l", "r"] {
+            let (hip, knee, ankle) = (
+                z(&format!("{side}lj3")),
+                z(&format!("{side}lj4")),
+                z(&format!("{side}lj5")),
+            );
+            assert!(
+                (hip - knee - g.thigh_m).abs() < 1e-6,
+                "type {robot_type}: thigh {} vs {}",
+                hip - knee,
+                g.thigh_m
+            );
+            assert!(
+                (knee - ankle - g.shank_m).abs() < 1e-6,
+                "type {robot_type}: shank {} vs {}",
+                knee - ankle,
+                g.shank_m
+            );
+        }
+    }
+    assert!(skillopt_skills::LegGeometry::nao(5).is_none());
+}

@@ -62,6 +62,7 @@ pub fn server_trial_for<'a>(
     setup: &'a ServerSetup,
     seed: u64,
     noise: Option<AgentNoise>,
+    robot_type: u8,
 ) -> ServerTrial<'a> {
     ServerTrial {
         skill,
@@ -80,7 +81,7 @@ pub fn server_trial_for<'a>(
             StopRule::HeadingReached { deg } => Some(deg),
         },
         // cpg_periods: run_trial derives them from cpg_duration_s itself
-        player: skillopt_trial::player_options(spec, skill),
+        player: skillopt_trial::player_options(spec, skill, robot_type),
         noise,
     }
 }
@@ -124,7 +125,7 @@ pub fn run(args: &Args, behavior: &Behavior, prepare: Option<Behavior>) -> anyho
     for k in 0..args.repeat.max(1) {
         let seed = args.seed + k;
         let noise = args.agent_noise.then(skillopt_agent_noise);
-        let t = server_trial_for(&spec, behavior, &setup, seed, noise);
+        let t = server_trial_for(&spec, behavior, &setup, seed, noise, args.robot_type);
         // `{e}` only: the client's error already includes its source's text.
         let failed = |e: skillopt_simspark::ClientError| {
             anyhow::anyhow!(

@@ -392,8 +392,14 @@ impl ServerPool {
         let (agent, monitor) = slot.server(self.batch, &self.tag)?;
         let setup = super::run_server::ServerSetup::new(&d.spec, None)?;
         let noise = d.noise.then(super::run_server::skillopt_agent_noise);
-        let t =
-            super::run_server::server_trial_for(&d.spec, &d.behavior, &setup, trial.seed, noise);
+        let t = super::run_server::server_trial_for(
+            &d.spec,
+            &d.behavior,
+            &setup,
+            trial.seed,
+            noise,
+            d.robot_type,
+        );
         let r = super::run_server::play(&agent, &monitor, d.robot_type, &t)
             .map_err(|e| anyhow::anyhow!("on {agent} (monitor {monitor}): {e}"))?;
         Ok((r.data.to_line(), None))

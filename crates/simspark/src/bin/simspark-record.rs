@@ -497,10 +497,10 @@ fn run(spec: &Spec, args: &Args, rec: &mut Recorder) -> Result<Vec<(String, Stri
             }
             let b = load(&args.repo, file)?;
             let mut o = opts;
-            if let (Some(d), skillopt_skills::BehaviorKind::Cpg(c)) = (cpg_s, &b.kind)
-                && c.period_s.value > 0.0
+            if let (Some(d), Some(period_s)) = (cpg_s, b.period_s())
+                && period_s > 0.0
             {
-                o.cpg_periods = d / c.period_s.value;
+                o.cpg_periods = d / period_s;
             }
             let mut p = rec.player(&b, o).map_err(e)?;
             let k = rec.play(&mut p, 1000, "skill").map_err(e)?;
