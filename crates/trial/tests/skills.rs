@@ -404,6 +404,8 @@ fn the_skills_optimized_on_the_default_hold_on_it() {
         // 15: five of its deltas shortened (session 14's: 8/8, 1.18 s).
         ("optimized/GetUpFront.xml", Scenario::GetUpFront, 8, 0.86),
         ("optimized/Walk.xml", Scenario::Walk, 7, 4.0),
+        // Session 17, the walk engine optimized (configs/walk_engine.toml): 8/8.
+        ("optimized/WalkEngine.xml", Scenario::Walk, 8, 4.0),
         ("optimized/Kick.xml", Scenario::Kick, 8, 1.2),
         // Session 15, hand-designed on the default (not optimized): 8/8, 0.99-1.14 m left.
         ("walk/SideStepLeft.xml", Scenario::SideLeft, 8, 4.0),
@@ -436,11 +438,26 @@ fn the_skills_optimized_on_the_default_hold_on_it() {
             );
         }
         match scenario {
-            // Measured: 0.461 m/s over the 8 (SimSpark under the same noise: 0.462).
+            // Measured: the CPG walk 0.461 m/s over the 8 (SimSpark under the same noise:
+            // 0.462); the walk engine 0.559-0.571 m/s, heading -7.7..+10.1 deg.
             Scenario::Walk => {
                 let v =
                     up.iter().map(|r| r.data.forward_speed_m_s()).sum::<f64>() / up.len() as f64;
-                assert!(v > 0.42, "{rel}: {v} m/s");
+                let min_speed = if rel.contains("WalkEngine") {
+                    0.54
+                } else {
+                    0.42
+                };
+                assert!(v > min_speed, "{rel}: {v} m/s");
+                if rel.contains("WalkEngine") {
+                    for r in &up {
+                        assert!(
+                            r.data.direction_deg.abs() < 15.0,
+                            "{rel}: {}",
+                            r.data.to_line()
+                        );
+                    }
+                }
             }
             // The side walks go their way and straight: the hand-designed one measured
             // 0.99-1.14 m, heading +3.2..+8.8 deg over the 8 (SimSpark, seeds 0-19: 1.11-1.17
