@@ -1167,19 +1167,10 @@ impl Config {
     /// indices in `WalkParam::ALL`; every other selection key is refused.
     fn walk_selection(raw: &Raw, ctx: &Ctx) -> Result<Selection, ConfigError> {
         use skillopt_skills::WalkParam;
-        let first = |m: &Option<BTreeMap<String, Spanned<RawUnit>>>| {
-            m.as_ref().and_then(|m| m.values().next()).map(|s| s.span())
-        };
-        let foreign: [(&str, Option<Range<usize>>); 7] = [
-            ("slots", raw.slots.as_ref().map(|s| s.span())),
-            ("steps", raw.steps.as_ref().map(|s| s.span())),
-            ("joints", raw.joints.as_ref().map(|s| s.span())),
-            ("sym", raw.sym.as_ref().map(|s| s.span())),
-            ("slot", first(&raw.slot)),
-            ("step", first(&raw.step)),
-            ("joint", first(&raw.joint)),
-        ];
-        if let Some((key, Some(span))) = foreign.into_iter().find(|(_, s)| s.is_some()) {
+        if let Some((key, Some(span))) = selection_key_spans(raw)
+            .into_iter()
+            .find(|(_, s)| s.is_some())
+        {
             return Err(ctx.err(
                 span,
                 format!(
@@ -1231,19 +1222,10 @@ impl Config {
 
     /// Keys that belong to another behaviour type are mistakes, not things to ignore.
     fn foreign_keys(raw: &Raw, keys: &SelectionKeys, ctx: &Ctx) -> Result<(), ConfigError> {
-        let first = |m: &Option<BTreeMap<String, Spanned<RawUnit>>>| {
-            m.as_ref().and_then(|m| m.values().next()).map(|s| s.span())
-        };
-        let foreign: [(&str, Option<Range<usize>>); 6] = [
-            ("slots", raw.slots.as_ref().map(|s| s.span())),
-            ("steps", raw.steps.as_ref().map(|s| s.span())),
-            ("joints", raw.joints.as_ref().map(|s| s.span())),
-            ("slot", first(&raw.slot)),
-            ("step", first(&raw.step)),
-            ("joint", first(&raw.joint)),
-        ];
-        for (key, span) in foreign {
+        for (key, span) in selection_key_spans(raw) {
+            // `sym` serves both the slot and the CPG types (each reads it its own way).
             if let Some(span) = span
+                && key != "sym"
                 && key != keys.list
                 && key != keys.table
             {
@@ -1403,6 +1385,23 @@ impl Config {
         }
         Ok(())
     }
+}
+
+/// Where each selection key of the slot, step and CPG types is in the file (None: absent; a
+/// table: its first entry), for refusing the keys of another behaviour type.
+fn selection_key_spans(raw: &Raw) -> [(&'static str, Option<Range<usize>>); 7] {
+    let first = |m: &Option<BTreeMap<String, Spanned<RawUnit>>>| {
+        m.as_ref().and_then(|m| m.values().next()).map(|s| s.span())
+    };
+    [
+        ("slots", raw.slots.as_ref().map(|s| s.span())),
+        ("steps", raw.steps.as_ref().map(|s| s.span())),
+        ("joints", raw.joints.as_ref().map(|s| s.span())),
+        ("sym", raw.sym.as_ref().map(|s| s.span())),
+        ("slot", first(&raw.slot)),
+        ("step", first(&raw.step)),
+        ("joint", first(&raw.joint)),
+    ]
 }
 
 /// Which keys select the units of a behaviour type, and what their lists hold.

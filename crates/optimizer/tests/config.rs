@@ -486,34 +486,29 @@ fn walk_engine_params_are_checked_by_name() {
     let text = read("configs/walk_engine.toml");
     let c = Config::parse(&text, "w.toml").unwrap();
     assert_eq!(c.behavior_type, BehaviorType::Walk);
-    let bad = text.replace("\"lean_deg\"", "\"lean\"");
-    let e = error(&bad);
-    assert!(
-        e.starts_with(&format!("bad.toml:{}:", line_of(&bad, "params = ["))),
-        "{e}"
+    // The error names the line of `needle` and says each of `says`.
+    let refused = |bad: &str, needle: &str, says: &[&str]| {
+        let e = error(bad);
+        assert!(
+            e.starts_with(&format!("bad.toml:{}:", line_of(bad, needle))),
+            "{e}"
+        );
+        assert!(says.iter().all(|s| e.contains(s)), "{e}");
+    };
+    refused(
+        &text.replace("\"lean_deg\"", "\"lean\""),
+        "params = [",
+        &["unknown walk-engine parameter `lean`", "lean_deg"],
     );
-    assert!(
-        e.contains("unknown walk-engine parameter `lean`") && e.contains("lean_deg"),
-        "{e}"
+    let objective = "objective = \"walk_speed\"";
+    refused(
+        &text.replace(objective, &format!("{objective}\njoints = [0, 5]")),
+        "joints = [0, 5]",
+        &["`joints` does not apply", "params"],
     );
-    let bad = text.replace("seed = 1", "seed = 1\njoints = [0, 5]");
-    let e = error(&bad);
-    assert!(
-        e.starts_with(&format!("bad.toml:{}:", line_of(&bad, "joints = [0, 5]"))),
-        "{e}"
+    refused(
+        &read("configs/walk.toml").replace("seed = 1", "seed = 1\nparams = [\"stride_m\"]"),
+        "params = [\"stride_m\"]",
+        &["WalkEngineBehavior"],
     );
-    assert!(
-        e.contains("`joints` does not apply") && e.contains("params"),
-        "{e}"
-    );
-    let bad = read("configs/walk.toml").replace("seed = 1", "seed = 1\nparams = [\"stride_m\"]");
-    let e = error(&bad);
-    assert!(
-        e.starts_with(&format!(
-            "bad.toml:{}:",
-            line_of(&bad, "params = [\"stride_m\"]")
-        )),
-        "{e}"
-    );
-    assert!(e.contains("WalkEngineBehavior"), "{e}");
 }
