@@ -50,6 +50,7 @@ pub enum WalkParam {
     ArmSwingDeg,
     GyroPitchGain,
     GyroRollGain,
+    SwingLinearRatio,
 }
 
 /// What the search needs to know of a parameter: its unit (for snapping), its range and the
@@ -67,7 +68,7 @@ pub struct WalkParamInfo {
 }
 
 impl WalkParam {
-    pub const ALL: [WalkParam; 13] = [
+    pub const ALL: [WalkParam; 14] = [
         WalkParam::PeriodS,
         WalkParam::StrideM,
         WalkParam::StepHeightM,
@@ -81,6 +82,7 @@ impl WalkParam {
         WalkParam::ArmSwingDeg,
         WalkParam::GyroPitchGain,
         WalkParam::GyroRollGain,
+        WalkParam::SwingLinearRatio,
     ];
 
     pub fn index(self) -> usize {
@@ -228,6 +230,15 @@ impl WalkParam {
                 4,
                 "deg of ankle and hip roll per deg/s of the torso's roll rate (gyro y)",
             ),
+            WalkParam::SwingLinearRatio => i(
+                "swing_linear_ratio",
+                0.0,
+                0.0,
+                1.0,
+                0.2,
+                4,
+                "the swing foot's forward path, 0 a cosine (at rest at lift-off and touch-down), 1 constant speed (the lowest peak joint speed)",
+            ),
         }
     }
 }
@@ -335,12 +346,23 @@ pub const SHOULDER_PITCH_BASE_DEG: f64 = -90.0;
 
 /// One foot's gait position at `phase` in [0, 1) of its own cycle (its swing starts at 0):
 /// (x relative to the mean, lift), m.
-fn foot_path(phase: f64, stride_m: f64, lift_m: f64, double_support: f64) -> (f64, f64) {
+/// The swing's forward path blends a cosine with a straight line by `linear` (0-1): the
+/// cosine's peak speed is pi/2 times the mean, and the Nao's leg joints top out at 7 deg per
+/// cycle, so in a short swing a cosine asks more of the hip than it can give.
+fn foot_path(
+    phase: f64,
+    stride_m: f64,
+    lift_m: f64,
+    double_support: f64,
+    linear: f64,
+) -> (f64, f64) {
     let swing = 0.5 * (1.0 - double_support.clamp(0.0, 0.95));
     if phase < swing {
         let u = phase / swing;
+        let r = linear.clamp(0.0, 1.0);
+        let progress = (1.0 - r) * (1.0 - (PI * u).cos()) / 2.0 + r * u;
         (
-            -stride_m / 2.0 + stride_m * (1.0 - (PI * u).cos()) / 2.0,
+            -stride_m / 2.0 + stride_m * progress,
             lift_m * (PI * u).sin(),
         )
     } else {
@@ -373,7 +395,7 @@ pub fn targets(
     out.push((2, 0.0));
     out.push((3, 0.0));
     for (side, leg_phase, outward) in [(0usize, phase, 1.0), (1, (phase + 0.5) % 1.0, -1.0)] {
-        let (dx, dz) = foot_path(leg_phase, stride, lift, ds);
+        let (dx, dz) = foot_path(leg_phase, stride, lift, ds, p(WalkParam::SwingLinearRatio));
         let a = leg_ik(
             g,
             p(WalkParam::FootXM) + dx,
@@ -458,7 +480,7 @@ mod tests {
         let mut w = WalkBehavior::defaults();
         w.params[WalkParam::DoubleSupportRatio.index()] = Value::lit(0.2);
         let (stride, lift) = (0.1, 0.03);
-        let at = |ph: f64| foot_path(ph, stride, lift, 0.2);
+        let at = |ph: f64| foot_path(ph, stride, lift, 0.2, 0.0);
         // The swing is 0.5 (1 - 0.2) = 0.4 of the period: forward by the stride, lifted
         // most at its middle.
         assert_eq!(at(0.0), (-0.05, 0.0));
@@ -476,6 +498,32 @@ mod tests {
         for id in [6, 8, 10] {
             assert!((of(&t0, id) - of(&t1, id + 1)).abs() < 1e-9, "id {id}");
         }
+    }
+
+    /// A linear swing keeps the swing's ends and lift and moves at one speed, the cosine's
+    /// mean: its peak speed is 2/pi of the cosine's (the hip's speed limit, 7 deg/cycle).
+    #[test]
+    fn a_linear_swing_has_the_lower_peak_speed() {
+        let (stride, lift, ds) = (0.16, 0.05, 0.2);
+        let peak = |linear: f64| {
+            (0..400)
+                .map(|k| {
+                    let (a, b) = (k as f64 * 0.001, (k + 1) as f64 * 0.001);
+                    (foot_path(b, stride, lift, ds, linear).0
+                        - foot_path(a, stride, lift, ds, linear).0)
+                        / 0.001
+                })
+                .fold(0.0f64, f64::max)
+        };
+        for linear in [0.0, 0.5, 1.0] {
+            let at = |ph| foot_path(ph, stride, lift, ds, linear);
+            assert!((at(0.0).0 + 0.08).abs() < 1e-12 && (at(0.4).0 - 0.08).abs() < 1e-12);
+            assert!((at(0.2).1 - lift).abs() < 1e-12);
+        }
+        let mean = stride / 0.4;
+        assert!((peak(1.0) - mean).abs() < 1e-6 * mean, "{}", peak(1.0));
+        assert!((peak(0.0) / mean - PI / 2.0).abs() < 1e-3, "{}", peak(0.0));
+        assert!(peak(0.5) < peak(0.0) && peak(0.5) > peak(1.0));
     }
 
     /// At envelope 0 the engine holds its base pose: both legs alike, arms down.
