@@ -439,7 +439,7 @@ fn the_skills_optimized_on_the_default_hold_on_it() {
         }
         match scenario {
             // Measured: the CPG walk 0.461 m/s over the 8 (SimSpark under the same noise:
-            // 0.462); the walk engine 0.559-0.571 m/s, heading -7.7..+10.1 deg.
+            // 0.462); the walk engine 0.534-0.568 m/s (mean 0.559), heading -4.6..+7.4 deg.
             Scenario::Walk => {
                 let v =
                     up.iter().map(|r| r.data.forward_speed_m_s()).sum::<f64>() / up.len() as f64;
