@@ -5,7 +5,7 @@ walk engine") optimized from behaviors/walk/WalkEngine.xml by `skillopt optimize
 configs/walk_engine.toml` (CMA-ES, walk_speed with w_h 0.5, 16 experiments per candidate,
 would-be bests confirmed on 16 fresh ones, 300 generations; run as /tmp/s17/we16.toml, the same
 settings: experiments/session17/s17-we-s4/), then picked among the run's 12 best confirmed
-candidates on 200 seeds from 3 x 2^40 (`scripts/pick-confirmed.py RUN_DIR`: iteration 188,
+candidates on 200 seeds from 3 x 2^40 (`skillopt pick RUN_DIR`: iteration 188,
 candidate 9; the run's own best, iteration 186, measured 577/600 below).
 skillopt, 3 x 200 seeds (skillopt validate FILE -\-scenario walk -\-seeds 200 -\-seed-base
 0 / 2^40 / 2^41): 197, 193, 195 of 200 up (97.5 %), 0.562 m/s, heading sd 6.2-6.4 deg; most

@@ -13,6 +13,7 @@
 //! validations are skipped when their `validation.json` exists. Stopping (Ctrl-C) ends the
 //! whole plan after the current run's last checkpoint.
 
+pub mod pick;
 pub mod report;
 pub mod validate;
 

@@ -223,3 +223,71 @@ fn robust_budget_runs_count_their_confirmation_trials() {
     );
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+/// `pick` re-plays a robust run's best confirmed candidates, ranks them by their fresh mean
+/// cost and writes the first; a run without confirmations, or no run, is a clear error.
+#[test]
+fn pick_ranks_a_runs_confirmed_candidates_on_fresh_seeds() {
+    let tmp = std::env::temp_dir().join(format!("skillopt-pick-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    let r = runner(&tmp, None);
+    let mut k = key("hc");
+    k.budget = Budget::Trials(300);
+    k.confirm_experiments = Some(3);
+    r.run_one(&k, &mut driver::Silent).unwrap();
+    let dir = r.run_dir(&k);
+    let ex: Arc<dyn skillopt_net::TrialExecutor> = Arc::new(MathExecutor::default());
+    let report = pick::pick(&dir, 3, 5, 1 << 41, 2, ex.clone()).unwrap();
+    assert!(
+        !report.rows.is_empty() && report.rows.len() <= 3,
+        "{report:?}"
+    );
+    assert!(
+        report
+            .rows
+            .windows(2)
+            .all(|w| w[0].fresh_cost <= w[1].fresh_cost),
+        "{report:?}"
+    );
+    // Every row is a confirmed candidate of the journal, with the run's score for it.
+    let journal = std::fs::read_to_string(dir.join(driver::store::JOURNAL_FILE)).unwrap();
+    let entries: Vec<driver::JournalEntry> = journal
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let wire_of = |row: &pick::PickRow| {
+        let e = entries
+            .iter()
+            .find(|e| e.iteration == row.iteration)
+            .unwrap();
+        let c = &e.candidates[row.candidate as usize];
+        assert!(!c.confirm.is_empty() && c.score == row.run_score, "{row:?}");
+        c.wire.clone()
+    };
+    for row in &report.rows {
+        wire_of(row);
+        assert_eq!(row.seeds, 5);
+    }
+    // The written file is the first row's candidate.
+    let picked = skillopt_skills::Behavior::load(&report.file).unwrap();
+    assert_eq!(
+        skillopt_skills::wire::encode(&picked),
+        wire_of(&report.rows[0])
+    );
+    // The same seeds give the same ranking (trials are pure functions of their seed).
+    let again = pick::pick(&dir, 3, 5, 1 << 41, 2, ex.clone()).unwrap();
+    assert_eq!(again.rows, report.rows);
+
+    // A run without robust scoring has nothing to pick from; a directory without a run says so.
+    let mut plain = key("hc");
+    plain.budget = Budget::Trials(100);
+    r.run_one(&plain, &mut driver::Silent).unwrap();
+    let e = pick::pick(&r.run_dir(&plain), 3, 5, 1 << 41, 2, ex.clone()).unwrap_err();
+    assert!(e.contains("no confirmed candidates"), "{e}");
+    let e = pick::pick(&tmp.join("nothing"), 3, 5, 1 << 41, 2, ex).unwrap_err();
+    assert!(
+        e.contains("checkpoint.json") && e.contains("not found"),
+        "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&tmp);
+}

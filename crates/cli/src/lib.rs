@@ -48,6 +48,8 @@ pub enum Command {
     Optimize(cmd::optimize::Args),
     /// Run a skill on N fresh seeds: success rate and the spread of its measure.
     Validate(cmd::validate::Args),
+    /// Re-play a run's best confirmed candidates on fresh seeds and keep the best there.
+    Pick(cmd::pick::Args),
     /// The chapter-6 campaign: every algorithm x skill, validation, tables (resumable).
     Experiments(cmd::experiments::Args),
     /// skillopt's Nao against SimSpark's golden traces: tables and side-by-side plots.
@@ -66,6 +68,7 @@ pub fn run(cli: Cli, hooks: &Hooks) -> anyhow::Result<()> {
         Command::ConvertConfig(a) => cmd::convert_config::run(a),
         Command::Optimize(a) => cmd::optimize::run(a, hooks),
         Command::Validate(a) => cmd::validate::run(a),
+        Command::Pick(a) => cmd::pick::run(a),
         Command::Experiments(a) => cmd::experiments::run(a, hooks),
         Command::Fidelity(a) => cmd::fidelity::run(a),
         Command::Serve(a) => cmd::serve::run(a),

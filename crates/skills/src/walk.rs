@@ -67,6 +67,11 @@ pub struct WalkParamInfo {
     pub doc: &'static str,
 }
 
+/// Parameters of the engine's first release (session 17, up to `gyro_roll_gain`). New
+/// parameters are only ever appended to [`WalkParam::ALL`] with a default that plays the
+/// engine as before, so a wire string of these alone (an older run's journal) still decodes.
+pub const FIRST_RELEASE_PARAMS: usize = 13;
+
 impl WalkParam {
     pub const ALL: [WalkParam; 14] = [
         WalkParam::PeriodS,

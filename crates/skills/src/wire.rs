@@ -11,7 +11,9 @@
 //!   `angle` followed by those of `kp ki kd phase_i phase_f` the base move has.
 //! - StepBehavior: per step `wait`, then `power` and `addPower` if the base step has them,
 //!   then per move `angle` and `speed` if the base move has it.
-//! - WalkEngineBehavior: one line, its parameters in `WalkParam::ALL` order.
+//! - WalkEngineBehavior: one line, its parameters in `WalkParam::ALL` order (decode also
+//!   takes the first `walk::FIRST_RELEASE_PARAMS` alone: a parameter added later keeps the
+//!   base's value).
 //! - ParamBehavior: the entries' strings in order, separated by one empty line.
 
 use crate::model::*;
@@ -190,6 +192,12 @@ pub fn encode(b: &Behavior) -> String {
     o
 }
 
+#[derive(Clone, Copy)]
+enum Kind {
+    Walk,
+    Other,
+}
+
 /// A copy of `base` with the numbers of `wire` (as written by [`encode`] for a behaviour of
 /// the same structure).
 pub fn decode(base: &Behavior, wire: &str) -> Result<Behavior, WireError> {
@@ -221,6 +229,11 @@ fn decode_into(b: &mut Behavior, wire: &str, first_line: usize) -> Result<(), Wi
         return Ok(());
     }
     let name = b.name.clone();
+    let kind = if matches!(b.kind, BehaviorKind::Walk(_)) {
+        Kind::Walk
+    } else {
+        Kind::Other
+    };
     let mut targets = line_values_mut(b);
     let found = if wire.is_empty() {
         0
@@ -238,7 +251,11 @@ fn decode_into(b: &mut Behavior, wire: &str, first_line: usize) -> Result<(), Wi
     for (i, (text, vals)) in lines.zip(targets.iter_mut()).enumerate() {
         let line = first_line + i;
         let found = text.split_whitespace().count();
-        if found != vals.len() {
+        // A walk engine's wire may stop after the parameters of its first release: those
+        // added since keep the base's values (an older run's journal still decodes).
+        let walk_short = matches!(kind, Kind::Walk)
+            && (crate::walk::FIRST_RELEASE_PARAMS..vals.len()).contains(&found);
+        if found != vals.len() && !walk_short {
             return Err(WireError::FieldCount {
                 line,
                 expected: vals.len(),

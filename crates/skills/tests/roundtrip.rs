@@ -436,11 +436,34 @@ fn a_walk_engine_round_trips_and_fills_in_defaults() {
     let all: Vec<&str> = WalkParam::ALL.iter().map(|p| p.info().name).collect();
     assert_eq!(names, all, "{xml}");
     assert!(xml.contains("value=\"&stride;\""), "{xml}");
-    // The wire string carries the eleven numbers on one line and decodes bit for bit.
+    // The wire string carries every parameter on one line and decodes bit for bit.
     let s = wire::encode(&b);
     assert_eq!(s.lines().count(), 1);
     assert_eq!(s.split(' ').count(), WalkParam::ALL.len());
     same(&wire::decode(&b, &s).unwrap(), &b);
+    // A wire of the first release's parameters alone (an older run's journal) leaves the
+    // later ones at the base's values; fewer than those, or more than all, is refused.
+    let fields: Vec<&str> = s.split(' ').collect();
+    let mut base = b.clone();
+    let BehaviorKind::Walk(bw) = &mut base.kind else {
+        unreachable!()
+    };
+    bw.params[WalkParam::SwingLinearRatio.index()].value = 0.75;
+    let old = fields[..walk::FIRST_RELEASE_PARAMS].join(" ");
+    let d = wire::decode(&base, &old).unwrap();
+    let BehaviorKind::Walk(dw) = &d.kind else {
+        unreachable!()
+    };
+    assert_eq!(dw.get(WalkParam::SwingLinearRatio), 0.75);
+    assert_eq!(dw.get(WalkParam::StrideM), 0.125);
+    let short = fields[..walk::FIRST_RELEASE_PARAMS - 1].join(" ");
+    let e = wire::decode(&base, &short).unwrap_err().to_string();
+    assert!(
+        e.contains("expected 14 numbers") && e.contains("found 12"),
+        "{e}"
+    );
+    let long = format!("{s} 1");
+    assert!(wire::decode(&base, &long).is_err());
     // Its mirror is itself but for the name (both legs share every parameter).
     let m = b.mirror();
     assert_eq!(m.kind, b.kind);

@@ -5,6 +5,7 @@ pub mod experiments;
 pub mod fidelity;
 pub mod model;
 pub mod optimize;
+pub mod pick;
 pub mod run;
 pub mod run_mj;
 pub mod run_server;
