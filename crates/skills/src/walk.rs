@@ -376,6 +376,9 @@ fn foot_path(
     }
 }
 
+/// Joints the engine sets each cycle: both hip yaw-pitches, 5 per leg, both shoulder pitches.
+pub const TARGETS: usize = 14;
+
 /// The engine's joint targets at time `t_s` into the walk with amplitude envelope `envelope`
 /// (0 = the base pose, 1 = full gait) and the torso's angular velocity `gyro_deg_s` (torso
 /// frame): `(skill id, degrees)` for the hips' yaw-pitch, both legs and the shoulders' pitch.
@@ -385,7 +388,7 @@ pub fn targets(
     t_s: f64,
     envelope: f64,
     gyro_deg_s: [f64; 3],
-) -> Vec<(usize, f64)> {
+) -> [(usize, f64); TARGETS] {
     let p = |k| w.get(k);
     let period = p(WalkParam::PeriodS).max(1e-3);
     let e = envelope.clamp(0.0, 1.0);
@@ -396,9 +399,10 @@ pub fn targets(
     let height = p(WalkParam::HipHeightRatio) * (g.thigh_m + g.shank_m);
     let lean = p(WalkParam::LeanDeg).to_radians();
     let sway = p(WalkParam::SwayM) * e * (2.0 * PI * phase + p(WalkParam::SwayPhaseRad)).sin();
-    let mut out = Vec::with_capacity(14);
-    out.push((2, 0.0));
-    out.push((3, 0.0));
+    // A fixed array: the player calls this every cycle, nothing to allocate.
+    let mut out = [(0usize, 0.0f64); TARGETS];
+    out[0] = (2, 0.0);
+    out[1] = (3, 0.0);
     for (side, leg_phase, outward) in [(0usize, phase, 1.0), (1, (phase + 0.5) % 1.0, -1.0)] {
         let (dx, dz) = foot_path(leg_phase, stride, lift, ds, p(WalkParam::SwingLinearRatio));
         let a = leg_ik(
@@ -412,12 +416,12 @@ pub fn targets(
         let roll_fb = p(WalkParam::GyroRollGain) * gyro_deg_s[1];
         let feedback = [roll_fb, 0.0, 0.0, pitch_fb, roll_fb];
         for (k, id) in LEFT_LEG_IDS.iter().enumerate() {
-            out.push((id + side, a[k] + feedback[k]));
+            out[2 + 5 * side + k] = (id + side, a[k] + feedback[k]);
         }
     }
     let arm = p(WalkParam::ArmSwingDeg) * e * (2.0 * PI * phase).sin();
-    out.push((LEFT_SHOULDER_PITCH_ID, SHOULDER_PITCH_BASE_DEG + arm));
-    out.push((LEFT_SHOULDER_PITCH_ID + 1, SHOULDER_PITCH_BASE_DEG - arm));
+    out[12] = (LEFT_SHOULDER_PITCH_ID, SHOULDER_PITCH_BASE_DEG + arm);
+    out[13] = (LEFT_SHOULDER_PITCH_ID + 1, SHOULDER_PITCH_BASE_DEG - arm);
     out
 }
 
