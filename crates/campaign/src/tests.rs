@@ -199,6 +199,15 @@ fn only_filters_and_rejects_unknown_names() {
 /// driver's trial cap ends it at the budget (plus at most the iteration that crosses it),
 /// where `n_max` alone (which cannot know how many confirmations the scores will trigger)
 /// would overshoot.
+/// Hill climbing on 300 trials with 3 confirmation experiments per would-be best.
+fn robust_key() -> RunKey {
+    RunKey {
+        budget: Budget::Trials(300),
+        confirm_experiments: Some(3),
+        ..key("hc")
+    }
+}
+
 #[test]
 fn robust_budget_runs_count_their_confirmation_trials() {
     let tmp = std::env::temp_dir().join(format!("skillopt-exp-robust-{}", std::process::id()));
@@ -208,7 +217,7 @@ fn robust_budget_runs_count_their_confirmation_trials() {
     k.budget = Budget::Trials(300);
     // Without robust scoring (configs/experiments/ have none) no trial cap: n_max sizes it.
     assert_eq!(r.setup_for(&k).unwrap().0.max_trials, None);
-    k.confirm_experiments = Some(3);
+    let k = robust_key();
     assert_eq!(k.dir_name(), "hc-confirm3-seed1");
     let (setup, _) = r.setup_for(&k).unwrap();
     assert_eq!(setup.max_trials, Some(300));
@@ -231,9 +240,7 @@ fn pick_ranks_a_runs_confirmed_candidates_on_fresh_seeds() {
     let tmp = std::env::temp_dir().join(format!("skillopt-pick-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&tmp);
     let r = runner(&tmp, None);
-    let mut k = key("hc");
-    k.budget = Budget::Trials(300);
-    k.confirm_experiments = Some(3);
+    let k = robust_key();
     r.run_one(&k, &mut driver::Silent).unwrap();
     let dir = r.run_dir(&k);
     let ex: Arc<dyn skillopt_net::TrialExecutor> = Arc::new(MathExecutor::default());

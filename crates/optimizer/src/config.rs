@@ -1091,6 +1091,9 @@ impl Config {
 
     /// Refuses lists longer than [`MAX_LIST`] and more than [`MAX_LIST`] unit tables.
     fn list_lengths(raw: &Raw, ctx: &Ctx) -> Result<(), ConfigError> {
+        if let Some(p) = &raw.params {
+            list_limit("params", p, ctx)?;
+        }
         let units = [&raw.step, &raw.slot, &raw.joint];
         let mut lists: Vec<(&str, &Spanned<Vec<i64>>)> = [
             ("slots", &raw.slots),
@@ -1124,15 +1127,7 @@ impl Config {
             }
         }
         for (key, l) in lists {
-            if l.get_ref().len() > MAX_LIST {
-                return Err(ctx.err(
-                    l.span(),
-                    format!(
-                        "`{key}` has {} entries; expected at most {MAX_LIST} (the list limit)",
-                        l.get_ref().len()
-                    ),
-                ));
-            }
+            list_limit(key, l, ctx)?;
         }
         Ok(())
     }
@@ -1186,15 +1181,6 @@ impl Config {
                 sym: None,
             });
         };
-        if p.get_ref().len() > MAX_LIST {
-            return Err(ctx.err(
-                p.span(),
-                format!(
-                    "`params` has {} entries; expected at most {MAX_LIST} (the list limit)",
-                    p.get_ref().len()
-                ),
-            ));
-        }
         let mut indices = Vec::new();
         for name in p.get_ref() {
             let k = WalkParam::from_name(name).ok_or_else(|| {
@@ -1385,6 +1371,20 @@ impl Config {
         }
         Ok(())
     }
+}
+
+/// A list key of at most [`MAX_LIST`] entries, else an error at the list.
+fn list_limit<T>(key: &str, l: &Spanned<Vec<T>>, ctx: &Ctx) -> Result<(), ConfigError> {
+    if l.get_ref().len() > MAX_LIST {
+        return Err(ctx.err(
+            l.span(),
+            format!(
+                "`{key}` has {} entries; expected at most {MAX_LIST} (the list limit)",
+                l.get_ref().len()
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Where each selection key of the slot, step and CPG types is in the file (None: absent; a

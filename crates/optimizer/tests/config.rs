@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use skillopt_optimizer::config::{BehaviorType, Config};
+use skillopt_optimizer::config::{BehaviorType, Config, MAX_LIST};
 use skillopt_optimizer::convert::convert_config;
 use skillopt_optimizer::{AlgorithmSpec, Objective};
 
@@ -499,6 +499,19 @@ fn walk_engine_params_are_checked_by_name() {
         &text.replace("\"lean_deg\"", "\"lean\""),
         "params = [",
         &["unknown walk-engine parameter `lean`", "lean_deg"],
+    );
+    // A list past the limit is refused before any name is looked up.
+    let named = c.selection.units.as_ref().unwrap().value.len();
+    refused(
+        &text.replace(
+            "params = [",
+            &format!("params = [{}", "\"stride_m\", ".repeat(MAX_LIST + 1)),
+        ),
+        "params = [",
+        &[
+            &format!("`params` has {} entries", MAX_LIST + 1 + named),
+            "the list limit",
+        ],
     );
     let objective = "objective = \"walk_speed\"";
     refused(

@@ -155,7 +155,7 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         rec.set_sensing_noise(t.seed.wrapping_add(1), noise.joint_sensing_deg);
     }
     let max_cycles = cycles(t.run_timeout_s);
-    let mut opts = t.player;
+    let opts = t.player;
     let mut settled = true;
     if let Some(b) = t.start {
         let mut p = rec.player(b, opts)?;
@@ -232,12 +232,7 @@ pub fn run_trial(rec: &mut Recorder, t: &ServerTrial) -> Result<ServerTrialRepor
         skill_cycles = o.skill_cycles;
         timed_out = !o.played;
     } else {
-        if let (Some(d), Some(period_s)) = (t.cpg_duration_s, t.skill.period_s())
-            && period_s > 0.0
-        {
-            opts.cpg_periods = d / period_s;
-        }
-        let mut p = rec.player(t.skill, opts)?;
+        let mut p = rec.player(t.skill, opts.for_duration(t.skill, t.cpg_duration_s))?;
         // FCP's up test after every cycle from the first skill cycle: a get-up's up time
         // (skillopt's trial reports the same; crates/trial `getup_up_time_s`).
         let mut streak = UpStreak::default();

@@ -187,13 +187,14 @@ pub enum ValueKind {
     Angle,
     /// A phase, rad: CPG phase, slot phase_i/phase_f.
     Phase,
-    /// A controller gain: kp, ki, kd, power, addPower.
+    /// A controller gain: kp, ki, kd, power, addPower; the walk engine's gyro gains.
     Gain,
     /// A step move's speed cap, deg/s.
     Speed,
     /// A length, m: the walk engine's stride, lift, foot offsets, sway.
     Length,
-    /// A ratio: the walk engine's hip height (of the leg) and double-support share.
+    /// A ratio: the walk engine's hip height (of the leg), double-support share and swing
+    /// shape.
     Ratio,
 }
 
@@ -293,19 +294,7 @@ fn info_into(b: &Behavior, prefix: &str, out: &mut Vec<ValueInfo>) {
         }
         BehaviorKind::Walk(_) => {
             for k in crate::walk::WalkParam::ALL {
-                let name = k.info().name;
-                let kind = if name.ends_with("_s") {
-                    ValueKind::Time
-                } else if name.ends_with("_deg") {
-                    ValueKind::Angle
-                } else if name.ends_with("_rad") {
-                    ValueKind::Phase
-                } else if name.ends_with("_m") {
-                    ValueKind::Length
-                } else {
-                    ValueKind::Ratio
-                };
-                push(kind, None, name.to_string());
+                push(k.value_kind(), None, k.info().name.to_string());
             }
         }
     }

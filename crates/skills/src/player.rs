@@ -76,6 +76,20 @@ impl Default for PlayerOptions {
     }
 }
 
+impl PlayerOptions {
+    /// These options with a periodic behaviour (a CPG, the walk engine) played for
+    /// `duration_s` (a scenario's fixed skill time) instead of `cpg_periods` periods; None, a
+    /// behaviour without a period or a period of 0 keeps them as they are.
+    pub fn for_duration(mut self, b: &Behavior, duration_s: Option<f64>) -> PlayerOptions {
+        if let (Some(d), Some(period_s)) = (duration_s, b.period_s())
+            && period_s > 0.0
+        {
+            self.cpg_periods = d / period_s;
+        }
+        self
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PlayerError {
     #[error("behaviour `{behavior}` moves joint {joint}, but the robot has only {count} joints (limits given for ids 0-{})", count.saturating_sub(1))]

@@ -33,6 +33,7 @@ use std::f64::consts::PI;
 use serde::{Deserialize, Serialize};
 
 use crate::model::Value;
+use crate::numbering::ValueKind;
 
 /// The engine's parameters, in file and wire order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -92,6 +93,20 @@ impl WalkParam {
 
     pub fn index(self) -> usize {
         self as usize
+    }
+
+    /// What kind of decision value it is (`numbering::value_info`; the kind decides the
+    /// change range of a search over all of a skill's values).
+    pub fn value_kind(self) -> ValueKind {
+        use WalkParam::*;
+        match self {
+            PeriodS => ValueKind::Time,
+            StrideM | StepHeightM | FootXM | FootYM | SwayM => ValueKind::Length,
+            HipHeightRatio | DoubleSupportRatio | SwingLinearRatio => ValueKind::Ratio,
+            LeanDeg | ArmSwingDeg => ValueKind::Angle,
+            SwayPhaseRad => ValueKind::Phase,
+            GyroPitchGain | GyroRollGain => ValueKind::Gain,
+        }
     }
 
     pub fn from_name(name: &str) -> Option<WalkParam> {
@@ -533,6 +548,30 @@ mod tests {
         assert!((peak(1.0) - mean).abs() < 1e-6 * mean, "{}", peak(1.0));
         assert!((peak(0.0) / mean - PI / 2.0).abs() < 1e-3, "{}", peak(0.0));
         assert!(peak(0.5) < peak(0.0) && peak(0.5) > peak(1.0));
+    }
+
+    /// Each parameter's value kind agrees with the unit its name carries; the unitless ones
+    /// are the gyro gains (gains) and the ratios.
+    #[test]
+    fn value_kinds_follow_the_units_in_the_names() {
+        for k in WalkParam::ALL {
+            let name = k.info().name;
+            let by_unit = [
+                ("_s", ValueKind::Time),
+                ("_m", ValueKind::Length),
+                ("_deg", ValueKind::Angle),
+                ("_rad", ValueKind::Phase),
+                ("_gain", ValueKind::Gain),
+                ("_ratio", ValueKind::Ratio),
+            ]
+            .into_iter()
+            .find(|(suffix, _)| name.ends_with(suffix));
+            assert_eq!(
+                by_unit.map(|(_, kind)| kind),
+                Some(k.value_kind()),
+                "{name}"
+            );
+        }
     }
 
     /// At envelope 0 the engine holds its base pose: both legs alike, arms down.

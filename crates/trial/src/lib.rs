@@ -300,18 +300,13 @@ pub enum TrialError {
 /// the scenario's duration of a periodic skill (a CPG, the walk engine) and the robot type's
 /// legs for the walk engine (also what `skillopt run --server` plays with on SimSpark).
 pub fn player_options(spec: &ScenarioSpec, b: &Behavior, robot_type: u8) -> PlayerOptions {
-    let mut opts = PlayerOptions {
+    PlayerOptions {
         gain_per_cycle: TRIAL_GAIN_PER_CYCLE,
         cpg_ramp_s: spec.cpg_ramp_s,
         leg: LegGeometry::nao(robot_type).unwrap_or_default(),
         ..PlayerOptions::default()
-    };
-    if let (Some(d), Some(period_s)) = (spec.cpg_duration_s, b.period_s())
-        && period_s > 0.0
-    {
-        opts.cpg_periods = d / period_s;
     }
-    opts
+    .for_duration(b, spec.cpg_duration_s)
 }
 
 /// Runs trials for one robot type, reusing its worlds (no model re-parsing per trial).
@@ -937,8 +932,9 @@ fn drive(
     phase: Phase,
     observer: &mut dyn FnMut(&CycleView),
 ) -> Result<(), TrialError> {
-    player.set_gyro(world.perception().gyro_deg_s);
-    let cmd = player.step(&world.perception().joint_deg);
+    let p = world.perception();
+    player.set_gyro(p.gyro_deg_s);
+    let cmd = player.step(&p.joint_deg);
     if let Some((j, v)) = cmd
         .velocities_rad_s
         .iter()

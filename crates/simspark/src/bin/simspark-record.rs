@@ -376,6 +376,8 @@ fn run(spec: &Spec, args: &Args, rec: &mut Recorder) -> Result<Vec<(String, Stri
     let e = |x: skillopt_simspark::ClientError| x.to_string();
     let opts = PlayerOptions {
         gain_per_cycle: args.player_gain,
+        // The walk engine's legs are the recorded robot type's.
+        leg: skillopt_skills::LegGeometry::nao(spec.robot_type).unwrap_or_default(),
         ..PlayerOptions::default()
     };
     let mut notes = Vec::new();
@@ -496,13 +498,7 @@ fn run(spec: &Spec, args: &Args, rec: &mut Recorder) -> Result<Vec<(String, Stri
                 notes.push(("settled_prepare".into(), s2.to_string()));
             }
             let b = load(&args.repo, file)?;
-            let mut o = opts;
-            if let (Some(d), Some(period_s)) = (cpg_s, b.period_s())
-                && period_s > 0.0
-            {
-                o.cpg_periods = d / period_s;
-            }
-            let mut p = rec.player(&b, o).map_err(e)?;
+            let mut p = rec.player(&b, opts.for_duration(&b, cpg_s)).map_err(e)?;
             let k = rec.play(&mut p, 1000, "skill").map_err(e)?;
             notes.push(("skill_cycles".into(), k.to_string()));
             for _ in 0..(wait_s / CYCLE_S).round() as usize {
